@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.18)
+project(Tunica VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# ---- Dependencies (order matters: MPI, then parallel HDF5, before VTK) ----
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "Tunica needs the Open MPI flavour of HDF5 (libhdf5-openmpi-dev): PETSc links it")
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc>=3.18)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy)
+
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(gmsh::gmsh UNKNOWN IMPORTED)
+set_target_properties(gmsh::gmsh PROPERTIES IMPORTED_LOCATION ${GMSH_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${GMSH_INCLUDE_DIR})
+
+find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
+find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
+find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+
+# ---- The library: one folder per concept of the paper under common/ ----
+file(GLOB_RECURSE TUNICA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/*.cpp)
+add_library(tunica STATIC ${TUNICA_SOURCES})
+target_include_directories(tunica PUBLIC ${CMAKE_SOURCE_DIR}/common ${TINYXML2_INCLUDE_DIR}
+                                         ${CLI11_INCLUDE_DIR})
+target_compile_definitions(tunica PUBLIC TUNICA_VERSION="${PROJECT_VERSION}"
+                                         TUNICA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_options(tunica PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_link_libraries(tunica PUBLIC Eigen3::Eigen yaml-cpp CGAL::CGAL gmsh::gmsh
+                      nlohmann_json::nlohmann_json ${TINYXML2_LIBRARY} ${VTK_LIBRARIES}
+                      PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES})
+target_include_directories(tunica PUBLIC ${HDF5_C_INCLUDE_DIRS})
+vtk_module_autoinit(TARGETS tunica MODULES ${VTK_LIBRARIES})
+
+# ---- Executables: tools/<stage>/main.cpp -> bin/tunica-<stage> ----
+file(GLOB TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tools/*)
+foreach(dir ${TOOL_DIRS})
+  if(EXISTS ${dir}/main.cpp)
+    get_filename_component(stage ${dir} NAME)
+    add_executable(tunica-${stage} ${dir}/main.cpp)
+    target_link_libraries(tunica-${stage} PRIVATE tunica)
+  endif()
+endforeach()
+
+# ---- Tests: tests/<module>/*.cpp -> one GoogleTest binary per module ----
+enable_testing()
+include(GoogleTest)
+file(GLOB TEST_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tests/*)
+foreach(dir ${TEST_DIRS})
+  file(GLOB test_sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(test_sources)
+    get_filename_component(module ${dir} NAME)
+    add_executable(test_${module} ${test_sources})
+    target_link_libraries(test_${module} PRIVATE tunica GTest::gtest GTest::gtest_main)
+    target_compile_definitions(test_${module} PRIVATE
+      TUNICA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+      TUNICA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    gtest_discover_tests(test_${module} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                         PROPERTIES TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()

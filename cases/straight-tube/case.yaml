@@ -1,0 +1,17 @@
+# Written by tunica-case --kind straight-tube (docs/idealized-cases.md)
+name: straight-tube
+description: straight tube along +z
+scene:
+  wall: neo-hookean
+geometry:
+  generator: straight-tube
+  parameters:
+    radius: 0.3 cm
+    length: 3 cm
+    contour_points: 64
+    contour_spacing: 1
+    path_spacing: 0.1
+  branches: [tube]
+lumen: {}
+wall:
+  delta: 0.1

@@ -1,0 +1,295 @@
+#include "core/config.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+
+#include "core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tunica {
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+std::string kind_of(const YAML::Node& n) {
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  if (n.IsScalar()) return "\"" + n.Scalar() + "\"";
+  return "nothing";
+}
+
+// " (line N)" where yaml-cpp knows it (marks are 0-based).
+std::string at_line(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  return m.is_null() ? "" : " (line " + std::to_string(m.line + 1) + ")";
+}
+
+InputError key_error(const ConfigNode& c, const std::string& what) {
+  return InputError(c.file(), "key " + c.path(), what);
+}
+
+// The scalar of `c`, or an InputError saying what was expected instead.
+const std::string& scalar(const ConfigNode& c, const std::string& expected) {
+  if (!c.yaml().IsScalar())
+    throw key_error(c, "expected " + expected + ", got " + kind_of(c.yaml()) + at_line(c.yaml()));
+  return c.yaml().Scalar();
+}
+
+}  // namespace
+
+int edit_distance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);  // one row of the Levenshtein table
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = int(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diag = row[0];
+    row[0] = int(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string closest_key(const std::string& key, const std::vector<std::string>& valid) {
+  std::string best;
+  int best_d = std::max<int>(2, int(key.size()) / 3) + 1;  // farther is no suggestion
+  for (const auto& v : valid) {
+    const int d = edit_distance(key, v);
+    if (d < best_d) best_d = d, best = v;
+  }
+  return best;
+}
+
+// ---- ConfigNode -------------------------------------------------------------
+
+ConfigNode::ConfigNode(YAML::Node node, std::string file, std::string path, std::string level)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+      level_(std::move(level)) {}
+
+ConfigNode& ConfigNode::operator=(const ConfigNode& other) {
+  node_.reset(other.node_);
+  file_ = other.file_;
+  path_ = other.path_;
+  level_ = other.level_;
+  return *this;
+}
+
+std::string ConfigNode::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool ConfigNode::has(const std::string& key) const {
+  const YAML::Node& n = node_;  // const: operator[] must not insert the key
+  return n.IsMap() && n[key].IsDefined();
+}
+
+YAML::Node ConfigNode::resolved(const YAML::Node& n) const {
+  if (!n.IsMap() || n.size() == 0) return n;
+  for (const auto& kv : n)
+    if (!contains(resolution_levels(), kv.first.Scalar())) return n;
+  // A map over levels: the entry of the current level, which must be given.
+  const YAML::Node entry = n[level_];
+  if (!entry.IsDefined())
+    throw key_error(*this, "no value for level '" + level_ + "' in this per-level map" +
+                               at_line(n));
+  return entry;
+}
+
+ConfigNode ConfigNode::child(const std::string& key) const {
+  if (!defined()) return ConfigNode({}, file_, key_path(key), level_);
+  if (!node_.IsMap())
+    throw InputError(file_, "key " + (path_.empty() ? key : path_),
+                     "expected a map (with keys such as '" + key + "'), got " + kind_of(node_) +
+                         at_line(node_));
+  const YAML::Node& n = node_;
+  const YAML::Node raw = n[key];
+  // A missing key yields an invalid "zombie" node on which most calls throw.
+  ConfigNode c(raw.IsDefined() ? raw : YAML::Node(), file_, key_path(key), level_);
+  c.node_.reset(c.resolved(c.node_));
+  return c;
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  if (!defined()) return {};
+  if (!node_.IsMap())
+    throw InputError(file_, path_.empty() ? "" : "key " + path_,
+                     "expected a map, got " + kind_of(node_) + at_line(node_));
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+void ConfigNode::allow_only(const std::vector<std::string>& valid) const {
+  for (const auto& k : keys()) {
+    if (contains(valid, k)) continue;
+    const std::string near = closest_key(k, valid);
+    throw InputError(file_, "key " + key_path(k),
+                     "unknown key '" + k + "'" + (path_.empty() ? "" : " in " + path_) +
+                         (near.empty() ? " (valid keys: " + join(valid) + ")"
+                                       : " (did you mean '" + near + "'?)"));
+  }
+}
+
+double ConfigNode::as_quantity(Dimension dim) const {
+  const std::string& s =
+      scalar(*this, dim == Dimension::kDimensionless ? "a number" : "a " + dimension_name(dim));
+  return parse_quantity(s, dim, file_, path_);
+}
+
+double ConfigNode::quantity(const std::string& key, Dimension dim, double fallback) const {
+  const ConfigNode c = child(key);
+  return c.defined() ? c.as_quantity(dim) : fallback;
+}
+
+double ConfigNode::quantity(const std::string& key, Dimension dim) const {
+  const ConfigNode c = child(key);
+  if (!c.defined()) throw key_error(c, "missing (required: " + dimension_name(dim) + ")");
+  return c.as_quantity(dim);
+}
+
+double ConfigNode::number(const std::string& key, double fallback) const {
+  return quantity(key, Dimension::kDimensionless, fallback);
+}
+
+long ConfigNode::integer(const std::string& key, long fallback) const {
+  const ConfigNode c = child(key);
+  if (!c.defined()) return fallback;
+  const std::string& s = scalar(c, "an integer");
+  long v = 0;
+  const char* b = s.data() + (!s.empty() && s[0] == '+');
+  const auto [end, ec] = std::from_chars(b, s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty())
+    throw key_error(c, "expected an integer, got \"" + s + "\"" + at_line(c.yaml()));
+  return v;
+}
+
+bool ConfigNode::flag(const std::string& key, bool fallback) const {
+  const ConfigNode c = child(key);
+  if (!c.defined()) return fallback;
+  const std::string& s = scalar(c, "true or false");
+  bool v = false;
+  if (!YAML::convert<bool>::decode(c.yaml(), v))
+    throw key_error(c, "expected true or false, got \"" + s + "\"" + at_line(c.yaml()));
+  return v;
+}
+
+std::string ConfigNode::text(const std::string& key, const std::string& fallback) const {
+  const ConfigNode c = child(key);
+  return c.defined() ? scalar(c, "a text") : fallback;
+}
+
+std::string ConfigNode::text(const std::string& key) const {
+  const ConfigNode c = child(key);
+  if (!c.defined()) throw key_error(c, "missing (required)");
+  return scalar(c, "a text");
+}
+
+std::vector<std::string> ConfigNode::texts(const std::string& key) const {
+  const ConfigNode c = child(key);
+  if (!c.defined()) return {};
+  if (!c.yaml().IsSequence())
+    throw key_error(c, "expected a list, got " + kind_of(c.yaml()) + at_line(c.yaml()));
+  std::vector<std::string> out;
+  for (const auto& item : c.yaml()) {
+    if (!item.IsScalar())
+      throw key_error(c, "expected a list of texts, got " + kind_of(item) + " in it" +
+                             at_line(item));
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+std::string ConfigNode::choice(const std::string& key, const std::vector<std::string>& choices,
+                               const std::string& fallback) const {
+  const std::string v = text(key, fallback);
+  if (contains(choices, v)) return v;
+  const std::string near = closest_key(v, choices);
+  throw key_error(child(key), "unknown value '" + v + "'" +
+                                  (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                  ": use one of " + join(choices));
+}
+
+// ---- CaseConfig -------------------------------------------------------------
+
+const std::vector<std::string>& resolution_levels() {
+  static const std::vector<std::string> levels = {"coarse", "medium", "fine"};
+  return levels;
+}
+
+const std::vector<std::string>& case_sections() {
+  static const std::vector<std::string> sections = {
+      "name",     "description", "scene", "geometry", "lumen",
+      "wall",     "mesh",        "centerline", "fiber", "material",
+      "boundary_conditions",     "time",  "solver",   "prestress", "study"};
+  return sections;
+}
+
+CaseConfig CaseConfig::load(const std::string& file, const std::string& level) {
+  CaseConfig c;
+  // A case folder stands for its case.yaml.
+  c.file_ = fs::is_directory(file) ? (fs::path(file) / "case.yaml").string() : file;
+  if (!fs::is_regular_file(c.file_)) throw InputError(c.file_, "", "case file not found");
+  if (!contains(resolution_levels(), level)) {
+    const std::string near = closest_key(level, resolution_levels());
+    throw InputError(c.file_, "", "unknown resolution level '" + level + "'" +
+                                      (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                      ": use one of " + join(resolution_levels()));
+  }
+  c.level_ = level;
+  const fs::path parent = fs::path(c.file_).parent_path();
+  c.folder_ = parent.empty() ? "." : parent.lexically_normal().string();
+  try {
+    c.doc_.reset(YAML::LoadFile(c.file_));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(c.file_, e.mark.is_null() ? "" : "line " + std::to_string(e.mark.line + 1),
+                     e.msg);
+  } catch (const YAML::BadFile&) {
+    throw InputError(c.file_, "", "cannot read the case file");
+  }
+  if (c.doc_.IsNull()) c.doc_.reset(YAML::Node(YAML::NodeType::Map));  // empty: all defaults
+  if (!c.doc_.IsMap())
+    throw InputError(c.file_, "", "expected a map of sections (name, scene, geometry, ...)");
+  c.root().allow_only(case_sections());
+  return c;
+}
+
+ConfigNode CaseConfig::root() const { return ConfigNode(doc_, file_, "", level_); }
+
+std::string CaseConfig::name() const {
+  // Default: the case folder's name (absolute, so that "." gives a real name).
+  fs::path dir = fs::absolute(folder_).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
+  return root().text("name", dir.filename().string());
+}
+
+std::string CaseConfig::resolve(const std::string& relative) const {
+  const fs::path p(relative);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(folder_) / p).lexically_normal().string();
+}
+
+std::string CaseConfig::scene_wall() const {
+  const ConfigNode s = section("scene");
+  s.allow_only({"wall", "prestress", "outputs"});
+  return s.choice("wall", {"rigid", "neo-hookean", "goh"}, "rigid");
+}
+
+bool CaseConfig::scene_prestress() const {
+  const ConfigNode s = section("scene");
+  s.allow_only({"wall", "prestress", "outputs"});
+  return s.flag("prestress", false);
+}
+
+}  // namespace tunica

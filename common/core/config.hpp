@@ -1,0 +1,104 @@
+// Reading case.yaml (yaml-cpp) with strict keys and units.
+//
+// Every section a stage reads declares its valid keys with allow_only(); an
+// unknown key is refused with an InputError naming the file, the key path and
+// the closest valid key ("unknown key 'lumen.smothing' (did you mean
+// 'smoothing'?)"). Quantities go through parse_quantity (units.hpp).
+// A value may be given per resolution level: `size: {coarse: 0.1, fine: 0.02}`
+// is read as the entry of the current level (ConfigNode::level()).
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "core/units.hpp"
+
+namespace tunica {
+
+/// Levenshtein edit distance (for "did you mean").
+int edit_distance(const std::string& a, const std::string& b);
+/// The entry of `valid` closest to `key`, or "" if none is reasonably close.
+std::string closest_key(const std::string& key, const std::vector<std::string>& valid);
+
+/// A node of case.yaml that knows its file, its dotted path and the level.
+class ConfigNode {
+ public:
+  ConfigNode() = default;
+  ConfigNode(YAML::Node node, std::string file, std::string path, std::string level);
+  ConfigNode(const ConfigNode&) = default;
+  /// Rebinds (YAML::Node::operator= would overwrite the node it refers to).
+  ConfigNode& operator=(const ConfigNode& other);
+
+  bool defined() const { return node_.IsDefined() && !node_.IsNull(); }
+  bool has(const std::string& key) const;
+  /// The child `key`; an undefined node (defined() false) if absent.
+  ConfigNode child(const std::string& key) const;
+  /// Keys of a map node, in file order ({} for an undefined node).
+  std::vector<std::string> keys() const;
+  /// Throws InputError for the first key not in `valid`, suggesting the closest.
+  void allow_only(const std::vector<std::string>& valid) const;
+
+  /// Typed reads of child `key`, with a default when absent. Level maps are
+  /// resolved. Wrong types give an InputError naming file and key.
+  double quantity(const std::string& key, Dimension dim, double fallback) const;
+  double quantity(const std::string& key, Dimension dim) const;  // required
+  double number(const std::string& key, double fallback) const;
+  long integer(const std::string& key, long fallback) const;
+  bool flag(const std::string& key, bool fallback) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  std::string text(const std::string& key) const;  // required
+  std::vector<std::string> texts(const std::string& key) const;  // a sequence of strings
+  /// One of `choices`, else InputError listing them.
+  std::string choice(const std::string& key, const std::vector<std::string>& choices,
+                     const std::string& fallback) const;
+
+  /// This node read as a quantity (scalar or level map).
+  double as_quantity(Dimension dim) const;
+
+  const YAML::Node& yaml() const { return node_; }
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  const std::string& level() const { return level_; }
+  /// "<path>.<key>" (or "<key>" at the root), for messages.
+  std::string key_path(const std::string& key) const;
+
+ private:
+  YAML::Node resolved(const YAML::Node& n) const;  // level map -> entry
+  YAML::Node node_;
+  std::string file_, path_, level_;
+};
+
+/// Resolution levels known to every case.
+const std::vector<std::string>& resolution_levels();  // coarse, medium, fine
+
+/// The top-level sections of case.yaml (docs/case-format.md).
+const std::vector<std::string>& case_sections();
+
+/// A loaded case.yaml. The case folder is the file's folder; relative paths
+/// inside the file are relative to it.
+class CaseConfig {
+ public:
+  /// Loads and checks the top-level keys; `level` must be one of
+  /// resolution_levels(). Malformed YAML gives an InputError with the line.
+  static CaseConfig load(const std::string& file, const std::string& level = "coarse");
+
+  ConfigNode root() const;
+  ConfigNode section(const std::string& name) const { return root().child(name); }
+  const std::string& file() const { return file_; }
+  const std::string& folder() const { return folder_; }
+  const std::string& level() const { return level_; }
+  std::string name() const;
+  /// Resolves a path from the file relative to the case folder.
+  std::string resolve(const std::string& relative) const;
+
+  /// The scene (section "scene"): wall model and prestress flag.
+  std::string scene_wall() const;  // rigid | neo-hookean | goh
+  bool scene_prestress() const;
+
+ private:
+  YAML::Node doc_;
+  std::string file_, folder_, level_;
+};
+
+}  // namespace tunica

@@ -1,0 +1,33 @@
+// Progress with an ETA on standard error, for work that can take seconds.
+#pragma once
+#include <chrono>
+#include <string>
+
+namespace tunica {
+
+/// Progress p("lofting", n_branches); for (...) { ...; p.step(); } p.done();
+/// Prints "[tunica] lofting 3/7 (43%), ETA 4.2 s" at most every 0.5 s
+/// (and always at the end) when stderr is a terminal or TUNICA_PROGRESS=1;
+/// otherwise only the final line, to keep logs short.
+class Progress {
+ public:
+  Progress(std::string label, long total);
+  void step(long n = 1);
+  void done();
+  /// Seconds since construction.
+  double elapsed() const;
+  /// Estimated seconds left after `count` of `total` steps (linear model); <0 if unknown.
+  static double eta(double elapsed, long count, long total);
+
+ private:
+  std::string label_;
+  long total_, count_ = 0;
+  std::chrono::steady_clock::time_point start_, last_print_;
+  bool verbose_;
+  bool finished_ = false;
+};
+
+/// One-line log message on stderr prefixed with the tool name.
+void log_info(const std::string& message);
+
+}  // namespace tunica

@@ -1,0 +1,21 @@
+// The frame every executable runs in: CLI11 options (--help lists each with
+// unit and default, --version), --case and --level, and the translation of
+// exceptions into exit codes and one clear message (DESIGN.md section 5).
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace tunica {
+
+/// Version string of the project (from CMake).
+const char* version();
+
+/// Runs a tool: builds the CLI11 app named `name` with `description`, lets
+/// `declare` add options, parses, then calls `run`. Returns the exit code:
+/// 0, 1 (InputError, CLI parse error), 2 (NumericalError), 3 (other).
+int run_tool(const std::string& name, const std::string& description, int argc, char** argv,
+             const std::function<void(CLI::App&)>& declare, const std::function<void()>& run);
+
+}  // namespace tunica

@@ -1,0 +1,241 @@
+#include "geometry/loft.hpp"
+
+#include <gmsh.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "geometry/bspline.hpp"
+#include "geometry/surface_ops.hpp"
+
+namespace tunica::geometry {
+namespace occ = gmsh::model::occ;
+
+namespace {
+
+// gmsh holds global state: one session per call, always finalized.
+struct GmshSession {
+  GmshSession() {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::model::add("tunica");
+  }
+  ~GmshSession() { gmsh::finalize(); }
+};
+
+double perimeter(const Section& s) {
+  double p = 0;
+  for (size_t i = 0; i < s.points.size(); ++i)
+    p += (s.points[(i + 1) % s.points.size()] - s.points[i]).norm();
+  return p;
+}
+
+// A capped solid lofted through the branch's sections; returns its volume tag.
+int loft_branch(const LoftBranch& b, int max_degree) {
+  std::vector<int> wires;
+  for (const auto& s : b.sections) {
+    const PeriodicBSpline c = interpolate_periodic(s.points);
+    std::vector<int> poles;
+    for (const auto& p : c.poles) poles.push_back(occ::addPoint(p.x(), p.y(), p.z()));
+    poles.push_back(poles.front());  // first == last tag: a periodic B-spline in gmsh
+    wires.push_back(occ::addWire({occ::addBSpline(poles, -1, c.degree)}));
+  }
+  gmsh::vectorpair out;
+  occ::addThruSections(wires, out, -1, true, false, max_degree);
+  int volume = -1;
+  for (const auto& [dim, tag] : out)
+    if (dim == 3) volume = tag;
+  if (volume < 0)
+    throw NumericalError("loft of branch " + b.name, NAN,
+                         "OpenCASCADE returned no solid for the sections of " + b.file,
+                         "check the contours for folds; try fewer lumen.contour_samples");
+  return volume;
+}
+
+// Never trust a loft for the absence of an error (TOOLCHAIN.md): its side
+// area must match the area swept by the sections.
+void check_loft_area(const LoftBranch& b, int volume) {
+  occ::synchronize();
+  gmsh::vectorpair faces;
+  gmsh::model::getBoundary({{3, volume}}, faces, false, false, false);
+  double side = 0;
+  for (const auto& f : faces) {
+    std::string type;
+    gmsh::model::getType(2, std::abs(f.second), type);
+    if (type == "Plane") continue;
+    double a = 0;
+    occ::getMass(2, std::abs(f.second), a);
+    side += a;
+  }
+  double expected = 0;
+  for (size_t k = 0; k + 1 < b.sections.size(); ++k)
+    expected += 0.5 * (perimeter(b.sections[k]) + perimeter(b.sections[k + 1])) *
+                (b.sections[k + 1].centroid - b.sections[k].centroid).norm();
+  const double ratio = side / expected;
+  if (!(ratio > 0.7 && ratio < 1.6)) {
+    std::ostringstream m;
+    m << "the lofted side area of " << b.name << " is " << side << " cm^2, but its sections sweep "
+      << expected << " cm^2";
+    throw NumericalError("loft of branch " + b.name, ratio, m.str(),
+                         "the sections may twist or fold; check contour order and orientation");
+  }
+}
+
+// Removes what the loft leaves behind (pole points, section curves): they would
+// be meshed as orphan nodes.
+void remove_free_entities(int volume) {
+  occ::synchronize();
+  gmsh::vectorpair keep;
+  gmsh::model::getBoundary({{3, volume}}, keep, false, false, true);
+  std::set<std::pair<int, int>> kept;
+  for (auto [d, t] : keep) kept.insert({d, std::abs(t)});
+  kept.insert({3, volume});
+  gmsh::vectorpair all, drop;
+  gmsh::model::getEntities(all);
+  for (auto e : all)
+    if (!kept.count(e)) drop.push_back(e);
+  // Highest dimension first, so nothing is removed while still used.
+  std::sort(drop.begin(), drop.end(), [](auto a, auto b) { return a.first > b.first; });
+  if (!drop.empty()) occ::remove(drop, false);
+  occ::synchronize();
+}
+
+struct CapMatch {
+  std::string name;
+  double distance = INFINITY;
+};
+
+}  // namespace
+
+UnitedSurface loft_and_unite(const std::vector<LoftBranch>& branches, const LoftOptions& options) {
+  GmshSession session;
+  try {
+    // Step 2: loft each branch into a capped solid.
+    std::vector<int> volumes;
+    for (const auto& b : branches) {
+      volumes.push_back(loft_branch(b, options.max_degree));
+      check_loft_area(b, volumes.back());
+    }
+    // Step 4: boolean union.
+    int united = volumes[0];
+    if (branches.size() > 1) {
+      gmsh::vectorpair tools, out;
+      for (size_t i = 1; i < volumes.size(); ++i) tools.push_back({3, volumes[i]});
+      std::vector<gmsh::vectorpair> map;
+      occ::fuse({{3, volumes[0]}}, tools, out, map);
+      std::vector<int> result;
+      for (auto [d, t] : out)
+        if (d == 3) result.push_back(t);
+      if (result.empty())
+        throw NumericalError("union", NAN, "the boolean union returned no solid");
+      if (result.size() > 1) {
+        // Name the branches that ended up apart from the first branch.
+        const int main_volume = map[0].empty() ? result[0] : map[0][0].second;
+        std::string apart;
+        for (size_t i = 1; i < branches.size(); ++i)
+          if (!map[i].empty() && map[i][0].second != main_volume)
+            apart += (apart.empty() ? "" : ", ") + branches[i].file;
+        throw InputError(apart.empty() ? branches.back().file : apart, "first contour",
+                         "this branch's loft does not meet the other branches: the union "
+                         "falls apart into " + std::to_string(result.size()) + " pieces");
+      }
+      united = result[0];
+    }
+    remove_free_entities(united);
+    if (!options.brep_file.empty()) gmsh::write(options.brep_file);
+
+    // Caps: the planar faces, matched to the first/last sections by position.
+    UnitedSurface us;
+    us.face_names.push_back("wall");
+    gmsh::vectorpair faces;
+    gmsh::model::getBoundary({{3, united}}, faces, false, false, false);
+    std::map<int, int> face_id;  // gmsh surface -> ModelFaceID
+    for (auto [d, t] : faces) {
+      const int s = std::abs(t);
+      double area = 0;
+      occ::getMass(2, s, area);
+      us.cad_area += area;
+      std::string type;
+      gmsh::model::getType(2, s, type);
+      face_id[s] = 1;
+      if (type != "Plane") continue;
+      double x, y, z;
+      occ::getCenterOfMass(2, s, x, y, z);
+      const Vec3 com(x, y, z);
+      CapMatch best;
+      for (size_t i = 0; i < branches.size(); ++i) {
+        const auto& secs = branches[i].sections;
+        const double d0 = (com - secs.front().centroid).norm() / secs.front().radius;
+        const double d1 = (com - secs.back().centroid).norm() / secs.back().radius;
+        if (d0 < best.distance) best = {i == 0 ? "inlet" : "inlet_" + branches[i].name, d0};
+        if (d1 < best.distance) best = {"outlet_" + branches[i].name, d1};
+      }
+      if (best.distance > 0.5) continue;  // a planar piece of wall, not a cap
+      us.face_names.push_back(best.name);
+      face_id[s] = int(us.face_names.size());
+    }
+    // Junction curves: shared by two different wall faces.
+    std::set<int> junction_curves;
+    gmsh::vectorpair curves;
+    gmsh::model::getBoundary({{3, united}}, curves, false, false, true);
+    for (auto [d, t] : curves) {
+      if (d != 1) continue;
+      std::vector<int> up, down;
+      gmsh::model::getAdjacencies(1, std::abs(t), up, down);
+      std::set<int> walls;
+      for (int s : up)
+        if (face_id.count(s) && face_id[s] == 1) walls.insert(s);
+      if (walls.size() >= 2) junction_curves.insert(std::abs(t));
+    }
+
+    // Step 3: tessellation.
+    gmsh::option::setNumber("Mesh.MeshSizeMax", options.max_size);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", options.max_size / 50);
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", options.elements_per_circle);
+    gmsh::option::setNumber("Mesh.Algorithm", 6);
+    gmsh::model::mesh::generate(2);
+
+    std::map<std::size_t, Vec3> coords;  // every gmsh node, by tag
+    {
+      std::vector<std::size_t> tags;
+      std::vector<double> xyz, uvw;
+      gmsh::model::mesh::getNodes(tags, xyz, uvw, -1, -1, false, false);
+      for (size_t i = 0; i < tags.size(); ++i)
+        coords[tags[i]] = Vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    }
+    std::map<std::size_t, int> index;  // gmsh node tag -> point index (used nodes only)
+    auto point_of = [&](std::size_t tag) {
+      auto it = index.find(tag);
+      if (it != index.end()) return it->second;
+      us.surface.points.push_back(coords.at(tag));
+      return index[tag] = int(us.surface.points.size()) - 1;
+    };
+    auto& ids = us.surface.cell_data["ModelFaceID"];
+    ids.integer = true;
+    for (auto [s, id] : face_id) {
+      std::vector<std::size_t> elements, nodes;
+      gmsh::model::mesh::getElementsByType(2, elements, nodes, s);
+      for (size_t e = 0; e < elements.size(); ++e) {
+        us.surface.triangles.push_back(
+            {point_of(nodes[3 * e]), point_of(nodes[3 * e + 1]), point_of(nodes[3 * e + 2])});
+        ids.values.push_back(id);
+      }
+    }
+    for (int c : junction_curves) {
+      std::vector<std::size_t> tags;
+      std::vector<double> xyz, uvw;
+      gmsh::model::mesh::getNodes(tags, xyz, uvw, 1, c, true, false);
+      for (auto t : tags)
+        if (index.count(t)) us.junction_vertices.push_back(index[t]);
+    }
+    orient_outward(us.surface);
+    return us;
+  } catch (const std::string& e) {  // gmsh 4.8 API errors
+    throw NumericalError("gmsh", NAN, e);
+  }
+}
+
+}  // namespace tunica::geometry

@@ -1,0 +1,42 @@
+// Lofting and union of vessel branches with gmsh's OpenCASCADE kernel
+// (paper Sec. 2.1.1, steps 2-4): each branch's compatible closed B-spline
+// sections are lofted into a capped solid; the solids are united by a boolean
+// fuse; the union is tessellated at a target size. Cap faces are identified
+// on the first/last contour planes, and the junction curves between branches
+// are returned for the local smoothing (smoothing.hpp).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "geometry/section.hpp"
+#include "io/vtk_io.hpp"
+
+namespace tunica::geometry {
+
+struct LoftBranch {
+  std::string name;
+  std::string file;  // the .ctgr the sections came from (for messages)
+  std::vector<Section> sections;
+};
+
+struct LoftOptions {
+  double max_size = 0.1;          // largest triangle edge (cm)
+  int elements_per_circle = 32;   // size from curvature: edges per 2*pi*radius
+  int max_degree = 2;             // of the loft surface across sections (TOOLCHAIN.md)
+  std::string brep_file;          // where the united B-Rep is written ("" = not written)
+};
+
+/// A closed triangulated surface with named faces.
+struct UnitedSurface {
+  io::PolyData surface;                 // cell data "ModelFaceID" (1-based)
+  std::vector<std::string> face_names;  // face_names[id - 1]: "wall", "inlet", "outlet_<branch>"
+  std::vector<int> junction_vertices;   // vertices on curves where branches meet
+  double cad_area = 0;                  // area of the B-Rep union's faces
+};
+
+/// Lofts, unites and tessellates. InputError when a branch's loft does not
+/// meet the others (the union falls apart), NumericalError when OpenCASCADE
+/// returns an implausible loft.
+UnitedSurface loft_and_unite(const std::vector<LoftBranch>& branches, const LoftOptions& options);
+
+}  // namespace tunica::geometry

@@ -1,0 +1,199 @@
+#include "geometry/surface_ops.hpp"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace tunica::geometry {
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+
+namespace {
+
+Mesh to_mesh(const io::PolyData& s) {
+  std::vector<Point> points;
+  for (const auto& p : s.points) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::vector<std::size_t>> polygons;
+  for (const auto& t : s.triangles) polygons.push_back({size_t(t[0]), size_t(t[1]), size_t(t[2])});
+  Mesh mesh;
+  // Keep vertex indices equal to point indices: add all points first.
+  for (const auto& p : points) mesh.add_vertex(p);
+  for (const auto& poly : polygons) {
+    const auto f = mesh.add_face(Mesh::Vertex_index(poly[0]), Mesh::Vertex_index(poly[1]),
+                                 Mesh::Vertex_index(poly[2]));
+    if (f == Mesh::null_face())
+      throw NumericalError("surface", NAN, "the triangulation is not an oriented 2-manifold");
+  }
+  return mesh;
+}
+
+Eigen::Vector3d to_eigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+}  // namespace
+
+void orient_outward(io::PolyData& surface) {
+  std::vector<Point> points;
+  for (const auto& p : surface.points) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::vector<std::size_t>> polygons;
+  for (const auto& t : surface.triangles)
+    polygons.push_back({size_t(t[0]), size_t(t[1]), size_t(t[2])});
+  // Consistent orientation; polygons keep their order (cell data stays valid).
+  if (!PMP::orient_polygon_soup(points, polygons))
+    throw NumericalError("surface orientation", NAN,
+                         "the tessellation has non-manifold edges or vertices");
+  Mesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  const bool flip = CGAL::is_closed(mesh) && !PMP::is_outward_oriented(mesh);
+  surface.points.clear();
+  for (const auto& p : points) surface.points.push_back(to_eigen(p));
+  for (size_t i = 0; i < polygons.size(); ++i) {
+    auto& q = polygons[i];
+    if (flip) std::swap(q[1], q[2]);
+    surface.triangles[i] = {int(q[0]), int(q[1]), int(q[2])};
+  }
+}
+
+std::string SurfaceReport::problems() const {
+  std::ostringstream m;
+  if (!closed) m << "not closed; ";
+  if (!manifold) m << "not manifold; ";
+  if (closed && !outward) m << "not outward-oriented; ";
+  if (components != 1) m << components << " connected components; ";
+  if (self_intersects) m << "self-intersecting; ";
+  return m.str();
+}
+
+SurfaceReport check_surface(const io::PolyData& surface) {
+  SurfaceReport r;
+  Mesh mesh;
+  try {
+    mesh = to_mesh(surface);
+  } catch (const NumericalError&) {
+    return r;  // not even an oriented manifold
+  }
+  r.closed = CGAL::is_closed(mesh);
+  r.manifold = true;
+  for (auto v : mesh.vertices())
+    if (mesh.is_isolated(v) || PMP::is_non_manifold_vertex(v, mesh)) r.manifold = false;
+  auto fcc = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:cc").first;
+  r.components = int(PMP::connected_components(mesh, fcc));
+  r.outward = r.closed && PMP::is_outward_oriented(mesh);
+  r.self_intersects = PMP::does_self_intersect(mesh);
+  r.area = PMP::area(mesh);
+  if (r.closed) r.volume = PMP::volume(mesh);
+  return r;
+}
+
+void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
+                     const SmoothingOptions& o) {
+  if (o.method == "none" || o.iterations <= 0) return;
+  if (o.method == "laplacian") {
+    Mesh mesh = to_mesh(surface);
+    auto fixed = mesh.add_property_map<Mesh::Vertex_index, bool>("v:fixed", false).first;
+    for (auto v : mesh.vertices()) fixed[v] = !movable[v.idx()];
+    PMP::smooth_shape(mesh, 1e-4, PMP::parameters::number_of_iterations(o.iterations)
+                                      .vertex_is_constrained_map(fixed));
+    for (auto v : mesh.vertices()) surface.points[v.idx()] = to_eigen(mesh.point(v));
+    return;
+  }
+  if (o.method != "taubin")
+    throw InputError("", "lumen.smoothing.method", "unknown method '" + o.method + "'");
+  // Taubin's lambda|mu smoothing with the umbrella operator: a low-pass filter
+  // that removes the crease at a junction without the shrinkage of plain Laplacian.
+  const size_t n = surface.points.size();
+  std::vector<std::vector<int>> ring(n);
+  for (const auto& t : surface.triangles)
+    for (int a = 0; a < 3; ++a) {
+      ring[size_t(t[a])].push_back(t[(a + 1) % 3]);
+      ring[size_t(t[a])].push_back(t[(a + 2) % 3]);
+    }
+  for (auto& r : ring) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  std::vector<Eigen::Vector3d> next = surface.points;
+  for (int it = 0; it < 2 * o.iterations; ++it) {
+    const double f = (it % 2 == 0) ? o.lambda : o.mu;
+    for (size_t v = 0; v < n; ++v) {
+      if (!movable[v] || ring[v].empty()) continue;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (int w : ring[v]) mean += surface.points[size_t(w)];
+      mean /= double(ring[v].size());
+      next[v] = surface.points[v] + f * (mean - surface.points[v]);
+    }
+    surface.points = next;
+  }
+}
+
+std::vector<double> distances_to_surface(const io::PolyData& surface,
+                                         const std::vector<Eigen::Vector3d>& queries) {
+  Mesh mesh = to_mesh(surface);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.accelerate_distance_queries();
+  std::vector<double> d;
+  d.reserve(queries.size());
+  for (const auto& q : queries) d.push_back(std::sqrt(tree.squared_distance(Point(q.x(), q.y(), q.z()))));
+  return d;
+}
+
+bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b) {
+  Mesh ma = to_mesh(a), mb = to_mesh(b);
+  return PMP::do_intersect(ma, mb);
+}
+
+double hausdorff_distance(const io::PolyData& a, const io::PolyData& b) {
+  Mesh ma = to_mesh(a), mb = to_mesh(b);
+  return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
+      ma, mb, PMP::parameters::number_of_points_per_area_unit(4000),
+      PMP::parameters::number_of_points_per_area_unit(4000));
+}
+
+std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,
+                                      const std::vector<Eigen::Vector3d>& points,
+                                      std::vector<int>* nearest_index) {
+  using IndexMap = CGAL::Pointer_property_map<Point>::type;
+  using Traits = CGAL::Search_traits_adapter<std::size_t, IndexMap, CGAL::Search_traits_3<Kernel>>;
+  using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+  std::vector<Point> pts;
+  for (const auto& t : targets) pts.emplace_back(t.x(), t.y(), t.z());
+  IndexMap map = CGAL::make_property_map(pts);
+  std::vector<std::size_t> ids(pts.size());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+  Search::Tree tree(ids.begin(), ids.end(), Search::Splitter(), Traits(map));
+  Search::Distance dist(map);
+  std::vector<double> out;
+  if (nearest_index) nearest_index->clear();
+  for (const auto& p : points) {
+    Search s(tree, Point(p.x(), p.y(), p.z()), 1, 0, true, dist);
+    const auto it = s.begin();
+    out.push_back(std::sqrt(it->second));
+    if (nearest_index) nearest_index->push_back(int(it->first));
+  }
+  return out;
+}
+
+}  // namespace tunica::geometry

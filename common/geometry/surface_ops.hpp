@@ -1,0 +1,59 @@
+// Discrete-surface operations on CGAL's polygon-mesh processing: orientation,
+// validity checks, local smoothing near junction curves (paper Sec. 2.1.1,
+// step 5), distances. CGAL stays inside surface_ops.cpp (slow to compile).
+#pragma once
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+#include "io/vtk_io.hpp"
+
+namespace tunica::geometry {
+
+/// Makes the triangles consistently oriented with outward normals (the
+/// surface must be closed). The order of triangles, hence cell data, is kept.
+void orient_outward(io::PolyData& surface);
+
+/// What a valid lumen or exterior surface must be.
+struct SurfaceReport {
+  bool closed = false;
+  bool manifold = false;
+  bool outward = false;
+  int components = 0;
+  bool self_intersects = true;
+  double area = 0, volume = 0;
+  /// Empty when closed, manifold, outward, one component, no self-intersection.
+  std::string problems() const;
+};
+SurfaceReport check_surface(const io::PolyData& surface);
+
+struct SmoothingOptions {
+  std::string method = "taubin";  // taubin | laplacian | none
+  int iterations = 20;
+  double lambda = 0.5, mu = -0.53;  // Taubin's shrink / inflate factors
+};
+
+/// Smooths only the vertices flagged in `movable` (the neighbourhoods of the
+/// junction curves); every other vertex stays exactly where it is.
+/// Taubin: alternating umbrella steps lambda, mu; laplacian: CGAL's
+/// smooth_shape (mean curvature flow) with the other vertices constrained.
+void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
+                     const SmoothingOptions& options);
+
+/// Unsigned distance from each query point to the surface (AABB tree).
+std::vector<double> distances_to_surface(const io::PolyData& surface,
+                                         const std::vector<Eigen::Vector3d>& queries);
+
+/// True when the two closed surfaces intersect or one touches the other.
+bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b);
+
+/// Symmetric Hausdorff distance, approximated by sampling both surfaces.
+double hausdorff_distance(const io::PolyData& a, const io::PolyData& b);
+
+/// For each point, the distance to the nearest of `targets` (kd-tree).
+std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,
+                                      const std::vector<Eigen::Vector3d>& points,
+                                      std::vector<int>* nearest_index = nullptr);
+
+}  // namespace tunica::geometry

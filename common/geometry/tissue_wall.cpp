@@ -1,0 +1,52 @@
+#include "geometry/tissue_wall.hpp"
+
+#include "core/error.hpp"
+
+namespace tunica::geometry {
+
+double ThicknessRatio::of(const std::string& branch_name, int contour_id) const {
+  if (auto b = contour.find(branch_name); b != contour.end())
+    if (auto c = b->second.find(contour_id); c != b->second.end()) return c->second;
+  if (auto b = branch.find(branch_name); b != branch.end()) return b->second;
+  return global;
+}
+
+ThicknessRatio read_thickness_ratio(const ConfigNode& wall) {
+  wall.allow_only({"delta", "branches", "contours"});
+  auto positive = [&](const ConfigNode& node, const std::string& key) {
+    const double d = node.number(key, 0.0);
+    if (!(d > 0))
+      throw InputError(node.file(), "key " + node.key_path(key),
+                       "the thickness ratio delta must be > 0 (got " + std::to_string(d) + ")");
+    return d;
+  };
+  ThicknessRatio t;
+  if (wall.has("delta")) t.global = positive(wall, "delta");
+  const ConfigNode branches = wall.child("branches");
+  for (const auto& name : branches.keys()) t.branch[name] = positive(branches, name);
+  const ConfigNode contours = wall.child("contours");
+  for (const auto& name : contours.keys()) {
+    const ConfigNode per = contours.child(name);
+    for (const auto& id : per.keys()) t.contour[name][std::stoi(id)] = positive(per, id);
+  }
+  return t;
+}
+
+std::vector<io::Branch> exterior_branches(const std::vector<io::Branch>& lumen,
+                                          const ThicknessRatio& delta) {
+  std::vector<io::Branch> out = lumen;
+  for (auto& b : out) {
+    for (auto& c : b.contours.contours) {
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (const auto& p : c.contour_points) centroid += p;
+      centroid /= double(c.contour_points.size());
+      const double scale = 1.0 + delta.of(b.name, c.id);
+      for (auto& p : c.contour_points) p = centroid + scale * (p - centroid);
+      for (size_t i = 1; i < c.control_points.size(); ++i)  // index 0 is the centre
+        c.control_points[i] = centroid + scale * (c.control_points[i] - centroid);
+    }
+  }
+  return out;
+}
+
+}  // namespace tunica::geometry

@@ -1,0 +1,68 @@
+# Stage rules of one case at one level (included by Makefile.cases).
+#
+# Each stage depends on the files it reads and on stamps of the case.yaml
+# sections it reads (runs/<case>/<level>/.sections/<section>.yaml, rewritten
+# only when that section changes), so a change to, say, the solver settings
+# does not re-run the loft.
+
+CASE_DIR  := $(if $(wildcard cases/$(CASE)/case.yaml),cases/$(CASE),$(patsubst %/,%,$(CASE)))
+CASE_YAML := $(CASE_DIR)/case.yaml
+CASE_NAME := $(notdir $(abspath $(CASE_DIR)))
+RUN       := $(RUNS)/$(CASE_NAME)/$(LEVEL)
+SECTIONS  := $(RUN)/.sections
+# Real data: the case's own SimVascular files (when present) are inputs too.
+CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctgr)
+
+include pipeline/scene.mk
+
+.PHONY: check-case input lumen wall run-scene
+check-case:
+	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
+	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
+
+# ---- section stamps -----------------------------------------------------------
+$(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
+	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) --section $* --out $(SECTIONS)/$*.yaml
+	@touch $@
+$(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
+
+$(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
+	@mkdir -p $(RUN)
+	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) --scene-make $@.new
+	@cmp -s $@.new $@ && rm -f $@.new || mv $@.new $@
+
+# ---- the scene decides the stages (pipeline/scene.mk) -------------------------
+all: check-case $(RUN)/scene.mk
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(RUN)/scene.mk run-scene
+
+ifdef SCENE_FILE
+include $(SCENE_FILE)
+run-scene: $(STAGES_$(SCENE_WALL))
+	@echo "[tunica] $(CASE_NAME)/$(LEVEL): scene wall=$(SCENE_WALL): $(STAGES_$(SCENE_WALL)) up to date in $(RUN)"
+endif
+
+# ---- stage 0: the SimVascular inputs (generated, or checked and copied) -------
+$(RUN)/input.stamp: $(SECTIONS)/geometry.yaml $(CASE_FILES) $(BIN)/tunica-case
+	$(BIN)/tunica-case --from-case $(CASE_YAML) --out $(RUN)/input
+	@touch $@
+input: $(RUN)/input.stamp
+
+# ---- stage 1: segment-to-spline -------------------------------------------------
+LUMEN := $(RUN)/lumen.vtp $(RUN)/lumen.faces.json $(RUN)/lumen.brep
+$(LUMEN) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml $(BIN)/tunica-spline
+	$(BIN)/tunica-spline --case $(CASE_YAML) --level $(LEVEL) --input $(RUN)/input --out $(RUN)
+lumen: $(LUMEN)
+
+# ---- stage 2: tissue-wall builder -----------------------------------------------
+WALL := $(RUN)/exterior-contours.ctgr $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(RUN)/exterior.brep
+$(WALL) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml $(SECTIONS)/wall.yaml $(BIN)/tunica-wall
+	$(BIN)/tunica-wall --case $(CASE_YAML) --level $(LEVEL) --input $(RUN)/input --out $(RUN)
+wall: $(WALL)
+
+# ---- executables: CMake builds them (a no-op when up to date); a stage re-runs
+# only when its executable was actually relinked (make re-reads the mtime).
+$(BIN)/tunica-%: build ;
+
+clean-case: check-case
+	rm -rf $(RUN)

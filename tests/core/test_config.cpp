@@ -1,0 +1,177 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace fs = std::filesystem;
+using tunica::CaseConfig;
+using tunica::Dimension;
+using tunica::InputError;
+
+namespace {
+
+// Each test writes its case.yaml into its own folder under the temp dir.
+class Config : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("tunica_config_" + std::string(::testing::UnitTest::GetInstance()
+                                               ->current_test_info()->name()) +
+            "_" + std::to_string(::getpid())) / "aorta";
+    fs::remove_all(dir_.parent_path());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_.parent_path()); }
+
+  std::string write(const std::string& yaml) {
+    const std::string f = (dir_ / "case.yaml").string();
+    std::ofstream(f) << yaml;
+    return f;
+  }
+  // The InputError thrown by f(), or fails.
+  template <class F>
+  InputError refusal(F f) {
+    try {
+      f();
+    } catch (const InputError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "no InputError";
+    return InputError("", "", "");
+  }
+  bool has(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+  }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST(ClosestKey, SuggestsOnlyNearKeys) {
+  EXPECT_EQ(tunica::edit_distance("kitten", "sitting"), 3);
+  EXPECT_EQ(tunica::closest_key("geomtry", tunica::case_sections()), "geometry");
+  EXPECT_EQ(tunica::closest_key("smothing", {"smoothing", "contour_samples"}), "smoothing");
+  EXPECT_EQ(tunica::closest_key("zzzzzz", tunica::case_sections()), "");
+}
+
+TEST_F(Config, UnknownTopLevelKeyIsRefusedWithSuggestion) {
+  const std::string f = write("name: x\ngeomtry:\n  paths: Paths\n");
+  const InputError e = refusal([&] { CaseConfig::load(f); });
+  const std::string m = e.what();
+  EXPECT_EQ(e.file(), f);
+  EXPECT_EQ(e.record(), "key geomtry");
+  EXPECT_TRUE(has(m, f)) << m;
+  EXPECT_TRUE(has(m, "unknown key 'geomtry' (did you mean 'geometry'?)")) << m;
+}
+
+TEST_F(Config, UnknownKeyInSectionNamesThePath) {
+  const std::string f = write("lumen:\n  smothing: {method: taubin}\n");
+  const CaseConfig c = CaseConfig::load(f);
+  const std::string m =
+      refusal([&] { c.section("lumen").allow_only({"contour_samples", "smoothing"}); }).what();
+  EXPECT_TRUE(has(m, "key lumen.smothing")) << m;
+  EXPECT_TRUE(has(m, "unknown key 'smothing' in lumen (did you mean 'smoothing'?)")) << m;
+}
+
+TEST_F(Config, MalformedYamlGivesTheLine) {
+  const std::string f = write("name: x\nlumen:\n  contour_samples: [1, 2\nwall: {}\n");
+  const InputError e = refusal([&] { CaseConfig::load(f); });
+  EXPECT_TRUE(has(e.record(), "line ")) << e.what();
+  const int line = std::stoi(e.record().substr(5));
+  EXPECT_GE(line, 3);
+  EXPECT_LE(line, 4);
+  EXPECT_TRUE(has(e.what(), f));
+}
+
+TEST_F(Config, LevelMapsResolveToTheCurrentLevel) {
+  const std::string f = write(
+      "mesh:\n  size: {coarse: \"0.5 mm\", medium: \"0.3 mm\", fine: \"0.15 mm\"}\n"
+      "  layers: {coarse: 2, fine: 4}\n");
+  EXPECT_DOUBLE_EQ(CaseConfig::load(f, "coarse").section("mesh").quantity("size", Dimension::kLength),
+                   0.05);
+  EXPECT_DOUBLE_EQ(CaseConfig::load(f, "fine").section("mesh").quantity("size", Dimension::kLength),
+                   0.015);
+  EXPECT_EQ(CaseConfig::load(f, "fine").section("mesh").integer("layers", 1), 4);
+  const CaseConfig medium = CaseConfig::load(f, "medium");
+  const InputError e = refusal([&] { medium.section("mesh").integer("layers", 1); });
+  EXPECT_EQ(e.record(), "key mesh.layers");
+  EXPECT_TRUE(has(e.what(), "medium")) << e.what();
+}
+
+TEST_F(Config, UnknownLevelIsRefused) {
+  const std::string f = write("name: x\n");
+  EXPECT_TRUE(has(refusal([&] { CaseConfig::load(f, "fin"); }).what(), "'fine'"));
+}
+
+TEST_F(Config, WrongTypesNameFileAndKey) {
+  const std::string f = write(
+      "lumen:\n  contour_samples: many\n  smoothing: {iterations: 2.5, method: taubin}\n"
+      "scene: {wall: rigd, prestress: perhaps}\nwall: {delta: [1, 2]}\n");
+  const CaseConfig c = CaseConfig::load(f);
+  const auto lumen = c.section("lumen");
+  InputError e = refusal([&] { lumen.integer("contour_samples", 40); });
+  EXPECT_EQ(e.file(), f);
+  EXPECT_EQ(e.record(), "key lumen.contour_samples");
+  EXPECT_TRUE(has(e.what(), "many")) << e.what();
+  e = refusal([&] { lumen.child("smoothing").integer("iterations", 20); });
+  EXPECT_EQ(e.record(), "key lumen.smoothing.iterations");
+  e = refusal([&] { c.section("wall").number("delta", 0.1); });
+  EXPECT_EQ(e.record(), "key wall.delta");
+  EXPECT_TRUE(has(e.what(), "a list")) << e.what();
+  e = refusal([&] { lumen.quantity("smoothing", Dimension::kLength, 1); });
+  EXPECT_EQ(e.record(), "key lumen.smoothing");
+  e = refusal([&] { c.scene_wall(); });
+  EXPECT_TRUE(has(e.what(), "did you mean 'rigid'")) << e.what();
+  e = refusal([&] { c.scene_prestress(); });
+  EXPECT_EQ(e.record(), "key scene.prestress");
+  e = refusal([&] { c.section("geometry").text("project"); });
+  EXPECT_EQ(e.record(), "key geometry.project");
+}
+
+TEST_F(Config, TypedReadsAndDefaults) {
+  const std::string f = write(
+      "description: test\nscene: {wall: goh, prestress: true, outputs: [stress, fibers]}\n"
+      "lumen:\n  contour_samples: 32\n  smoothing: {method: none}\n"
+      "geometry: {project: ../sv, paths: /abs/Paths}\nwall: {delta: 0.12}\n");
+  const CaseConfig c = CaseConfig::load(f);
+  EXPECT_EQ(c.name(), "aorta");  // the folder name
+  EXPECT_EQ(c.scene_wall(), "goh");
+  EXPECT_TRUE(c.scene_prestress());
+  EXPECT_EQ(c.section("scene").texts("outputs"), (std::vector<std::string>{"stress", "fibers"}));
+  const auto lumen = c.section("lumen");
+  EXPECT_EQ(lumen.integer("contour_samples", 40), 32);
+  EXPECT_EQ(lumen.child("smoothing").choice("method", {"taubin", "laplacian", "none"}, "taubin"),
+            "none");
+  EXPECT_EQ(lumen.child("smoothing").integer("iterations", 20), 20);
+  EXPECT_FALSE(lumen.has("surface_size"));
+  EXPECT_FALSE(lumen.child("surface_size").defined());
+  EXPECT_EQ(lumen.keys(), (std::vector<std::string>{"contour_samples", "smoothing"}));
+  EXPECT_DOUBLE_EQ(c.section("wall").number("delta", 0.1), 0.12);
+  EXPECT_DOUBLE_EQ(c.section("mesh").quantity("size", Dimension::kLength, 0.3), 0.3);
+  const auto g = c.section("geometry");
+  EXPECT_EQ(c.resolve(g.text("project")), (dir_.parent_path() / "sv").string());
+  EXPECT_EQ(c.resolve(g.text("paths")), "/abs/Paths");
+  // Reassigning a ConfigNode rebinds it and leaves the document alone.
+  tunica::ConfigNode n = c.section("lumen");
+  n = c.section("wall");
+  EXPECT_TRUE(c.section("lumen").has("contour_samples"));
+  EXPECT_TRUE(n.has("delta"));
+}
+
+TEST_F(Config, DefaultsForAnEmptyCase) {
+  const CaseConfig c = CaseConfig::load(write(""));
+  EXPECT_EQ(c.scene_wall(), "rigid");
+  EXPECT_FALSE(c.scene_prestress());
+  EXPECT_EQ(c.name(), "aorta");
+}
+
+TEST_F(Config, MissingCaseFile) {
+  const std::string f = (dir_ / "nope.yaml").string();
+  const InputError e = refusal([&] { CaseConfig::load(f); });
+  EXPECT_EQ(e.file(), f);
+  EXPECT_TRUE(has(e.what(), "case file not found")) << e.what();
+}

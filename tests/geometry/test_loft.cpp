@@ -1,0 +1,156 @@
+// B-spline fit, section preparation and its input checks (paper Sec. 2.1.1 step 1).
+#include <gmsh.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "geometry/bspline.hpp"
+#include "geometry/section.hpp"
+
+using namespace tunica;
+using namespace tunica::geometry;
+using Eigen::Vector3d;
+
+namespace {
+
+// An ellipse-like wobbly closed curve in the plane z = z0.
+std::vector<Vector3d> wobbly(int n, double z0, double phase = 0) {
+  std::vector<Vector3d> p;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n + phase;
+    const double r = 1.0 + 0.2 * std::cos(3 * t);
+    p.emplace_back(r * std::cos(t), 0.7 * r * std::sin(t), z0);
+  }
+  return p;
+}
+
+io::Branch tube_branch(int n_contours, double spacing, int n_points = 60) {
+  io::Branch b;
+  b.name = "tube";
+  b.ctgr_file = "tube.ctgr";
+  for (int k = 0; k < n_contours; ++k) {
+    io::Contour c;
+    c.id = k;
+    c.path_point.pos = Vector3d(0, 0, k * spacing);
+    c.path_point.tangent = Vector3d(0, 0, 1);
+    c.contour_points = wobbly(n_points, k * spacing);
+    b.contours.contours.push_back(c);
+  }
+  return b;
+}
+
+}  // namespace
+
+TEST(BSpline, InterpolatesItsPoints) {
+  const auto q = wobbly(40, 0.0);
+  const auto c = interpolate_periodic(q);
+  for (size_t i = 0; i < q.size(); ++i)
+    EXPECT_LT((c.evaluate(double(i) / q.size()) - q[i]).norm(), 1e-12);
+}
+
+TEST(BSpline, ConvergesToTheSmoothCurveAtFourthOrder) {
+  // Interpolation error of a cubic spline at mid-spans: O(h^4).
+  std::vector<double> errors;
+  for (int n : {16, 32, 64}) {
+    const auto c = interpolate_periodic(wobbly(n, 0.0));
+    double e = 0;
+    for (int i = 0; i < n; ++i) {
+      const double t = (i + 0.5) / n;
+      const auto exact = wobbly(1, 0.0, 2 * M_PI * t)[0];
+      e = std::max(e, (c.evaluate(t) - exact).norm());
+    }
+    errors.push_back(e);
+  }
+  EXPECT_GT(std::log2(errors[0] / errors[1]), 3.5);
+  EXPECT_GT(std::log2(errors[1] / errors[2]), 3.5);
+}
+
+TEST(BSpline, GmshPeriodicBSplineIsTheSameCurve) {
+  // Our poles handed to gmsh's OpenCASCADE addBSpline (first == last tag) must
+  // give the very curve we evaluate: check our mid-span points lie on it.
+  const auto c = interpolate_periodic(wobbly(24, 0.3));
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  std::vector<int> tags;
+  for (const auto& p : c.poles) tags.push_back(gmsh::model::occ::addPoint(p.x(), p.y(), p.z()));
+  tags.push_back(tags.front());
+  const int curve = gmsh::model::occ::addBSpline(tags, -1, 3);
+  gmsh::model::occ::synchronize();
+  double worst = 0;
+  for (int i = 0; i < 24; ++i) {
+    const auto x = c.evaluate((i + 0.5) / 24);
+    std::vector<double> closest, t;
+    gmsh::model::getClosestPoint(1, curve, {x.x(), x.y(), x.z()}, closest, t);
+    worst = std::max(worst, (Vector3d(closest[0], closest[1], closest[2]) - x).norm());
+  }
+  gmsh::finalize();
+  EXPECT_LT(worst, 1e-7);
+}
+
+TEST(Sections, OrientedResampledAligned) {
+  auto b = tube_branch(4, 0.5);
+  // Reverse one contour and rotate another's start: preparation must undo both.
+  auto& pts1 = b.contours.contours[1].contour_points;
+  std::reverse(pts1.begin(), pts1.end());
+  auto& pts2 = b.contours.contours[2].contour_points;
+  std::rotate(pts2.begin(), pts2.begin() + 17, pts2.end());
+  const auto s = prepare_sections(b, 40);
+  ASSERT_EQ(s.size(), 4u);
+  for (const auto& sec : s) {
+    ASSERT_EQ(sec.points.size(), 40u);
+    EXPECT_GT(sec.normal.z(), 0.999);  // along the flow
+    // Counter-clockwise about +z.
+    const auto a = (sec.points[0] - sec.centroid).cross(sec.points[1] - sec.centroid);
+    EXPECT_GT(a.z(), 0);
+    // Same start as the first section (identical shapes stacked along z).
+    EXPECT_LT((sec.points[0] - sec.centroid - (s[0].points[0] - s[0].centroid)).norm(), 0.02);
+  }
+}
+
+namespace {
+void expect_input_error(const io::Branch& b, const std::string& fragment) {
+  try {
+    prepare_sections(b, 40);
+    FAIL() << "no error for: " << fragment;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tube.ctgr"), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(Sections, RefusesNonCoplanarPoints) {
+  auto b = tube_branch(3, 0.5);
+  b.contours.contours[1].contour_points[5].z() += 0.2;
+  expect_input_error(b, "contour 1");
+}
+
+TEST(Sections, RefusesAPlaneThatMissesItsPathPoint) {
+  auto b = tube_branch(3, 0.5);
+  b.contours.contours[2].path_point.pos.z() += 0.3;
+  expect_input_error(b, "misses its path point");
+}
+
+TEST(Sections, RefusesCrossingContours) {
+  auto b = tube_branch(3, 0.5);
+  // Tilt contour 1 by 60 degrees about x through its centre: it cuts contour 0's disc.
+  for (auto* p : {&b.contours.contours[1].path_point.tangent}) *p = Vector3d(0, -std::sin(1.0), std::cos(1.0));
+  for (auto& p : b.contours.contours[1].contour_points) {
+    const double y = p.y(), z = p.z() - 0.5;
+    p.y() = y * std::cos(1.0) - z * std::sin(1.0);
+    p.z() = 0.5 + y * std::sin(1.0) + z * std::cos(1.0);
+  }
+  expect_input_error(b, "crosses contour 0");
+}
+
+TEST(Sections, RefusesAPathWithFewerThanTwoContours) {
+  auto b = tube_branch(1, 0.5);
+  expect_input_error(b, "at least 2");
+}
+
+TEST(Sections, RefusesAContourWithFewerThanThreePoints) {
+  auto b = tube_branch(3, 0.5);
+  b.contours.contours[1].contour_points.resize(2);
+  expect_input_error(b, "contour 1");
+}

@@ -1,0 +1,109 @@
+// Checks of a lumen or exterior surface against the contours it came from
+// (issue acceptance of tunica-spline / tunica-wall), shared by the tests.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/section.hpp"
+#include "geometry/surface_ops.hpp"
+#include "io/simvascular.hpp"
+#include "io/vtk_io.hpp"
+
+namespace tunica::testing {
+
+/// Closed, manifold, outward-oriented, one connected component, no self-intersection.
+inline void expect_valid_surface(const io::PolyData& s, const std::string& what) {
+  const auto r = geometry::check_surface(s);
+  EXPECT_TRUE(r.closed) << what;
+  EXPECT_TRUE(r.manifold) << what;
+  EXPECT_TRUE(r.outward) << what;
+  EXPECT_EQ(r.components, 1) << what;
+  EXPECT_FALSE(r.self_intersects) << what;
+  EXPECT_GT(r.volume, 0) << what;
+}
+
+struct ContourPoint {
+  Eigen::Vector3d x;
+  double radius;  // mean radius of its contour
+  std::string branch;
+  int contour;
+};
+
+/// Every contour point with the mean radius of its contour.
+inline std::vector<ContourPoint> contour_points(const std::vector<io::Branch>& branches) {
+  std::vector<ContourPoint> out;
+  for (const auto& b : branches)
+    for (const auto& c : b.contours.contours) {
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (const auto& p : c.contour_points) m += p;
+      m /= double(c.contour_points.size());
+      double r = 0;
+      for (const auto& p : c.contour_points) r += (p - m).norm();
+      r /= double(c.contour_points.size());
+      for (const auto& p : c.contour_points) out.push_back({p, r, b.name, c.id});
+    }
+  return out;
+}
+
+/// Is x inside the tube of another branch than `own` (swallowed by the union)?
+/// The tube: within the local radius of the polyline through its contour centroids.
+inline bool inside_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
+                                const Eigen::Vector3d& x, double margin) {
+  for (const auto& b : branches) {
+    if (b.name == own) continue;
+    std::vector<std::pair<Eigen::Vector3d, double>> axis;
+    for (const auto& c : b.contours.contours) {
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (const auto& p : c.contour_points) m += p;
+      m /= double(c.contour_points.size());
+      double r = 0;
+      for (const auto& p : c.contour_points) r += (p - m).norm();
+      axis.push_back({m, r / c.contour_points.size()});
+    }
+    for (size_t k = 0; k + 1 < axis.size(); ++k) {
+      const auto& [a, ra] = axis[k];
+      const auto& [bb, rb] = axis[k + 1];
+      const Eigen::Vector3d d = bb - a;
+      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      const double r = (1 - t) * ra + t * rb;
+      if ((x - (a + t * d)).norm() < r * (1 + margin)) return true;
+    }
+  }
+  return false;
+}
+
+/// Smoothed vertices of a surface written by tunica-spline/wall.
+inline std::vector<Eigen::Vector3d> smoothed_vertices(const io::PolyData& s) {
+  std::vector<Eigen::Vector3d> out;
+  const auto& m = s.point_data.at("Smoothed").values;
+  for (size_t i = 0; i < s.points.size(); ++i)
+    if (m[i] > 0.5) out.push_back(s.points[i]);
+  return out;
+}
+
+/// Fidelity: contour points on the surface within `tolerance` local radii,
+/// outside the smoothing neighbourhoods (and not swallowed by another branch).
+/// Returns the worst relative distance among the points checked.
+inline double worst_fidelity(const io::PolyData& surface, const std::vector<io::Branch>& branches,
+                             size_t* n_checked = nullptr) {
+  const auto pts = contour_points(branches);
+  const auto smoothed = smoothed_vertices(surface);
+  std::vector<Eigen::Vector3d> xs;
+  for (const auto& p : pts) xs.push_back(p.x);
+  const auto d = geometry::distances_to_surface(surface, xs);
+  std::vector<double> ds;
+  if (!smoothed.empty()) ds = geometry::nearest_distances(smoothed, xs);
+  double worst = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!smoothed.empty() && ds[i] < 0.5 * pts[i].radius) continue;  // near a smoothed region
+    if (inside_other_branch(branches, pts[i].branch, pts[i].x, 0.02)) continue;
+    worst = std::max(worst, d[i] / pts[i].radius);
+    ++n;
+  }
+  if (n_checked) *n_checked = n;
+  return worst;
+}
+
+}  // namespace tunica::testing

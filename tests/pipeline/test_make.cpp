@@ -1,0 +1,105 @@
+// The make-driven case pipeline (Makefile.cases): every idealized case runs
+// what its scene needs and stops cleanly; a second run does nothing; a change
+// in one section re-runs only the stages that read it; a missing CASE folder
+// is refused before anything is written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "../support/testing.hpp"
+
+using namespace tunica::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string make(const std::string& runs, const std::string& args) {
+  // The tests use the executables already built (NO_BUILD), outputs in a temp folder.
+  return "make --no-print-directory -C " TUNICA_SOURCE_DIR " -f Makefile.cases NO_BUILD=1 BUILD=" +
+         fs::path(TUNICA_BIN_DIR).parent_path().string() + " RUNS=" + runs + " " + args;
+}
+
+std::map<std::string, fs::file_time_type> stamps(const std::string& dir) {
+  std::map<std::string, fs::file_time_type> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[e.path().string()] = e.last_write_time();
+  return m;
+}
+
+class MakeCase : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
+  const std::string kind = GetParam();
+  TempDir runs("make-" + kind);
+  auto r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string run_dir = runs / (kind + "/coarse");
+  EXPECT_TRUE(fs::exists(run_dir + "/lumen.vtp")) << r.output;
+  const bool rigid = r.output.find("wall=rigid") != std::string::npos;
+  EXPECT_EQ(fs::exists(run_dir + "/exterior.vtp"), !rigid) << r.output;
+
+  const auto before = stamps(run_dir);
+  r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << "re-ran the loft:\n" << r.output;
+  EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << "re-ran the wall:\n" << r.output;
+  EXPECT_EQ(stamps(run_dir), before) << "a second run changed files";
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, MakeCase,
+                         ::testing::Values("straight-tube", "curved-tube", "t-junction",
+                                           "abdominal-aorta", "parallel-branches"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+TEST(Make, ASectionChangeReRunsOnlyTheStagesThatReadIt) {
+  TempDir work("make-sections");
+  // A private copy of a case, so its case.yaml can be edited.
+  const std::string case_dir = work / "tube";
+  fs::create_directories(case_dir);
+  fs::copy_file(TUNICA_SOURCE_DIR "/cases/straight-tube/case.yaml", case_dir + "/case.yaml");
+  const std::string runs = work / "runs";
+  auto r = run(make(runs, "CASE=" + case_dir + " lumen wall"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  // A solver setting (a section neither stage reads): nothing re-runs.
+  std::ofstream(case_dir + "/case.yaml", std::ios::app) << "\nsolver: {}\n";
+  r = run(make(runs, "CASE=" + case_dir + " lumen wall"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << r.output;
+  // A wall setting: the wall re-runs, the loft of the lumen does not.
+  std::ifstream in(case_dir + "/case.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto pos = text.find("delta:");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, text.find('\n', pos) - pos, "delta: 0.31");
+  write_file(case_dir + "/case.yaml", text);
+  r = run(make(runs, "CASE=" + case_dir + " lumen wall"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("tunica-wall"), std::string::npos) << r.output;
+}
+
+TEST(Make, RefusesACaseFolderThatDoesNotExist) {
+  TempDir runs("make-missing");
+  const auto r = run(make(runs.str(), "CASE=/no/such/case all"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("/no/such/case"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_empty(runs.str())) << "wrote output for a missing case";
+}
+
+TEST(Make, BadCaseYamlKeyIsRefusedWithTheClosestKey) {
+  TempDir work("make-badkey");
+  write_file(work / "c/case.yaml", "name: c\ngeomtry: {}\n");
+  const auto r = run(bin("tunica-config") + " --case " + (work / "c/case.yaml") + " --scene-make " + (work / "scene.mk"));
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("geomtry"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("geometry"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("case.yaml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(work / "scene.mk"));
+}

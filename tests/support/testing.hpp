@@ -1,0 +1,62 @@
+// Shared helpers of the tests: temporary folders, running executables.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace tunica::testing {
+
+inline std::string bin(const std::string& tool) { return std::string(TUNICA_BIN_DIR) + "/" + tool; }
+inline std::string demo_dir() { return std::string(TUNICA_SHARED_DIR) + "/data/simvascular-demo"; }
+inline bool have_demo() { return std::filesystem::exists(demo_dir() + "/Paths/aorta.pth"); }
+
+/// A fresh folder under the system temp dir, removed at the end of the test.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name) {
+    path_ = std::filesystem::temp_directory_path() /
+            ("tunica-" + name + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    if (!std::getenv("TUNICA_KEEP_TEST_FILES")) std::filesystem::remove_all(path_);
+  }
+  std::string str() const { return path_.string(); }
+  std::string operator/(const std::string& f) const { return (path_ / f).string(); }
+
+ private:
+  static int& counter() { static int c = 0; return c; }
+  std::filesystem::path path_;
+};
+
+struct RunResult {
+  int code = -1;
+  std::string output;  // stdout + stderr
+};
+
+/// Runs a shell command, capturing its output and exit code.
+inline RunResult run(const std::string& command) {
+  RunResult r;
+  const std::string log = std::filesystem::temp_directory_path() /
+                          ("tunica-run-" + std::to_string(::getpid()) + ".log");
+  const int status = std::system((command + " >" + log + " 2>&1").c_str());
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.output = s.str();
+  std::filesystem::remove(log);
+  return r;
+}
+
+inline void write_file(const std::string& path, const std::string& text) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path) << text;
+}
+
+}  // namespace tunica::testing

@@ -1,0 +1,71 @@
+// tunica-config: reads a case.yaml for the make pipeline.
+//
+// Sample runs:
+//   tunica-config --case cases/curved-tube/case.yaml --section lumen --out runs/x/.sections/lumen.yaml
+//   tunica-config --case cases/curved-tube/case.yaml --scene-make runs/x/scene.mk
+//
+// A section is written (normalized YAML) only when its content changed, so a
+// stage that depends on it re-runs only when the settings it reads change.
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_output.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/tool.hpp"
+
+namespace {
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Writes `text` to `file` unless the file already holds exactly that text.
+void write_if_changed(const std::string& file, const std::string& text) {
+  if (read_text(file) == text) return;
+  tunica::OutputSet out;
+  std::ofstream(out.add(file)) << text;
+  out.commit();
+}
+
+std::string section_text(const tunica::CaseConfig& config, const std::string& name) {
+  YAML::Emitter e;
+  e << config.section(name).yaml();
+  return std::string("# ") + name + " of " + config.file() + "\n" + e.c_str() + "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string case_file, level = "coarse", section, out, scene_make;
+  return tunica::run_tool(
+      "tunica-config", "Reads case.yaml for the make pipeline: section stamps and the scene.",
+      argc, argv,
+      [&](CLI::App& app) {
+        app.add_option("--case", case_file, "case.yaml")->required();
+        app.add_option("--level", level, "resolution level: coarse|medium|fine")
+            ->capture_default_str();
+        app.add_option("--section", section, "top-level section to extract");
+        app.add_option("--out", out, "file the section is written to (only if changed)");
+        app.add_option("--scene-make", scene_make,
+                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS)");
+      },
+      [&] {
+        const auto config = tunica::CaseConfig::load(case_file, level);
+        if (!section.empty()) {
+          if (out.empty()) throw tunica::InputError(case_file, "", "--section needs --out");
+          write_if_changed(out, section_text(config, section));
+        }
+        if (!scene_make.empty()) {
+          std::ostringstream s;
+          s << "# scene of " << config.file() << "\n"
+            << "SCENE_WALL := " << config.scene_wall() << "\n"
+            << "SCENE_PRESTRESS := " << (config.scene_prestress() ? "true" : "false") << "\n";
+          write_if_changed(scene_make, s.str());
+        }
+      });
+}
