@@ -55,7 +55,8 @@ $(LUMEN) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml 
 lumen: $(LUMEN)
 
 # ---- stage 2: tissue-wall builder -----------------------------------------------
-WALL := $(RUN)/exterior-contours.ctgr $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(RUN)/exterior.brep
+# (also writes exterior-contours/{Paths,Segmentations}/: one .ctgr per branch)
+WALL := $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(RUN)/exterior.brep
 $(WALL) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml $(SECTIONS)/wall.yaml $(BIN)/tunica-wall
 	$(BIN)/tunica-wall --case $(CASE_YAML) --level $(LEVEL) --input $(RUN)/input --out $(RUN)
 wall: $(WALL)

@@ -33,6 +33,21 @@ double perimeter(const Section& s) {
   return p;
 }
 
+}  // namespace
+
+// gmsh's default knots for a periodic B-spline have end multiplicity degree-1
+// (only C1 at the seam); we pass the uniform periodic knot vector (all
+// multiplicities 1) so OpenCASCADE holds exactly our C2 curve.
+int add_periodic_bspline(const std::vector<int>& pole_tags, int degree) {
+  const size_t n = pole_tags.size() - 1;  // distinct poles; last tag repeats the first
+  std::vector<double> knots(n + 1);
+  for (size_t i = 0; i <= n; ++i) knots[i] = double(i) / double(n);
+  return occ::addBSpline(pole_tags, -1, degree, std::vector<double>(n + 1, 1.0), knots,
+                         std::vector<int>(n + 1, 1));
+}
+
+namespace {
+
 // A capped solid lofted through the branch's sections; returns its volume tag.
 int loft_branch(const LoftBranch& b, int max_degree) {
   std::vector<int> wires;
@@ -41,7 +56,7 @@ int loft_branch(const LoftBranch& b, int max_degree) {
     std::vector<int> poles;
     for (const auto& p : c.poles) poles.push_back(occ::addPoint(p.x(), p.y(), p.z()));
     poles.push_back(poles.front());  // first == last tag: a periodic B-spline in gmsh
-    wires.push_back(occ::addWire({occ::addBSpline(poles, -1, c.degree)}));
+    wires.push_back(occ::addWire({add_periodic_bspline(poles, c.degree)}));
   }
   gmsh::vectorpair out;
   occ::addThruSections(wires, out, -1, true, false, max_degree);
@@ -84,15 +99,26 @@ void check_loft_area(const LoftBranch& b, int volume) {
   }
 }
 
+// The faces, curves and points that bound `volume` (getBoundary's recursive
+// mode returns the points only, so we descend one dimension at a time).
+std::set<std::pair<int, int>> closure(int volume) {
+  std::set<std::pair<int, int>> all = {{3, volume}};
+  gmsh::vectorpair level = {{3, volume}};
+  for (int dim = 3; dim > 0; --dim) {
+    gmsh::vectorpair down;
+    gmsh::model::getBoundary(level, down, false, false, false);
+    level.clear();
+    for (auto [d, t] : down)
+      if (all.insert({d, std::abs(t)}).second) level.push_back({d, std::abs(t)});
+  }
+  return all;
+}
+
 // Removes what the loft leaves behind (pole points, section curves): they would
 // be meshed as orphan nodes.
 void remove_free_entities(int volume) {
   occ::synchronize();
-  gmsh::vectorpair keep;
-  gmsh::model::getBoundary({{3, volume}}, keep, false, false, true);
-  std::set<std::pair<int, int>> kept;
-  for (auto [d, t] : keep) kept.insert({d, std::abs(t)});
-  kept.insert({3, volume});
+  const auto kept = closure(volume);
   gmsh::vectorpair all, drop;
   gmsh::model::getEntities(all);
   for (auto e : all)
@@ -179,16 +205,14 @@ UnitedSurface loft_and_unite(const std::vector<LoftBranch>& branches, const Loft
     }
     // Junction curves: shared by two different wall faces.
     std::set<int> junction_curves;
-    gmsh::vectorpair curves;
-    gmsh::model::getBoundary({{3, united}}, curves, false, false, true);
-    for (auto [d, t] : curves) {
+    for (auto [d, c] : closure(united)) {
       if (d != 1) continue;
       std::vector<int> up, down;
-      gmsh::model::getAdjacencies(1, std::abs(t), up, down);
+      gmsh::model::getAdjacencies(1, c, up, down);
       std::set<int> walls;
       for (int s : up)
         if (face_id.count(s) && face_id[s] == 1) walls.insert(s);
-      if (walls.size() >= 2) junction_curves.insert(std::abs(t));
+      if (walls.size() >= 2) junction_curves.insert(c);
     }
 
     // Step 3: tessellation.

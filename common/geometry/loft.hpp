@@ -34,6 +34,10 @@ struct UnitedSurface {
   double cad_area = 0;                  // area of the B-Rep union's faces
 };
 
+/// Adds to the current gmsh model the uniform periodic B-spline on `pole_tags`
+/// (gmsh points; the last tag repeats the first). Returns the curve tag.
+int add_periodic_bspline(const std::vector<int>& pole_tags, int degree);
+
 /// Lofts, unites and tessellates. InputError when a branch's loft does not
 /// meet the others (the union falls apart), NumericalError when OpenCASCADE
 /// returns an implausible loft.

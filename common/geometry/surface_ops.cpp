@@ -160,9 +160,20 @@ std::vector<double> distances_to_surface(const io::PolyData& surface,
   return d;
 }
 
+io::PolyData face_subset(const io::PolyData& surface, int id) {
+  io::PolyData out;
+  out.points = surface.points;
+  const auto& ids = surface.cell_data.at("ModelFaceID").values;
+  for (size_t t = 0; t < ids.size(); ++t)
+    if (int(ids[t]) == id) out.triangles.push_back(surface.triangles[t]);
+  return out;
+}
+
 bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b) {
   Mesh ma = to_mesh(a), mb = to_mesh(b);
-  return PMP::do_intersect(ma, mb);
+  // Surfaces only: the lumen lies inside the exterior, which is no intersection.
+  return PMP::do_intersect(ma, mb, PMP::parameters::do_overlap_test_of_bounded_sides(false),
+                           PMP::parameters::do_overlap_test_of_bounded_sides(false));
 }
 
 double hausdorff_distance(const io::PolyData& a, const io::PolyData& b) {

@@ -45,7 +45,11 @@ void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
 std::vector<double> distances_to_surface(const io::PolyData& surface,
                                          const std::vector<Eigen::Vector3d>& queries);
 
-/// True when the two closed surfaces intersect or one touches the other.
+/// The triangles of one face (cell data ModelFaceID == id), all points kept.
+io::PolyData face_subset(const io::PolyData& surface, int id);
+
+/// True when the two surfaces intersect or touch (surfaces only: a closed
+/// surface lying inside another does not count).
 bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b);
 
 /// Symmetric Hausdorff distance, approximated by sampling both surfaces.

@@ -1,4 +1,5 @@
 // B-spline fit, section preparation and its input checks (paper Sec. 2.1.1 step 1).
+#include <Eigen/Dense>
 #include <gmsh.h>
 #include <gtest/gtest.h>
 
@@ -6,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "geometry/bspline.hpp"
+#include "geometry/loft.hpp"
 #include "geometry/section.hpp"
 
 using namespace tunica;
@@ -75,17 +77,25 @@ TEST(BSpline, GmshPeriodicBSplineIsTheSameCurve) {
   std::vector<int> tags;
   for (const auto& p : c.poles) tags.push_back(gmsh::model::occ::addPoint(p.x(), p.y(), p.z()));
   tags.push_back(tags.front());
-  const int curve = gmsh::model::occ::addBSpline(tags, -1, 3);
+  const int curve = add_periodic_bspline(tags, 3);
   gmsh::model::occ::synchronize();
+  std::vector<double> lo, hi;
+  gmsh::model::getParametrizationBounds(1, curve, lo, hi);
+  auto on_gmsh = [&](double t) {
+    std::vector<double> v;
+    gmsh::model::getValue(1, curve, {lo[0] + t * (hi[0] - lo[0])}, v);
+    return Vector3d(v[0], v[1], v[2]);
+  };
+  // OpenCASCADE may start the period at another span: find the shift at t = 0,
+  // then the two curves must agree everywhere, mid-spans included.
+  int shift = 0;
+  for (int k = 1; k < 24; ++k)
+    if ((on_gmsh(0) - c.evaluate(k / 24.0)).norm() < (on_gmsh(0) - c.evaluate(shift / 24.0)).norm()) shift = k;
   double worst = 0;
-  for (int i = 0; i < 24; ++i) {
-    const auto x = c.evaluate((i + 0.5) / 24);
-    std::vector<double> closest, t;
-    gmsh::model::getClosestPoint(1, curve, {x.x(), x.y(), x.z()}, closest, t);
-    worst = std::max(worst, (Vector3d(closest[0], closest[1], closest[2]) - x).norm());
-  }
+  for (int i = 0; i < 96; ++i)
+    worst = std::max(worst, (on_gmsh(i / 96.0) - c.evaluate(i / 96.0 + shift / 24.0)).norm());
   gmsh::finalize();
-  EXPECT_LT(worst, 1e-7);
+  EXPECT_LT(worst, 1e-10);
 }
 
 TEST(Sections, OrientedResampledAligned) {

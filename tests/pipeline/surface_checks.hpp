@@ -3,6 +3,8 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <gmsh.h>
+
 #include <cmath>
 
 #include "geometry/section.hpp"
@@ -71,6 +73,126 @@ inline bool inside_other_branch(const std::vector<io::Branch>& branches, const s
     }
   }
   return false;
+}
+
+/// Is x within `extra` (cm) of the tube of another branch than `own`?
+inline bool near_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
+                              const Eigen::Vector3d& x, double extra) {
+  for (const auto& b : branches) {
+    if (b.name == own) continue;
+    std::vector<std::pair<Eigen::Vector3d, double>> axis;
+    for (const auto& c : b.contours.contours) {
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (const auto& p : c.contour_points) m += p;
+      m /= double(c.contour_points.size());
+      double r = 0;
+      for (const auto& p : c.contour_points) r += (p - m).norm();
+      axis.push_back({m, r / c.contour_points.size()});
+    }
+    for (size_t k = 0; k + 1 < axis.size(); ++k) {
+      const Eigen::Vector3d d = axis[k + 1].first - axis[k].first;
+      const double t = std::clamp((x - axis[k].first).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      const double r = (1 - t) * axis[k].second + t * axis[k + 1].second;
+      if ((x - (axis[k].first + t * d)).norm() < r + extra) return true;
+    }
+  }
+  return false;
+}
+
+/// A contour's centroid and mean radius.
+struct SectionInfo {
+  Eigen::Vector3d centroid;
+  double radius;
+  std::string branch;
+  int contour;
+};
+inline std::vector<SectionInfo> contour_sections(const std::vector<io::Branch>& branches) {
+  std::vector<SectionInfo> out;
+  for (const auto& b : branches)
+    for (const auto& c : b.contours.contours) {
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (const auto& p : c.contour_points) m += p;
+      m /= double(c.contour_points.size());
+      double r = 0;
+      for (const auto& p : c.contour_points) r += (p - m).norm();
+      out.push_back({m, r / c.contour_points.size(), b.name, c.id});
+    }
+  return out;
+}
+inline const SectionInfo& nearest_section(const std::vector<SectionInfo>& s, const Eigen::Vector3d& x) {
+  size_t best = 0;
+  for (size_t i = 1; i < s.size(); ++i)
+    if ((s[i].centroid - x).norm() < (s[best].centroid - x).norm()) best = i;
+  return s[best];
+}
+
+/// The local radius and thickness ratio at x: x projected onto the polyline of
+/// contour centroids of its nearest branch, radius and delta interpolated.
+struct LocalWall {
+  std::string branch;
+  double radius = 0, delta = 0;
+};
+template <class DeltaOf>
+inline LocalWall local_wall(const std::vector<SectionInfo>& s, const Eigen::Vector3d& x, DeltaOf delta_of) {
+  LocalWall best;
+  double best_d = INFINITY;
+  for (size_t i = 0; i + 1 < s.size(); ++i) {
+    if (s[i].branch != s[i + 1].branch) continue;
+    const Eigen::Vector3d d = s[i + 1].centroid - s[i].centroid;
+    const double t_raw = (x - s[i].centroid).dot(d) / d.squaredNorm();
+    if (t_raw < -0.05 || t_raw > 1.05) continue;  // x does not project onto this segment
+    const double t = std::clamp(t_raw, 0.0, 1.0);
+    const double r = (1 - t) * s[i].radius + t * s[i + 1].radius;
+    const double dl = (1 - t) * delta_of(s[i].branch, s[i].contour) + t * delta_of(s[i].branch, s[i + 1].contour);
+    // Distance to the exterior tube, so a thin branch near a thick one is not chosen.
+    const double dist = std::abs((x - (s[i].centroid + t * d)).norm() - (1 + dl) * r) / r;
+    if (dist < best_d) best_d = dist, best = {s[i].branch, r, dl};
+  }
+  return best;
+}
+
+/// Vertices of the wall face (ModelFaceID 1).
+inline std::vector<Eigen::Vector3d> wall_vertices(const io::PolyData& s) {
+  std::vector<bool> on(s.points.size(), false);
+  const auto& ids = s.cell_data.at("ModelFaceID").values;
+  for (size_t t = 0; t < ids.size(); ++t)
+    if (ids[t] == 1)
+      for (int v : s.triangles[t]) on[size_t(v)] = true;
+  std::vector<Eigen::Vector3d> out;
+  for (size_t i = 0; i < on.size(); ++i)
+    if (on[i]) out.push_back(s.points[i]);
+  return out;
+}
+
+/// Exact distance from each point to the non-planar faces of a B-Rep file
+/// (gmsh's OpenCASCADE projection), independent of any tessellation.
+inline std::vector<double> distances_to_brep_walls(const std::string& brep,
+                                                   const std::vector<Eigen::Vector3d>& xs) {
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::vectorpair imported;
+  gmsh::model::occ::importShapes(brep, imported);
+  gmsh::model::occ::synchronize();
+  gmsh::vectorpair faces;
+  gmsh::model::getEntities(faces, 2);
+  std::vector<int> walls;
+  for (auto [d, t] : faces) {
+    std::string type;
+    gmsh::model::getType(2, t, type);
+    if (type != "Plane") walls.push_back(t);
+  }
+  std::vector<double> out;
+  for (const auto& x : xs) {
+    double best = INFINITY;
+    for (int w : walls) {
+      std::vector<double> c, uv;
+      gmsh::model::getClosestPoint(2, w, {x.x(), x.y(), x.z()}, c, uv);
+      best = std::min(best, (Eigen::Vector3d(c[0], c[1], c[2]) - x).norm());
+    }
+    out.push_back(best);
+  }
+  gmsh::finalize();
+  return out;
 }
 
 /// Smoothed vertices of a surface written by tunica-spline/wall.

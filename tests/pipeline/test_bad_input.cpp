@@ -2,6 +2,7 @@
 // file and the contour (or key), and no output file.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <filesystem>
 
 #include "../support/testing.hpp"

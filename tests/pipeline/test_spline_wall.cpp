@@ -79,31 +79,53 @@ TEST_P(IdealizedCase, LumenAndExteriorAreValidFaithfulAndApart) {
   std::cout << kind << ": exterior fidelity " << ext_err * 100 << " % of r over " << n << " points\n";
   EXPECT_LT(ext_err, 0.01);
 
-  // Wall thickness: exterior contour points lie delta*r from the lumen (circles).
+  // Wall thickness: every exterior wall vertex (gmsh puts them on the exterior
+  // B-Rep) lies delta*r from the lumen B-Rep, away from smoothing neighbourhoods
+  // and from the walls of other branches (junction regions).
   const auto config = CaseConfig::load(dir / "case.yaml");
   const auto delta = geometry::read_thickness_ratio(config.section("wall"));
-  const auto ext_pts = contour_points(b.exterior_branches);
-  const auto lum_pts = contour_points(b.lumen_branches);
-  std::vector<Eigen::Vector3d> xs;
-  for (const auto& p : ext_pts) xs.push_back(p.x);
-  const auto d = geometry::distances_to_surface(b.lumen, xs);
-  const auto smoothed = smoothed_vertices(b.lumen);
-  std::vector<double> ds;
-  if (!smoothed.empty()) ds = geometry::nearest_distances(smoothed, xs);
-  double worst = 0;
-  for (size_t i = 0; i < ext_pts.size(); ++i) {
-    const double r = lum_pts[i].radius;  // same order: same contours, same points
-    const double dl = delta.of(ext_pts[i].branch, ext_pts[i].contour);
-    if (!smoothed.empty() && ds[i] < (1 + dl) * r) continue;
-    if (inside_other_branch(b.exterior_branches, ext_pts[i].branch, ext_pts[i].x, 0.05)) continue;
-    worst = std::max(worst, std::abs(d[i] - dl * r) / (dl * r));
+  const auto sections = contour_sections(b.lumen_branches);
+  const auto wall = geometry::face_subset(b.exterior, 1);
+  std::vector<bool> on_wall(b.exterior.points.size(), false);
+  for (const auto& t : wall.triangles)
+    for (int v : t) on_wall[size_t(v)] = true;
+  const auto& smoothed = b.exterior.point_data.at("Smoothed").values;
+  const auto lumen_smoothed = smoothed_vertices(b.lumen);
+  std::vector<Eigen::Vector3d> candidates, xs;
+  for (size_t i = 0; i < b.exterior.points.size(); ++i)
+    if (on_wall[i] && smoothed[i] < 0.5) candidates.push_back(b.exterior.points[i]);
+  // At most ~3000 vertices, evenly picked: the exact B-Rep projection is slow.
+  const size_t stride = 1 + candidates.size() / 3000;
+  for (size_t i = 0, j = 0; i < candidates.size(); i += stride) candidates[j++] = candidates[i];
+  candidates.resize((candidates.size() + stride - 1) / stride);
+  std::vector<double> to_smoothed(candidates.size(), INFINITY);
+  if (!lumen_smoothed.empty()) to_smoothed = geometry::nearest_distances(lumen_smoothed, candidates);
+  std::vector<double> expected;
+  auto delta_of = [&](const std::string& br, int c) { return delta.of(br, c); };
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const auto& x = candidates[i];
+    const auto w = local_wall(sections, x, delta_of);
+    if (near_other_branch(b.exterior_branches, w.branch, x, 2 * w.delta * w.radius)) continue;
+    if (to_smoothed[i] < (1 + 2 * w.delta) * w.radius) continue;
+    xs.push_back(x);
+    expected.push_back(w.delta * w.radius);
   }
-  std::cout << kind << ": wall thickness worst deviation " << worst * 100 << " % of delta*r\n";
+  const auto d = distances_to_brep_walls(dir / "out/lumen.brep", xs);
+  double worst = 0;
+  size_t at = 0;
+  for (size_t i = 0; i < xs.size(); ++i)
+    if (std::abs(d[i] - expected[i]) / expected[i] > worst) worst = std::abs(d[i] - expected[i]) / expected[i], at = i;
+  if (!xs.empty())
+    std::cout << kind << ": worst at (" << xs[at].transpose() << "): distance " << d[at] << " cm, expected " << expected[at] << " cm\n";
+  std::cout << kind << ": wall thickness worst deviation " << worst * 100 << " % of delta*r over "
+            << xs.size() << " exterior vertices\n";
+  EXPECT_GT(xs.size(), 100u);
   EXPECT_LT(worst, 0.03);
 
   // The exterior never touches the lumen.
-  EXPECT_FALSE(geometry::surfaces_intersect(b.lumen, b.exterior));
-  const auto gap = geometry::distances_to_surface(b.lumen, b.exterior.points);
+  EXPECT_FALSE(geometry::surfaces_intersect(geometry::face_subset(b.lumen, 1),
+                                            geometry::face_subset(b.exterior, 1)));
+  const auto gap = geometry::distances_to_surface(geometry::face_subset(b.lumen, 1), wall_vertices(b.exterior));
   EXPECT_GT(*std::min_element(gap.begin(), gap.end()), 0.0);
 }
 
@@ -155,7 +177,8 @@ TEST(DemoProject, AortaAndIliacLumenAndExterior) {
   const double ext = worst_fidelity(b.exterior, b.exterior_branches, &n);
   std::cout << "demo: exterior fidelity " << ext * 100 << " % of r over " << n << " points\n";
   EXPECT_LT(ext, 0.01);
-  EXPECT_FALSE(geometry::surfaces_intersect(b.lumen, b.exterior));
+  EXPECT_FALSE(geometry::surfaces_intersect(geometry::face_subset(b.lumen, 1),
+                                            geometry::face_subset(b.exterior, 1)));
 }
 
 TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
@@ -164,11 +187,7 @@ TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
   geometry::SurfaceSettings settings;
   const auto ours = geometry::build_vessel_surface(branches, settings, "");
   // SimVascular's loft has no caps: compare against our wall face only.
-  io::PolyData wall;
-  wall.points = ours.united.surface.points;
-  const auto& ids = ours.united.surface.cell_data.at("ModelFaceID").values;
-  for (size_t t = 0; t < ids.size(); ++t)
-    if (ids[t] == 1) wall.triangles.push_back(ours.united.surface.triangles[t]);
+  const io::PolyData wall = geometry::face_subset(ours.united.surface, 1);
   const auto sv = io::read_vtp(demo_dir() + "/Segmentations/lofted-aorta.vtp");
   double mean_r = 0;
   size_t n = 0;

@@ -50,8 +50,11 @@ int main(int argc, char** argv) {
         const auto brep = out.add(out_dir + "/exterior.brep");
         const auto surface = tunica::geometry::build_vessel_surface(exterior, settings, brep);
         if (!lumen_file.empty()) {
+          // The caps share their planes by design; the wall faces must stay apart.
+          using tunica::geometry::face_subset;
           const auto lumen_surface = tunica::io::read_vtp(lumen_file);
-          if (tunica::geometry::surfaces_intersect(lumen_surface, surface.united.surface))
+          if (tunica::geometry::surfaces_intersect(face_subset(lumen_surface, 1),
+                                                   face_subset(surface.united.surface, 1)))
             throw tunica::NumericalError("wall check", NAN, "the exterior surface touches the lumen " + lumen_file,
                                          "increase delta where the wall is thin");
         }
