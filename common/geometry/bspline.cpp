@@ -1,6 +1,7 @@
 #include "geometry/bspline.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace tunica::geometry {
@@ -37,6 +38,113 @@ PeriodicBSpline interpolate_periodic(const std::vector<Eigen::Vector3d>& points)
   PeriodicBSpline c;
   for (int i = 0; i < n; ++i) c.poles.push_back(P.row(i).transpose());
   return c;
+}
+
+std::vector<double> basis_functions(const std::vector<double>& knots, int p, double t) {
+  const int n = int(knots.size()) - p - 1;  // number of poles
+  t = std::clamp(t, knots[size_t(p)], knots[size_t(n)]);
+  // Cox-de Boor recursion from degree 0 up; the last span is closed at t = 1.
+  std::vector<double> N(knots.size() - 1, 0.0);
+  for (size_t i = 0; i + 1 < knots.size(); ++i)
+    if ((t >= knots[i] && t < knots[i + 1]) || (t == knots[size_t(n)] && int(i) == n - 1))
+      N[i] = 1.0;
+  for (int d = 1; d <= p; ++d)
+    for (size_t i = 0; i + d + 1 < knots.size(); ++i) {
+      double v = 0;
+      const double a = knots[i + d] - knots[i], b = knots[i + d + 1] - knots[i + 1];
+      if (a > 0) v += (t - knots[i]) / a * N[i];
+      if (b > 0) v += (knots[i + d + 1] - t) / b * N[i + 1];
+      N[i] = v;
+    }
+  N.resize(size_t(n));
+  return N;
+}
+
+Eigen::Vector3d ClampedBSpline::evaluate(double t) const {
+  const auto N = basis_functions(knots, degree, t);
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < poles.size(); ++i) x += N[i] * poles[i];
+  return x;
+}
+
+std::vector<double> averaged_knots(const std::vector<double>& params, int p) {
+  const int n = int(params.size());
+  std::vector<double> k(size_t(n + p + 1), 0.0);
+  for (int i = n; i < n + p + 1; ++i) k[size_t(i)] = 1.0;
+  for (int j = 1; j <= n - p - 1; ++j) {
+    double s = 0;
+    for (int i = j; i < j + p; ++i) s += params[size_t(i)];
+    k[size_t(j + p)] = s / p;
+  }
+  return k;
+}
+
+ClampedBSpline interpolate_clamped(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<double>& params,
+                                   const std::vector<double>& knots, int degree) {
+  const int n = int(points.size());
+  Eigen::MatrixXd A(n, n), Q(n, 3);
+  for (int r = 0; r < n; ++r) {
+    const auto N = basis_functions(knots, degree, params[size_t(r)]);
+    for (int c = 0; c < n; ++c) A(r, c) = N[size_t(c)];
+    Q.row(r) = points[size_t(r)].transpose();
+  }
+  const Eigen::MatrixXd P = A.partialPivLu().solve(Q);
+  ClampedBSpline b;
+  b.degree = degree;
+  b.knots = knots;
+  for (int i = 0; i < n; ++i) b.poles.push_back(P.row(i).transpose());
+  return b;
+}
+
+ClampedBSpline interpolate_with_end_derivatives(const std::vector<Eigen::Vector3d>& Q,
+                                                const std::vector<double>& u, int p) {
+  const int n = int(Q.size()) - 1;  // data points Q_0..Q_n, poles P_0..P_{n+2}
+  std::vector<double> knots(size_t(n + p + 4), 0.0);
+  for (int i = n + 3; i < n + p + 4; ++i) knots[size_t(i)] = 1.0;
+  for (int j = 1; j <= n - p + 2; ++j) {  // eq. 9.22
+    double s = 0;
+    for (int i = j - 1; i <= j + p - 2; ++i) s += u[size_t(std::clamp(i, 0, n))];
+    knots[size_t(j + p)] = s / p;
+  }
+  const Eigen::Vector3d D0 = (Q[1] - Q[0]) / (u[1] - u[0]);
+  const Eigen::Vector3d Dn = (Q[size_t(n)] - Q[size_t(n - 1)]) / (u[size_t(n)] - u[size_t(n - 1)]);
+  const int m = n + 3;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m), B(m, 3);
+  for (int k = 0; k <= n; ++k) {
+    const auto N = basis_functions(knots, p, u[size_t(k)]);
+    for (int c = 0; c < m; ++c) A(k, c) = N[size_t(c)];
+    B.row(k) = Q[size_t(k)].transpose();
+  }
+  // Clamped ends: C'(0) = p / u_{p+1} (P_1 - P_0), C'(1) = p / (1 - u_{m-1}) (P_{m-1} - P_{m-2}).
+  const double a = p / knots[size_t(p + 1)], b = p / (1.0 - knots[size_t(m - 1)]);
+  A(n + 1, 0) = -a, A(n + 1, 1) = a, B.row(n + 1) = D0.transpose();
+  A(n + 2, m - 2) = -b, A(n + 2, m - 1) = b, B.row(n + 2) = Dn.transpose();
+  const Eigen::MatrixXd P = A.partialPivLu().solve(B);
+  ClampedBSpline c;
+  c.degree = p;
+  c.knots = knots;
+  for (int i = 0; i < m; ++i) c.poles.push_back(P.row(i).transpose());
+  return c;
+}
+
+ClampedBSpline insert_knot(const ClampedBSpline& c, double t) {
+  const int p = c.degree;
+  int k = p;  // span: knots[k] <= t < knots[k+1]
+  while (k + 1 < int(c.knots.size()) - p - 1 && c.knots[size_t(k + 1)] <= t) ++k;
+  ClampedBSpline out;
+  out.degree = p;
+  out.knots = c.knots;
+  out.knots.insert(out.knots.begin() + k + 1, t);
+  for (int i = 0; i <= int(c.poles.size()); ++i) {
+    if (i <= k - p) out.poles.push_back(c.poles[size_t(i)]);
+    else if (i > k) out.poles.push_back(c.poles[size_t(i - 1)]);
+    else {
+      const double a = (t - c.knots[size_t(i)]) / (c.knots[size_t(i + p)] - c.knots[size_t(i)]);
+      out.poles.push_back((1 - a) * c.poles[size_t(i - 1)] + a * c.poles[size_t(i)]);
+    }
+  }
+  return out;
 }
 
 }  // namespace tunica::geometry

@@ -23,4 +23,35 @@ struct PeriodicBSpline {
 /// (solves the cyclic system (P_{i-1} + 4 P_i + P_{i+1}) / 6 = Q_i).
 PeriodicBSpline interpolate_periodic(const std::vector<Eigen::Vector3d>& points);
 
+/// Clamped (open) B-spline of degree `degree` with the full knot vector
+/// (end knots repeated degree + 1 times).
+struct ClampedBSpline {
+  int degree = 2;
+  std::vector<double> knots;
+  std::vector<Eigen::Vector3d> poles;
+  Eigen::Vector3d evaluate(double t) const;
+};
+
+/// Knots by averaging (Piegl & Tiller, The NURBS Book, eq. 9.8) for
+/// interpolation at `params` (increasing, from 0 to 1).
+std::vector<double> averaged_knots(const std::vector<double>& params, int degree);
+
+/// The clamped B-spline of `degree` through `points` at `params`, on `knots`.
+ClampedBSpline interpolate_clamped(const std::vector<Eigen::Vector3d>& points,
+                                   const std::vector<double>& params,
+                                   const std::vector<double>& knots, int degree);
+
+/// The clamped B-spline of `degree` through `points` at `params` whose end
+/// derivatives are the end finite differences of the data (Piegl & Tiller
+/// sec. 9.2.2: two more poles, knots by eq. 9.22). This is the "derivative"
+/// knot type of SimVascular's NURBS loft along the vessel.
+ClampedBSpline interpolate_with_end_derivatives(const std::vector<Eigen::Vector3d>& points,
+                                                const std::vector<double>& params, int degree);
+
+/// Boehm's knot insertion: the same curve with knot `t` added (one more pole).
+ClampedBSpline insert_knot(const ClampedBSpline& c, double t);
+
+/// B-spline basis functions N_{i,p}(t), i = 0 .. n_poles - 1, on `knots`.
+std::vector<double> basis_functions(const std::vector<double>& knots, int degree, double t);
+
 }  // namespace tunica::geometry

@@ -48,21 +48,66 @@ int add_periodic_bspline(const std::vector<int>& pole_tags, int degree) {
 
 namespace {
 
-// A capped solid lofted through the branch's sections; returns its volume tag.
-int loft_branch(const LoftBranch& b, int max_degree) {
-  std::vector<int> wires;
-  for (const auto& s : b.sections) {
-    const PeriodicBSpline c = interpolate_periodic(s.points);
-    std::vector<int> poles;
-    for (const auto& p : c.poles) poles.push_back(occ::addPoint(p.x(), p.y(), p.z()));
-    poles.push_back(poles.front());  // first == last tag: a periodic B-spline in gmsh
-    wires.push_back(occ::addWire({add_periodic_bspline(poles, c.degree)}));
+// Skinning (Piegl & Tiller, The NURBS Book, sec. 10.3): the compatible section
+// curves share the u knots, so the surface interpolates, for every pole index,
+// the poles of the sections along v: chord-length parameters averaged over the
+// pole columns, knots by averaging, degree `v_degree` (2, as SimVascular's
+// loft). The surface, closed by the two planar end caps, bounds the branch solid.
+int loft_branch(const LoftBranch& b, int v_degree) {
+  const size_t K = b.sections.size();
+  std::vector<PeriodicBSpline> curves;
+  for (const auto& s : b.sections) curves.push_back(interpolate_periodic(s.points));
+  const size_t n = curves[0].poles.size();
+  std::vector<double> v(K, 0.0);
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<double> chord(K, 0.0);
+    for (size_t k = 1; k < K; ++k)
+      chord[k] = chord[k - 1] + std::sqrt((b.sections[k].points[i] - b.sections[k - 1].points[i]).norm());
+    for (size_t k = 1; k < K; ++k) v[k] += chord[k] / chord[K - 1] / double(n);
   }
-  gmsh::vectorpair out;
-  occ::addThruSections(wires, out, -1, true, false, max_degree);
-  int volume = -1;
-  for (const auto& [dim, tag] : out)
-    if (dim == 3) volume = tag;
+  v[K - 1] = 1.0;
+  const int q = std::min<int>(v_degree, int(K) - 1);
+  // Two sections: a ruled surface; more: end derivatives from the data.
+  const bool ends = K > 2;
+  const auto knots = ends ? std::vector<double>() : averaged_knots(v, q);
+  // gmsh 4.8 takes a net with as many poles along v as along u (closing pole
+  // included) for periodic in v too: one inserted knot (same surface) avoids it.
+  const bool square = (ends ? K + 2 : K) == n + 1;
+  const size_t J = (ends ? K + 2 : K) + (square ? 1 : 0);
+  std::vector<std::vector<int>> tags(J, std::vector<int>(n));  // tags[j][i]: pole j along v, i along u
+  std::vector<double> net_knots;
+  for (size_t i = 0; i < n; ++i) {
+    std::vector<Vec3> column;
+    for (const auto& c : curves) column.push_back(c.poles[i]);
+    auto net = ends ? interpolate_with_end_derivatives(column, v, q)
+                    : interpolate_clamped(column, v, knots, q);
+    if (square) net = insert_knot(net, 0.75 * v[K / 2 - 1] + 0.25 * v[K / 2]);
+    net_knots = net.knots;
+    for (size_t j = 0; j < J; ++j)
+      tags[j][i] = occ::addPoint(net.poles[j].x(), net.poles[j].y(), net.poles[j].z());
+  }
+  std::vector<int> grid;  // u fastest; each row repeats its first tag: periodic in u
+  for (const auto& row : tags) {
+    grid.insert(grid.end(), row.begin(), row.end());
+    grid.push_back(row.front());
+  }
+  std::vector<double> knots_u(n + 1), knots_v;
+  for (size_t i = 0; i <= n; ++i) knots_u[i] = double(i) / double(n);
+  std::vector<int> mult_v;
+  for (double k : net_knots) {
+    if (!knots_v.empty() && k == knots_v.back()) ++mult_v.back();
+    else knots_v.push_back(k), mult_v.push_back(1);
+  }
+  const int side = occ::addBSplineSurface(grid, int(n) + 1, -1, curves[0].degree, q,
+                                          std::vector<double>(grid.size(), 1.0), knots_u, knots_v,
+                                          std::vector<int>(n + 1, 1), mult_v);
+  std::vector<int> faces = {side};
+  for (size_t j : {size_t(0), J - 1}) {  // clamped in v: the end rows are the end sections
+    std::vector<int> row = tags[j];
+    row.push_back(row.front());
+    faces.push_back(occ::addPlaneSurface({occ::addWire({add_periodic_bspline(row, curves[0].degree)})}));
+  }
+  const int volume = occ::addVolume({occ::addSurfaceLoop(faces, -1, true)});
   if (volume < 0)
     throw NumericalError("loft of branch " + b.name, NAN,
                          "OpenCASCADE returned no solid for the sections of " + b.file,

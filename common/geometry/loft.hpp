@@ -22,7 +22,7 @@ struct LoftBranch {
 struct LoftOptions {
   double max_size = 0.1;          // largest triangle edge (cm)
   int elements_per_circle = 32;   // size from curvature: edges per 2*pi*radius
-  int max_degree = 2;             // of the loft surface across sections (TOOLCHAIN.md)
+  int max_degree = 2;             // of the loft surface across sections (SimVascular's v degree)
   std::string brep_file;          // where the united B-Rep is written ("" = not written)
 };
 

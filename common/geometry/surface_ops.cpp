@@ -94,9 +94,12 @@ SurfaceReport check_surface(const io::PolyData& surface) {
     return r;  // not even an oriented manifold
   }
   r.closed = CGAL::is_closed(mesh);
-  r.manifold = true;
+  // One pass over the mesh (is_non_manifold_vertex per vertex is not local).
+  std::vector<Mesh::Halfedge_index> pinched;
+  PMP::non_manifold_vertices(mesh, std::back_inserter(pinched));
+  r.manifold = pinched.empty();
   for (auto v : mesh.vertices())
-    if (mesh.is_isolated(v) || PMP::is_non_manifold_vertex(v, mesh)) r.manifold = false;
+    if (mesh.is_isolated(v)) r.manifold = false;
   auto fcc = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:cc").first;
   r.components = int(PMP::connected_components(mesh, fcc));
   r.outward = r.closed && PMP::is_outward_oriented(mesh);
@@ -162,10 +165,18 @@ std::vector<double> distances_to_surface(const io::PolyData& surface,
 
 io::PolyData face_subset(const io::PolyData& surface, int id) {
   io::PolyData out;
-  out.points = surface.points;
+  std::vector<int> index(surface.points.size(), -1);  // compacted: only the face's points
   const auto& ids = surface.cell_data.at("ModelFaceID").values;
-  for (size_t t = 0; t < ids.size(); ++t)
-    if (int(ids[t]) == id) out.triangles.push_back(surface.triangles[t]);
+  for (size_t t = 0; t < ids.size(); ++t) {
+    if (int(ids[t]) != id) continue;
+    std::array<int, 3> tri;
+    for (int a = 0; a < 3; ++a) {
+      int& i = index[size_t(surface.triangles[t][a])];
+      if (i < 0) i = int(out.points.size()), out.points.push_back(surface.points[size_t(surface.triangles[t][a])]);
+      tri[a] = i;
+    }
+    out.triangles.push_back(tri);
+  }
   return out;
 }
 

@@ -45,7 +45,7 @@ void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
 std::vector<double> distances_to_surface(const io::PolyData& surface,
                                          const std::vector<Eigen::Vector3d>& queries);
 
-/// The triangles of one face (cell data ModelFaceID == id), all points kept.
+/// The triangles of one face (cell data ModelFaceID == id) with their points only.
 io::PolyData face_subset(const io::PolyData& surface, int id);
 
 /// True when the two surfaces intersect or touch (surfaces only: a closed

@@ -100,13 +100,19 @@ VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
   loft.step();
   loft.done();
 
+  Progress smoothing("smoothing near junctions", 1);
   out.smoothed = smoothing_neighbourhood(out.united, out.branches, settings.smoothing_radius);
   const auto before = out.united.surface.points;
   smooth_vertices(out.united.surface, out.smoothed, settings.smoothing);
   for (size_t i = 0; i < before.size(); ++i)
     out.max_move = std::max(out.max_move, (out.united.surface.points[i] - before[i]).norm());
+  smoothing.step();
+  smoothing.done();
 
+  Progress checking("surface checks", 1);
   const SurfaceReport report = check_surface(out.united.surface);
+  checking.step();
+  checking.done();
   if (!report.problems().empty())
     throw NumericalError("surface check", NAN, "the united surface is " + report.problems(),
                          "try a smaller lumen.surface_size or a smaller smoothing radius");

@@ -14,10 +14,10 @@ namespace tunica::geometry {
 
 /// Settings of case.yaml's `lumen` section (docs/case-format.md).
 struct SurfaceSettings {
-  int contour_samples = 40;
+  int contour_samples = 64;
   double size = 0;               // absolute max edge (cm), used when > 0
   double relative_size = 0.25;   // else: this times the smallest contour radius
-  int elements_per_circle = 32;
+  int elements_per_circle = 48;
   SmoothingOptions smoothing;
   double smoothing_radius = 0.5;  // neighbourhood of junction curves, in local radii
 };
