@@ -15,6 +15,8 @@ geometry:
     contour_spacing: 1
     path_spacing: 0.1
   branches: [vessel]
-lumen: {}
+lumen:
+  # Edges per 2*pi*radius by level (curvature-based sizing, docs/case-format.md).
+  elements_per_circle: {coarse: 48, medium: 64, fine: 96}
 wall:
   delta: 0.4

@@ -7,6 +7,8 @@ scene:
 geometry:
   project: ../../../shared/data/simvascular-demo
   branches: [aorta, right_iliac]
-lumen: {}
+lumen:
+  # Edges per 2*pi*radius by level (curvature-based sizing, docs/case-format.md).
+  elements_per_circle: {coarse: 48, medium: 64, fine: 96}
 wall:
   delta: 0.1

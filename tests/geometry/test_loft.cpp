@@ -164,3 +164,36 @@ TEST(Sections, RefusesAContourWithFewerThanThreePoints) {
   b.contours.contours[1].contour_points.resize(2);
   expect_input_error(b, "contour 1");
 }
+
+TEST(BSpline, KnotInsertionKeepsTheCurve) {
+  std::vector<Vector3d> q;
+  std::vector<double> u;
+  for (int k = 0; k < 7; ++k) {
+    q.emplace_back(k, std::sin(k), 0.3 * k * k);
+    u.push_back(k / 6.0);
+  }
+  const auto c = interpolate_clamped(q, u, averaged_knots(u, 2), 2);
+  const auto d = insert_knot(c, 0.37);
+  EXPECT_EQ(d.poles.size(), c.poles.size() + 1);
+  for (int i = 0; i <= 100; ++i)
+    EXPECT_LT((c.evaluate(i / 100.0) - d.evaluate(i / 100.0)).norm(), 1e-12) << i;
+}
+
+TEST(BSpline, EndDerivativeInterpolation) {
+  std::vector<Vector3d> q;
+  std::vector<double> u;
+  for (int k = 0; k < 6; ++k) {
+    const double t = k / 5.0;
+    q.emplace_back(std::cos(t), std::sin(2 * t), t);
+    u.push_back(t * t * (3 - 2 * t));  // non-uniform parameters
+  }
+  const auto c = interpolate_with_end_derivatives(q, u, 2);
+  EXPECT_EQ(c.poles.size(), q.size() + 2);
+  for (size_t k = 0; k < q.size(); ++k) EXPECT_LT((c.evaluate(u[k]) - q[k]).norm(), 1e-12);
+  // End derivatives: finite differences of the data (checked by differencing the curve).
+  const double h = 1e-6;
+  const Vector3d d0 = (c.evaluate(h) - c.evaluate(0)) / h;
+  EXPECT_LT((d0 - (q[1] - q[0]) / (u[1] - u[0])).norm(), 1e-4);
+  const Vector3d d1 = (c.evaluate(1) - c.evaluate(1 - h)) / h;
+  EXPECT_LT((d1 - (q[5] - q[4]) / (u[5] - u[4])).norm(), 1e-4);
+}

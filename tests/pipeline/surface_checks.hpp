@@ -101,7 +101,7 @@ inline bool near_other_branch(const std::vector<io::Branch>& branches, const std
 
 /// A contour's centroid and mean radius.
 struct SectionInfo {
-  Eigen::Vector3d centroid;
+  Eigen::Vector3d centroid, normal;
   double radius;
   std::string branch;
   int contour;
@@ -115,7 +115,9 @@ inline std::vector<SectionInfo> contour_sections(const std::vector<io::Branch>& 
       m /= double(c.contour_points.size());
       double r = 0;
       for (const auto& p : c.contour_points) r += (p - m).norm();
-      out.push_back({m, r / c.contour_points.size(), b.name, c.id});
+      Eigen::Vector3d normal;
+      geometry::fit_plane(c.contour_points, m, normal);
+      out.push_back({m, normal, r / c.contour_points.size(), b.name, c.id});
     }
   return out;
 }
@@ -134,18 +136,23 @@ struct LocalWall {
 };
 template <class DeltaOf>
 inline LocalWall local_wall(const std::vector<SectionInfo>& s, const Eigen::Vector3d& x, DeltaOf delta_of) {
+  // Between which two consecutive contour planes of a branch does x lie? There,
+  // interpolate by the distances to the two planes; of several such branches,
+  // take the one whose exterior tube passes nearest to x.
   LocalWall best;
   double best_d = INFINITY;
   for (size_t i = 0; i + 1 < s.size(); ++i) {
     if (s[i].branch != s[i + 1].branch) continue;
-    const Eigen::Vector3d d = s[i + 1].centroid - s[i].centroid;
-    const double t_raw = (x - s[i].centroid).dot(d) / d.squaredNorm();
-    if (t_raw < -0.05 || t_raw > 1.05) continue;  // x does not project onto this segment
-    const double t = std::clamp(t_raw, 0.0, 1.0);
+    const Eigen::Vector3d axis = s[i + 1].centroid - s[i].centroid;
+    const Eigen::Vector3d n0 = s[i].normal.dot(axis) > 0 ? s[i].normal : -s[i].normal;
+    const Eigen::Vector3d n1 = s[i + 1].normal.dot(axis) > 0 ? s[i + 1].normal : -s[i + 1].normal;
+    const double d0 = (x - s[i].centroid).dot(n0), d1 = (x - s[i + 1].centroid).dot(n1);
+    if (d0 < -1e-9 || d1 > 1e-9) continue;
+    const double t = d0 / (d0 - d1);
     const double r = (1 - t) * s[i].radius + t * s[i + 1].radius;
     const double dl = (1 - t) * delta_of(s[i].branch, s[i].contour) + t * delta_of(s[i].branch, s[i + 1].contour);
-    // Distance to the exterior tube, so a thin branch near a thick one is not chosen.
-    const double dist = std::abs((x - (s[i].centroid + t * d)).norm() - (1 + dl) * r) / r;
+    const Eigen::Vector3d c = (1 - t) * s[i].centroid + t * s[i + 1].centroid;
+    const double dist = std::abs((x - c).norm() - (1 + dl) * r) / r;
     if (dist < best_d) best_d = dist, best = {s[i].branch, r, dl};
   }
   return best;

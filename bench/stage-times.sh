@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Stage timings (a report, not a test): wall time and peak memory of each
+# stage on curved-tube and on the SimVascular demo project at every level.
+# Writes docs/benchmarks.md and bench/results/stage-times.csv.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BIN=${BIN:-build/bin}
+OUT=${OUT:-/tmp/tunica-bench}
+CSV=bench/results/stage-times.csv
+mkdir -p bench/results "$OUT"
+echo "case,level,stage,wall_s,peak_rss_mb,triangles" > "$CSV"
+
+run_stage() {  # case level stage command...
+  local c=$1 l=$2 s=$3; shift 3
+  local log="$OUT/$c-$l-$s.time"
+  /usr/bin/time -f "%e %M" -o "$log" "$@" > "$OUT/$c-$l-$s.log" 2>&1
+  read -r wall rss < "$log"
+  local tris
+  tris=$(grep -o '[0-9]* triangles' "$OUT/$c-$l-$s.log" | head -1 | cut -d' ' -f1)
+  echo "$c,$l,$s,$wall,$((rss / 1024)),${tris:-}" >> "$CSV"
+  echo "[bench] $c $l $s: ${wall} s, $((rss / 1024)) MB, ${tris:-?} triangles"
+}
+
+for c in curved-tube simvascular-demo; do
+  if [ "$c" = simvascular-demo ] && [ ! -d ../shared/data/simvascular-demo ]; then
+    echo "[bench] skipping $c: ../shared/data/simvascular-demo is absent"; continue
+  fi
+  for l in coarse medium fine; do
+    d="$OUT/$c/$l"; rm -rf "$d"; mkdir -p "$d"
+    "$BIN/tunica-case" --from-case "cases/$c/case.yaml" --out "$d/input" > /dev/null
+    run_stage "$c" "$l" spline "$BIN/tunica-spline" --case "cases/$c/case.yaml" --level "$l" --input "$d/input" --out "$d"
+    run_stage "$c" "$l" wall "$BIN/tunica-wall" --case "cases/$c/case.yaml" --level "$l" --input "$d/input" --out "$d"
+  done
+done
+
+{
+  echo "# Benchmarks"
+  echo
+  echo "Measured by \`bench/stage-times.sh\` (\`make -f Makefile.cases bench\`) on $(nproc) cores,"
+  echo "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(date -u +%Y-%m-%d)."
+  echo "A report, not a test: nothing fails on time. Levels differ by \`lumen.elements_per_circle\`"
+  echo "(coarse 48, medium 64, fine 96 edges per circumference) in the cases' case.yaml."
+  echo
+  echo "## Stage times"
+  echo
+  echo "| case | level | stage | wall time (s) | peak memory (MB) | triangles |"
+  echo "|---|---|---|---|---|---|"
+  tail -n +2 "$CSV" | awk -F, '{printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6}'
+  echo
+  echo "\`spline\` is tunica-spline (sections, loft, union, tessellation, smoothing, checks);"
+  echo "\`wall\` is tunica-wall (exterior contours, then the same chain on them)."
+} > docs/benchmarks.md
+echo "[bench] wrote docs/benchmarks.md"
