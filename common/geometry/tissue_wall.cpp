@@ -1,5 +1,7 @@
 #include "geometry/tissue_wall.hpp"
 
+#include <cstdlib>
+
 #include "core/error.hpp"
 
 namespace tunica::geometry {
@@ -9,6 +11,29 @@ double ThicknessRatio::of(const std::string& branch_name, int contour_id) const 
     if (auto c = b->second.find(contour_id); c != b->second.end()) return c->second;
   if (auto b = branch.find(branch_name); b != branch.end()) return b->second;
   return global;
+}
+
+void ThicknessRatio::check_names(const std::vector<io::Branch>& branches,
+                                 const std::string& case_file) const {
+  auto find = [&](const std::string& name, const std::string& key) -> const io::Branch& {
+    std::string known;
+    for (const auto& b : branches) {
+      if (b.name == name) return b;
+      known += (known.empty() ? "" : ", ") + b.name;
+    }
+    throw InputError(case_file, "key " + key, "no branch named '" + name + "' (branches: " + known + ")");
+  };
+  for (const auto& [name, d] : branch) find(name, "wall.branches." + name);
+  for (const auto& [name, ids] : contour) {
+    const auto& b = find(name, "wall.contours." + name);
+    for (const auto& [id, d] : ids) {
+      bool found = false;
+      for (const auto& c : b.contours.contours) found = found || c.id == id;
+      if (!found)
+        throw InputError(case_file, "key wall.contours." + name + "." + std::to_string(id),
+                         "branch " + name + " has no contour with id " + std::to_string(id) + " in " + b.ctgr_file);
+    }
+  }
 }
 
 ThicknessRatio read_thickness_ratio(const ConfigNode& wall) {
@@ -27,7 +52,14 @@ ThicknessRatio read_thickness_ratio(const ConfigNode& wall) {
   const ConfigNode contours = wall.child("contours");
   for (const auto& name : contours.keys()) {
     const ConfigNode per = contours.child(name);
-    for (const auto& id : per.keys()) t.contour[name][std::stoi(id)] = positive(per, id);
+    for (const auto& id : per.keys()) {
+      char* end = nullptr;
+      const long cid = std::strtol(id.c_str(), &end, 10);
+      if (id.empty() || *end != '\0')
+        throw InputError(wall.file(), "key " + per.key_path(id),
+                         "a contour key must be the contour's id (an integer) in the .ctgr");
+      t.contour[name][int(cid)] = positive(per, id);
+    }
   }
   return t;
 }

@@ -19,6 +19,9 @@ struct ThicknessRatio {
   std::map<std::string, std::map<int, double>> contour;     // branch -> contour id -> delta
   /// The most specific delta of a contour.
   double of(const std::string& branch_name, int contour_id) const;
+  /// InputError (naming `case_file` and the key) for a branch or contour that
+  /// the case does not have: a typo must not fall back to the global delta.
+  void check_names(const std::vector<io::Branch>& branches, const std::string& case_file) const;
 };
 
 /// Reads case.yaml's `wall` section; every delta must be > 0 (InputError

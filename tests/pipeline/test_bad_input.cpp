@@ -109,3 +109,13 @@ TEST_F(BadJunction, BranchesWhoseLoftsDoNotMeet) {
   save("side", g);
   expect_refused("tunica-spline", {"side.ctgr", "does not meet"});
 }
+
+TEST_F(BadInput, ThicknessRatioForABranchThatDoesNotExist) {
+  std::ifstream in(*dir_ / "case.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto pos = text.find("delta:");
+  ASSERT_NE(pos, std::string::npos) << text;
+  text.insert(text.find('\n', pos) + 1, "  branches: {tubee: 0.2}\n");
+  write_file(*dir_ / "case.yaml", text);
+  expect_refused("tunica-wall", {"case.yaml", "wall.branches.tubee", "tube"});
+}

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
         const auto delta = tunica::geometry::read_thickness_ratio(config.section("wall"));
         const auto settings = tunica::geometry::read_surface_settings(config.section("lumen"));
         const auto lumen = tunica::io::read_case_branches(config, input);
+        delta.check_names(lumen, config.file());
         // 2. Exterior contours, written as a SimVascular project.
         const auto exterior = tunica::geometry::exterior_branches(lumen, delta);
         tunica::OutputSet out;
