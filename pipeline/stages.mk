@@ -25,6 +25,10 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) --section $* --out $(SECTIONS)/$*.yaml
 	@touch $@
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
+# Named explicitly, the stamps are not intermediate files (make would delete
+# them after each run, and then extract the sections again every time).
+SECTION_NAMES := geometry lumen wall
+$(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@mkdir -p $(RUN)

@@ -40,6 +40,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   const bool rigid = r.output.find("wall=rigid") != std::string::npos;
   EXPECT_EQ(fs::exists(run_dir + "/exterior.vtp"), !rigid) << r.output;
 
+  EXPECT_TRUE(fs::exists(run_dir + "/.sections/lumen.stamp")) << "section stamps deleted:\n" << r.output;
   const auto before = stamps(run_dir);
   r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse all"));
   ASSERT_EQ(r.code, 0) << r.output;
