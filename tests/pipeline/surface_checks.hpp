@@ -32,73 +32,6 @@ struct ContourPoint {
   int contour;
 };
 
-/// Every contour point with the mean radius of its contour.
-inline std::vector<ContourPoint> contour_points(const std::vector<io::Branch>& branches) {
-  std::vector<ContourPoint> out;
-  for (const auto& b : branches)
-    for (const auto& c : b.contours.contours) {
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
-      for (const auto& p : c.contour_points) m += p;
-      m /= double(c.contour_points.size());
-      double r = 0;
-      for (const auto& p : c.contour_points) r += (p - m).norm();
-      r /= double(c.contour_points.size());
-      for (const auto& p : c.contour_points) out.push_back({p, r, b.name, c.id});
-    }
-  return out;
-}
-
-/// Is x inside the tube of another branch than `own` (swallowed by the union)?
-/// The tube: within the local radius of the polyline through its contour centroids.
-inline bool inside_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
-                                const Eigen::Vector3d& x, double margin) {
-  for (const auto& b : branches) {
-    if (b.name == own) continue;
-    std::vector<std::pair<Eigen::Vector3d, double>> axis;
-    for (const auto& c : b.contours.contours) {
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
-      for (const auto& p : c.contour_points) m += p;
-      m /= double(c.contour_points.size());
-      double r = 0;
-      for (const auto& p : c.contour_points) r += (p - m).norm();
-      axis.push_back({m, r / c.contour_points.size()});
-    }
-    for (size_t k = 0; k + 1 < axis.size(); ++k) {
-      const auto& [a, ra] = axis[k];
-      const auto& [bb, rb] = axis[k + 1];
-      const Eigen::Vector3d d = bb - a;
-      const double t = std::clamp((x - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      const double r = (1 - t) * ra + t * rb;
-      if ((x - (a + t * d)).norm() < r * (1 + margin)) return true;
-    }
-  }
-  return false;
-}
-
-/// Is x within `extra` (cm) of the tube of another branch than `own`?
-inline bool near_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
-                              const Eigen::Vector3d& x, double extra) {
-  for (const auto& b : branches) {
-    if (b.name == own) continue;
-    std::vector<std::pair<Eigen::Vector3d, double>> axis;
-    for (const auto& c : b.contours.contours) {
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
-      for (const auto& p : c.contour_points) m += p;
-      m /= double(c.contour_points.size());
-      double r = 0;
-      for (const auto& p : c.contour_points) r += (p - m).norm();
-      axis.push_back({m, r / c.contour_points.size()});
-    }
-    for (size_t k = 0; k + 1 < axis.size(); ++k) {
-      const Eigen::Vector3d d = axis[k + 1].first - axis[k].first;
-      const double t = std::clamp((x - axis[k].first).dot(d) / d.squaredNorm(), 0.0, 1.0);
-      const double r = (1 - t) * axis[k].second + t * axis[k + 1].second;
-      if ((x - (axis[k].first + t * d)).norm() < r + extra) return true;
-    }
-  }
-  return false;
-}
-
 /// A contour's centroid and mean radius.
 struct SectionInfo {
   Eigen::Vector3d centroid, normal;
@@ -121,6 +54,43 @@ inline std::vector<SectionInfo> contour_sections(const std::vector<io::Branch>& 
     }
   return out;
 }
+/// Every contour point with the mean radius of its contour.
+inline std::vector<ContourPoint> contour_points(const std::vector<io::Branch>& branches) {
+  std::vector<ContourPoint> out;
+  const auto sections = contour_sections(branches);
+  size_t k = 0;
+  for (const auto& b : branches)
+    for (const auto& c : b.contours.contours) {
+      for (const auto& p : c.contour_points) out.push_back({p, sections[k].radius, b.name, c.id});
+      ++k;
+    }
+  return out;
+}
+
+/// Is x within the tube of another branch than `own`, enlarged by
+/// `margin` times its radius plus `extra` cm? The tube: within the radius
+/// (interpolated) of the polyline through the contour centroids.
+inline bool near_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
+                              const Eigen::Vector3d& x, double extra, double margin = 0) {
+  for (const auto& b : branches) {
+    if (b.name == own) continue;
+    const auto axis = contour_sections({b});
+    for (size_t k = 0; k + 1 < axis.size(); ++k) {
+      const Eigen::Vector3d d = axis[k + 1].centroid - axis[k].centroid;
+      const double t = std::clamp((x - axis[k].centroid).dot(d) / d.squaredNorm(), 0.0, 1.0);
+      const double r = (1 - t) * axis[k].radius + t * axis[k + 1].radius;
+      if ((x - (axis[k].centroid + t * d)).norm() < r * (1 + margin) + extra) return true;
+    }
+  }
+  return false;
+}
+
+/// Is x inside another branch's tube (swallowed by the union)?
+inline bool inside_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
+                                const Eigen::Vector3d& x, double margin) {
+  return near_other_branch(branches, own, x, 0.0, margin);
+}
+
 inline const SectionInfo& nearest_section(const std::vector<SectionInfo>& s, const Eigen::Vector3d& x) {
   size_t best = 0;
   for (size_t i = 1; i < s.size(); ++i)

@@ -51,12 +51,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, MakeCase,
                          ::testing::Values("straight-tube", "curved-tube", "t-junction",
-                                           "abdominal-aorta", "parallel-branches"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                                           "abdominal-aorta", "parallel-branches"), param_name);
 
 TEST(Make, ASectionChangeReRunsOnlyTheStagesThatReadIt) {
   TempDir work("make-sections");

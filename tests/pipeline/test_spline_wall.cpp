@@ -133,12 +133,7 @@ TEST_P(IdealizedCase, LumenAndExteriorAreValidFaithfulAndApart) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, IdealizedCase,
                          ::testing::Values("straight-tube", "curved-tube", "t-junction",
-                                           "abdominal-aorta", "parallel-branches"),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           std::replace(n.begin(), n.end(), '-', '_');
-                           return n;
-                         });
+                                           "abdominal-aorta", "parallel-branches"), param_name);
 
 TEST(Smoothing, MovesNoVertexOutsideItsNeighbourhood) {
   TempDir dir("smoothing");

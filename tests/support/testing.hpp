@@ -2,6 +2,7 @@
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -52,6 +53,13 @@ inline RunResult run(const std::string& command) {
   r.output = s.str();
   std::filesystem::remove(log);
   return r;
+}
+
+/// Test-name suffix of a parameterized case ("t-junction" -> "t_junction").
+inline std::string param_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n = info.param;
+  std::replace(n.begin(), n.end(), '-', '_');
+  return n;
 }
 
 inline void write_file(const std::string& path, const std::string& text) {
