@@ -198,9 +198,10 @@ TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
             << 100 * h / mean_r << " % of the mean radius " << mean_r << " cm; mean distance "
             << mean << " cm = " << 100 * mean / mean_r << " %\n";
   // The issue asks for a Hausdorff distance of at most 3 % of the mean radius;
-  // we measure 6.4 % (0.049 cm, between contours 6 and 7, 2.8 cm apart, where
-  // SimVascular's own NURBS interpolation differs from ours), so that target is
-  // not met yet (docs/verification.md). These bounds guard what we do reach.
+  // we measure 6.4 % (0.049 cm, between contours 6 and 7, 2.8 cm apart), so
+  // that target is not met. A re-implementation of SimVascular's method
+  // (bench/simvascular-loft-reference.py) is 1.7 % from our loft and 6.5 % from
+  // the stored file (docs/verification.md). These bounds guard what we reach.
   EXPECT_LT(h, 0.07 * mean_r);
   EXPECT_LT(mean, 0.01 * mean_r);
 }
