@@ -16,7 +16,10 @@ run_stage() {  # case level stage command...
   /usr/bin/time -f "%e %M" -o "$log" "$@" > "$OUT/$c-$l-$s.log" 2>&1
   read -r wall rss < "$log"
   local tris
-  tris=$(grep -o '[0-9]* triangles' "$OUT/$c-$l-$s.log" | head -1 | cut -d' ' -f1)
+  # The centerline reads the exterior surface: report the wall stage's triangles.
+  local from=$s
+  [ "$s" = centerline ] && from=wall
+  tris=$(grep -o '[0-9]* triangles' "$OUT/$c-$l-$from.log" | head -1 | cut -d' ' -f1 || true)
   echo "$c,$l,$s,$wall,$((rss / 1024)),${tris:-}" >> "$CSV"
   echo "[bench] $c $l $s: ${wall} s, $((rss / 1024)) MB, ${tris:-?} triangles"
 }
@@ -30,6 +33,7 @@ for c in curved-tube simvascular-demo; do
     "$BIN/tunica-case" --from-case "cases/$c/case.yaml" --out "$d/input" > /dev/null
     run_stage "$c" "$l" spline "$BIN/tunica-spline" --case "cases/$c/case.yaml" --level "$l" --input "$d/input" --out "$d"
     run_stage "$c" "$l" wall "$BIN/tunica-wall" --case "cases/$c/case.yaml" --level "$l" --input "$d/input" --out "$d"
+    run_stage "$c" "$l" centerline "$BIN/tunica-centerline" --case "cases/$c/case.yaml" --level "$l" --out "$d"
   done
 done
 
@@ -48,6 +52,8 @@ done
   tail -n +2 "$CSV" | awk -F, '{printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6}'
   echo
   echo "\`spline\` is tunica-spline (sections, loft, union, tessellation, smoothing, checks);"
-  echo "\`wall\` is tunica-wall (exterior contours, then the same chain on them)."
+  echo "\`wall\` is tunica-wall (exterior contours, then the same chain on them);"
+  echo "\`centerline\` is tunica-centerline on the exterior surface (triangles: of that surface):"
+  echo "Delaunay, internal Voronoi diagram, Eikonal by Dijkstra, backtracking, smoothing."
 } > docs/benchmarks.md
 echo "[bench] wrote docs/benchmarks.md"

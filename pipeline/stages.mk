@@ -15,7 +15,7 @@ CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctg
 
 include pipeline/scene.mk
 
-.PHONY: check-case input lumen wall run-scene
+.PHONY: check-case input lumen wall centerlines run-scene
 check-case:
 	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
 	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
@@ -27,7 +27,7 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # Named explicitly, the stamps are not intermediate files (make would delete
 # them after each run, and then extract the sections again every time).
-SECTION_NAMES := geometry lumen wall
+SECTION_NAMES := geometry lumen wall centerline
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
@@ -64,6 +64,12 @@ WALL := $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(RUN)/exterior.brep
 $(WALL) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml $(SECTIONS)/wall.yaml $(BIN)/tunica-wall
 	$(BIN)/tunica-wall --case $(CASE_YAML) --level $(LEVEL) --input $(RUN)/input --out $(RUN)
 wall: $(WALL)
+
+# ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
+CENTERLINES := $(RUN)/centerlines.vtp
+$(CENTERLINES): $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline
+	$(BIN)/tunica-centerline --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
+centerlines: $(CENTERLINES)
 
 # ---- executables: CMake builds them (a no-op when up to date); a stage re-runs
 # only when its executable was actually relinked (make re-reads the mtime).

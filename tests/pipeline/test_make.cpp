@@ -4,7 +4,9 @@
 // is refused before anything is written.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "../support/testing.hpp"
 
@@ -39,6 +41,9 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   EXPECT_TRUE(fs::exists(run_dir + "/lumen.vtp")) << r.output;
   const bool rigid = r.output.find("wall=rigid") != std::string::npos;
   EXPECT_EQ(fs::exists(run_dir + "/exterior.vtp"), !rigid) << r.output;
+  // Centerlines serve the fibres: a GOH scene needs them, others do not build them.
+  const bool goh = r.output.find("wall=goh") != std::string::npos;
+  EXPECT_EQ(fs::exists(run_dir + "/centerlines.vtp"), goh) << r.output;
 
   EXPECT_TRUE(fs::exists(run_dir + "/.sections/lumen.stamp")) << "section stamps deleted:\n" << r.output;
   const auto before = stamps(run_dir);
@@ -46,6 +51,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << "re-ran the loft:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << "re-ran the wall:\n" << r.output;
+  EXPECT_EQ(r.output.find("tunica-centerline"), std::string::npos) << "re-ran the centerlines:\n" << r.output;
   EXPECT_EQ(stamps(run_dir), before) << "a second run changed files";
 }
 
@@ -62,13 +68,19 @@ TEST(Make, ASectionChangeReRunsOnlyTheStagesThatReadIt) {
   const std::string runs = work / "runs";
   auto r = run(make(runs, "CASE=" + case_dir + " lumen wall"));
   ASSERT_EQ(r.code, 0) << r.output;
+  // make compares modification times, which the kernel stamps with a coarse
+  // clock: an edit within the same tick as the last stamp would look older.
+  // A person never edits that fast; the test waits a little before each edit.
+  auto pause = [] { std::this_thread::sleep_for(std::chrono::milliseconds(1100)); };
   // A solver setting (a section neither stage reads): nothing re-runs.
+  pause();
   std::ofstream(case_dir + "/case.yaml", std::ios::app) << "\nsolver: {}\n";
   r = run(make(runs, "CASE=" + case_dir + " lumen wall"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << r.output;
   // A wall setting: the wall re-runs, the loft of the lumen does not.
+  pause();
   std::ifstream in(case_dir + "/case.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), {});
   const auto pos = text.find("delta:");
