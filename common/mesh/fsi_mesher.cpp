@@ -1,0 +1,607 @@
+#include "mesh/fsi_mesher.hpp"
+
+#include <gmsh.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace tunica::mesh {
+namespace geo = gmsh::model::geo;
+using Eigen::Vector3d;
+
+namespace {
+
+// gmsh holds global state: one session per call, always finalized.
+struct GmshSession {
+  GmshSession() {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+};
+
+Vector3d vec(const nlohmann::json& a) { return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()}; }
+
+using Tri = std::array<long, 3>;
+Tri sorted(Tri t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+// Every edge of a closed surface is shared by exactly two triangles.
+void check_closed(const io::PolyData& s, const std::string& file) {
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [e, n] : edges)
+    if (n != 2) {
+      std::ostringstream m;
+      m << "the surface is not closed: edge (" << e.first << ", " << e.second << ") belongs to " << n
+        << " triangle(s)";
+      throw InputError(file, "edge " + std::to_string(e.first) + "-" + std::to_string(e.second), m.str());
+    }
+}
+
+double enclosed_volume(const io::PolyData& s) {
+  double v = 0;
+  for (const auto& t : s.triangles)
+    v += s.points[size_t(t[0])].dot(s.points[size_t(t[1])].cross(s.points[size_t(t[2])])) / 6.0;
+  return v;
+}
+
+// ModelFaceID of every triangle, each one named in the faces file.
+std::vector<int> face_ids(const io::PolyData& s, const std::vector<SurfaceFace>& faces, const std::string& file) {
+  const auto it = s.cell_data.find("ModelFaceID");
+  if (it == s.cell_data.end()) throw InputError(file, "cell data", "no ModelFaceID array");
+  const size_t skip = s.lines.size();
+  std::vector<int> ids;
+  std::set<int> known;
+  for (const auto& f : faces) known.insert(f.id);
+  for (size_t i = 0; i < s.triangles.size(); ++i) {
+    const int id = int(it->second.values.at(skip + i));
+    if (!known.count(id))
+      throw InputError(file, "triangle " + std::to_string(i),
+                       "ModelFaceID " + std::to_string(id) + " is not named in the faces file");
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+const SurfaceFace* find_face(const std::vector<SurfaceFace>& faces, const std::string& name) {
+  for (const auto& f : faces)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::vector<size_t> entity_nodes(int dim, int tag, std::vector<double>& coords) {
+  std::vector<size_t> tags;
+  std::vector<double> params;
+  gmsh::model::mesh::getNodes(tags, coords, params, dim, tag, true, false);
+  return tags;
+}
+
+Vector3d centroid_of(int dim, int tag) {
+  std::vector<double> c;
+  const auto tags = entity_nodes(dim, tag, c);
+  Vector3d m = Vector3d::Zero();
+  for (size_t i = 0; i < tags.size(); ++i) m += Vector3d(c[3 * i], c[3 * i + 1], c[3 * i + 2]);
+  return tags.empty() ? Vector3d(NAN, NAN, NAN) : Vector3d(m / double(tags.size()));
+}
+
+// The cap whose plane and disk are nearest to `p` (distance to the plane plus
+// the excess over the radius).
+size_t nearest_cap(const std::vector<SurfaceFace>& caps, const Vector3d& p, double* distance = nullptr) {
+  size_t best = 0;
+  double bd = INFINITY;
+  for (size_t k = 0; k < caps.size(); ++k) {
+    const Vector3d d = p - caps[k].center;
+    const double axial = std::abs(d.dot(caps[k].normal));
+    const double radial = (d - d.dot(caps[k].normal) * caps[k].normal).norm();
+    const double score = axial + std::max(0.0, radial - 1.5 * caps[k].radius);
+    if (score < bd) bd = score, best = k;
+  }
+  if (distance) *distance = bd;
+  return best;
+}
+
+// Quad (p, q, r, s), in cyclic order, cut by the diagonal through its lowest node.
+std::array<Tri, 2> split_quad(const std::array<long, 4>& q) {
+  const int k = int(std::min_element(q.begin(), q.end()) - q.begin());
+  const long a = q[size_t(k)], b = q[size_t((k + 1) % 4)], c = q[size_t((k + 2) % 4)], d = q[size_t((k + 3) % 4)];
+  return {Tri{a, b, c}, Tri{a, c, d}};
+}
+
+}  // namespace
+
+std::vector<SurfaceFace> read_faces(const std::string& faces_json) {
+  std::ifstream in(faces_json);
+  if (!in) throw InputError(faces_json, "", "cannot open the faces file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw InputError(faces_json, "", std::string("not JSON: ") + e.what());
+  }
+  std::vector<SurfaceFace> faces;
+  if (!j.contains("faces") || !j["faces"].is_array()) throw InputError(faces_json, "faces", "no faces array");
+  for (size_t i = 0; i < j["faces"].size(); ++i) {
+    const auto& r = j["faces"][i];
+    const std::string rec = "faces[" + std::to_string(i) + "]";
+    SurfaceFace f;
+    try {
+      f.id = r.at("id").get<int>();
+      f.name = r.value("name", "");
+      if (r.contains("center")) {
+        f.cap = true;
+        f.center = vec(r.at("center"));
+        f.normal = vec(r.at("normal")).normalized();
+        f.radius = r.at("radius").get<double>();
+      }
+    } catch (const std::exception& e) {
+      throw InputError(faces_json, rec, std::string("malformed face: ") + e.what());
+    }
+    if (f.name.empty()) throw InputError(faces_json, rec, "face " + std::to_string(f.id) + " has no name");
+    if (f.cap && !(f.radius > 0)) throw InputError(faces_json, rec, "cap " + f.name + " has no positive radius");
+    faces.push_back(f);
+  }
+  return faces;
+}
+
+std::vector<double> layer_heights(int layers, double ratio, double thickness) {
+  std::vector<double> h(static_cast<size_t>(layers), 0.0);
+  double sum = 0, w = 1;
+  for (int k = 0; k < layers; ++k) h[size_t(k)] = w, sum += w, w /= ratio;
+  for (auto& x : h) x *= thickness / sum;
+  return h;
+}
+
+double tet_volume(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
+  return (b - a).dot((c - a).cross(d - a)) / 6.0;
+}
+
+double min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
+  const std::array<Vector3d, 4> p = {a, b, c, d};
+  // Face normals (outward up to sign) opposite each vertex.
+  std::array<Vector3d, 4> n;
+  for (int i = 0; i < 4; ++i) {
+    const Vector3d& x = p[size_t((i + 1) % 4)];
+    const Vector3d& y = p[size_t((i + 2) % 4)];
+    const Vector3d& z = p[size_t((i + 3) % 4)];
+    Vector3d m = (y - x).cross(z - x);
+    if (m.dot(p[size_t(i)] - x) > 0) m = -m;  // outward
+    n[size_t(i)] = m.normalized();
+  }
+  double best = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const double cosang = std::clamp(-n[size_t(i)].dot(n[size_t(j)]), -1.0, 1.0);
+      best = std::min(best, std::acos(cosang) * 180.0 / M_PI);
+    }
+  return best;
+}
+
+std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& in) {
+  std::array<long, 6> p = in;
+  const int k = int(std::min_element(p.begin(), p.end()) - p.begin());
+  if (k >= 3) p = {in[3], in[4], in[5], in[0], in[1], in[2]};  // lowest node on the bottom
+  const int s = int(std::min_element(p.begin(), p.begin() + 3) - p.begin());
+  const std::array<long, 6> q = {p[size_t(s)], p[size_t((s + 1) % 3)], p[size_t((s + 2) % 3)],
+                                 p[size_t(3 + s)], p[size_t(3 + (s + 1) % 3)], p[size_t(3 + (s + 2) % 3)]};
+  const long a = q[0], b = q[1], c = q[2], d = q[3], e = q[4], f = q[5];
+  // a is the lowest: quads abed and acfd are cut through a; bcfe through its lowest.
+  if (std::min(b, f) < std::min(c, e)) return {{{a, b, c, f}, {a, b, f, e}, {a, e, f, d}}};
+  return {{{a, b, c, e}, {a, e, c, f}, {a, e, f, d}}};
+}
+
+FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
+                       const std::string& lumen_file, const io::PolyData& exterior,
+                       const std::vector<SurfaceFace>& exterior_faces, const std::string& exterior_file,
+                       const MeshOptions& options) {
+  const bool wall = !options.lumen_only;
+  // 1. Check the input surfaces.
+  check_closed(lumen, lumen_file);
+  const auto lumen_ids = face_ids(lumen, lumen_faces, lumen_file);
+  const SurfaceFace* lumen_wall = find_face(lumen_faces, "wall");
+  if (!lumen_wall) throw InputError(lumen_file + " (faces.json)", "faces", "no face named wall");
+  std::vector<SurfaceFace> caps;
+  for (const auto& f : lumen_faces)
+    if (f.name != "wall") {
+      if (!f.cap) throw InputError(lumen_file + " (faces.json)", "face " + f.name, "cap " + f.name + " has no center/normal/radius");
+      caps.push_back(f);
+    }
+  if (!find_face(caps, "inlet")) throw InputError(lumen_file + " (faces.json)", "faces", "no cap named inlet");
+  std::vector<int> exterior_ids;
+  if (wall) {
+    check_closed(exterior, exterior_file);
+    exterior_ids = face_ids(exterior, exterior_faces, exterior_file);
+    if (!find_face(exterior_faces, "wall"))
+      throw InputError(exterior_file + " (faces.json)", "faces", "no face named wall");
+    for (const auto& c : caps)
+      if (!find_face(exterior_faces, c.name))
+        throw InputError(exterior_file + " (faces.json)", "face " + c.name,
+                         "the exterior has no cap " + c.name + " matching the lumen's");
+    if (!(std::abs(enclosed_volume(exterior)) > std::abs(enclosed_volume(lumen))))
+      throw InputError(exterior_file, "wall", "the exterior encloses less volume than the lumen");
+  }
+  double r_min = INFINITY;
+  std::string r_min_cap;
+  for (const auto& c : caps)
+    if (c.radius < r_min) r_min = c.radius, r_min_cap = c.name;
+
+  FsiMesh result;
+  result.size = options.size > 0 ? options.size : 0.2 * r_min;
+  result.bl_thickness = options.bl_thickness > 0 ? options.bl_thickness : 0.15 * r_min;
+  if (options.layers < 1) throw InputError("--layers", "", "at least one boundary layer is needed");
+  if (!(options.ratio > 0 && options.ratio <= 1)) throw InputError("--ratio", "", "the layer ratio must be in (0, 1]");
+  if (result.bl_thickness >= 0.5 * r_min)
+    throw InputError(lumen_file, "cap " + r_min_cap,
+                     "boundary layer of " + std::to_string(result.bl_thickness) + " cm is thicker than half the radius (" +
+                         std::to_string(r_min) + " cm) of " + r_min_cap);
+  result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
+
+  const double sign_lumen = enclosed_volume(lumen) > 0 ? 1 : -1;  // outward normals wanted
+  const double sign_ext = wall && enclosed_volume(exterior) < 0 ? -1 : 1;
+
+  GmshSession session;
+  try {
+    gmsh::option::setNumber("Geometry.ExtrudeReturnLateralEntities", 0);
+    // 2. The discrete model: lumen wall (node tags 1..) and exterior wall.
+    const size_t ext_offset = lumen.points.size();
+    std::vector<int> lumen_surfaces, ext_surfaces;
+    const std::vector<double> angles = {40, 20, 60, 80};
+    std::string last_error;
+    bool classified = false;
+    for (double angle : angles) {
+      gmsh::clear();
+      gmsh::model::add("tunica-mesh");
+      auto add_surface = [&](int tag, const io::PolyData& s, const std::vector<int>& ids, int wall_id,
+                             size_t offset, double sign) {
+        gmsh::model::addDiscreteEntity(2, tag);
+        std::vector<size_t> node_tags, tri_nodes, tri_tags;
+        std::vector<double> coords;
+        std::vector<char> used(s.points.size(), 0);
+        for (size_t i = 0; i < s.triangles.size(); ++i)
+          if (ids[i] == wall_id) {
+            auto t = s.triangles[i];
+            if (sign < 0) std::swap(t[1], t[2]);
+            for (int v : t) used[size_t(v)] = 1, tri_nodes.push_back(offset + size_t(v) + 1);
+          }
+        for (size_t v = 0; v < s.points.size(); ++v)
+          if (used[v]) {
+            node_tags.push_back(offset + v + 1);
+            for (int k = 0; k < 3; ++k) coords.push_back(s.points[v][k]);
+          }
+        gmsh::model::mesh::addNodes(2, tag, node_tags, coords);
+        gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
+      };
+      add_surface(1, lumen, lumen_ids, lumen_wall->id, 0, sign_lumen);
+      if (wall)
+        add_surface(2, exterior, exterior_ids, find_face(exterior_faces, "wall")->id, ext_offset, sign_ext);
+      try {
+        gmsh::model::mesh::classifySurfaces(angle * M_PI / 180.0, true, true, M_PI);
+        gmsh::model::mesh::createGeometry();
+        classified = true;
+      } catch (const std::string& e) {
+        last_error = e;
+        continue;
+      }
+      break;
+    }
+    if (!classified)
+      throw NumericalError("surface classification", NAN, "gmsh createGeometry failed at every angle: " + last_error,
+                           "check the input surfaces for folds or self-intersections");
+    // Sort the classified surfaces by a vote over the original node tags.
+    gmsh::vectorpair surfaces;
+    gmsh::model::getEntities(surfaces, 2);
+    for (auto [d, t] : surfaces) {
+      std::vector<double> c;
+      long votes = 0;
+      for (size_t n : entity_nodes(2, t, c)) votes += n <= ext_offset ? 1 : -1;
+      (votes > 0 ? lumen_surfaces : ext_surfaces).push_back(t);
+    }
+    if (lumen_surfaces.empty()) throw NumericalError("surface classification", NAN, "no lumen surface after classification");
+    if (wall && ext_surfaces.empty()) throw NumericalError("surface classification", NAN, "no exterior surface after classification");
+
+    // Rim curves per cap.
+    auto rims = [&](const std::vector<int>& surfs, const std::vector<SurfaceFace>& cap_faces,
+                    const std::string& file) {
+      gmsh::vectorpair dt, bnd;
+      for (int s : surfs) dt.push_back({2, s});
+      gmsh::model::getBoundary(dt, bnd, true, false, false);
+      std::vector<std::vector<int>> per_cap(caps.size());
+      for (auto [d, c] : bnd) {
+        double dist = 0;
+        const size_t k = nearest_cap(cap_faces, centroid_of(1, std::abs(c)), &dist);
+        if (dist > 0.25 * cap_faces[k].radius)
+          throw InputError(file, "curve " + std::to_string(c),
+                           "an open rim of the wall lies on no cap plane (nearest: " + cap_faces[k].name + ")");
+        per_cap[k].push_back(std::abs(c));
+      }
+      for (size_t k = 0; k < caps.size(); ++k)
+        if (per_cap[k].empty()) throw InputError(file, "face " + cap_faces[k].name, "no wall rim on cap " + cap_faces[k].name);
+      return per_cap;
+    };
+    const auto lumen_rims = rims(lumen_surfaces, caps, lumen_file);
+    std::vector<SurfaceFace> ext_caps;
+    for (const auto& c : caps) ext_caps.push_back(*find_face(exterior_faces.empty() ? caps : exterior_faces, c.name));
+    std::vector<std::vector<int>> ext_rims;
+    if (wall) ext_rims = rims(ext_surfaces, ext_caps, exterior_file);
+
+    // 3. Boundary layer, inward (negative heights along outward normals).
+    gmsh::vectorpair sources, extruded;
+    for (int s : lumen_surfaces) sources.push_back({2, s});
+    std::vector<double> cumulative;
+    double acc = 0;
+    for (double h : result.heights) acc += h, cumulative.push_back(-acc);
+    geo::extrudeBoundaryLayer(sources, extruded, std::vector<int>(result.heights.size(), 1), cumulative, true);
+    std::vector<int> top, bl_volumes;
+    for (auto [d, t] : extruded) {
+      if (d == 2) top.push_back(t);
+      if (d == 3) bl_volumes.push_back(t);
+    }
+    geo::synchronize();
+    gmsh::vectorpair top_dt, top_bnd;
+    for (int t : top) top_dt.push_back({2, t});
+    gmsh::model::getBoundary(top_dt, top_bnd, true, false, false);
+    std::vector<int> top_curves, loops;
+    for (auto [d, c] : top_bnd) top_curves.push_back(std::abs(c));
+    geo::addCurveLoops(top_curves, loops);
+    if (loops.size() != caps.size())
+      throw NumericalError("boundary layer", double(loops.size()),
+                           "the top of the boundary layer has " + std::to_string(loops.size()) + " rims for " +
+                               std::to_string(caps.size()) + " caps");
+    std::vector<int> core_shell = top, core_caps;
+    for (int l : loops) core_caps.push_back(geo::addPlaneSurface({l})), core_shell.push_back(core_caps.back());
+    const int core = geo::addVolume({geo::addSurfaceLoop(core_shell)});
+    // 4. Annular caps and the wall volume.
+    std::vector<int> annular(caps.size(), -1);
+    int wall_volume = -1;
+    if (wall) {
+      std::vector<int> shell = ext_surfaces;
+      shell.insert(shell.end(), lumen_surfaces.begin(), lumen_surfaces.end());
+      for (size_t k = 0; k < caps.size(); ++k) {
+        std::vector<int> outer, inner;
+        geo::addCurveLoops(ext_rims[k], outer);
+        geo::addCurveLoops(lumen_rims[k], inner);
+        if (outer.size() != 1 || inner.size() != 1)
+          throw InputError(exterior_file, "face " + caps[k].name, "the rims of cap " + caps[k].name + " do not close");
+        annular[k] = geo::addPlaneSurface({outer[0], inner[0]});
+        shell.push_back(annular[k]);
+      }
+      wall_volume = geo::addVolume({geo::addSurfaceLoop(shell)});
+    }
+    geo::synchronize();
+    gmsh::option::setNumber("Mesh.MeshSizeMax", result.size);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.2 * result.size);
+    gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+    gmsh::model::mesh::generate(3);
+
+    // 5. Collect the elements; number the nodes used by volume elements.
+    std::map<size_t, int> index;
+    std::vector<size_t> all_tags;
+    std::vector<double> all_coords, params;
+    gmsh::model::mesh::getNodes(all_tags, all_coords, params, -1, -1, false, false);
+    std::map<size_t, Vector3d> position;
+    for (size_t i = 0; i < all_tags.size(); ++i)
+      position[all_tags[i]] = Vector3d(all_coords[3 * i], all_coords[3 * i + 1], all_coords[3 * i + 2]);
+    auto node = [&](long tag) {
+      auto [it, fresh] = index.emplace(size_t(tag), int(result.nodes.size()));
+      if (fresh) result.nodes.push_back(position.at(size_t(tag)));
+      return it->second;
+    };
+    std::vector<std::pair<std::array<long, 4>, int>> raw;  // gmsh node tags, region
+    auto collect = [&](int volume, int region) {
+      std::vector<int> types;
+      std::vector<std::vector<size_t>> etags, enodes;
+      gmsh::model::mesh::getElements(types, etags, enodes, 3, volume);
+      for (size_t i = 0; i < types.size(); ++i) {
+        const auto& n = enodes[i];
+        if (types[i] == 4) {
+          for (size_t e = 0; e + 3 < n.size(); e += 4)
+            raw.push_back({{long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}, region});
+        } else if (types[i] == 6) {
+          for (size_t e = 0; e + 5 < n.size(); e += 6) {
+            ++result.prisms;
+            for (const auto& t : split_prism({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3]),
+                                               long(n[e + 4]), long(n[e + 5])}))
+              raw.push_back({t, region});
+          }
+        } else {
+          throw NumericalError("volume meshing", double(types[i]),
+                               "gmsh produced elements of type " + std::to_string(types[i]) + " in volume " +
+                                   std::to_string(volume) + "; only tetrahedra and prisms are handled");
+        }
+      }
+    };
+    for (int v : bl_volumes) collect(v, 1);
+    collect(core, 1);
+    if (wall) collect(wall_volume, 2);
+    std::map<Tri, std::array<int, 2>> face_count;  // per sorted face: fluid and wall tets
+    for (auto& [t, region] : raw) {
+      std::array<int, 4> ids;
+      for (int k = 0; k < 4; ++k) ids[size_t(k)] = node(t[size_t(k)]);
+      const auto& N = result.nodes;
+      double vol = tet_volume(N[size_t(ids[0])], N[size_t(ids[1])], N[size_t(ids[2])], N[size_t(ids[3])]);
+      if (vol < 0) std::swap(ids[2], ids[3]), vol = -vol;
+      const double scale = std::pow(result.size, 3);
+      if (!(vol > 1e-12 * scale))
+        throw NumericalError("volume meshing", vol, "a zero-volume tetrahedron in region " + std::to_string(region),
+                             "try a smaller --size or a thinner boundary layer");
+      result.tets.push_back(ids);
+      result.region.push_back(region);
+      static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+      for (const auto& f : faces) ++face_count[sorted({t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]})][size_t(region - 1)];
+    }
+    // 6. Tag the boundary triangles by their surface entity.
+    std::map<Tri, int> tag_of;
+    auto name_tag = [&](const std::string& name) {
+      auto it = std::find(result.face_names.begin(), result.face_names.end(), name);
+      if (it != result.face_names.end()) return int(it - result.face_names.begin()) + 1;
+      result.face_names.push_back(name);
+      return int(result.face_names.size());
+    };
+    for (const auto& c : caps) name_tag(c.name);
+    name_tag("interface");
+    if (wall) {
+      name_tag("exterior");
+      for (const auto& c : caps) name_tag("wall_" + c.name);
+    }
+    auto tag_entity = [&](int s, int tag) {
+      std::vector<int> types;
+      std::vector<std::vector<size_t>> etags, enodes;
+      gmsh::model::mesh::getElements(types, etags, enodes, 2, s);
+      for (size_t i = 0; i < types.size(); ++i) {
+        const auto& n = enodes[i];
+        if (types[i] == 2)
+          for (size_t e = 0; e + 2 < n.size(); e += 3) tag_of[sorted({long(n[e]), long(n[e + 1]), long(n[e + 2])})] = tag;
+        if (types[i] == 3)
+          for (size_t e = 0; e + 3 < n.size(); e += 4)
+            for (const auto& t : split_quad({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}))
+              tag_of[sorted(t)] = tag;
+      }
+    };
+    std::set<int> known(lumen_surfaces.begin(), lumen_surfaces.end());
+    known.insert(top.begin(), top.end());
+    known.insert(ext_surfaces.begin(), ext_surfaces.end());
+    known.insert(annular.begin(), annular.end());
+    for (int s : lumen_surfaces) tag_entity(s, name_tag("interface"));
+    for (int s : ext_surfaces) tag_entity(s, name_tag("exterior"));
+    for (size_t k = 0; k < caps.size(); ++k)
+      if (wall) tag_entity(annular[k], name_tag("wall_" + caps[k].name));
+    // Core caps and the lateral faces of the layer: the fluid cap nearest each.
+    gmsh::model::getEntities(surfaces, 2);
+    for (auto [d, s] : surfaces)
+      if (!known.count(s)) tag_entity(s, name_tag(caps[nearest_cap(caps, centroid_of(2, s))].name));
+    for (const auto& [f, count] : face_count) {
+      const bool fluid_bnd = count[0] == 1, wall_bnd = count[1] == 1;
+      if (count[0] > 2 || count[1] > 2 || (count[0] == 2 && count[1] > 0) || (count[1] == 2 && count[0] > 0))
+        throw NumericalError("volume meshing", NAN, "a triangle is shared by more than two tetrahedra");
+      if (!fluid_bnd && !wall_bnd) continue;
+      const auto it = tag_of.find(f);
+      if (it == tag_of.end())
+        throw NumericalError("face tagging", NAN, "a boundary triangle of the " + std::string(fluid_bnd ? "fluid" : "wall") +
+                                                      " lies on no tagged surface");
+      const std::string& name = result.face_names[size_t(it->second - 1)];
+      if (name == "interface" && wall && !(fluid_bnd && wall_bnd))
+        throw NumericalError("conformity", NAN, "an interface triangle is not shared by one fluid and one wall tetrahedron");
+      if (fluid_bnd && wall_bnd && name != "interface")
+        throw NumericalError("conformity", NAN, "a fluid-wall triangle is tagged " + name);
+      result.faces.push_back({index.at(size_t(f[0])), index.at(size_t(f[1])), index.at(size_t(f[2]))});
+      result.face_tag.push_back(it->second);
+    }
+  } catch (const std::string& e) {
+    throw NumericalError("gmsh", NAN, e, "try another --size or --bl-thickness");
+  }
+  return result;
+}
+
+void write_msh(const std::string& file, const FsiMesh& mesh) {
+  GmshSession session;
+  try {
+    gmsh::model::add("tunica-mesh");
+    const bool wall = std::count(mesh.region.begin(), mesh.region.end(), 2) > 0;
+    gmsh::model::addDiscreteEntity(3, 1);
+    if (wall) gmsh::model::addDiscreteEntity(3, 2);
+    std::vector<int> owner(mesh.nodes.size(), 2);
+    for (size_t e = 0; e < mesh.tets.size(); ++e)
+      if (mesh.region[e] == 1)
+        for (int n : mesh.tets[e]) owner[size_t(n)] = 1;
+    for (int v = 1; v <= (wall ? 2 : 1); ++v) {
+      std::vector<size_t> tags;
+      std::vector<double> xyz;
+      for (size_t n = 0; n < mesh.nodes.size(); ++n)
+        if (owner[n] == v) {
+          tags.push_back(n + 1);
+          for (int k = 0; k < 3; ++k) xyz.push_back(mesh.nodes[n][k]);
+        }
+      gmsh::model::mesh::addNodes(3, v, tags, xyz);
+      std::vector<size_t> conn;
+      for (size_t e = 0; e < mesh.tets.size(); ++e)
+        if (mesh.region[e] == v)
+          for (int n : mesh.tets[e]) conn.push_back(size_t(n) + 1);
+      gmsh::model::mesh::addElementsByType(v, 4, {}, conn);
+      gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {v}, v), v == 1 ? "fluid" : "wall");
+    }
+    for (size_t i = 0; i < mesh.face_names.size(); ++i) {
+      const int tag = int(i) + 1;
+      gmsh::model::addDiscreteEntity(2, tag);
+      std::vector<size_t> conn;
+      for (size_t f = 0; f < mesh.faces.size(); ++f)
+        if (mesh.face_tag[f] == tag)
+          for (int n : mesh.faces[f]) conn.push_back(size_t(n) + 1);
+      gmsh::model::mesh::addElementsByType(tag, 2, {}, conn);
+      gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {tag}, tag), mesh.face_names[i]);
+    }
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::option::setNumber("Mesh.Binary", 0);
+    gmsh::write(file);
+  } catch (const std::string& e) {
+    throw NumericalError("writing " + file, NAN, e);
+  }
+}
+
+void write_vtu(const std::string& file, const FsiMesh& mesh) {
+  io::UnstructuredGrid g;
+  g.points = mesh.nodes;
+  g.tetrahedra = mesh.tets;
+  auto& r = g.cell_data["Region"];
+  r.integer = true;
+  for (int x : mesh.region) r.values.push_back(x);
+  io::write_vtu(file, g);
+}
+
+void write_faces_vtp(const std::string& file, const FsiMesh& mesh) {
+  io::PolyData p;
+  p.points = mesh.nodes;
+  p.triangles = mesh.faces;
+  auto& t = p.cell_data["FaceTag"];
+  t.integer = true;
+  for (int x : mesh.face_tag) t.values.push_back(x);
+  p.field_data["FaceNames"] = mesh.face_names;
+  io::write_vtp(file, p);
+}
+
+void write_quality_json(const std::string& file, const FsiMesh& mesh) {
+  nlohmann::json j;
+  for (int region : {1, 2}) {
+    std::set<int> nodes;
+    long tets = 0;
+    double min_angle = 180, volume = 0;
+    std::vector<long> histogram(18, 0);  // 10-degree bins
+    for (size_t e = 0; e < mesh.tets.size(); ++e) {
+      if (mesh.region[e] != region) continue;
+      const auto& t = mesh.tets[e];
+      const auto& N = mesh.nodes;
+      ++tets;
+      nodes.insert(t.begin(), t.end());
+      const double a = min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
+      volume += tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
+      min_angle = std::min(min_angle, a);
+      ++histogram[std::min<size_t>(17, size_t(a / 10))];
+    }
+    if (tets == 0) continue;
+    auto& r = j["regions"][region == 1 ? "fluid" : "wall"];
+    r["nodes"] = nodes.size();
+    r["tetrahedra"] = tets;
+    r["volume"] = volume;
+    r["min_dihedral_deg"] = min_angle;
+    r["dihedral_histogram_10deg"] = histogram;
+  }
+  j["boundary_layer"] = {{"layers", mesh.heights.size()}, {"heights_wall_first", mesh.heights},
+                         {"thickness", mesh.bl_thickness}, {"prisms_split", mesh.prisms}};
+  j["size"] = mesh.size;
+  std::ofstream(file) << j.dump(2) << "\n";
+}
+
+}  // namespace tunica::mesh

@@ -1,0 +1,72 @@
+// tunica-mesh (FSI mesher, paper Sec. 2.1.2 "Volumetric mesh generation"):
+// lumen.vtp + exterior.vtp -> boundary-layer fluid mesh and conforming wall
+// mesh, linear tetrahedra, tagged faces (DESIGN.md section 1).
+//
+// Sample runs:
+//   tunica-mesh --lumen runs/straight-tube/lumen.vtp --exterior runs/straight-tube/exterior.vtp --out runs/straight-tube
+//   tunica-mesh --lumen D/out/lumen.vtp --lumen-only --out D/out --size 0.05
+//
+// Reads <surface>.faces.json next to each .vtp. Writes <out>/mesh.msh (gmsh
+// 4.1, physical groups), mesh.vtu (cell data Region: 1 fluid, 2 wall),
+// mesh-faces.vtp (cell data FaceTag) and mesh-quality.json, all or nothing.
+#include <algorithm>
+#include <filesystem>
+
+#include "core/atomic_output.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/tool.hpp"
+#include "io/vtk_io.hpp"
+#include "mesh/fsi_mesher.hpp"
+
+namespace {
+std::string faces_file(const std::string& vtp) {
+  return (std::filesystem::path(vtp).parent_path() / std::filesystem::path(vtp).stem()).string() + ".faces.json";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string lumen_file, exterior_file, out_dir = ".";
+  tunica::mesh::MeshOptions options;
+  return tunica::run_tool(
+      "tunica-mesh", "FSI mesher: boundary-layer lumen mesh and conforming wall mesh, linear tetrahedra.", argc, argv,
+      [&](CLI::App& app) {
+        app.add_option("--lumen", lumen_file, "lumen.vtp (with lumen.faces.json beside it)")->required();
+        app.add_option("--exterior", exterior_file, "exterior.vtp (with exterior.faces.json beside it)");
+        app.add_option("--out", out_dir, "output folder")->capture_default_str();
+        app.add_option("--size", options.size, "element size, cm (default: 0.2 x the smallest cap radius)");
+        app.add_option("--layers", options.layers, "boundary layers")->capture_default_str();
+        app.add_option("--ratio", options.ratio, "layer ratio toward the wall (decreasing)")->capture_default_str();
+        app.add_option("--bl-thickness", options.bl_thickness,
+                       "total boundary-layer thickness, cm (default: 0.15 x the smallest cap radius)");
+        app.add_flag("--lumen-only", options.lumen_only, "rigid wall: mesh the lumen only");
+      },
+      [&] {
+        if (!options.lumen_only && exterior_file.empty())
+          throw tunica::InputError("--exterior", "", "an exterior surface is needed unless --lumen-only");
+        tunica::Progress progress("meshing", 1);
+        const auto lumen = tunica::io::read_vtp(lumen_file);
+        const auto lumen_faces = tunica::mesh::read_faces(faces_file(lumen_file));
+        tunica::io::PolyData exterior;
+        std::vector<tunica::mesh::SurfaceFace> exterior_faces;
+        if (!options.lumen_only) {
+          exterior = tunica::io::read_vtp(exterior_file);
+          exterior_faces = tunica::mesh::read_faces(faces_file(exterior_file));
+        }
+        const auto mesh = tunica::mesh::build_fsi_mesh(lumen, lumen_faces, lumen_file, exterior, exterior_faces,
+                                                       exterior_file, options);
+        progress.step();
+        progress.done();
+        tunica::OutputSet out;
+        tunica::mesh::write_msh(out.add(out_dir + "/mesh.msh"), mesh);
+        tunica::mesh::write_vtu(out.add(out_dir + "/mesh.vtu"), mesh);
+        tunica::mesh::write_faces_vtp(out.add(out_dir + "/mesh-faces.vtp"), mesh);
+        tunica::mesh::write_quality_json(out.add(out_dir + "/mesh-quality.json"), mesh);
+        out.commit();
+        const long wall = std::count(mesh.region.begin(), mesh.region.end(), 2);
+        tunica::log_info("wrote " + out_dir + "/mesh.msh: " + std::to_string(mesh.nodes.size()) + " nodes, " +
+                         std::to_string(mesh.tets.size() - size_t(wall)) + " fluid and " + std::to_string(wall) +
+                         " wall tetrahedra (" + std::to_string(mesh.prisms) + " layer prisms split), " +
+                         std::to_string(mesh.faces.size()) + " tagged triangles");
+      });
+}
