@@ -148,6 +148,21 @@ double ConfigNode::as_quantity(Dimension dim) const {
   return parse_quantity(s, dim, file_, path_);
 }
 
+ConfigNode::Length ConfigNode::length_or_relative(const std::string& key, Length fallback) const {
+  const ConfigNode c = child(key);
+  if (!c.defined()) return fallback;
+  Length out;
+  if (c.yaml().IsMap()) {
+    c.allow_only({"relative"});
+    out.relative = c.number("relative", 0);
+  } else {
+    out.absolute = c.as_quantity(Dimension::kLength);
+  }
+  if (!(out.absolute > 0 || out.relative > 0))
+    throw InputError(file_, "key " + key_path(key), "must be > 0 (a length, or {relative: f} with f > 0)");
+  return out;
+}
+
 double ConfigNode::quantity(const std::string& key, Dimension dim, double fallback) const {
   const ConfigNode c = child(key);
   return c.defined() ? c.as_quantity(dim) : fallback;

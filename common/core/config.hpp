@@ -55,6 +55,14 @@ class ConfigNode {
 
   /// This node read as a quantity (scalar or level map).
   double as_quantity(Dimension dim) const;
+  /// A length given either absolute ("0.5 mm") or as `{relative: f}` (a
+  /// fraction of a length the reader defines). Absent: `fallback` unchanged.
+  /// Non-positive values are refused, naming the key.
+  struct Length {
+    double absolute = 0;  ///< > 0 when given absolute
+    double relative = 0;  ///< used when absolute == 0
+  };
+  Length length_or_relative(const std::string& key, Length fallback) const;
 
   const YAML::Node& yaml() const { return node_; }
   const std::string& file() const { return file_; }

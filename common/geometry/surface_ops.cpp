@@ -194,26 +194,64 @@ double hausdorff_distance(const io::PolyData& a, const io::PolyData& b) {
       PMP::parameters::number_of_points_per_area_unit(4000));
 }
 
-std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,
-                                      const std::vector<Eigen::Vector3d>& points,
-                                      std::vector<int>* nearest_index) {
+struct PointLocator::Impl {
   using IndexMap = CGAL::Pointer_property_map<Point>::type;
   using Traits = CGAL::Search_traits_adapter<std::size_t, IndexMap, CGAL::Search_traits_3<Kernel>>;
   using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-  std::vector<Point> pts;
-  for (const auto& t : targets) pts.emplace_back(t.x(), t.y(), t.z());
-  IndexMap map = CGAL::make_property_map(pts);
-  std::vector<std::size_t> ids(pts.size());
+  std::vector<Point> points;
+  std::unique_ptr<Search::Tree> tree;
+  IndexMap map() { return CGAL::make_property_map(points); }
+};
+
+PointLocator::PointLocator(const std::vector<Eigen::Vector3d>& points) : impl_(std::make_unique<Impl>()) {
+  if (points.empty()) throw std::invalid_argument("PointLocator: no points");
+  for (const auto& p : points) impl_->points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<std::size_t> ids(points.size());
   for (size_t i = 0; i < ids.size(); ++i) ids[i] = i;
-  Search::Tree tree(ids.begin(), ids.end(), Search::Splitter(), Traits(map));
-  Search::Distance dist(map);
+  impl_->tree = std::make_unique<Impl::Search::Tree>(ids.begin(), ids.end(), Impl::Search::Splitter(),
+                                                     Impl::Traits(impl_->map()));
+  impl_->tree->build();  // build now: a lazy build inside concurrent queries would race
+}
+
+PointLocator::~PointLocator() = default;
+
+int PointLocator::nearest(const Eigen::Vector3d& q, double* distance) const {
+  Impl::Search::Distance dist(impl_->map());
+  Impl::Search search(*impl_->tree, Point(q.x(), q.y(), q.z()), 1, 0, true, dist);
+  const auto it = search.begin();
+  if (distance) *distance = std::sqrt(it->second);
+  return int(it->first);
+}
+
+std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
+                                      const std::vector<Eigen::Vector3d>& directions, double skip) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  const Mesh mesh = to_mesh(surface);
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  std::vector<double> out(origins.size(), INFINITY);
+  for (size_t i = 0; i < origins.size(); ++i) {
+    const Eigen::Vector3d start = origins[i] + skip * directions[i];
+    const Kernel::Ray_3 ray(Point(start.x(), start.y(), start.z()),
+                            Kernel::Vector_3(directions[i].x(), directions[i].y(), directions[i].z()));
+    const auto hit = tree.first_intersection(ray);
+    if (!hit) continue;
+    if (const Point* p = boost::get<Point>(&hit->first)) out[i] = skip + (to_eigen(*p) - start).norm();
+  }
+  return out;
+}
+
+std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,
+                                      const std::vector<Eigen::Vector3d>& points,
+                                      std::vector<int>* nearest_index) {
+  const PointLocator locator(targets);
   std::vector<double> out;
   if (nearest_index) nearest_index->clear();
   for (const auto& p : points) {
-    Search s(tree, Point(p.x(), p.y(), p.z()), 1, 0, true, dist);
-    const auto it = s.begin();
-    out.push_back(std::sqrt(it->second));
-    if (nearest_index) nearest_index->push_back(int(it->first));
+    double d = 0;
+    const int k = locator.nearest(p, &d);
+    out.push_back(d);
+    if (nearest_index) nearest_index->push_back(k);
   }
   return out;
 }

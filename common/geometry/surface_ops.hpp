@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <memory>
 #include <vector>
 
 #include "io/vtk_io.hpp"
@@ -54,6 +55,28 @@ bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b);
 
 /// Symmetric Hausdorff distance, approximated by sampling both surfaces.
 double hausdorff_distance(const io::PolyData& a, const io::PolyData& b);
+
+/// A kd-tree over fixed points, queried many times (e.g. from a mesh-size
+/// callback). Queries are const and may run concurrently.
+class PointLocator {
+ public:
+  explicit PointLocator(const std::vector<Eigen::Vector3d>& points);
+  ~PointLocator();
+  PointLocator(const PointLocator&) = delete;
+  PointLocator& operator=(const PointLocator&) = delete;
+  /// Index of the nearest point; `distance` (optional) receives its distance.
+  int nearest(const Eigen::Vector3d& query, double* distance = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// For each ray (origin, unit direction), the distance to the first hit of
+/// the surface beyond `skip` (so a ray leaving a surface vertex ignores that
+/// vertex's own triangles); +infinity when it hits nothing (AABB tree).
+std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
+                                      const std::vector<Eigen::Vector3d>& directions, double skip);
 
 /// For each point, the distance to the nearest of `targets` (kd-tree).
 std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,

@@ -16,17 +16,8 @@ SurfaceSettings read_surface_settings(const ConfigNode& lumen) {
   if (s.contour_samples < 8)
     throw InputError(lumen.file(), "key " + lumen.key_path("contour_samples"),
                      "must be at least 8");
-  const ConfigNode size = lumen.child("surface_size");
-  if (size.defined()) {
-    if (size.yaml().IsMap() && size.has("relative")) {
-      size.allow_only({"relative"});
-      s.relative_size = size.number("relative", s.relative_size);
-    } else {
-      s.size = size.as_quantity(Dimension::kLength);
-    }
-    if (s.size < 0 || s.relative_size <= 0)
-      throw InputError(lumen.file(), "key " + lumen.key_path("surface_size"), "must be > 0");
-  }
+  const auto size = lumen.length_or_relative("surface_size", {s.size, s.relative_size});
+  s.size = size.absolute, s.relative_size = size.absolute > 0 ? s.relative_size : size.relative;
   s.elements_per_circle = int(lumen.integer("elements_per_circle", s.elements_per_circle));
   const ConfigNode sm = lumen.child("smoothing");
   sm.allow_only({"method", "radius", "iterations"});

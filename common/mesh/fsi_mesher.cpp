@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/error.hpp"
+#include "geometry/surface_ops.hpp"
 
 namespace tunica::mesh {
 namespace geo = gmsh::model::geo;
@@ -158,6 +160,22 @@ std::vector<SurfaceFace> read_faces(const std::string& faces_json) {
   return faces;
 }
 
+MeshOptions read_mesh_options(const ConfigNode& mesh) {
+  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements"});
+  MeshOptions o;
+  const auto size = mesh.length_or_relative("size", {o.size, o.relative_size});
+  o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
+  const auto bl = mesh.length_or_relative("bl_thickness", {o.bl_thickness, o.bl_relative});
+  o.bl_thickness = bl.absolute, o.bl_relative = bl.absolute > 0 ? o.bl_relative : bl.relative;
+  o.layers = int(mesh.integer("layers", o.layers));
+  if (o.layers < 1) throw InputError(mesh.file(), "key " + mesh.key_path("layers"), "at least one boundary layer is needed");
+  o.ratio = mesh.number("ratio", o.ratio);
+  if (!(o.ratio > 0 && o.ratio <= 1)) throw InputError(mesh.file(), "key " + mesh.key_path("ratio"), "must be in (0, 1]");
+  o.wall_elements = mesh.number("wall_elements", o.wall_elements);
+  if (o.wall_elements < 0) throw InputError(mesh.file(), "key " + mesh.key_path("wall_elements"), "must be >= 0");
+  return o;
+}
+
 std::vector<double> layer_heights(int layers, double ratio, double thickness) {
   std::vector<double> h(static_cast<size_t>(layers), 0.0);
   double sum = 0, w = 1;
@@ -235,23 +253,47 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       throw InputError(exterior_file, "wall", "the exterior encloses less volume than the lumen");
   }
   double r_min = INFINITY;
-  std::string r_min_cap;
   for (const auto& c : caps)
-    if (c.radius < r_min) r_min = c.radius, r_min_cap = c.name;
+    r_min = std::min(r_min, c.radius);
 
   FsiMesh result;
-  result.size = options.size > 0 ? options.size : 0.2 * r_min;
-  result.bl_thickness = options.bl_thickness > 0 ? options.bl_thickness : 0.15 * r_min;
   if (options.layers < 1) throw InputError("--layers", "", "at least one boundary layer is needed");
   if (!(options.ratio > 0 && options.ratio <= 1)) throw InputError("--ratio", "", "the layer ratio must be in (0, 1]");
-  if (result.bl_thickness >= 0.5 * r_min)
-    throw InputError(lumen_file, "cap " + r_min_cap,
-                     "boundary layer of " + std::to_string(result.bl_thickness) + " cm is thicker than half the radius (" +
-                         std::to_string(r_min) + " cm) of " + r_min_cap);
+  if (!(options.size > 0) && !(options.relative_size > 0))
+    throw InputError("--relative-size", "", "the relative element size must be positive");
+  result.bl_thickness = options.bl_thickness > 0 ? options.bl_thickness : options.bl_relative * r_min;
   result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
+  result.wall_elements = wall ? options.wall_elements : 0;
 
   const double sign_lumen = enclosed_volume(lumen) > 0 ? 1 : -1;  // outward normals wanted
   const double sign_ext = wall && enclosed_volume(exterior) < 0 ? -1 : 1;
+  // The size field: local radius and wall thickness measured on the wall faces.
+  auto wall_faces = [](const io::PolyData& s, int id, double sign) {
+    io::PolyData w = geometry::face_subset(s, id);
+    if (sign < 0)
+      for (auto& t : w.triangles) std::swap(t[1], t[2]);
+    return w;
+  };
+  const io::PolyData lumen_wall_faces = wall_faces(lumen, lumen_wall->id, sign_lumen);
+  const io::PolyData ext_wall_faces =
+      wall ? wall_faces(exterior, find_face(exterior_faces, "wall")->id, sign_ext) : io::PolyData{};
+  const SizeField sizes(lumen_wall_faces, ext_wall_faces,
+                        {options.size, options.relative_size, result.wall_elements});
+  result.size = sizes.max_size(), result.min_size = sizes.min_size();
+  const auto& radii = sizes.radii();
+  const size_t thinnest = size_t(std::min_element(radii.begin(), radii.end()) - radii.begin());
+  result.min_local_radius = radii[thinnest];
+  result.max_local_radius = *std::max_element(radii.begin(), radii.end());
+  if (result.bl_thickness >= 0.5 * result.min_local_radius) {
+    const Vector3d& x = lumen_wall_faces.points[thinnest];
+    std::ostringstream where;
+    where << "the wall near (" << x.x() << ", " << x.y() << ", " << x.z() << "), nearest cap "
+          << caps[nearest_cap(caps, x)].name;
+    throw InputError(lumen_file, where.str(),
+                     "boundary layer of " + std::to_string(result.bl_thickness) +
+                         " cm is thicker than half the local radius there (" + std::to_string(result.min_local_radius) +
+                         " cm)");
+  }
 
   GmshSession session;
   try {
@@ -382,10 +424,27 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       wall_volume = geo::addVolume({geo::addSurfaceLoop(shell)});
     }
     geo::synchronize();
+    // Sizes per entity: the interface takes the finer (wall) size so that the
+    // wall gets its elements across; the fluid core grades out from it.
+    std::set<int> interface_tags(lumen_surfaces.begin(), lumen_surfaces.end());
+    std::set<int> wall_tags(ext_surfaces.begin(), ext_surfaces.end());
+    wall_tags.insert(annular.begin(), annular.end());
+    gmsh::model::mesh::setSizeCallback([&](int dim, int tag, double x, double y, double z) {
+      SizeRegion region = SizeRegion::fluid;
+      if (dim < 2 || (dim == 2 && interface_tags.count(tag))) region = SizeRegion::interface;
+      else if ((dim == 2 && wall_tags.count(tag)) || (dim == 3 && tag == wall_volume)) region = SizeRegion::wall;
+      return sizes.size(Vector3d(x, y, z), region);
+    });
     gmsh::option::setNumber("Mesh.MeshSizeMax", result.size);
-    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.2 * result.size);
-    gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * result.min_size);
+    // Sizes come from the callback alone: extending the fine interface size
+    // into the core would fill the whole lumen at the wall size.
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+    // HXT: Delaunay with its own sliver removal; the default Delaunay leaves
+    // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
+    gmsh::option::setNumber("Mesh.Algorithm3D", 10);
     gmsh::model::mesh::generate(3);
+    gmsh::model::mesh::removeSizeCallback();
 
     // 5. Collect the elements; number the nodes used by volume elements.
     std::map<size_t, int> index;
@@ -434,7 +493,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       const auto& N = result.nodes;
       double vol = tet_volume(N[size_t(ids[0])], N[size_t(ids[1])], N[size_t(ids[2])], N[size_t(ids[3])]);
       if (vol < 0) std::swap(ids[2], ids[3]), vol = -vol;
-      const double scale = std::pow(result.size, 3);
+      const double scale = std::pow(result.min_size, 3);
       if (!(vol > 1e-12 * scale))
         throw NumericalError("volume meshing", vol, "a zero-volume tetrahedron in region " + std::to_string(region),
                              "try a smaller --size or a thinner boundary layer");

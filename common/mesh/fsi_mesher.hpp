@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
 #include "io/vtk_io.hpp"
+#include "mesh/size_field.hpp"
 
 namespace tunica::mesh {
 
@@ -30,12 +32,19 @@ struct SurfaceFace {
 std::vector<SurfaceFace> read_faces(const std::string& faces_json);
 
 struct MeshOptions {
-  double size = 0;          ///< element size, cm; <= 0: 0.2 x the smallest cap radius
+  double size = 0;            ///< element size, cm; <= 0: relative_size x the local radius
+  double relative_size = 0.2; ///< fluid element size / local radius (when size <= 0)
+  double wall_elements = 0;   ///< > 0: at least this many elements across the wall thickness
   int layers = 3;           ///< boundary layers
   double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
-  double bl_thickness = 0;  ///< total boundary-layer thickness, cm; <= 0: 0.15 x the smallest cap radius
+  double bl_thickness = 0;  ///< total boundary-layer thickness, cm; <= 0: bl_relative x the smallest cap radius
+  double bl_relative = 0.15;
   bool lumen_only = false;  ///< rigid wall: fluid only, no wall.* groups
 };
+
+/// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
+/// wall_elements; each may be a map over levels). InputError names the key.
+MeshOptions read_mesh_options(const ConfigNode& mesh);
 
 /// Heights of the layers from the wall inward: h_1 (at the wall) ... h_n,
 /// h_{k} = ratio * h_{k+1}, summing to `thickness`.
@@ -51,7 +60,10 @@ struct FsiMesh {
   std::vector<std::string> face_names;   ///< inlet, outlet_<b>, interface, exterior, wall_inlet, ...
   long prisms = 0;                       ///< boundary-layer prisms before splitting
   std::vector<double> heights;           ///< layer heights used, wall first
-  double size = 0, bl_thickness = 0;
+  double size = 0, bl_thickness = 0;     ///< size: the largest element size asked for
+  double min_size = 0;                   ///< the smallest
+  double min_local_radius = 0, max_local_radius = 0;
+  double wall_elements = 0;              ///< requested elements across the wall (0: not asked)
 };
 
 /// Runs the mesher. `exterior` is ignored with options.lumen_only.

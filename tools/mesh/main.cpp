@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "core/atomic_output.hpp"
+#include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
@@ -26,22 +27,39 @@ std::string faces_file(const std::string& vtp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string lumen_file, exterior_file, out_dir = ".";
-  tunica::mesh::MeshOptions options;
+  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse";
+  tunica::mesh::MeshOptions options, cli;
+  CLI::Option *size_opt, *rel_opt, *layers_opt, *ratio_opt, *bl_opt, *wall_opt;
   return tunica::run_tool(
       "tunica-mesh", "FSI mesher: boundary-layer lumen mesh and conforming wall mesh, linear tetrahedra.", argc, argv,
       [&](CLI::App& app) {
         app.add_option("--lumen", lumen_file, "lumen.vtp (with lumen.faces.json beside it)")->required();
         app.add_option("--exterior", exterior_file, "exterior.vtp (with exterior.faces.json beside it)");
         app.add_option("--out", out_dir, "output folder")->capture_default_str();
-        app.add_option("--size", options.size, "element size, cm (default: 0.2 x the smallest cap radius)");
-        app.add_option("--layers", options.layers, "boundary layers")->capture_default_str();
-        app.add_option("--ratio", options.ratio, "layer ratio toward the wall (decreasing)")->capture_default_str();
-        app.add_option("--bl-thickness", options.bl_thickness,
-                       "total boundary-layer thickness, cm (default: 0.15 x the smallest cap radius)");
-        app.add_flag("--lumen-only", options.lumen_only, "rigid wall: mesh the lumen only");
+        app.add_option("--case", case_file, "case.yaml (section mesh: size, layers, ratio, bl_thickness, wall_elements)");
+        app.add_option("--level", level, "resolution level: coarse|medium|fine")->capture_default_str();
+        size_opt = app.add_option("--size", cli.size, "element size, cm (default: --relative-size x the local radius)");
+        rel_opt = app.add_option("--relative-size", cli.relative_size, "element size / local radius")->capture_default_str();
+        layers_opt = app.add_option("--layers", cli.layers, "boundary layers")->capture_default_str();
+        ratio_opt = app.add_option("--ratio", cli.ratio, "layer ratio toward the wall (decreasing)")->capture_default_str();
+        bl_opt = app.add_option("--bl-thickness", cli.bl_thickness,
+                                "total boundary-layer thickness, cm (default: 0.15 x the smallest cap radius)");
+        wall_opt = app.add_option("--wall-elements", cli.wall_elements,
+                                  "at least this many elements across the wall thickness (0: size rule only)")
+                       ->capture_default_str();
+        app.add_flag("--lumen-only", cli.lumen_only, "rigid wall: mesh the lumen only");
       },
       [&] {
+        // Settings: the case's mesh section for the level, then explicit options.
+        if (!case_file.empty())
+          options = tunica::mesh::read_mesh_options(tunica::CaseConfig::load(case_file, level).section("mesh"));
+        options.lumen_only = cli.lumen_only;
+        if (size_opt->count()) options.size = cli.size;
+        if (rel_opt->count()) options.relative_size = cli.relative_size, options.size = size_opt->count() ? cli.size : 0;
+        if (layers_opt->count()) options.layers = cli.layers;
+        if (ratio_opt->count()) options.ratio = cli.ratio;
+        if (bl_opt->count()) options.bl_thickness = cli.bl_thickness;
+        if (wall_opt->count()) options.wall_elements = cli.wall_elements;
         if (!options.lumen_only && exterior_file.empty())
           throw tunica::InputError("--exterior", "", "an exterior surface is needed unless --lumen-only");
         tunica::Progress progress("meshing", 1);

@@ -1,0 +1,104 @@
+#include "mesh/size_field.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace tunica::mesh {
+using Eigen::Vector3d;
+
+std::vector<Vector3d> vertex_normals(const io::PolyData& s) {
+  std::vector<Vector3d> n(s.points.size(), Vector3d::Zero());
+  for (const auto& t : s.triangles) {
+    const Vector3d a = (s.points[size_t(t[1])] - s.points[size_t(t[0])])
+                           .cross(s.points[size_t(t[2])] - s.points[size_t(t[0])]);
+    for (int v : t) n[size_t(v)] += a;
+  }
+  for (auto& v : n)
+    if (v.norm() > 0) v.normalize();
+  return n;
+}
+
+namespace {
+
+// A few Jacobi passes of neighbour averaging: the ray lengths are noisy where a
+// ray grazes a junction, the size they give should not be.
+void smooth_on_surface(const io::PolyData& s, std::vector<double>& f, int passes) {
+  std::vector<std::vector<int>> ring(s.points.size());
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) ring[size_t(t[k])].push_back(t[(k + 1) % 3]);
+  for (int p = 0; p < passes; ++p) {
+    std::vector<double> g = f;
+    for (size_t v = 0; v < f.size(); ++v) {
+      if (ring[v].empty()) continue;
+      double sum = f[v];
+      for (int w : ring[v]) sum += f[size_t(w)];
+      g[v] = sum / double(ring[v].size() + 1);
+    }
+    f.swap(g);
+  }
+}
+
+}  // namespace
+
+SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, const SizeRule& rule)
+    : rule_(rule), locator_(std::make_unique<geometry::PointLocator>(lumen.points)) {
+  const auto normals = vertex_normals(lumen);
+  std::vector<Vector3d> inward(normals.size());
+  for (size_t v = 0; v < normals.size(); ++v) inward[v] = -normals[v];
+  double extent = 0;
+  for (const auto& p : lumen.points) extent = std::max(extent, (p - lumen.points[0]).norm());
+  const double skip = 1e-6 * extent;
+  // An open wall (caps dropped) lets rays near a rim escape: those take the
+  // median radius, then the smoothing blends them in.
+  radius_ = geometry::ray_hit_distances(lumen, lumen.points, inward, skip);
+  std::vector<double> finite;
+  for (double& d : radius_)
+    if (std::isfinite(d)) finite.push_back(d *= 0.5);
+  std::nth_element(finite.begin(), finite.begin() + long(finite.size() / 2), finite.end());
+  const double median = finite.empty() ? extent : finite[finite.size() / 2];
+  for (double& d : radius_)
+    if (!std::isfinite(d)) d = median;
+  smooth_on_surface(lumen, radius_, 5);
+  thickness_.assign(lumen.points.size(), 0);
+  if (!exterior.triangles.empty()) {
+    thickness_ = geometry::ray_hit_distances(exterior, lumen.points, normals, 0);
+    for (double& t : thickness_)
+      if (!std::isfinite(t)) t = INFINITY;
+    // A ray leaving at a rim can miss the exterior: it takes its neighbours' value.
+    std::vector<double> known;
+    for (double t : thickness_)
+      if (std::isfinite(t)) known.push_back(t);
+    std::nth_element(known.begin(), known.begin() + long(known.size() / 2), known.end());
+    for (double& t : thickness_)
+      if (!std::isfinite(t)) t = known.empty() ? 0 : known[known.size() / 2];
+    smooth_on_surface(lumen, thickness_, 3);
+  }
+  min_size_ = INFINITY, max_size_ = 0;
+  for (size_t v = 0; v < radius_.size(); ++v) {
+    const double h = std::min(fluid_size(v), exterior.triangles.empty() ? INFINITY : wall_size(v));
+    min_size_ = std::min(min_size_, h), max_size_ = std::max(max_size_, h);
+  }
+}
+
+double SizeField::fluid_size(size_t v) const {
+  return rule_.absolute > 0 ? rule_.absolute : rule_.relative * radius_[v];
+}
+
+double SizeField::wall_size(size_t v) const {
+  const double fluid = fluid_size(v);
+  if (rule_.wall_elements <= 0 || thickness_[v] <= 0) return fluid;
+  return std::min(fluid, kAcross * thickness_[v] / rule_.wall_elements);
+}
+
+double SizeField::size(const Vector3d& x, SizeRegion region) const {
+  const auto v = size_t(locator_->nearest(x));
+  switch (region) {
+    case SizeRegion::fluid: return fluid_size(v);
+    case SizeRegion::wall:
+    case SizeRegion::interface: return wall_size(v);
+  }
+  return fluid_size(v);
+}
+
+}  // namespace tunica::mesh

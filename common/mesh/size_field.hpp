@@ -1,0 +1,63 @@
+// Mesh size from the vessel itself (issue 4, Deliver 1): a size relative to
+// the local radius, so a small branch gets as many elements across as a large
+// one, and in the wall a size that puts the requested number of elements
+// across the local wall thickness.
+//
+// Both are measured once at the lumen wall vertices by ray casting (local
+// radius: half the distance to the opposite wall along the inward normal;
+// wall thickness: distance to the exterior along the outward normal) and
+// carried to any point by its nearest lumen vertex.
+#pragma once
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+#include "geometry/surface_ops.hpp"
+#include "io/vtk_io.hpp"
+
+namespace tunica::mesh {
+
+struct SizeRule {
+  double absolute = 0;       ///< cm; > 0: this size everywhere in the fluid (capped by the wall rule)
+  double relative = 0.2;     ///< else: relative x local radius
+  double wall_elements = 0;  ///< > 0: elements across the wall thickness (the wall size is t / this x kAcross)
+};
+
+/// Triangles crossed by a radial segment through a layer of tets of size h
+/// are about 1.5 t / h for isotropic Delaunay tets (measured, docs/mesh.md):
+/// the wall size t / n x kAcross gives at least n elements across.
+constexpr double kAcross = 1.5;
+
+enum class SizeRegion { fluid, wall, interface };
+
+class SizeField {
+ public:
+  /// `lumen_wall`, `exterior_wall`: the wall faces only, oriented outward;
+  /// `exterior_wall` may be empty (rigid wall).
+  SizeField(const io::PolyData& lumen_wall, const io::PolyData& exterior_wall, const SizeRule& rule);
+
+  double local_radius(const Eigen::Vector3d& x) const { return radius_[size_t(locator_->nearest(x))]; }
+  double wall_thickness(const Eigen::Vector3d& x) const { return thickness_[size_t(locator_->nearest(x))]; }
+  double size(const Eigen::Vector3d& x, SizeRegion region) const;
+
+  /// Per lumen vertex (in the order of `lumen_wall.points`).
+  const std::vector<double>& radii() const { return radius_; }
+  const std::vector<double>& thicknesses() const { return thickness_; }
+  /// Smallest and largest size the rule gives over the lumen vertices.
+  double min_size() const { return min_size_; }
+  double max_size() const { return max_size_; }
+
+ private:
+  SizeRule rule_;
+  std::unique_ptr<geometry::PointLocator> locator_;
+  std::vector<double> radius_, thickness_;
+  double min_size_ = 0, max_size_ = 0;
+  double fluid_size(size_t v) const;
+  double wall_size(size_t v) const;
+};
+
+/// Area-weighted vertex normals of a triangulated surface.
+std::vector<Eigen::Vector3d> vertex_normals(const io::PolyData& surface);
+
+}  // namespace tunica::mesh
