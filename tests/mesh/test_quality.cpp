@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <set>
 
 #include "mesh/quality.hpp"
 #include "tube_mesh.hpp"
@@ -210,6 +211,18 @@ TEST(StraightTubeQuality, ReportOfTheFsiMesh) {
   const auto& w = j["wall_elements_across"];
   const long interface_nodes = w["samples"].get<long>() + w["rejected"].get<long>();
   EXPECT_GT(w["samples"].get<long>(), 0.9 * interface_nodes);
+  // The rejected rays are those of the rim nodes (in the cap planes: the ray
+  // runs in the annular cap face, crossing no tet interior).
+  std::set<int> interface, rim;
+  for (size_t f = 0; f < m.faces.size(); ++f)
+    if (m.face_names[size_t(m.face_tag[f] - 1)] == "interface") interface.insert(m.faces[f].begin(), m.faces[f].end());
+  for (size_t f = 0; f < m.faces.size(); ++f)
+    if (m.face_names[size_t(m.face_tag[f] - 1)].rfind("wall_", 0) == 0)
+      for (int v : m.faces[f])
+        if (interface.count(v)) rim.insert(v);
+  std::cout << rim.size() << " rim nodes, " << w["rejected"] << " rejected rays\n";
+  EXPECT_EQ(long(interface.size()), interface_nodes);
+  EXPECT_LE(w["rejected"].get<long>(), long(rim.size()));
   EXPECT_GE(w["min"].get<int>(), 1);
   EXPECT_GE(w["mean"].get<double>(), 1.0);
   EXPECT_NEAR(w["thickness_mean"].get<double>(), kTubeDelta * kTubeRadius, 0.05 * kTubeDelta * kTubeRadius);
