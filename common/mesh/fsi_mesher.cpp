@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "geometry/surface_ops.hpp"
+#include "mesh/quality.hpp"
 
 namespace tunica::mesh {
 namespace geo = gmsh::model::geo;
@@ -632,34 +633,10 @@ void write_faces_vtp(const std::string& file, const FsiMesh& mesh) {
 }
 
 void write_quality_json(const std::string& file, const FsiMesh& mesh) {
-  nlohmann::json j;
-  for (int region : {1, 2}) {
-    std::set<int> nodes;
-    long tets = 0;
-    double min_angle = 180, volume = 0;
-    std::vector<long> histogram(18, 0);  // 10-degree bins
-    for (size_t e = 0; e < mesh.tets.size(); ++e) {
-      if (mesh.region[e] != region) continue;
-      const auto& t = mesh.tets[e];
-      const auto& N = mesh.nodes;
-      ++tets;
-      nodes.insert(t.begin(), t.end());
-      const double a = min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
-      volume += tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
-      min_angle = std::min(min_angle, a);
-      ++histogram[std::min<size_t>(17, size_t(a / 10))];
-    }
-    if (tets == 0) continue;
-    auto& r = j["regions"][region == 1 ? "fluid" : "wall"];
-    r["nodes"] = nodes.size();
-    r["tetrahedra"] = tets;
-    r["volume"] = volume;
-    r["min_dihedral_deg"] = min_angle;
-    r["dihedral_histogram_10deg"] = histogram;
-  }
-  j["boundary_layer"] = {{"layers", mesh.heights.size()}, {"heights_wall_first", mesh.heights},
-                         {"thickness", mesh.bl_thickness}, {"prisms_split", mesh.prisms}};
-  j["size"] = mesh.size;
+  nlohmann::json j = quality_report(mesh);
+  j["size_min"] = mesh.min_size;
+  j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
+  if (mesh.wall_elements > 0) j["wall_elements_across"]["requested"] = mesh.wall_elements;
   std::ofstream(file) << j.dump(2) << "\n";
 }
 

@@ -18,6 +18,7 @@
 #include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "io/vtk_io.hpp"
+#include "mesh/export_simvascular.hpp"
 #include "mesh/fsi_mesher.hpp"
 
 namespace {
@@ -27,7 +28,7 @@ std::string faces_file(const std::string& vtp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse";
+  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse", simvascular_dir;
   tunica::mesh::MeshOptions options, cli;
   CLI::Option *size_opt, *rel_opt, *layers_opt, *ratio_opt, *bl_opt, *wall_opt;
   return tunica::run_tool(
@@ -47,6 +48,8 @@ int main(int argc, char** argv) {
         wall_opt = app.add_option("--wall-elements", cli.wall_elements,
                                   "at least this many elements across the wall thickness (0: size rule only)")
                        ->capture_default_str();
+        app.add_option("--export-simvascular", simvascular_dir,
+                       "also write SimVascular mesh-complete folders DIR/fluid, DIR/solid (svMultiPhysics)");
         app.add_flag("--lumen-only", cli.lumen_only, "rigid wall: mesh the lumen only");
       },
       [&] {
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
         tunica::mesh::write_vtu(out.add(out_dir + "/mesh.vtu"), mesh);
         tunica::mesh::write_faces_vtp(out.add(out_dir + "/mesh-faces.vtp"), mesh);
         tunica::mesh::write_quality_json(out.add(out_dir + "/mesh-quality.json"), mesh);
+        if (!simvascular_dir.empty()) tunica::mesh::export_simvascular(mesh, simvascular_dir, out);
         out.commit();
         const long wall = std::count(mesh.region.begin(), mesh.region.end(), 2);
         tunica::log_info("wrote " + out_dir + "/mesh.msh: " + std::to_string(mesh.nodes.size()) + " nodes, " +
