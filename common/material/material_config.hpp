@@ -1,0 +1,44 @@
+// The `material` section of case.yaml (docs/material.md):
+//   material:
+//     wall:  {model: goh, mu: 41.4 kPa, k1: 2018.8 kPa, k2: 20, kappa: 0.226,
+//             theta: 47 deg, gamma: 0 deg, bulk_modulus: 676.2 kPa,
+//             density: 1.0 g/cm^3, incompressible: false}
+//     fluid: {density: 1.06 g/cm^3, viscosity: 0.04 P}
+// Unknown keys and out-of-range values are refused with an InputError naming
+// the key (exit 1). Tests: tests/material/test_material_config.cpp.
+#pragma once
+#include <memory>
+#include <optional>
+
+#include "core/config.hpp"
+#include "material/linear_elastic.hpp"
+#include "material/mixed_solid.hpp"
+#include "material/newtonian_fluid.hpp"
+
+namespace tunica::material {
+
+/// GOH fibre angles (rad), turned into a0, b0 per point by goh_fiber_pair.
+struct FiberAngles {
+  double theta = 0;  // from the axial direction, in [0, pi]
+  double gamma = 0;  // out of the tangent plane, in [-pi/2, pi/2]
+};
+
+/// `material.wall`: model neo-hookean | goh, the volumetric law (Simo-Taylor
+/// with bulk_modulus, or incompressible: true) and density.
+MixedSolid read_wall_material(const ConfigNode& wall);
+/// theta and gamma of a goh wall section (theta required).
+FiberAngles read_fiber_angles(const ConfigNode& wall);
+/// `material.fluid` (every key has a default: the paper's blood).
+NewtonianFluid read_fluid_material(const ConfigNode& fluid);
+/// A linear-elastic section: {lambda, mu} or {youngs_modulus, poisson_ratio}.
+LinearElastic read_linear_elastic(const ConfigNode& node);
+
+struct Materials {
+  std::unique_ptr<MixedSolid> wall;         // null when the case has no wall section
+  std::optional<FiberAngles> fiber_angles;  // for a goh wall
+  NewtonianFluid fluid{kBloodDensity, kBloodViscosity};
+};
+/// The whole `material` section (keys wall, fluid).
+Materials read_materials(const ConfigNode& material);
+
+}  // namespace tunica::material

@@ -1,0 +1,183 @@
+// case.yaml `material` section: a good section parses with its units, and
+// each bad value is refused with an InputError naming its key.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "material/goh.hpp"
+#include "material/material_config.hpp"
+#include "material/neo_hookean.hpp"
+
+using namespace tunica::material;
+using tunica::ConfigNode;
+using tunica::InputError;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180;
+
+ConfigNode section(const std::string& yaml) {
+  return ConfigNode(YAML::Load(yaml), "case.yaml", "material", "coarse");
+}
+
+const char* kGoodGoh = R"(
+wall: {model: goh, mu: 41.4 kPa, k1: 2018.8 kPa, k2: 20, kappa: 0.226, theta: 47 deg,
+       bulk_modulus: 676.2 kPa, density: 1.2 g/cm^3}
+fluid: {density: 1.06 g/cm^3, viscosity: 0.04 P}
+)";
+
+}  // namespace
+
+TEST(MaterialConfig, GohWallAndFluidParseWithUnits) {
+  const Materials m = read_materials(section(kGoodGoh));
+  ASSERT_TRUE(m.wall);
+  const auto* goh = dynamic_cast<const GOH*>(&m.wall->isochoric());
+  ASSERT_NE(goh, nullptr);
+  EXPECT_DOUBLE_EQ(goh->mu(), 4.14e5);  // dyn/cm^2
+  EXPECT_DOUBLE_EQ(goh->k1(), 2.0188e7);
+  EXPECT_DOUBLE_EQ(goh->k2(), 20);
+  EXPECT_DOUBLE_EQ(goh->kappa(), 0.226);
+  const auto* vol = dynamic_cast<const SimoTaylorVolumetric*>(&m.wall->volumetric());
+  ASSERT_NE(vol, nullptr);
+  EXPECT_DOUBLE_EQ(vol->bulk_modulus(), 6.762e6);
+  EXPECT_DOUBLE_EQ(m.wall->rho0(), 1.2);
+  ASSERT_TRUE(m.fiber_angles);
+  EXPECT_NEAR(m.fiber_angles->theta, 47 * kDeg, 1e-15);
+  EXPECT_EQ(m.fiber_angles->gamma, 0.0);
+  EXPECT_DOUBLE_EQ(m.fluid.density(), 1.06);
+  EXPECT_DOUBLE_EQ(m.fluid.viscosity(), 0.04);
+}
+
+TEST(MaterialConfig, IncompressibleNeoHookeanAndDefaults) {
+  const Materials m = read_materials(section(
+      "wall: {model: neo-hookean, mu: 255.04 kPa, incompressible: true}\n"
+      "fluid: {viscosity: 4 cP}"));
+  ASSERT_TRUE(m.wall);
+  const auto* nh = dynamic_cast<const NeoHookean*>(&m.wall->isochoric());
+  ASSERT_NE(nh, nullptr);
+  EXPECT_DOUBLE_EQ(nh->mu(), 2.5504e6);
+  EXPECT_TRUE(m.wall->incompressible());
+  EXPECT_DOUBLE_EQ(m.wall->rho0(), 1.0);  // the paper's wall density
+  EXPECT_FALSE(m.fiber_angles);
+  EXPECT_DOUBLE_EQ(m.fluid.density(), 1.06);
+  EXPECT_DOUBLE_EQ(m.fluid.viscosity(), 0.04);
+}
+
+TEST(MaterialConfig, RigidCaseHasNoWallAndDefaultBlood) {
+  const Materials m = read_materials(section("{}"));
+  EXPECT_FALSE(m.wall);
+  EXPECT_DOUBLE_EQ(m.fluid.density(), kBloodDensity);
+  EXPECT_DOUBLE_EQ(m.fluid.viscosity(), kBloodViscosity);
+}
+
+TEST(MaterialConfig, OutOfPlaneAngleAndPlainCgsNumbers) {
+  const ConfigNode wall = section(
+      "{model: goh, mu: 414000, k1: 0, k2: 1, theta: 0.5, gamma: -10 deg, bulk_modulus: 1e7}");
+  const FiberAngles a = read_fiber_angles(wall);
+  EXPECT_DOUBLE_EQ(a.theta, 0.5);
+  EXPECT_NEAR(a.gamma, -10 * kDeg, 1e-15);
+  const MixedSolid solid = read_wall_material(wall);
+  EXPECT_DOUBLE_EQ(dynamic_cast<const GOH&>(solid.isochoric()).kappa(), 0.0);  // default: HGO
+}
+
+TEST(MaterialConfig, LinearElasticEitherLameOrYoungPoisson) {
+  const LinearElastic a = read_linear_elastic(section("{lambda: 2 MPa, mu: 1 MPa}"));
+  EXPECT_DOUBLE_EQ(a.lambda(), 2e7);
+  EXPECT_DOUBLE_EQ(a.mu(), 1e7);
+  const LinearElastic b = read_linear_elastic(section("{youngs_modulus: 200 kPa, poisson_ratio: 0.3}"));
+  EXPECT_NEAR(b.mu(), 2e6 / 2.6, 1e-8);
+  EXPECT_THROW(read_linear_elastic(section("{lambda: 2 MPa, poisson_ratio: 0.3}")), InputError);
+  EXPECT_THROW(read_linear_elastic(section("{youngs_modulus: 1 MPa, poisson_ratio: 0.5}")),
+               InputError);
+}
+
+// One bad material section and the key its refusal must name.
+struct Bad {
+  const char* name;
+  const char* yaml;
+  const char* key;
+};
+
+class MaterialConfigRefuses : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(MaterialConfigRefuses, NamingTheKey) {
+  const Bad& b = GetParam();
+  try {
+    read_materials(section(b.yaml));
+    FAIL() << "accepted: " << b.yaml;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "case.yaml");
+    EXPECT_EQ(e.record(), std::string("key ") + b.key) << e.what();
+  }
+}
+
+#define GOH_WALL(extra) "wall: {model: goh, k2: 20, theta: 47 deg, " extra "}"
+const Bad kBad[] = {
+    {"negative_mu", GOH_WALL("mu: -41.4 kPa, k1: 1 kPa, bulk_modulus: 1 MPa"), "material.wall.mu"},
+    {"zero_mu", GOH_WALL("mu: 0, k1: 1 kPa, bulk_modulus: 1 MPa"), "material.wall.mu"},
+    {"missing_mu", GOH_WALL("k1: 1 kPa, bulk_modulus: 1 MPa"), "material.wall.mu"},
+    {"mu_not_a_pressure", GOH_WALL("mu: 41.4 cm, k1: 1 kPa, bulk_modulus: 1 MPa"),
+     "material.wall.mu"},
+    {"negative_k1", GOH_WALL("mu: 1 kPa, k1: -1 kPa, bulk_modulus: 1 MPa"), "material.wall.k1"},
+    {"missing_k1", GOH_WALL("mu: 1 kPa, bulk_modulus: 1 MPa"), "material.wall.k1"},
+    {"zero_k2", "wall: {model: goh, mu: 1 kPa, k1: 1 kPa, k2: 0, theta: 1, bulk_modulus: 1 MPa}",
+     "material.wall.k2"},
+    {"kappa_above_third", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kappa: 0.34, bulk_modulus: 1 MPa"),
+     "material.wall.kappa"},
+    {"negative_kappa", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kappa: -0.01, bulk_modulus: 1 MPa"),
+     "material.wall.kappa"},
+    {"negative_bulk_modulus", GOH_WALL("mu: 1 kPa, k1: 1 kPa, bulk_modulus: -1 MPa"),
+     "material.wall.bulk_modulus"},
+    {"missing_bulk_modulus", GOH_WALL("mu: 1 kPa, k1: 1 kPa"), "material.wall.bulk_modulus"},
+    {"bulk_modulus_and_incompressible",
+     GOH_WALL("mu: 1 kPa, k1: 1 kPa, bulk_modulus: 1 MPa, incompressible: true"),
+     "material.wall.bulk_modulus"},
+    {"incompressible_not_a_flag", GOH_WALL("mu: 1 kPa, k1: 1 kPa, incompressible: maybe"),
+     "material.wall.incompressible"},
+    {"zero_density", GOH_WALL("mu: 1 kPa, k1: 1 kPa, bulk_modulus: 1 MPa, density: 0 g/cm^3"),
+     "material.wall.density"},
+    {"theta_too_large",
+     "wall: {model: goh, mu: 1 kPa, k1: 1 kPa, k2: 1, theta: 200 deg, bulk_modulus: 1 MPa}",
+     "material.wall.theta"},
+    {"missing_theta", "wall: {model: goh, mu: 1 kPa, k1: 1 kPa, k2: 1, bulk_modulus: 1 MPa}",
+     "material.wall.theta"},
+    {"gamma_too_large", GOH_WALL("mu: 1 kPa, k1: 1 kPa, bulk_modulus: 1 MPa, gamma: 100 deg"),
+     "material.wall.gamma"},
+    {"unknown_model", "wall: {model: mooney-rivlin, mu: 1 kPa, bulk_modulus: 1 MPa}",
+     "material.wall.model"},
+    {"missing_model", "wall: {mu: 1 kPa, bulk_modulus: 1 MPa}", "material.wall.model"},
+    {"fibre_key_on_neo_hookean", "wall: {model: neo-hookean, mu: 1 kPa, k1: 1 kPa, "
+     "bulk_modulus: 1 MPa}", "material.wall.k1"},
+    {"typo", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kapa: 0.1, bulk_modulus: 1 MPa"),
+     "material.wall.kapa"},
+    {"negative_viscosity", "fluid: {viscosity: -0.04 P}", "material.fluid.viscosity"},
+    {"viscosity_not_a_viscosity", "fluid: {viscosity: 0.04 kPa}", "material.fluid.viscosity"},
+    {"zero_fluid_density", "fluid: {density: 0}", "material.fluid.density"},
+    {"unknown_fluid_key", "fluid: {viscocity: 0.04 P}", "material.fluid.viscocity"},
+    {"unknown_section", "solid: {model: goh}", "material.solid"},
+};
+#undef GOH_WALL
+
+INSTANTIATE_TEST_SUITE_P(BadValues, MaterialConfigRefuses, ::testing::ValuesIn(kBad),
+                         [](const ::testing::TestParamInfo<Bad>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(MaterialConfig, MessagesSayWhatIsWrong) {
+  try {
+    read_materials(section(
+        "wall: {model: goh, mu: 1 kPa, k1: 1 kPa, k2: 1, kappa: 0.5, theta: 1, bulk_modulus: 1}"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("kappa must be in [0, 1/3] (got 0.5)"),
+              std::string::npos) << e.what();
+  }
+  try {
+    read_materials(section("wall: {model: goh, mu: 1 kPa, k1: 1, k2: 1, kapa: 0.1, theta: 1}"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean 'kappa'"), std::string::npos) << e.what();
+  }
+}
