@@ -22,7 +22,7 @@ struct FiberPair {
 /// out-of-plane elevation towards e_r (0: fibres in the tangent plane).
 /// The paper prints these formulas with sin(gamma) and cos(gamma) swapped,
 /// i.e. gamma measured from e_r, yet tabulates gamma = 0 for in-plane fibres
-/// (Table 2); we follow the table: gamma here is 90 deg minus the printed one.
+/// (Table 1); we follow the table: gamma here is 90 deg minus the printed one.
 FiberPair goh_fiber_pair(const Vec3& e_c, const Vec3& e_a, const Vec3& e_r, double theta,
                          double gamma = 0.0);
 

@@ -16,7 +16,7 @@ using namespace tunica::material::testing;
 
 namespace {
 
-constexpr double kMu = 4.14e5;   // 41.4 kPa (paper Table 2), dyn/cm^2
+constexpr double kMu = 4.14e5;   // 41.4 kPa (paper Table 1), dyn/cm^2
 constexpr double kK1 = 2.0188e7;  // 2018.8 kPa
 constexpr double kK2 = 20;
 

@@ -13,7 +13,7 @@ using namespace tunica::material;
 
 namespace {
 
-constexpr double kRho0 = 1.0;     // g/cm^3 (paper Table 2)
+constexpr double kRho0 = 1.0;     // g/cm^3 (paper Table 1)
 constexpr double kK = 6.762e6;    // 676.2 kPa
 
 // Central difference of f at P with a step relative to the scale of P and K.
