@@ -262,8 +262,6 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   if (!(options.ratio > 0 && options.ratio <= 1)) throw InputError("--ratio", "", "the layer ratio must be in (0, 1]");
   if (!(options.size > 0) && !(options.relative_size > 0))
     throw InputError("--relative-size", "", "the relative element size must be positive");
-  result.bl_thickness = options.bl_thickness > 0 ? options.bl_thickness : options.bl_relative * r_min;
-  result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
   result.wall_elements = wall ? options.wall_elements : 0;
 
   const double sign_lumen = enclosed_volume(lumen) > 0 ? 1 : -1;  // outward normals wanted
@@ -281,6 +279,14 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   const SizeField sizes(lumen_wall_faces, ext_wall_faces,
                         {options.size, options.relative_size, result.wall_elements});
   result.size = sizes.max_size(), result.min_size = sizes.min_size();
+  // The layer next to the wall is split into tets whose smallest dihedral
+  // angle is about atan(h_1 / (0.87 s)) for triangles of size s: by default the
+  // layer is made thick enough for h_1 >= 0.2 s (about 12 degrees).
+  const double first_share = layer_heights(options.layers, options.ratio, 1.0).front();
+  result.bl_thickness = options.bl_thickness > 0
+                            ? options.bl_thickness
+                            : std::max(options.bl_relative * r_min, 0.2 * result.size / first_share);
+  result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
   const auto& radii = sizes.radii();
   const size_t thinnest = size_t(std::min_element(radii.begin(), radii.end()) - radii.begin());
   result.min_local_radius = radii[thinnest];
