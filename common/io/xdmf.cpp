@@ -115,8 +115,8 @@ XdmfWriter::~XdmfWriter() {
 }
 
 template <class T>
-void XdmfWriter::write_rows(const std::string& path, int components, const Rows<T>& rows,
-                            std::size_t expected) {
+std::size_t XdmfWriter::write_rows(const std::string& path, int components, const Rows<T>& rows,
+                                   std::size_t expected) {
   // The blocks of all ranks must tile [0, n) exactly, n = expected if given.
   std::vector<unsigned long long> blocks = {rows.row_offset, rows.n_rows};
   if (parallel_) {
@@ -164,29 +164,23 @@ void XdmfWriter::write_rows(const std::string& path, int components, const Rows<
 #endif
   if (H5Dwrite(set.id, H5Types<T>::memory(), memory.id, space.id, dxpl.id, rows.data) < 0)
     fail("cannot write " + path + " in " + h5_file());
+  return std::size_t(n);
 }
 
 void XdmfWriter::write_mesh(const Rows<double>& points, const Rows<std::int64_t>& tets) {
   if (n_nodes_ > 0) throw std::logic_error("XdmfWriter: the mesh is written once");
-  write_rows("/mesh/geometry", 3, points, 0);
-  n_nodes_ = 0;
-  {  // global node count, needed to check the connectivity
-    unsigned long long end = points.n_rows ? points.row_offset + points.n_rows : 0, n = end;
-    if (parallel_) MPI_Allreduce(&end, &n, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm_);
-    n_nodes_ = std::size_t(n);
-  }
+  n_nodes_ = write_rows("/mesh/geometry", 3, points, 0);
+  if (n_nodes_ == 0) throw std::invalid_argument("XdmfWriter: a mesh without nodes");
+  // Every rank checks its rows; all throw together, before the collective write.
   int bad = 0;
   for (std::size_t i = 0; i < 4 * tets.n_rows; ++i) bad |= tets.data[i] < 0 || std::size_t(tets.data[i]) >= n_nodes_;
   if (parallel_) MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_LOR, comm_);
   if (bad) throw std::invalid_argument("XdmfWriter: a tetrahedron refers to a node outside 0.." +
                                        std::to_string(n_nodes_ - 1));
-  write_rows("/mesh/topology", 4, tets, 0);
-  unsigned long long end = tets.n_rows ? tets.row_offset + tets.n_rows : 0, n = end;
-  if (parallel_) MPI_Allreduce(&end, &n, 1, MPI_UNSIGNED_LONG_LONG, MPI_MAX, comm_);
-  n_cells_ = std::size_t(n);
+  n_cells_ = write_rows("/mesh/topology", 4, tets, 0);
 }
 
-void XdmfWriter::check_field(const std::string& name, Center center, int components) const {
+void XdmfWriter::check_field(const std::string& name, int components) const {
   attribute_type(components);
   if (n_nodes_ == 0) throw std::logic_error("XdmfWriter: write_mesh() first");
   const bool valid = !name.empty() && name != "mesh" && name != "time" &&
@@ -194,11 +188,10 @@ void XdmfWriter::check_field(const std::string& name, Center center, int compone
                        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
                      });
   if (!valid) throw std::invalid_argument("XdmfWriter: field name '" + name + "' (letters, digits, _ - .; not mesh, time)");
-  (void)center;
 }
 
 void XdmfWriter::write_static(const std::string& name, Center center, int components, const Rows<double>& rows) {
-  check_field(name, center, components);
+  check_field(name, components);
   for (const auto& a : static_)
     if (a.name == name) throw std::invalid_argument("XdmfWriter: static field '" + name + "' written twice");
   const std::string path = "/mesh/" + name;
@@ -218,7 +211,7 @@ void XdmfWriter::begin_step(double time) {
 
 void XdmfWriter::write_field(const std::string& name, Center center, int components, const Rows<double>& rows) {
   if (!step_open_) throw std::logic_error("XdmfWriter: write_field() outside begin_step()/end_step()");
-  check_field(name, center, components);
+  check_field(name, components);
   auto& step = steps_.back();
   for (const auto& a : step.attributes)
     if (a.name == name) throw std::invalid_argument("XdmfWriter: field '" + name + "' written twice in a step");

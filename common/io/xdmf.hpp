@@ -77,9 +77,11 @@ class XdmfWriter {
     double time;
     std::vector<Attribute> attributes;
   };
+  // Collective write of one dataset; returns its global row count, which
+  // must equal `expected` unless that is 0.
   template <class T>
-  void write_rows(const std::string& path, int components, const Rows<T>& rows, std::size_t expected);
-  void check_field(const std::string& name, Center center, int components) const;
+  std::size_t write_rows(const std::string& path, int components, const Rows<T>& rows, std::size_t expected);
+  void check_field(const std::string& name, int components) const;
   void write_xdmf() const;
 
   std::string stem_;

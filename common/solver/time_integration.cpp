@@ -24,6 +24,7 @@ GenAlpha gen_alpha(double rho_inf, const std::string& source, const std::string&
 GenAlpha backward_euler() {
   GenAlpha g;
   g.rho_inf = std::nan("");
+  g.alpha_m = g.alpha_f = g.gamma = 1.0;
   g.backward_euler = true;
   return g;
 }

@@ -19,9 +19,10 @@
 
 namespace tunica::solver {
 
+/// Default-constructed: rho_inf = 0, the paper's choice.
 struct GenAlpha {
   double rho_inf = 0;  ///< NaN for backward Euler (no rho_inf defines it)
-  double alpha_m = 1, alpha_f = 1, gamma = 1;
+  double alpha_m = 1.5, alpha_f = 1, gamma = 1;
   bool backward_euler = false;
 
   /// delta = alpha_f gamma dt: d(y_{n+alpha_f}) / d(ydot_{n+1}) (PERIGEE's dd_dv).

@@ -109,3 +109,10 @@ TEST(fem_gen_alpha, RefusesRhoInfOutsideZeroOne) {
     }
   }
 }
+
+TEST(fem_gen_alpha, DefaultIsRhoInfZero) {
+  const GenAlpha d, g = tunica::solver::gen_alpha(0.0);
+  EXPECT_EQ(d.alpha_m, g.alpha_m);
+  EXPECT_EQ(d.alpha_f, g.alpha_f);
+  EXPECT_EQ(d.gamma, g.gamma);
+}
