@@ -15,7 +15,7 @@ CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctg
 
 include pipeline/scene.mk
 
-.PHONY: check-case input lumen wall centerlines run-scene
+.PHONY: check-case input lumen wall mesh mesh-scene centerlines run-scene
 check-case:
 	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
 	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
@@ -27,7 +27,7 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # Named explicitly, the stamps are not intermediate files (make would delete
 # them after each run, and then extract the sections again every time).
-SECTION_NAMES := geometry lumen wall centerline
+SECTION_NAMES := geometry lumen wall mesh centerline
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
@@ -43,8 +43,11 @@ all: check-case $(RUN)/scene.mk
 ifdef SCENE_FILE
 include $(SCENE_FILE)
 run-scene: $(STAGES_$(SCENE_WALL))
-	@echo "[tunica] $(CASE_NAME)/$(LEVEL): scene wall=$(SCENE_WALL): $(STAGES_$(SCENE_WALL)) up to date in $(RUN)"
+	@echo "[tunica] $(CASE_NAME)/$(LEVEL): scene wall=$(SCENE_WALL): $(subst -scene,,$(STAGES_$(SCENE_WALL))) up to date in $(RUN)"
 endif
+mesh: check-case $(RUN)/scene.mk
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(RUN)/scene.mk mesh-scene
 
 # ---- stage 0: the SimVascular inputs (generated, or checked and copied) -------
 $(RUN)/input.stamp: $(SECTIONS)/geometry.yaml $(CASE_FILES) $(BIN)/tunica-case
@@ -64,6 +67,16 @@ WALL := $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(RUN)/exterior.brep
 $(WALL) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml $(SECTIONS)/wall.yaml $(BIN)/tunica-wall
 	$(BIN)/tunica-wall --case $(CASE_YAML) --level $(LEVEL) --input $(RUN)/input --out $(RUN)
 wall: $(WALL)
+
+ifdef SCENE_FILE
+# ---- stage 3: FSI mesher (needs the scene: a rigid wall meshes the lumen only) --
+RIGID := $(filter rigid,$(SCENE_WALL))
+MESH := $(RUN)/mesh.msh $(RUN)/mesh.vtu $(RUN)/mesh-faces.vtp $(RUN)/mesh-quality.json
+$(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL)) $(SECTIONS)/mesh.yaml $(SCENE_FILE) $(BIN)/tunica-mesh
+	$(BIN)/tunica-mesh --case $(CASE_YAML) --level $(LEVEL) --lumen $(RUN)/lumen.vtp \
+	  $(if $(RIGID),--lumen-only,--exterior $(RUN)/exterior.vtp) --out $(RUN)
+mesh-scene: $(MESH)
+endif
 
 # ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
 CENTERLINES := $(RUN)/centerlines.vtp

@@ -20,3 +20,8 @@ lumen:
   elements_per_circle: {coarse: 48, medium: 64, fine: 96}
 wall:
   delta: 0.4
+mesh:
+  # Element size in local radii; elements across the wall thickness (the
+  # paper's finest level has at least 6 and about 5e5 tetrahedra).
+  size: {coarse: {relative: 0.25}, medium: {relative: 0.2}, fine: {relative: 0.15}}
+  wall_elements: {coarse: 0, medium: 3, fine: 5}

@@ -15,3 +15,7 @@ geometry:
 lumen: {}
 wall:
   delta: 0.1
+mesh:
+  # Element size in local radii (the wall is thin, delta 0.1: its elements
+  # across follow from the size).
+  size: {coarse: {relative: 0.25}, medium: {relative: 0.18}, fine: {relative: 0.12}}

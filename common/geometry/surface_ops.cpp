@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
 #include <CGAL/Search_traits_3.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -238,6 +239,15 @@ std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::ve
     if (!hit) continue;
     if (const Point* p = boost::get<Point>(&hit->first)) out[i] = skip + (to_eigen(*p) - start).norm();
   }
+  return out;
+}
+
+std::vector<size_t> points_outside(const io::PolyData& closed, const std::vector<Eigen::Vector3d>& points) {
+  const Mesh mesh = to_mesh(closed);
+  const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
+  std::vector<size_t> out;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (side(Point(points[i].x(), points[i].y(), points[i].z())) == CGAL::ON_UNBOUNDED_SIDE) out.push_back(i);
   return out;
 }
 

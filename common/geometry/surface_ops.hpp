@@ -78,6 +78,10 @@ class PointLocator {
 std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
                                       const std::vector<Eigen::Vector3d>& directions, double skip);
 
+/// Indices of the points strictly outside the closed surface (CGAL
+/// Side_of_triangle_mesh); points on the surface count as inside.
+std::vector<size_t> points_outside(const io::PolyData& closed, const std::vector<Eigen::Vector3d>& points);
+
 /// For each point, the distance to the nearest of `targets` (kd-tree).
 std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,
                                       const std::vector<Eigen::Vector3d>& points,

@@ -56,6 +56,18 @@ void check_closed(const io::PolyData& s, const std::string& file) {
     }
 }
 
+// Manifold, one piece, no self-intersection (CGAL): gmsh would fail on such a
+// surface later with a message that names neither the file nor the problem.
+void check_valid(const io::PolyData& s, const std::string& file) {
+  std::string problems;
+  try {
+    problems = geometry::check_surface(s).problems();
+  } catch (const NumericalError& e) {
+    problems = e.what();
+  }
+  if (!problems.empty()) throw InputError(file, "surface", problems);
+}
+
 double enclosed_volume(const io::PolyData& s) {
   double v = 0;
   for (const auto& t : s.triangles)
@@ -230,6 +242,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   const bool wall = !options.lumen_only;
   // 1. Check the input surfaces.
   check_closed(lumen, lumen_file);
+  check_valid(lumen, lumen_file);
   const auto lumen_ids = face_ids(lumen, lumen_faces, lumen_file);
   const SurfaceFace* lumen_wall = find_face(lumen_faces, "wall");
   if (!lumen_wall) throw InputError(lumen_file + " (faces.json)", "faces", "no face named wall");
@@ -250,8 +263,25 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       if (!find_face(exterior_faces, c.name))
         throw InputError(exterior_file + " (faces.json)", "face " + c.name,
                          "the exterior has no cap " + c.name + " matching the lumen's");
-    if (!(std::abs(enclosed_volume(exterior)) > std::abs(enclosed_volume(lumen))))
-      throw InputError(exterior_file, "wall", "the exterior encloses less volume than the lumen");
+    check_valid(exterior, exterior_file);
+    // The wall lies between the two: every lumen vertex inside the exterior
+    // (rim vertices lie on the shared cap planes, which counts as inside).
+    std::vector<Vector3d> off_caps;  // vertices on a cap plane are on the exterior's cap: no test
+    std::vector<size_t> vertex_of;
+    for (size_t v = 0; v < lumen.points.size(); ++v) {
+      bool on_cap = false;
+      for (const auto& c : caps) on_cap = on_cap || std::abs((lumen.points[v] - c.center).dot(c.normal)) < 1e-6 * c.radius;
+      if (!on_cap) off_caps.push_back(lumen.points[v]), vertex_of.push_back(v);
+    }
+    const auto outside = geometry::points_outside(exterior, off_caps);
+    if (!outside.empty()) {
+      const Vector3d& x = off_caps[outside.front()];
+      std::ostringstream where;
+      where << "lumen vertex " << vertex_of[outside.front()] << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+      throw InputError(exterior_file, "wall", "the exterior does not enclose the lumen: " +
+                                                  std::to_string(outside.size()) + " lumen vertices outside, first " +
+                                                  where.str());
+    }
   }
   double r_min = INFINITY;
   for (const auto& c : caps)

@@ -16,6 +16,9 @@
 #include "io/vtk_io.hpp"
 #include "mesh/fsi_mesher.hpp"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 using namespace tunica;
 using namespace tunica::testing;
 namespace fs = std::filesystem;
@@ -277,4 +280,79 @@ TEST_F(StraightTube, RefusesBadInputWithoutOutput) {
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("inlet"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(thick + "/mesh.msh"));
+}
+
+namespace {
+// Runs tunica-mesh on (lumen, exterior) written into `dir`; returns the result.
+RunResult mesh_bad(const std::string& dir, const io::PolyData& lumen, const nlohmann::json& lumen_faces,
+                   const io::PolyData& exterior, const nlohmann::json& exterior_faces) {
+  fs::create_directories(dir);
+  io::write_vtp(dir + "/lumen.vtp", lumen);
+  io::write_vtp(dir + "/exterior.vtp", exterior);
+  std::ofstream(dir + "/lumen.faces.json") << lumen_faces.dump();
+  std::ofstream(dir + "/exterior.faces.json") << exterior_faces.dump();
+  return run(bin("tunica-mesh") + " --lumen " + dir + "/lumen.vtp --exterior " + dir + "/exterior.vtp --out " + dir +
+             "/out");
+}
+nlohmann::json read_json(const std::string& file) { return nlohmann::json::parse(std::ifstream(file)); }
+}  // namespace
+
+// Each bad input of issue 4: exit 1, the message names the face or region, no output.
+TEST_F(StraightTube, RefusesEachBadSurfaceNamingIt) {
+  const auto lumen = io::read_vtp(*dir_ / "out/lumen.vtp");
+  const auto exterior = io::read_vtp(*dir_ / "out/exterior.vtp");
+  const auto lumen_faces = read_json(*dir_ / "out/lumen.faces.json");
+  const auto exterior_faces = read_json(*dir_ / "out/exterior.faces.json");
+  auto expect_refused = [&](const std::string& name, const RunResult& r, const std::string& words) {
+    EXPECT_EQ(r.code, 1) << name << ":\n" << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << name << ": message lacks '" << words << "':\n" << r.output;
+    EXPECT_FALSE(fs::exists(*dir_ / ("bad-" + name + "/out/mesh.msh"))) << name;
+  };
+  {  // Self-intersecting: one wall vertex pushed through the opposite side of the tube.
+    auto s = lumen;
+    size_t v = 0;
+    while (std::abs(s.points[v].z() - 1.5) > 0.2) ++v;
+    s.points[v].x() *= -1.5, s.points[v].y() *= -1.5;
+    expect_refused("self", mesh_bad(*dir_ / "bad-self", s, lumen_faces, exterior, exterior_faces), "self-intersecting");
+  }
+  {  // An exterior that does not enclose the lumen: shrunk toward the axis.
+    auto s = exterior;
+    for (auto& p : s.points) p.x() *= 0.8, p.y() *= 0.8;
+    expect_refused("enclose", mesh_bad(*dir_ / "bad-enclose", lumen, lumen_faces, s, exterior_faces),
+                   "does not enclose the lumen");
+  }
+  {  // A cap missing from the exterior's faces.
+    auto f = exterior_faces;
+    auto& faces = f["faces"];
+    for (size_t i = 0; i < faces.size(); ++i)
+      if (faces[i]["name"] == "outlet_tube") faces[i]["name"] = "outlet_other";
+    expect_refused("missing", mesh_bad(*dir_ / "bad-missing", lumen, lumen_faces, exterior, f), "outlet_tube");
+  }
+  {  // A ModelFaceID with no name in faces.json.
+    auto f = lumen_faces;
+    auto& faces = f["faces"];
+    for (size_t i = 0; i < faces.size(); ++i)
+      if (faces[i]["name"] == "inlet") faces.erase(i);
+    expect_refused("unnamed", mesh_bad(*dir_ / "bad-unnamed", lumen, f, exterior, exterior_faces), "ModelFaceID");
+  }
+}
+
+// Acceptance: fluid pi r^2 L and wall pi ((1+delta)^2 - 1) r^2 L within 1 % at
+// level medium, through the case pipeline (cases/straight-tube/case.yaml).
+TEST(StraightTubeMedium, VolumesWithinOnePercent) {
+  TempDir runs("mesh-medium");
+  auto r = run("make --no-print-directory -C " TUNICA_SOURCE_DIR " -f Makefile.cases NO_BUILD=1 BUILD=" +
+               fs::path(TUNICA_BIN_DIR).parent_path().string() + " RUNS=" + runs.str() + " CASE=straight-tube LEVEL=medium mesh");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto q = read_json(runs / "straight-tube/medium/mesh-quality.json");
+  const double r0 = 0.3, L = 3, delta = 0.1;
+  const double fluid = q["regions"]["fluid"]["volume"], wall = q["regions"]["wall"]["volume"];
+  const double fluid_exact = M_PI * r0 * r0 * L, wall_exact = M_PI * ((1 + delta) * (1 + delta) - 1) * r0 * r0 * L;
+  std::cout << "medium: fluid " << fluid << " (" << 100 * (fluid / fluid_exact - 1) << " %), wall " << wall << " ("
+            << 100 * (wall / wall_exact - 1) << " %), min dihedral fluid "
+            << q["regions"]["fluid"]["min_dihedral_deg"] << ", wall " << q["regions"]["wall"]["min_dihedral_deg"] << "\n";
+  EXPECT_NEAR(fluid / fluid_exact, 1.0, 0.01);
+  EXPECT_NEAR(wall / wall_exact, 1.0, 0.01);
+  EXPECT_GE(q["regions"]["fluid"]["min_dihedral_deg"].get<double>(), 5.0);
+  EXPECT_GE(q["regions"]["wall"]["min_dihedral_deg"].get<double>(), 5.0);
 }
