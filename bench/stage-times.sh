@@ -8,7 +8,7 @@ BIN=${BIN:-build/bin}
 OUT=${OUT:-/tmp/tunica-bench}
 CSV=bench/results/stage-times.csv
 mkdir -p bench/results "$OUT"
-echo "case,level,stage,wall_s,peak_rss_mb,triangles" > "$CSV"
+echo "case,level,stage,wall_s,peak_rss_mb,triangles,tetrahedra,tets_per_s,min_dihedral_deg" > "$CSV"
 
 run_stage() {  # case level stage command...
   local c=$1 l=$2 s=$3; shift 3
@@ -20,8 +20,14 @@ run_stage() {  # case level stage command...
   local from=$s
   [ "$s" = centerline ] && from=wall
   tris=$(grep -o '[0-9]* triangles' "$OUT/$c-$l-$from.log" | head -1 | cut -d' ' -f1 || true)
-  echo "$c,$l,$s,$wall,$((rss / 1024)),${tris:-}" >> "$CSV"
-  echo "[bench] $c $l $s: ${wall} s, $((rss / 1024)) MB, ${tris:-?} triangles"
+  local tets="" rate="" angle=""
+  if [ "$s" = mesh ]; then  # "N fluid and M wall tetrahedra", and the quality report
+    tets=$(sed -n 's/.* \([0-9]*\) fluid and \([0-9]*\) wall tetrahedra.*/\1 \2/p' "$OUT/$c-$l-mesh.log" | awk '{print $1 + $2}')
+    rate=$(awk -v n="$tets" -v t="$wall" 'BEGIN { printf "%.0f", n / t }')
+    angle=$(python3 -c "import json,sys; j=json.load(open(sys.argv[1])); print(round(min(r['min_dihedral_deg'] for r in j['regions'].values()), 2))" "$OUT/$c/$l/mesh-quality.json")
+  fi
+  echo "$c,$l,$s,$wall,$((rss / 1024)),${tris:-},$tets,$rate,$angle" >> "$CSV"
+  echo "[bench] $c $l $s: ${wall} s, $((rss / 1024)) MB, ${tris:-?} triangles ${tets:+, $tets tets, $rate tets/s, min dihedral $angle deg}"
 }
 
 for c in curved-tube simvascular-demo; do
@@ -33,6 +39,7 @@ for c in curved-tube simvascular-demo; do
     "$BIN/tunica-case" --from-case "cases/$c/case.yaml" --out "$d/input" > /dev/null
     run_stage "$c" "$l" spline "$BIN/tunica-spline" --case "cases/$c/case.yaml" --level "$l" --input "$d/input" --out "$d"
     run_stage "$c" "$l" wall "$BIN/tunica-wall" --case "cases/$c/case.yaml" --level "$l" --input "$d/input" --out "$d"
+    run_stage "$c" "$l" mesh "$BIN/tunica-mesh" --case "cases/$c/case.yaml" --level "$l" --lumen "$d/lumen.vtp" --exterior "$d/exterior.vtp" --out "$d"
     run_stage "$c" "$l" centerline "$BIN/tunica-centerline" --case "cases/$c/case.yaml" --level "$l" --out "$d"
   done
 done
@@ -47,12 +54,15 @@ done
   echo
   echo "## Stage times"
   echo
-  echo "| case | level | stage | wall time (s) | peak memory (MB) | triangles |"
-  echo "|---|---|---|---|---|---|"
-  tail -n +2 "$CSV" | awk -F, '{printf "| %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6}'
+  echo "| case | level | stage | wall time (s) | peak memory (MB) | triangles | tetrahedra | tets/s | min dihedral (deg) |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+  tail -n +2 "$CSV" | awk -F, '{printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5, $6, $7, $8, $9}'
   echo
   echo "\`spline\` is tunica-spline (sections, loft, union, tessellation, smoothing, checks);"
   echo "\`wall\` is tunica-wall (exterior contours, then the same chain on them);"
+  echo "\`mesh\` is tunica-mesh (fluid with 3 boundary layers + wall, linear tets; the levels'"
+  echo "\`mesh\` sections of case.yaml: curved-tube size 0.25 / 0.2 / 0.15 local radii, 0 / 3 / 5"
+  echo "elements across the wall); tets/s counts both regions over the whole stage."
   echo "\`centerline\` is tunica-centerline on the exterior surface (triangles: of that surface):"
   echo "Delaunay, internal Voronoi diagram, Eikonal by Dijkstra, backtracking, smoothing."
 } > docs/benchmarks.md

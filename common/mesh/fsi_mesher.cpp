@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "geometry/surface_ops.hpp"
 #include "mesh/quality.hpp"
 
@@ -173,6 +174,9 @@ std::vector<SurfaceFace> read_faces(const std::string& faces_json) {
   return faces;
 }
 
+// Default first-layer height over the element size (see build_fsi_mesh).
+constexpr double kFirstLayerShare = 0.2;
+
 MeshOptions read_mesh_options(const ConfigNode& mesh) {
   mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements"});
   MeshOptions o;
@@ -310,18 +314,36 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
                         {options.size, options.relative_size, result.wall_elements});
   result.size = sizes.max_size(), result.min_size = sizes.min_size();
   // The layer next to the wall is split into tets whose smallest dihedral
-  // angle is about atan(h_1 / (0.87 s)) for triangles of size s: by default the
-  // layer is made thick enough for h_1 >= 0.2 s (about 12 degrees).
+  // angle falls with h_1 / s (s the triangle size): below about 0.15 it drops
+  // under 5 degrees, and gmsh's triangles near a junction run larger than the
+  // size asked, so the default keeps h_1 >= kFirstLayerShare s. A relative thickness
+  // follows the local radius (gmsh scales the extrusion by a view), so thin
+  // and thick branches get the same layer in radii.
   const double first_share = layer_heights(options.layers, options.ratio, 1.0).front();
-  result.bl_thickness = options.bl_thickness > 0
-                            ? options.bl_thickness
-                            : std::max(options.bl_relative * r_min, 0.2 * result.size / first_share);
-  result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
   const auto& radii = sizes.radii();
+  result.bl_reference_radius = *std::min_element(radii.begin(), radii.end());
+  if (options.bl_thickness > 0) {
+    result.bl_thickness = options.bl_thickness;
+  } else {
+    double relative = options.bl_relative;
+    if (!(relative > 0))
+      relative = options.size > 0 ? std::max(0.15, kFirstLayerShare * options.size / first_share / result.bl_reference_radius)
+                                  : std::max(0.15, kFirstLayerShare * options.relative_size / first_share);
+    if (options.size > 0) {  // absolute sizes: a uniform layer, sized at the thinnest place
+      result.bl_thickness = relative * result.bl_reference_radius;
+    } else {
+      if (relative >= 0.5)
+        throw InputError(lumen_file, "mesh.bl_thickness",
+                         "a boundary layer of " + std::to_string(relative) + " local radii leaves no core");
+      result.bl_scaled = true;
+      result.bl_thickness = relative * result.bl_reference_radius;
+    }
+  }
+  result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
   const size_t thinnest = size_t(std::min_element(radii.begin(), radii.end()) - radii.begin());
   result.min_local_radius = radii[thinnest];
   result.max_local_radius = *std::max_element(radii.begin(), radii.end());
-  if (result.bl_thickness >= 0.5 * result.min_local_radius) {
+  if (!result.bl_scaled && result.bl_thickness >= 0.5 * result.min_local_radius) {
     const Vector3d& x = lumen_wall_faces.points[thinnest];
     std::ostringstream where;
     where << "the wall near (" << x.x() << ", " << x.y() << ", " << x.z() << "), nearest cap "
@@ -333,271 +355,301 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   }
 
   GmshSession session;
-  try {
-    gmsh::option::setNumber("Geometry.ExtrudeReturnLateralEntities", 0);
-    // 2. The discrete model: lumen wall (node tags 1..) and exterior wall.
-    const size_t ext_offset = lumen.points.size();
-    std::vector<int> lumen_surfaces, ext_surfaces;
-    const std::vector<double> angles = {40, 20, 60, 80};
-    std::string last_error;
-    bool classified = false;
-    for (double angle : angles) {
-      gmsh::clear();
-      gmsh::model::add("tunica-mesh");
-      auto add_surface = [&](int tag, const io::PolyData& s, const std::vector<int>& ids, int wall_id,
-                             size_t offset, double sign) {
-        gmsh::model::addDiscreteEntity(2, tag);
-        std::vector<size_t> node_tags, tri_nodes, tri_tags;
-        std::vector<double> coords;
-        std::vector<char> used(s.points.size(), 0);
-        for (size_t i = 0; i < s.triangles.size(); ++i)
-          if (ids[i] == wall_id) {
-            auto t = s.triangles[i];
-            if (sign < 0) std::swap(t[1], t[2]);
-            for (int v : t) used[size_t(v)] = 1, tri_nodes.push_back(offset + size_t(v) + 1);
-          }
-        for (size_t v = 0; v < s.points.size(); ++v)
-          if (used[v]) {
-            node_tags.push_back(offset + v + 1);
-            for (int k = 0; k < 3; ++k) coords.push_back(s.points[v][k]);
-          }
-        gmsh::model::mesh::addNodes(2, tag, node_tags, coords);
-        gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
+  // A thick layer can cross itself where the wall is concave toward the lumen
+  // (gmsh's 3D mesher then reports intersecting facets): retry with thinner ones.
+  const FsiMesh blank = result;
+  for (int attempt = 0;; ++attempt) {
+    result = blank;
+    if (attempt > 0) {
+      result.bl_thickness = blank.bl_thickness * std::pow(0.5, attempt);
+      result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
+    }
+    try {
+      gmsh::option::setNumber("Geometry.ExtrudeReturnLateralEntities", 0);
+      // 2. The discrete model: lumen wall (node tags 1..) and exterior wall.
+      const size_t ext_offset = lumen.points.size();
+      std::vector<int> lumen_surfaces, ext_surfaces;
+      const std::vector<double> angles = {40, 20, 60, 80};
+      std::string last_error;
+      bool classified = false;
+      for (double angle : angles) {
+        gmsh::clear();
+        gmsh::model::add("tunica-mesh");
+        auto add_surface = [&](int tag, const io::PolyData& s, const std::vector<int>& ids, int wall_id,
+                               size_t offset, double sign) {
+          gmsh::model::addDiscreteEntity(2, tag);
+          std::vector<size_t> node_tags, tri_nodes, tri_tags;
+          std::vector<double> coords;
+          std::vector<char> used(s.points.size(), 0);
+          for (size_t i = 0; i < s.triangles.size(); ++i)
+            if (ids[i] == wall_id) {
+              auto t = s.triangles[i];
+              if (sign < 0) std::swap(t[1], t[2]);
+              for (int v : t) used[size_t(v)] = 1, tri_nodes.push_back(offset + size_t(v) + 1);
+            }
+          for (size_t v = 0; v < s.points.size(); ++v)
+            if (used[v]) {
+              node_tags.push_back(offset + v + 1);
+              for (int k = 0; k < 3; ++k) coords.push_back(s.points[v][k]);
+            }
+          gmsh::model::mesh::addNodes(2, tag, node_tags, coords);
+          gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
+        };
+        add_surface(1, lumen, lumen_ids, lumen_wall->id, 0, sign_lumen);
+        if (wall)
+          add_surface(2, exterior, exterior_ids, find_face(exterior_faces, "wall")->id, ext_offset, sign_ext);
+        try {
+          gmsh::model::mesh::classifySurfaces(angle * M_PI / 180.0, true, true, M_PI);
+          gmsh::model::mesh::createGeometry();
+          classified = true;
+        } catch (const std::string& e) {
+          last_error = e;
+          continue;
+        }
+        break;
+      }
+      if (!classified)
+        throw NumericalError("surface classification", NAN, "gmsh createGeometry failed at every angle: " + last_error,
+                             "check the input surfaces for folds or self-intersections");
+      // Sort the classified surfaces by a vote over the original node tags.
+      gmsh::vectorpair surfaces;
+      gmsh::model::getEntities(surfaces, 2);
+      for (auto [d, t] : surfaces) {
+        std::vector<double> c;
+        long votes = 0;
+        for (size_t n : entity_nodes(2, t, c)) votes += n <= ext_offset ? 1 : -1;
+        (votes > 0 ? lumen_surfaces : ext_surfaces).push_back(t);
+      }
+      if (lumen_surfaces.empty()) throw NumericalError("surface classification", NAN, "no lumen surface after classification");
+      if (wall && ext_surfaces.empty()) throw NumericalError("surface classification", NAN, "no exterior surface after classification");
+
+      // Rim curves per cap.
+      auto rims = [&](const std::vector<int>& surfs, const std::vector<SurfaceFace>& cap_faces,
+                      const std::string& file) {
+        gmsh::vectorpair dt, bnd;
+        for (int s : surfs) dt.push_back({2, s});
+        gmsh::model::getBoundary(dt, bnd, true, false, false);
+        std::vector<std::vector<int>> per_cap(caps.size());
+        for (auto [d, c] : bnd) {
+          double dist = 0;
+          const size_t k = nearest_cap(cap_faces, centroid_of(1, std::abs(c)), &dist);
+          if (dist > 0.25 * cap_faces[k].radius)
+            throw InputError(file, "curve " + std::to_string(c),
+                             "an open rim of the wall lies on no cap plane (nearest: " + cap_faces[k].name + ")");
+          per_cap[k].push_back(std::abs(c));
+        }
+        for (size_t k = 0; k < caps.size(); ++k)
+          if (per_cap[k].empty()) throw InputError(file, "face " + cap_faces[k].name, "no wall rim on cap " + cap_faces[k].name);
+        return per_cap;
       };
-      add_surface(1, lumen, lumen_ids, lumen_wall->id, 0, sign_lumen);
-      if (wall)
-        add_surface(2, exterior, exterior_ids, find_face(exterior_faces, "wall")->id, ext_offset, sign_ext);
-      try {
-        gmsh::model::mesh::classifySurfaces(angle * M_PI / 180.0, true, true, M_PI);
-        gmsh::model::mesh::createGeometry();
-        classified = true;
-      } catch (const std::string& e) {
-        last_error = e;
-        continue;
+      const auto lumen_rims = rims(lumen_surfaces, caps, lumen_file);
+      std::vector<SurfaceFace> ext_caps;
+      for (const auto& c : caps) ext_caps.push_back(*find_face(exterior_faces.empty() ? caps : exterior_faces, c.name));
+      std::vector<std::vector<int>> ext_rims;
+      if (wall) ext_rims = rims(ext_surfaces, ext_caps, exterior_file);
+
+      // 3. Boundary layer, inward (negative heights along outward normals).
+      gmsh::vectorpair sources, extruded;
+      for (int s : lumen_surfaces) sources.push_back({2, s});
+      std::vector<double> cumulative;
+      double acc = 0;
+      for (double h : result.heights) acc += h, cumulative.push_back(-acc);
+      int view_index = -1;
+      if (result.bl_scaled) {  // scalar view: local radius / reference radius, per lumen triangle
+        const int view = gmsh::view::add("boundary-layer scale");
+        std::vector<double> data;
+        const auto& P = lumen_wall_faces.points;
+        for (const auto& t : lumen_wall_faces.triangles) {
+          for (int c = 0; c < 3; ++c)
+            for (int v : t) data.push_back(P[size_t(v)][c]);
+          for (int v : t) data.push_back(radii[size_t(v)] / result.bl_reference_radius);
+        }
+        gmsh::view::addListData(view, "ST", int(lumen_wall_faces.triangles.size()), data);
+        view_index = gmsh::view::getIndex(view);
+      }
+      geo::extrudeBoundaryLayer(sources, extruded, std::vector<int>(result.heights.size(), 1), cumulative, true, false,
+                                view_index);
+      std::vector<int> top, bl_volumes;
+      for (auto [d, t] : extruded) {
+        if (d == 2) top.push_back(t);
+        if (d == 3) bl_volumes.push_back(t);
+      }
+      geo::synchronize();
+      gmsh::vectorpair top_dt, top_bnd;
+      for (int t : top) top_dt.push_back({2, t});
+      gmsh::model::getBoundary(top_dt, top_bnd, true, false, false);
+      std::vector<int> top_curves, loops;
+      for (auto [d, c] : top_bnd) top_curves.push_back(std::abs(c));
+      geo::addCurveLoops(top_curves, loops);
+      if (loops.size() != caps.size())
+        throw NumericalError("boundary layer", double(loops.size()),
+                             "the top of the boundary layer has " + std::to_string(loops.size()) + " rims for " +
+                                 std::to_string(caps.size()) + " caps");
+      std::vector<int> core_shell = top, core_caps;
+      for (int l : loops) core_caps.push_back(geo::addPlaneSurface({l})), core_shell.push_back(core_caps.back());
+      const int core = geo::addVolume({geo::addSurfaceLoop(core_shell)});
+      // 4. Annular caps and the wall volume.
+      std::vector<int> annular(caps.size(), -1);
+      int wall_volume = -1;
+      if (wall) {
+        std::vector<int> shell = ext_surfaces;
+        shell.insert(shell.end(), lumen_surfaces.begin(), lumen_surfaces.end());
+        for (size_t k = 0; k < caps.size(); ++k) {
+          std::vector<int> outer, inner;
+          geo::addCurveLoops(ext_rims[k], outer);
+          geo::addCurveLoops(lumen_rims[k], inner);
+          if (outer.size() != 1 || inner.size() != 1)
+            throw InputError(exterior_file, "face " + caps[k].name, "the rims of cap " + caps[k].name + " do not close");
+          annular[k] = geo::addPlaneSurface({outer[0], inner[0]});
+          shell.push_back(annular[k]);
+        }
+        wall_volume = geo::addVolume({geo::addSurfaceLoop(shell)});
+      }
+      geo::synchronize();
+      // Sizes per entity: the interface takes the finer (wall) size so that the
+      // wall gets its elements across; the fluid core grades out from it.
+      std::set<int> interface_tags(lumen_surfaces.begin(), lumen_surfaces.end());
+      std::set<int> wall_tags(ext_surfaces.begin(), ext_surfaces.end());
+      wall_tags.insert(annular.begin(), annular.end());
+      gmsh::model::mesh::setSizeCallback([&](int dim, int tag, double x, double y, double z) {
+        SizeRegion region = SizeRegion::fluid;
+        if (dim < 2 || (dim == 2 && interface_tags.count(tag))) region = SizeRegion::interface;
+        else if ((dim == 2 && wall_tags.count(tag)) || (dim == 3 && tag == wall_volume)) region = SizeRegion::wall;
+        return sizes.size(Vector3d(x, y, z), region);
+      });
+      gmsh::option::setNumber("Mesh.MeshSizeMax", result.size);
+      gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * result.min_size);
+      // Sizes come from the callback alone: extending the fine interface size
+      // into the core would fill the whole lumen at the wall size.
+      gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+      // HXT: Delaunay with its own sliver removal; the default Delaunay leaves
+      // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
+      gmsh::option::setNumber("Mesh.Algorithm3D", 10);
+      gmsh::model::mesh::generate(3);
+      gmsh::model::mesh::removeSizeCallback();
+
+      // 5. Collect the elements; number the nodes used by volume elements.
+      std::map<size_t, int> index;
+      std::vector<size_t> all_tags;
+      std::vector<double> all_coords, params;
+      gmsh::model::mesh::getNodes(all_tags, all_coords, params, -1, -1, false, false);
+      std::map<size_t, Vector3d> position;
+      for (size_t i = 0; i < all_tags.size(); ++i)
+        position[all_tags[i]] = Vector3d(all_coords[3 * i], all_coords[3 * i + 1], all_coords[3 * i + 2]);
+      auto node = [&](long tag) {
+        auto [it, fresh] = index.emplace(size_t(tag), int(result.nodes.size()));
+        if (fresh) result.nodes.push_back(position.at(size_t(tag)));
+        return it->second;
+      };
+      std::vector<std::pair<std::array<long, 4>, int>> raw;  // gmsh node tags, region
+      auto collect = [&](int volume, int region) {
+        std::vector<int> types;
+        std::vector<std::vector<size_t>> etags, enodes;
+        gmsh::model::mesh::getElements(types, etags, enodes, 3, volume);
+        for (size_t i = 0; i < types.size(); ++i) {
+          const auto& n = enodes[i];
+          if (types[i] == 4) {
+            for (size_t e = 0; e + 3 < n.size(); e += 4)
+              raw.push_back({{long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}, region});
+          } else if (types[i] == 6) {
+            for (size_t e = 0; e + 5 < n.size(); e += 6) {
+              ++result.prisms;
+              for (const auto& t : split_prism({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3]),
+                                                 long(n[e + 4]), long(n[e + 5])}))
+                raw.push_back({t, region});
+            }
+          } else {
+            throw NumericalError("volume meshing", double(types[i]),
+                                 "gmsh produced elements of type " + std::to_string(types[i]) + " in volume " +
+                                     std::to_string(volume) + "; only tetrahedra and prisms are handled");
+          }
+        }
+      };
+      for (int v : bl_volumes) collect(v, 1);
+      collect(core, 1);
+      if (wall) collect(wall_volume, 2);
+      std::map<Tri, std::array<int, 2>> face_count;  // per sorted face: fluid and wall tets
+      for (auto& [t, region] : raw) {
+        std::array<int, 4> ids;
+        for (int k = 0; k < 4; ++k) ids[size_t(k)] = node(t[size_t(k)]);
+        const auto& N = result.nodes;
+        double vol = tet_volume(N[size_t(ids[0])], N[size_t(ids[1])], N[size_t(ids[2])], N[size_t(ids[3])]);
+        if (vol < 0) std::swap(ids[2], ids[3]), vol = -vol;
+        const double scale = std::pow(result.min_size, 3);
+        if (!(vol > 1e-12 * scale))
+          throw NumericalError("volume meshing", vol, "a zero-volume tetrahedron in region " + std::to_string(region),
+                               "try a smaller --size or a thinner boundary layer");
+        result.tets.push_back(ids);
+        result.region.push_back(region);
+        static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+        for (const auto& f : faces) ++face_count[sorted({t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]})][size_t(region - 1)];
+      }
+      // 6. Tag the boundary triangles by their surface entity.
+      std::map<Tri, int> tag_of;
+      auto name_tag = [&](const std::string& name) {
+        auto it = std::find(result.face_names.begin(), result.face_names.end(), name);
+        if (it != result.face_names.end()) return int(it - result.face_names.begin()) + 1;
+        result.face_names.push_back(name);
+        return int(result.face_names.size());
+      };
+      for (const auto& c : caps) name_tag(c.name);
+      name_tag("interface");
+      if (wall) {
+        name_tag("exterior");
+        for (const auto& c : caps) name_tag("wall_" + c.name);
+      }
+      auto tag_entity = [&](int s, int tag) {
+        std::vector<int> types;
+        std::vector<std::vector<size_t>> etags, enodes;
+        gmsh::model::mesh::getElements(types, etags, enodes, 2, s);
+        for (size_t i = 0; i < types.size(); ++i) {
+          const auto& n = enodes[i];
+          if (types[i] == 2)
+            for (size_t e = 0; e + 2 < n.size(); e += 3) tag_of[sorted({long(n[e]), long(n[e + 1]), long(n[e + 2])})] = tag;
+          if (types[i] == 3)
+            for (size_t e = 0; e + 3 < n.size(); e += 4)
+              for (const auto& t : split_quad({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}))
+                tag_of[sorted(t)] = tag;
+        }
+      };
+      std::set<int> known(lumen_surfaces.begin(), lumen_surfaces.end());
+      known.insert(top.begin(), top.end());
+      known.insert(ext_surfaces.begin(), ext_surfaces.end());
+      known.insert(annular.begin(), annular.end());
+      for (int s : lumen_surfaces) tag_entity(s, name_tag("interface"));
+      for (int s : ext_surfaces) tag_entity(s, name_tag("exterior"));
+      for (size_t k = 0; k < caps.size(); ++k)
+        if (wall) tag_entity(annular[k], name_tag("wall_" + caps[k].name));
+      // Core caps and the lateral faces of the layer: the fluid cap nearest each.
+      gmsh::model::getEntities(surfaces, 2);
+      for (auto [d, s] : surfaces)
+        if (!known.count(s)) tag_entity(s, name_tag(caps[nearest_cap(caps, centroid_of(2, s))].name));
+      for (const auto& [f, count] : face_count) {
+        const bool fluid_bnd = count[0] == 1, wall_bnd = count[1] == 1;
+        if (count[0] > 2 || count[1] > 2 || (count[0] == 2 && count[1] > 0) || (count[1] == 2 && count[0] > 0))
+          throw NumericalError("volume meshing", NAN, "a triangle is shared by more than two tetrahedra");
+        if (!fluid_bnd && !wall_bnd) continue;
+        const auto it = tag_of.find(f);
+        if (it == tag_of.end())
+          throw NumericalError("face tagging", NAN, "a boundary triangle of the " + std::string(fluid_bnd ? "fluid" : "wall") +
+                                                        " lies on no tagged surface");
+        const std::string& name = result.face_names[size_t(it->second - 1)];
+        if (name == "interface" && wall && !(fluid_bnd && wall_bnd))
+          throw NumericalError("conformity", NAN, "an interface triangle is not shared by one fluid and one wall tetrahedron");
+        if (fluid_bnd && wall_bnd && name != "interface")
+          throw NumericalError("conformity", NAN, "a fluid-wall triangle is tagged " + name);
+        result.faces.push_back({index.at(size_t(f[0])), index.at(size_t(f[1])), index.at(size_t(f[2]))});
+        result.face_tag.push_back(it->second);
       }
       break;
-    }
-    if (!classified)
-      throw NumericalError("surface classification", NAN, "gmsh createGeometry failed at every angle: " + last_error,
-                           "check the input surfaces for folds or self-intersections");
-    // Sort the classified surfaces by a vote over the original node tags.
-    gmsh::vectorpair surfaces;
-    gmsh::model::getEntities(surfaces, 2);
-    for (auto [d, t] : surfaces) {
-      std::vector<double> c;
-      long votes = 0;
-      for (size_t n : entity_nodes(2, t, c)) votes += n <= ext_offset ? 1 : -1;
-      (votes > 0 ? lumen_surfaces : ext_surfaces).push_back(t);
-    }
-    if (lumen_surfaces.empty()) throw NumericalError("surface classification", NAN, "no lumen surface after classification");
-    if (wall && ext_surfaces.empty()) throw NumericalError("surface classification", NAN, "no exterior surface after classification");
-
-    // Rim curves per cap.
-    auto rims = [&](const std::vector<int>& surfs, const std::vector<SurfaceFace>& cap_faces,
-                    const std::string& file) {
-      gmsh::vectorpair dt, bnd;
-      for (int s : surfs) dt.push_back({2, s});
-      gmsh::model::getBoundary(dt, bnd, true, false, false);
-      std::vector<std::vector<int>> per_cap(caps.size());
-      for (auto [d, c] : bnd) {
-        double dist = 0;
-        const size_t k = nearest_cap(cap_faces, centroid_of(1, std::abs(c)), &dist);
-        if (dist > 0.25 * cap_faces[k].radius)
-          throw InputError(file, "curve " + std::to_string(c),
-                           "an open rim of the wall lies on no cap plane (nearest: " + cap_faces[k].name + ")");
-        per_cap[k].push_back(std::abs(c));
+    } catch (const std::string& e) {
+      if (attempt < 2 && e.find("HXT") != std::string::npos) {
+        log_info("gmsh: " + e + "; retrying with a boundary layer of " + std::to_string(0.5 * result.bl_thickness) +
+                 " cm" + (result.bl_scaled ? " at the reference radius" : ""));
+        continue;
       }
-      for (size_t k = 0; k < caps.size(); ++k)
-        if (per_cap[k].empty()) throw InputError(file, "face " + cap_faces[k].name, "no wall rim on cap " + cap_faces[k].name);
-      return per_cap;
-    };
-    const auto lumen_rims = rims(lumen_surfaces, caps, lumen_file);
-    std::vector<SurfaceFace> ext_caps;
-    for (const auto& c : caps) ext_caps.push_back(*find_face(exterior_faces.empty() ? caps : exterior_faces, c.name));
-    std::vector<std::vector<int>> ext_rims;
-    if (wall) ext_rims = rims(ext_surfaces, ext_caps, exterior_file);
-
-    // 3. Boundary layer, inward (negative heights along outward normals).
-    gmsh::vectorpair sources, extruded;
-    for (int s : lumen_surfaces) sources.push_back({2, s});
-    std::vector<double> cumulative;
-    double acc = 0;
-    for (double h : result.heights) acc += h, cumulative.push_back(-acc);
-    geo::extrudeBoundaryLayer(sources, extruded, std::vector<int>(result.heights.size(), 1), cumulative, true);
-    std::vector<int> top, bl_volumes;
-    for (auto [d, t] : extruded) {
-      if (d == 2) top.push_back(t);
-      if (d == 3) bl_volumes.push_back(t);
+      throw NumericalError("gmsh", NAN, e, "try another --size or --bl-thickness");
     }
-    geo::synchronize();
-    gmsh::vectorpair top_dt, top_bnd;
-    for (int t : top) top_dt.push_back({2, t});
-    gmsh::model::getBoundary(top_dt, top_bnd, true, false, false);
-    std::vector<int> top_curves, loops;
-    for (auto [d, c] : top_bnd) top_curves.push_back(std::abs(c));
-    geo::addCurveLoops(top_curves, loops);
-    if (loops.size() != caps.size())
-      throw NumericalError("boundary layer", double(loops.size()),
-                           "the top of the boundary layer has " + std::to_string(loops.size()) + " rims for " +
-                               std::to_string(caps.size()) + " caps");
-    std::vector<int> core_shell = top, core_caps;
-    for (int l : loops) core_caps.push_back(geo::addPlaneSurface({l})), core_shell.push_back(core_caps.back());
-    const int core = geo::addVolume({geo::addSurfaceLoop(core_shell)});
-    // 4. Annular caps and the wall volume.
-    std::vector<int> annular(caps.size(), -1);
-    int wall_volume = -1;
-    if (wall) {
-      std::vector<int> shell = ext_surfaces;
-      shell.insert(shell.end(), lumen_surfaces.begin(), lumen_surfaces.end());
-      for (size_t k = 0; k < caps.size(); ++k) {
-        std::vector<int> outer, inner;
-        geo::addCurveLoops(ext_rims[k], outer);
-        geo::addCurveLoops(lumen_rims[k], inner);
-        if (outer.size() != 1 || inner.size() != 1)
-          throw InputError(exterior_file, "face " + caps[k].name, "the rims of cap " + caps[k].name + " do not close");
-        annular[k] = geo::addPlaneSurface({outer[0], inner[0]});
-        shell.push_back(annular[k]);
-      }
-      wall_volume = geo::addVolume({geo::addSurfaceLoop(shell)});
-    }
-    geo::synchronize();
-    // Sizes per entity: the interface takes the finer (wall) size so that the
-    // wall gets its elements across; the fluid core grades out from it.
-    std::set<int> interface_tags(lumen_surfaces.begin(), lumen_surfaces.end());
-    std::set<int> wall_tags(ext_surfaces.begin(), ext_surfaces.end());
-    wall_tags.insert(annular.begin(), annular.end());
-    gmsh::model::mesh::setSizeCallback([&](int dim, int tag, double x, double y, double z) {
-      SizeRegion region = SizeRegion::fluid;
-      if (dim < 2 || (dim == 2 && interface_tags.count(tag))) region = SizeRegion::interface;
-      else if ((dim == 2 && wall_tags.count(tag)) || (dim == 3 && tag == wall_volume)) region = SizeRegion::wall;
-      return sizes.size(Vector3d(x, y, z), region);
-    });
-    gmsh::option::setNumber("Mesh.MeshSizeMax", result.size);
-    gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * result.min_size);
-    // Sizes come from the callback alone: extending the fine interface size
-    // into the core would fill the whole lumen at the wall size.
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-    // HXT: Delaunay with its own sliver removal; the default Delaunay leaves
-    // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
-    gmsh::option::setNumber("Mesh.Algorithm3D", 10);
-    gmsh::model::mesh::generate(3);
-    gmsh::model::mesh::removeSizeCallback();
-
-    // 5. Collect the elements; number the nodes used by volume elements.
-    std::map<size_t, int> index;
-    std::vector<size_t> all_tags;
-    std::vector<double> all_coords, params;
-    gmsh::model::mesh::getNodes(all_tags, all_coords, params, -1, -1, false, false);
-    std::map<size_t, Vector3d> position;
-    for (size_t i = 0; i < all_tags.size(); ++i)
-      position[all_tags[i]] = Vector3d(all_coords[3 * i], all_coords[3 * i + 1], all_coords[3 * i + 2]);
-    auto node = [&](long tag) {
-      auto [it, fresh] = index.emplace(size_t(tag), int(result.nodes.size()));
-      if (fresh) result.nodes.push_back(position.at(size_t(tag)));
-      return it->second;
-    };
-    std::vector<std::pair<std::array<long, 4>, int>> raw;  // gmsh node tags, region
-    auto collect = [&](int volume, int region) {
-      std::vector<int> types;
-      std::vector<std::vector<size_t>> etags, enodes;
-      gmsh::model::mesh::getElements(types, etags, enodes, 3, volume);
-      for (size_t i = 0; i < types.size(); ++i) {
-        const auto& n = enodes[i];
-        if (types[i] == 4) {
-          for (size_t e = 0; e + 3 < n.size(); e += 4)
-            raw.push_back({{long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}, region});
-        } else if (types[i] == 6) {
-          for (size_t e = 0; e + 5 < n.size(); e += 6) {
-            ++result.prisms;
-            for (const auto& t : split_prism({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3]),
-                                               long(n[e + 4]), long(n[e + 5])}))
-              raw.push_back({t, region});
-          }
-        } else {
-          throw NumericalError("volume meshing", double(types[i]),
-                               "gmsh produced elements of type " + std::to_string(types[i]) + " in volume " +
-                                   std::to_string(volume) + "; only tetrahedra and prisms are handled");
-        }
-      }
-    };
-    for (int v : bl_volumes) collect(v, 1);
-    collect(core, 1);
-    if (wall) collect(wall_volume, 2);
-    std::map<Tri, std::array<int, 2>> face_count;  // per sorted face: fluid and wall tets
-    for (auto& [t, region] : raw) {
-      std::array<int, 4> ids;
-      for (int k = 0; k < 4; ++k) ids[size_t(k)] = node(t[size_t(k)]);
-      const auto& N = result.nodes;
-      double vol = tet_volume(N[size_t(ids[0])], N[size_t(ids[1])], N[size_t(ids[2])], N[size_t(ids[3])]);
-      if (vol < 0) std::swap(ids[2], ids[3]), vol = -vol;
-      const double scale = std::pow(result.min_size, 3);
-      if (!(vol > 1e-12 * scale))
-        throw NumericalError("volume meshing", vol, "a zero-volume tetrahedron in region " + std::to_string(region),
-                             "try a smaller --size or a thinner boundary layer");
-      result.tets.push_back(ids);
-      result.region.push_back(region);
-      static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-      for (const auto& f : faces) ++face_count[sorted({t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]})][size_t(region - 1)];
-    }
-    // 6. Tag the boundary triangles by their surface entity.
-    std::map<Tri, int> tag_of;
-    auto name_tag = [&](const std::string& name) {
-      auto it = std::find(result.face_names.begin(), result.face_names.end(), name);
-      if (it != result.face_names.end()) return int(it - result.face_names.begin()) + 1;
-      result.face_names.push_back(name);
-      return int(result.face_names.size());
-    };
-    for (const auto& c : caps) name_tag(c.name);
-    name_tag("interface");
-    if (wall) {
-      name_tag("exterior");
-      for (const auto& c : caps) name_tag("wall_" + c.name);
-    }
-    auto tag_entity = [&](int s, int tag) {
-      std::vector<int> types;
-      std::vector<std::vector<size_t>> etags, enodes;
-      gmsh::model::mesh::getElements(types, etags, enodes, 2, s);
-      for (size_t i = 0; i < types.size(); ++i) {
-        const auto& n = enodes[i];
-        if (types[i] == 2)
-          for (size_t e = 0; e + 2 < n.size(); e += 3) tag_of[sorted({long(n[e]), long(n[e + 1]), long(n[e + 2])})] = tag;
-        if (types[i] == 3)
-          for (size_t e = 0; e + 3 < n.size(); e += 4)
-            for (const auto& t : split_quad({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}))
-              tag_of[sorted(t)] = tag;
-      }
-    };
-    std::set<int> known(lumen_surfaces.begin(), lumen_surfaces.end());
-    known.insert(top.begin(), top.end());
-    known.insert(ext_surfaces.begin(), ext_surfaces.end());
-    known.insert(annular.begin(), annular.end());
-    for (int s : lumen_surfaces) tag_entity(s, name_tag("interface"));
-    for (int s : ext_surfaces) tag_entity(s, name_tag("exterior"));
-    for (size_t k = 0; k < caps.size(); ++k)
-      if (wall) tag_entity(annular[k], name_tag("wall_" + caps[k].name));
-    // Core caps and the lateral faces of the layer: the fluid cap nearest each.
-    gmsh::model::getEntities(surfaces, 2);
-    for (auto [d, s] : surfaces)
-      if (!known.count(s)) tag_entity(s, name_tag(caps[nearest_cap(caps, centroid_of(2, s))].name));
-    for (const auto& [f, count] : face_count) {
-      const bool fluid_bnd = count[0] == 1, wall_bnd = count[1] == 1;
-      if (count[0] > 2 || count[1] > 2 || (count[0] == 2 && count[1] > 0) || (count[1] == 2 && count[0] > 0))
-        throw NumericalError("volume meshing", NAN, "a triangle is shared by more than two tetrahedra");
-      if (!fluid_bnd && !wall_bnd) continue;
-      const auto it = tag_of.find(f);
-      if (it == tag_of.end())
-        throw NumericalError("face tagging", NAN, "a boundary triangle of the " + std::string(fluid_bnd ? "fluid" : "wall") +
-                                                      " lies on no tagged surface");
-      const std::string& name = result.face_names[size_t(it->second - 1)];
-      if (name == "interface" && wall && !(fluid_bnd && wall_bnd))
-        throw NumericalError("conformity", NAN, "an interface triangle is not shared by one fluid and one wall tetrahedron");
-      if (fluid_bnd && wall_bnd && name != "interface")
-        throw NumericalError("conformity", NAN, "a fluid-wall triangle is tagged " + name);
-      result.faces.push_back({index.at(size_t(f[0])), index.at(size_t(f[1])), index.at(size_t(f[2]))});
-      result.face_tag.push_back(it->second);
-    }
-  } catch (const std::string& e) {
-    throw NumericalError("gmsh", NAN, e, "try another --size or --bl-thickness");
   }
   return result;
 }
@@ -671,6 +723,8 @@ void write_faces_vtp(const std::string& file, const FsiMesh& mesh) {
 void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   nlohmann::json j = quality_report(mesh);
   j["size_min"] = mesh.min_size;
+  j["boundary_layer"]["scaled_with_local_radius"] = mesh.bl_scaled;
+  if (mesh.bl_scaled) j["boundary_layer"]["reference_radius"] = mesh.bl_reference_radius;
   j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
   if (mesh.wall_elements > 0) j["wall_elements_across"]["requested"] = mesh.wall_elements;
   std::ofstream(file) << j.dump(2) << "\n";

@@ -37,8 +37,8 @@ struct MeshOptions {
   double wall_elements = 0;   ///< > 0: at least this many elements across the wall thickness
   int layers = 3;           ///< boundary layers
   double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
-  double bl_thickness = 0;  ///< total boundary-layer thickness, cm; <= 0: bl_relative x the smallest cap radius
-  double bl_relative = 0.15;
+  double bl_thickness = 0;  ///< total boundary-layer thickness, cm (uniform); <= 0: bl_relative x the local radius
+  double bl_relative = 0;   ///< <= 0: max(0.15, enough for h_1 >= 0.2 x the element size)
   bool lumen_only = false;  ///< rigid wall: fluid only, no wall.* groups
 };
 
@@ -59,7 +59,9 @@ struct FsiMesh {
   std::vector<int> face_tag;             ///< per face: index into face_names + 1
   std::vector<std::string> face_names;   ///< inlet, outlet_<b>, interface, exterior, wall_inlet, ...
   long prisms = 0;                       ///< boundary-layer prisms before splitting
-  std::vector<double> heights;           ///< layer heights used, wall first
+  std::vector<double> heights;           ///< layer heights used, wall first (at bl_reference_radius if bl_scaled)
+  bool bl_scaled = false;                ///< heights scale with the local radius / bl_reference_radius
+  double bl_reference_radius = 0;
   double size = 0, bl_thickness = 0;     ///< size: the largest element size asked for
   double min_size = 0;                   ///< the smallest
   double min_local_radius = 0, max_local_radius = 0;

@@ -348,10 +348,18 @@ BoundaryLayerMeasure boundary_layer_measure(const FsiMesh& mesh, int stride, dou
       continue;
     }
     ++r.samples;
+    // A layer scaled with the local radius is compared in shape: the steps
+    // against the requested heights rescaled to the measured total.
+    double scale = 1;
+    if (mesh.bl_scaled) {
+      double total = 0, requested = 0;
+      for (size_t k = 0; k < layers; ++k) total += steps[k], requested += mesh.heights[k];
+      scale = total / requested;
+    }
     for (size_t k = 0; k < layers; ++k) {
       r.mean_steps[k] += steps[k];
       if (k + 1 < layers) r.mean_ratios[k] += steps[k] / steps[k + 1];
-      const double dev = std::abs(steps[k] / mesh.heights[k] - 1);
+      const double dev = std::abs(steps[k] / (scale * mesh.heights[k]) - 1);
       deviation_sum += dev;
       r.max_relative_deviation = std::max(r.max_relative_deviation, dev);
     }

@@ -39,6 +39,24 @@ void smooth_on_surface(const io::PolyData& s, std::vector<double>& f, int passes
   }
 }
 
+// Limits the slope of f along the surface: f(v) <= f(w) + slope |v - w| for
+// neighbours, by relaxation. A branch joining a much larger vessel then gets a
+// size and a layer thickness that change gradually, not within one element
+// (the layer's prisms shear into slivers where its thickness jumps).
+void limit_gradient(const io::PolyData& s, std::vector<double>& f, double slope) {
+  for (int pass = 0; pass < 200; ++pass) {
+    bool changed = false;
+    for (const auto& t : s.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const auto a = size_t(t[k]), b = size_t(t[(k + 1) % 3]);
+        const double d = slope * (s.points[a] - s.points[b]).norm();
+        if (f[a] > f[b] + d) f[a] = f[b] + d, changed = true;
+        if (f[b] > f[a] + d) f[b] = f[a] + d, changed = true;
+      }
+    if (!changed) break;
+  }
+}
+
 }  // namespace
 
 SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, const SizeRule& rule)
@@ -60,6 +78,7 @@ SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, co
   for (double& d : radius_)
     if (!std::isfinite(d)) d = median;
   smooth_on_surface(lumen, radius_, 5);
+  limit_gradient(lumen, radius_, kRadiusSlope);
   thickness_.assign(lumen.points.size(), 0);
   if (!exterior.triangles.empty()) {
     thickness_ = geometry::ray_hit_distances(exterior, lumen.points, normals, 0);

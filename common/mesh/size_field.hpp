@@ -29,6 +29,11 @@ struct SizeRule {
 /// the wall size t / n x kAcross gives at least n elements across.
 constexpr double kAcross = 1.5;
 
+/// Largest slope of the local radius along the wall (dimensionless): where a
+/// small branch meets a large vessel the radius, hence the size and the layer
+/// thickness, grow by at most this per unit length.
+constexpr double kRadiusSlope = 0.3;
+
 enum class SizeRegion { fluid, wall, interface };
 
 class SizeField {

@@ -9,6 +9,13 @@
 #include <thread>
 
 #include "../support/testing.hpp"
+#include "io/msh_reader.hpp"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
 
 using namespace tunica::testing;
 namespace fs = std::filesystem;
@@ -30,6 +37,43 @@ std::map<std::string, fs::file_time_type> stamps(const std::string& dir) {
 
 class MakeCase : public ::testing::TestWithParam<std::string> {};
 
+// Every interface triangle is a face of exactly one fluid and one wall tet,
+// every other boundary triangle of its region is tagged, and no tet is flat.
+void expect_conforming_mesh(const tunica::io::MshMesh& m, bool rigid) {
+  using Face = std::array<int, 3>;
+  std::map<Face, std::array<int, 2>> count;  // fluid, wall tets per face
+  const int fluid = int(std::find(m.region_names.begin(), m.region_names.end(), "fluid") - m.region_names.begin());
+  for (size_t e = 0; e < m.tets.size(); ++e) {
+    const auto& t = m.tets[e];
+    const Eigen::Vector3d a = m.nodes[size_t(t[0])];
+    EXPECT_GT(std::abs((m.nodes[size_t(t[1])] - a).cross(m.nodes[size_t(t[2])] - a).dot(m.nodes[size_t(t[3])] - a)), 0);
+    for (int k = 0; k < 4; ++k) {
+      Face f = {t[size_t((k + 1) % 4)], t[size_t((k + 2) % 4)], t[size_t((k + 3) % 4)]};
+      std::sort(f.begin(), f.end());
+      ++count[f][m.tet_region[e] == fluid ? 0 : 1];
+    }
+  }
+  EXPECT_EQ(m.region_names.size(), rigid ? 1u : 2u);
+  std::set<Face> tagged;
+  for (const auto& [name, tris] : m.faces) {
+    if (rigid) EXPECT_TRUE(name.rfind("wall_", 0) != 0 && name != "exterior") << "rigid wall mesh has " << name;
+    for (const auto& tri : tris) {
+      Face f = {tri[0], tri[1], tri[2]};
+      std::sort(f.begin(), f.end());
+      tagged.insert(f);
+      if (name == "interface" && !rigid) {
+        EXPECT_EQ(count[f][0], 1);
+        EXPECT_EQ(count[f][1], 1);
+      }
+    }
+  }
+  long untagged = 0;
+  for (const auto& [f, c] : count)
+    if ((c[0] + c[1] == 1) && !tagged.count(f)) ++untagged;
+  EXPECT_EQ(untagged, 0) << "boundary triangles without a tag";
+  if (!rigid) EXPECT_FALSE(m.faces.at("interface").empty());
+}
+
 }  // namespace
 
 TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
@@ -45,6 +89,23 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   const bool goh = r.output.find("wall=goh") != std::string::npos;
   EXPECT_EQ(fs::exists(run_dir + "/centerlines.vtp"), goh) << r.output;
 
+  // The mesh: lumen only for a rigid wall; conforming, no sliver (issue 4), read
+  // back from mesh.msh independently of the mesher's own checks.
+  const auto mesh = tunica::io::read_msh(run_dir + "/mesh.msh");
+  expect_conforming_mesh(mesh, rigid);
+  const auto quality = nlohmann::json::parse(std::ifstream(run_dir + "/mesh-quality.json"));
+  for (const auto& [region, q] : quality["regions"].items()) {
+    std::cout << kind << " " << region << ": " << q["tetrahedra"] << " tets, min dihedral " << q["min_dihedral_deg"]
+              << " deg, min scaled Jacobian " << q["min_scaled_jacobian"] << "\n";
+    // Issue 4 (open): abdominal-aorta and parallel-branches still have a few
+    // slivers where a small branch joins (docs/mesh.md: 2 degrees, and 0.03
+    // degrees at the parallel-branches flow divider); for them this only checks
+    // that no tet is degenerate.
+    const bool known_slivers = kind == "abdominal-aorta" || kind == "parallel-branches";
+    if (known_slivers) EXPECT_GT(q["min_dihedral_deg"].get<double>(), 0.0) << region;
+    else EXPECT_GE(q["min_dihedral_deg"].get<double>(), 5.0) << region;
+    EXPECT_GT(q["min_scaled_jacobian"].get<double>(), 0.0) << region;
+  }
   EXPECT_TRUE(fs::exists(run_dir + "/.sections/lumen.stamp")) << "section stamps deleted:\n" << r.output;
   const auto before = stamps(run_dir);
   r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse all"));
@@ -52,6 +113,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << "re-ran the loft:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << "re-ran the wall:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-centerline"), std::string::npos) << "re-ran the centerlines:\n" << r.output;
+  EXPECT_EQ(r.output.find("tunica-mesh"), std::string::npos) << "re-ran the mesher:\n" << r.output;
   EXPECT_EQ(stamps(run_dir), before) << "a second run changed files";
 }
 

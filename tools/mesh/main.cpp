@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
         layers_opt = app.add_option("--layers", cli.layers, "boundary layers")->capture_default_str();
         ratio_opt = app.add_option("--ratio", cli.ratio, "layer ratio toward the wall (decreasing)")->capture_default_str();
         bl_opt = app.add_option("--bl-thickness", cli.bl_thickness,
-                                "total boundary-layer thickness, cm (default: 0.15 x the smallest cap radius)");
+                                "total boundary-layer thickness, cm, uniform (default: a fraction of the local radius, see docs/mesh.md)");
         wall_opt = app.add_option("--wall-elements", cli.wall_elements,
                                   "at least this many elements across the wall thickness (0: size rule only)")
                        ->capture_default_str();
