@@ -24,6 +24,13 @@ double GOH::add_family(const IsochoricKinematics& k, const Vec3& f, Mat3& S, Mat
   return k1_ / (2.0 * k2_) * std::expm1(k2_ * E * E);  // expm1: exact near E = 0
 }
 
+int GOH::fiber_invariants(const Mat3& C, const FiberPair& fibers, double I[2]) const {
+  const double I1 = C.trace();
+  I[0] = kappa_ * I1 + (1.0 - 3.0 * kappa_) * fibers.a0.dot(C * fibers.a0) - 1.0;
+  I[1] = kappa_ * I1 + (1.0 - 3.0 * kappa_) * fibers.b0.dot(C * fibers.b0) - 1.0;
+  return 2;
+}
+
 double GOH::evaluate(const Mat3& C, const FiberPair* fibers, Mat3& S, Mat9* CC) const {
   if (!fibers) throw std::invalid_argument("GOH::evaluate needs the fibre directions");
   S.setZero();

@@ -26,6 +26,9 @@ class GOH : public IsochoricModel {
   double shear_modulus() const override { return mu_; }
   bool uses_fibers() const override { return true; }
   std::string name() const override { return "goh"; }
+  /// I_f = kappa I1 + (1 - 3 kappa) I4_f - 1 for f = a0, b0 (the paper's
+  /// invariant of Sec. 3.2.2, Fig. 10): returns 2.
+  int fiber_invariants(const Mat3& C, const FiberPair& fibers, double I[2]) const override;
 
   double mu() const { return mu_; }
   double k1() const { return k1_; }

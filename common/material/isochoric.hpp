@@ -28,6 +28,12 @@ class IsochoricModel {
   virtual double shear_modulus() const = 0;
   virtual bool uses_fibers() const { return false; }
   virtual std::string name() const = 0;
+  /// The argument of each fibre family's energy (for output; the paper's
+  /// I = kappa I1 + (1 - 3 kappa) I4 - 1 for GOH): fills I[0..n) and returns
+  /// n, the number of families (0 for models without fibres).
+  virtual int fiber_invariants(const Mat3& C, const FiberPair& fibers, double I[2]) const {
+    return 0;
+  }
 };
 
 /// What every model built on C-tilde = J^-2/3 C needs of C, computed once per

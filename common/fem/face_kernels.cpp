@@ -1,0 +1,50 @@
+#include "fem/face_kernels.hpp"
+
+#include <cmath>
+
+namespace tunica::fem {
+
+namespace {
+// [d]_x, the matrix of w -> d x w.
+Mat3 cross_matrix(const Vec3& d) {
+  Mat3 m;
+  m << 0, -d.z(), d.y(), d.z(), 0, -d.x(), -d.y(), d.x(), 0;
+  return m;
+}
+}  // namespace
+
+void FollowerPressure::evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                                FaceMatrix* K) const {
+  const double P = pressure(s.time);
+  const TriNodes x = s.X + s.u;
+  const Vec3 a = tri_area_normal(x);
+  for (int A = 0; A < 3; ++A) R.segment<3>(4 * A) += P / 3.0 * a;
+  if (!K) return;
+  for (int B = 0; B < 3; ++B) {
+    const Vec3 d = x.col((B + 1) % 3) - x.col((B + 2) % 3);
+    const Mat3 da_dxB = -0.5 * cross_matrix(d);
+    for (int A = 0; A < 3; ++A) K->block<3, 3>(4 * A, 4 * B) += c.delta_u * P / 3.0 * da_dxB;
+  }
+}
+
+void RobinSupport::evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                            FaceMatrix* K) const {
+  const double area = tri_area(s.X);
+  for (int A = 0; A < 3; ++A)
+    for (int B = 0; B < 3; ++B) {
+      const double M = area * (A == B ? 2.0 : 1.0) / 12.0;
+      R.segment<3>(4 * A) += M * (k_ * s.u.col(B) + c_ * s.v.col(B));
+      if (K) K->block<3, 3>(4 * A, 4 * B) += (c.delta_u * k_ + c.delta * c_) * M * Mat3::Identity();
+    }
+}
+
+LoadHistory ramp(double duration, bool cosine) {
+  return [duration, cosine](double t) {
+    if (t >= duration) return 1.0;
+    if (t <= 0) return 0.0;
+    const double s = t / duration;
+    return cosine ? 0.5 * (1.0 - std::cos(M_PI * s)) : s;
+  };
+}
+
+}  // namespace tunica::fem

@@ -1,0 +1,53 @@
+// Boundary-face kernels of the solid (FORMULATION 2.3, the -int w . h term;
+// DESIGN 4 "traction-free (or Robin) exterior wall"). Faces are P1
+// triangles whose node order makes the normal point out of the body.
+// Checked against finite differences in tests/fem/test_solid_kernel.cpp.
+#pragma once
+#include <functional>
+
+#include "fem/element_kernel.hpp"
+
+namespace tunica::fem {
+
+/// A load factor over time, e.g. a ramp; returns the factor at t.
+using LoadHistory = std::function<double(double t)>;
+
+/// Follower pressure P(t) on the current face, h = -P n:
+///   R_A^v += int_{x} N_A P n da = int_X N_A P J F^-T N dA = P a / 3,
+/// a = (x1 - x0) x (x2 - x0)/2 the current area vector (exact on a flat P1
+/// face). The tangent through x = X + u_{n+af}:
+///   da/dx_B = -[d_B]_x / 2,  d_0 = x1 - x2, d_1 = x2 - x0, d_2 = x0 - x1,
+/// times delta_u; it is not symmetric (a follower load).
+class FollowerPressure : public FaceKernel {
+ public:
+  FollowerPressure(double pressure, LoadHistory history)
+      : pressure_(pressure), history_(std::move(history)) {}
+  void evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                FaceMatrix* K) const override;
+  double pressure(double t) const { return pressure_ * history_(t); }
+
+ private:
+  double pressure_;
+  LoadHistory history_;
+};
+
+/// Robin (spring-dashpot) support per unit reference area, h = -(k u + c v):
+///   R_A^v += int_X N_A (k u + c v) dA,
+/// tangent (delta_u k + delta c) M_AB I, M_AB = A0 (1 + d_AB)/12. Models the
+/// tissue around the vessel (stiffness dyn/cm^3, damping dyn s/cm^3).
+class RobinSupport : public FaceKernel {
+ public:
+  RobinSupport(double stiffness, double damping) : k_(stiffness), c_(damping) {}
+  void evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                FaceMatrix* K) const override;
+
+ private:
+  double k_, c_;
+};
+
+/// Cosine or linear ramp from 0 at t = 0 to 1 at t = duration, then 1
+/// (duration 0: a step). The cosine ramp (1 - cos(pi t/T))/2 avoids the
+/// jump in the load rate (paper Sec. 3.2, after Balzani et al.).
+LoadHistory ramp(double duration, bool cosine);
+
+}  // namespace tunica::fem

@@ -1,0 +1,215 @@
+#include "fem/solid_kernel.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "fem/quadrature.hpp"
+
+namespace tunica::fem {
+
+using material::FiberPair;
+using material::Mat9;
+
+namespace {
+
+// What is constant on a P1 element: the deformation and the spatial gradients.
+struct Kinematics {
+  double V0 = 0;     // reference volume
+  double h = 0;      // reference circumdiameter (element length of tau)
+  TetGradients G;    // grad_X N_A
+  Mat3 F, C;
+  double J = 1;
+  TetGradients g;    // grad_x N_A = F^-T grad_X N_A
+  Mat3 grad_v;       // (grad_x v)_ij = dv_i/dx_j
+  double div_v = 0;
+  Vec3 grad_p, grad_pdot;  // grad_x p, grad_x pdot
+};
+
+Kinematics kinematics(const ElementState& s) {
+  Kinematics k;
+  const TetGeometry geo = tet_geometry(s.X);
+  k.V0 = geo.volume;
+  k.h = tet_circumdiameter(s.X);
+  k.G = geo.grad;
+  k.F = Mat3::Identity() + s.u * k.G.transpose();
+  k.C = k.F.transpose() * k.F;
+  k.J = k.F.determinant();
+  k.g = k.F.inverse().transpose() * k.G;
+  k.grad_v = s.v * k.g.transpose();
+  k.div_v = k.grad_v.trace();
+  k.grad_p = k.g * s.p;
+  k.grad_pdot = k.g * s.pdot;
+  return k;
+}
+
+// Element integrals int S and int CC of the isochoric response. F is constant
+// on the element, so only the fibres make the points differ.
+void integrate_isochoric(const material::IsochoricModel& model, const Kinematics& k,
+                         const FiberPair* fibers, Mat3& S_int, Mat9* CC_int) {
+  Mat3 S;
+  Mat9 CC;
+  if (!model.uses_fibers()) {
+    model.evaluate(k.C, nullptr, S, CC_int ? &CC : nullptr);
+    S_int = k.V0 * S;
+    if (CC_int) *CC_int = k.V0 * CC;
+    return;
+  }
+  const TetQuadrature& quad = wall_quadrature();
+  S_int.setZero();
+  if (CC_int) CC_int->setZero();
+  for (int q = 0; q < quad.n_points; ++q) {
+    const double w = 6.0 * k.V0 * quad.weight[size_t(q)];
+    model.evaluate(k.C, &fibers[q], S, CC_int ? &CC : nullptr);
+    S_int += w * S;
+    if (CC_int) *CC_int += w * CC;
+  }
+}
+
+// A_{iJjL} = F_iI CC_IJKL F_jK (row 3i+J, column 3j+L): the material part of
+// the first elasticity tensor (PERIGEE's get_PK_FFStiffness).
+Mat9 push_forward_legs(const Mat3& F, const Mat9& CC) {
+  Mat9 T = Mat9::Zero(), A = Mat9::Zero();
+  for (int i = 0; i < 3; ++i)
+    for (int J = 0; J < 3; ++J)
+      for (int I = 0; I < 3; ++I) T.row(3 * i + J) += F(i, I) * CC.row(3 * I + J);
+  for (int j = 0; j < 3; ++j)
+    for (int L = 0; L < 3; ++L)
+      for (int K = 0; K < 3; ++K) A.col(3 * j + L) += F(j, K) * T.col(3 * K + L);
+  return A;
+}
+
+// The stress terms grad_X N_A . (F S) and their tangent
+//   delta_u [G_A . A_ij . G_B + d_ij G_A . S G_B].
+void add_stress_terms(const Kinematics& k, const Mat3& S_int, const Mat9* CC_int,
+                      const StageCoefficients& c, ElementVector& R, ElementMatrix* K) {
+  const Mat3 P_int = k.F * S_int;  // int of the first Piola-Kirchhoff stress of G_d
+  for (int A = 0; A < 4; ++A) R.segment<3>(4 * A) += P_int * k.G.col(A);
+  if (!K) return;
+  const Mat9 Amat = push_forward_legs(k.F, *CC_int);
+  for (int A = 0; A < 4; ++A)
+    for (int B = 0; B < 4; ++B) {
+      const Vec3 GA = k.G.col(A), GB = k.G.col(B);
+      const double geometric = GA.dot(S_int * GB);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          double material = 0;
+          for (int J = 0; J < 3; ++J)
+            for (int L = 0; L < 3; ++L) material += GA[J] * Amat(3 * i + J, 3 * j + L) * GB[L];
+          (*K)(4 * A + i, 4 * B + j) += c.delta_u * (material + (i == j ? geometric : 0.0));
+        }
+    }
+}
+
+bool finite(const ElementVector& R, const ElementMatrix* K) {
+  return R.allFinite() && (!K || K->allFinite());
+}
+
+}  // namespace
+
+SolidKernel::SolidKernel(const material::MixedSolid& solid, SolidStabilization stabilization)
+    : solid_(solid), stab_(stabilization) {}
+
+bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, ElementVector& R,
+                           ElementMatrix* K) const {
+  R.setZero();
+  if (K) K->setZero();
+  const Kinematics k = kinematics(s);
+  if (!(k.J > 0)) return false;
+
+  Mat3 S_int;
+  Mat9 CC_int;
+  integrate_isochoric(solid_.isochoric(), k, s.fibers, S_int, K ? &CC_int : nullptr);
+  add_stress_terms(k, S_int, &CC_int, c, R, K);
+
+  const double J = k.J;
+  const bool dynamic = c.inertia;
+  // tau of the pressure stabilization (see the header): dynamic tau_M J
+  // (tau_M itself ~ J), or quasi-static tau_u J.
+  const double tau_J = dynamic ? stab_.c_m * k.h / solid_.wave_speed() * J / solid_.rho0() * J
+                               : stab_.c_u * k.h * k.h / solid_.isochoric().shear_modulus() * J;
+  const int J_power = dynamic ? 2 : 1;  // phi ~ J^J_power through tau and R_M
+
+  const TetQuadrature& quad = wall_quadrature();
+  for (int q = 0; q < quad.n_points; ++q) {
+    const TetShape& N = quad.shape[size_t(q)];
+    const double w = 6.0 * k.V0 * quad.weight[size_t(q)];
+    const double p = N.dot(s.p), pdot = N.dot(s.pdot);
+    const material::VolumetricState vol = solid_.volumetric().evaluate(p);
+    const Vec3 a = dynamic ? Vec3(s.vdot * N) : Vec3::Zero();  // vdot at the point
+
+    // Fine-scale flux phi, stab_A = g_A . phi, and its spatial-gradient part psi.
+    const Vec3 psi = tau_J * (dynamic ? k.grad_p : k.grad_pdot);
+    const Vec3 phi = dynamic ? Vec3(tau_J * vol.rho * a + psi) : psi;
+    const double mass_rate = vol.beta * pdot + k.div_v;  // beta pdot + div_x v
+
+    for (int A = 0; A < 4; ++A) {
+      const Vec3 gA = k.g.col(A);
+      R.segment<3>(4 * A) += w * (N[A] * vol.rho * J * a - J * p * gA);
+      R[4 * A + 3] += w * (N[A] * J * mass_rate + gA.dot(phi));
+    }
+    if (!K) continue;
+
+    for (int A = 0; A < 4; ++A)
+      for (int B = 0; B < 4; ++B) {
+        const Vec3 gA = k.g.col(A), gB = k.g.col(B);
+        const double NA = N[A], NB = N[B], gAgB = gA.dot(gB);
+        auto Kvv = K->block<3, 3>(4 * A, 4 * B);
+        auto Kvp = K->block<3, 1>(4 * A, 4 * B + 3);
+        auto Kpv = K->block<1, 3>(4 * A + 3, 4 * B);
+        double& Kpp = (*K)(4 * A + 3, 4 * B + 3);
+
+        // Momentum: -J p g_A and the inertia N_A rho J vdot.
+        Kvv += w * c.delta_u * J * p * (gB * gA.transpose() - gA * gB.transpose());
+        Kvp += w * c.delta * (-J * NB) * gA;
+        if (dynamic) {
+          Kvv += w * c.alpha_m * NA * vol.rho * J * NB * Mat3::Identity();
+          Kvv += w * c.delta_u * NA * vol.rho * J * a * gB.transpose();  // dJ/du
+          Kvp += w * c.delta * NA * vol.drho_dP * J * NB * a;            // drho/dp
+        }
+
+        // Mass: N_A J (beta pdot + div_x v).
+        Kpv += w * c.delta * NA * J * gB.transpose();
+        Kpv += w * c.delta_u * NA * J * (mass_rate * gB.transpose() - gB.transpose() * k.grad_v);
+        Kpp += w * NA * J * NB * (c.alpha_m * vol.beta + c.delta * vol.dbeta_dP * pdot);
+
+        // Stabilization g_A . phi.
+        Kpv += w * c.delta_u *
+               (J_power * gA.dot(phi) * gB.transpose() - gB.dot(phi) * gA.transpose() -
+                gAgB * psi.transpose());
+        if (dynamic) {
+          Kpv += w * c.alpha_m * tau_J * vol.rho * NB * gA.transpose();
+          Kpp += w * c.delta * tau_J * (vol.drho_dP * NB * gA.dot(a) + gAgB);
+        } else {
+          Kpp += w * c.alpha_m * tau_J * gAgB;
+        }
+      }
+  }
+  return finite(R, K);
+}
+
+ElementOutput SolidKernel::output(const ElementState& s) const {
+  const Kinematics k = kinematics(s);
+  ElementOutput out;
+  out.J = k.J;
+  Mat3 S_int;
+  integrate_isochoric(solid_.isochoric(), k, s.fibers, S_int, nullptr);
+  const TetQuadrature& quad = wall_quadrature();
+  double p_int = 0;
+  for (int q = 0; q < quad.n_points; ++q) {
+    const double w = 6.0 * k.V0 * quad.weight[size_t(q)];
+    p_int += w * quad.shape[size_t(q)].dot(s.p);
+    if (s.fibers) {
+      double I[2];
+      const int n = solid_.isochoric().fiber_invariants(k.C, s.fibers[q], I);
+      for (int f = 0; f < n; ++f) out.fiber_invariant[f] += w * I[f] / k.V0;
+    }
+  }
+  out.cauchy_stress = k.F * S_int * k.F.transpose() / (k.J * k.V0) - p_int / k.V0 * Mat3::Identity();
+  const Mat3 dev = out.cauchy_stress - out.cauchy_stress.trace() / 3.0 * Mat3::Identity();
+  out.von_mises = std::sqrt(1.5 * dev.squaredNorm());
+  const Mat3 E = 0.5 * (k.C - Mat3::Identity());
+  out.max_principal_strain = Eigen::SelfAdjointEigenSolver<Mat3>(E, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+  return out;
+}
+
+}  // namespace tunica::fem
