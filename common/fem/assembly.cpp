@@ -1,0 +1,176 @@
+#include "fem/assembly.hpp"
+
+#include "fem/quadrature.hpp"
+
+namespace tunica::fem {
+
+namespace {
+template <int R, int C>
+using RowMajor = Eigen::Matrix<double, R, C, Eigen::RowMajor>;
+}
+
+Assembler::Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel*> kernels,
+                     std::vector<FaceLoad> loads, const NodalConstraints& constraints,
+                     const material::FiberPair* fibers)
+    : mesh_(mesh), kernels_(std::move(kernels)), constraints_(constraints), fibers_(fibers) {
+  for (const FaceLoad& load : loads) loads_.push_back({load.kernel, mesh_.local_faces(load.face)});
+}
+
+PetscVec Assembler::create_vector() const {
+  PetscVec v;
+  const auto& ghosts = mesh_.ghost_solver_ids();
+  TUNICA_PETSC(VecCreateGhostBlock(mesh_.comm(), kDofsPerNode, kDofsPerNode * mesh_.n_owned(), PETSC_DECIDE,
+                                   PetscInt(ghosts.size()), ghosts.data(), v.out()));
+  TUNICA_PETSC(VecZeroEntries(v));
+  return v;
+}
+
+PetscMat Assembler::create_matrix() const {
+  PetscMat K;
+  const PetscInt n = kDofsPerNode * mesh_.n_owned();
+  TUNICA_PETSC(MatCreate(mesh_.comm(), K.out()));
+  TUNICA_PETSC(MatSetSizes(K, n, n, PETSC_DETERMINE, PETSC_DETERMINE));
+  TUNICA_PETSC(MatSetBlockSize(K, kDofsPerNode));
+  TUNICA_PETSC(MatSetType(K, MATAIJ));
+  TUNICA_PETSC(MatXAIJSetPreallocation(K, kDofsPerNode, mesh_.diagonal_counts().data(),
+                                       mesh_.off_diagonal_counts().data(), nullptr, nullptr));
+  TUNICA_PETSC(MatSetOption(K, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  return K;
+}
+
+ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar* y,
+                               const PetscScalar* ydot) const {
+  ElementState s;
+  const auto& t = mesh_.mesh().tets[size_t(tet)];
+  for (int a = 0; a < 4; ++a) {
+    const int node = t[size_t(a)];
+    const int l = kDofsPerNode * mesh_.local_index(node);
+    s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
+    for (int i = 0; i < 3; ++i) {
+      s.u(i, a) = u[l + i];
+      s.v(i, a) = y[l + i];
+      s.vdot(i, a) = ydot[l + i];
+    }
+    s.p[a] = y[l + 3];
+    s.pdot[a] = ydot[l + 3];
+  }
+  s.fibers = fibers_ ? fibers_ + size_t(tet) * kWallQuadraturePoints : nullptr;
+  return s;
+}
+
+// R <- T^T R, K <- T^T K T with T = diag(Q_a, 1), then the constrained
+// components: zero residual, zero rows and columns (the unit diagonal is
+// added once per node by its owner).
+template <int N>
+void Assembler::constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
+                          Eigen::Matrix<double, 4 * N, 4 * N>* K) const {
+  for (int a = 0; a < N; ++a) {
+    const NodeBasis* b = constraints_.basis(nodes[size_t(a)]);
+    if (!b) continue;
+    R.template segment<3>(4 * a) = b->Q.transpose() * R.template segment<3>(4 * a);
+    if (K) {
+      K->template middleRows<3>(4 * a) = b->Q.transpose() * K->template middleRows<3>(4 * a);
+      K->template middleCols<3>(4 * a) = K->template middleCols<3>(4 * a) * b->Q;
+    }
+  }
+  for (int a = 0; a < N; ++a) {
+    const NodeBasis* b = constraints_.basis(nodes[size_t(a)]);
+    if (!b) continue;
+    for (int c = 0; c < b->n_constrained; ++c) {
+      R[4 * a + c] = 0;
+      if (K) K->row(4 * a + c).setZero(), K->col(4 * a + c).setZero();
+    }
+  }
+}
+
+bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, double time, Vec R, Mat K) const {
+  TUNICA_PETSC(VecZeroEntries(R));
+  if (K) TUNICA_PETSC(MatZeroEntries(K));
+  const GhostedRead U(u), Y(y), Ydot(ydot);
+  bool ok = true;
+
+  ElementVector Re;
+  ElementMatrix Ke;
+  RowMajor<16, 16> Kr;
+  for (int tet : mesh_.local_tets()) {
+    const VolumeKernel* kernel = kernels_[size_t(mesh_.mesh().tet_region[size_t(tet)])];
+    if (!kernel) continue;
+    const ElementState s = gather(tet, U.data(), Y.data(), Ydot.data());
+    ok = kernel->evaluate(s, c, Re, K ? &Ke : nullptr) && ok;
+    const auto& nodes = mesh_.mesh().tets[size_t(tet)];
+    constrain<4>(nodes, Re, K ? &Ke : nullptr);
+    PetscInt rows[4];
+    for (int a = 0; a < 4; ++a) rows[a] = mesh_.solver_id(nodes[size_t(a)]);
+    TUNICA_PETSC(VecSetValuesBlocked(R, 4, rows, Re.data(), ADD_VALUES));
+    if (K) {
+      Kr = Ke;
+      TUNICA_PETSC(MatSetValuesBlocked(K, 4, rows, 4, rows, Kr.data(), ADD_VALUES));
+    }
+  }
+
+  FaceVector Rf;
+  FaceMatrix Kf;
+  RowMajor<12, 12> Kfr;
+  for (const auto& [kernel, faces] : loads_)
+    for (const BoundaryFace& f : faces) {
+      FaceState s;
+      s.time = time;
+      for (int a = 0; a < 3; ++a) {
+        const int node = f.nodes[size_t(a)];
+        const int l = kDofsPerNode * mesh_.local_index(node);
+        s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
+        for (int i = 0; i < 3; ++i) s.u(i, a) = U.data()[l + i], s.v(i, a) = Y.data()[l + i];
+      }
+      Rf.setZero();
+      if (K) Kf.setZero();
+      kernel->evaluate(s, c, Rf, K ? &Kf : nullptr);
+      constrain<3>(f.nodes, Rf, K ? &Kf : nullptr);
+      PetscInt rows[3];
+      for (int a = 0; a < 3; ++a) rows[a] = mesh_.solver_id(f.nodes[size_t(a)]);
+      TUNICA_PETSC(VecSetValuesBlocked(R, 3, rows, Rf.data(), ADD_VALUES));
+      if (K) {
+        Kfr = Kf;
+        TUNICA_PETSC(MatSetValuesBlocked(K, 3, rows, 3, rows, Kfr.data(), ADD_VALUES));
+      }
+    }
+
+  if (K)
+    for (int node : mesh_.owned_nodes())
+      if (const NodeBasis* b = constraints_.basis(node))
+        for (int comp = 0; comp < b->n_constrained; ++comp) {
+          const PetscInt row = kDofsPerNode * mesh_.solver_id(node) + comp;
+          TUNICA_PETSC(MatSetValue(K, row, row, 1.0, ADD_VALUES));
+        }
+
+  TUNICA_PETSC(VecAssemblyBegin(R));
+  TUNICA_PETSC(VecAssemblyEnd(R));
+  if (K) {
+    TUNICA_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
+    TUNICA_PETSC(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+  }
+  int local_ok = ok ? 1 : 0, all_ok = 0;
+  MPI_Allreduce(&local_ok, &all_ok, 1, MPI_INT, MPI_MIN, mesh_.comm());
+  return all_ok == 1;
+}
+
+void Assembler::to_cartesian(Vec x) const {
+  PetscScalar* data;
+  TUNICA_PETSC(VecGetArray(x, &data));
+  for (size_t i = 0; i < mesh_.owned_nodes().size(); ++i)
+    if (const NodeBasis* b = constraints_.basis(mesh_.owned_nodes()[i])) {
+      Eigen::Map<Eigen::Vector3d> v(data + kDofsPerNode * i);
+      v = b->Q * Eigen::Vector3d(v);
+    }
+  TUNICA_PETSC(VecRestoreArray(x, &data));
+}
+
+void Assembler::visit_elements(
+    Vec u, Vec y, Vec ydot,
+    const std::function<void(int tet, const ElementState&, const VolumeKernel&)>& visit) const {
+  const GhostedRead U(u), Y(y), Ydot(ydot);
+  for (int tet : mesh_.local_tets())
+    if (const VolumeKernel* kernel = kernels_[size_t(mesh_.mesh().tet_region[size_t(tet)])])
+      visit(tet, gather(tet, U.data(), Y.data(), Ydot.data()), *kernel);
+}
+
+}  // namespace tunica::fem

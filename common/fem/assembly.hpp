@@ -1,0 +1,69 @@
+// The one assembly loop of the unified continuum (FORMULATION 3.4): every
+// element of this rank with the kernel of its region, every loaded face with
+// its face kernel, into a PETSc MPI matrix and vector of block size 4
+// (v_x, v_y, v_z, p per node, solver numbering of PartitionedMesh). Nodal
+// constraints are applied in each constrained node's basis (nodal_constraints.hpp).
+//
+// Inputs are the stage fields as ghosted vectors (ghosts up to date):
+// u = u_{n+af} in slots 0-2 of each block, y = (v, p)_{n+af},
+// ydot = (vdot, pdot)_{n+am}. Collective over the mesh's communicator.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fem/element_kernel.hpp"
+#include "fem/nodal_constraints.hpp"
+#include "fem/partitioned_mesh.hpp"
+#include "fem/petsc.hpp"
+
+namespace tunica::fem {
+
+struct FaceLoad {
+  std::string face;          ///< physical surface of the mesh
+  const FaceKernel* kernel;  ///< lent
+};
+
+class Assembler {
+ public:
+  /// All arguments are lent and must outlive the assembler. `kernels` has one
+  /// entry per mesh region (MshMesh::region_names); `fibers`, if not null,
+  /// holds kWallQuadraturePoints pairs per tetrahedron (mesh order).
+  Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel*> kernels,
+            std::vector<FaceLoad> loads, const NodalConstraints& constraints,
+            const material::FiberPair* fibers);
+
+  /// A ghosted vector of block size 4 over the solver numbering.
+  PetscVec create_vector() const;
+  /// A matrix preallocated from the mesh graph.
+  PetscMat create_matrix() const;
+
+  /// R (and K unless null) at the stage; `time` = t_{n+af} for the loads.
+  /// Returns false on every rank if an element failed on any (J <= 0 or a
+  /// non-finite value): the iterate is to be rejected.
+  bool assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, double time, Vec R, Mat K) const;
+
+  /// x <- Q x~ at the constrained nodes this rank owns (the increment back
+  /// in Cartesian components).
+  void to_cartesian(Vec x) const;
+
+  /// Calls `visit` for each element of this rank with its stage state.
+  void visit_elements(Vec u, Vec y, Vec ydot,
+                      const std::function<void(int tet, const ElementState&, const VolumeKernel&)>& visit) const;
+
+  const PartitionedMesh& mesh() const { return mesh_; }
+
+ private:
+  ElementState gather(int tet, const PetscScalar* u, const PetscScalar* y, const PetscScalar* ydot) const;
+  template <int N>
+  void constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
+                 Eigen::Matrix<double, 4 * N, 4 * N>* K) const;
+
+  const PartitionedMesh& mesh_;
+  std::vector<const VolumeKernel*> kernels_;
+  std::vector<std::pair<const FaceKernel*, std::vector<BoundaryFace>>> loads_;  // this rank's faces
+  const NodalConstraints& constraints_;
+  const material::FiberPair* fibers_;
+};
+
+}  // namespace tunica::fem

@@ -1,0 +1,71 @@
+// Newton's method with a backtracking line search for one time step of the
+// unified continuum (FORMULATION 3.3, with the full tangent renewed every
+// iteration), over PETSc's KSP for the linear solves.
+//
+// Convergence is judged per block (momentum rows v, mass rows p: they carry
+// different units): each block's 2-norm must fall below rtol times the
+// largest it had in this step, or the whole residual below atol. The line
+// search halves the step while the scaled residual
+//   m = sqrt((|R_v|/s_v)^2 + (|R_p|/s_p)^2),  s_b = that largest norm,
+// does not decrease by the Armijo fraction 1e-4 alpha, or the iterate is
+// invalid (an inverted element).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "fem/petsc.hpp"
+
+namespace tunica::solver {
+
+struct NewtonSettings {
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  int max_iterations = 20;
+  bool line_search = true;
+  int max_halvings = 6;
+};
+
+/// One Newton iteration's residual (before its correction) and linear solve.
+struct NewtonIteration {
+  double residual = 0, residual_v = 0, residual_p = 0;
+  int linear_iterations = 0;
+  double step_length = 1;  ///< accepted line-search step alpha
+};
+
+struct NewtonReport {
+  bool converged = false;
+  std::vector<NewtonIteration> history;  ///< last entry: the final residual
+  std::string failure;                   ///< why not converged
+  int iterations() const { return history.empty() ? 0 : int(history.size()) - 1; }
+  int linear_iterations() const;
+  double final_residual() const { return history.empty() ? 0 : history.back().residual; }
+};
+
+/// What Newton needs of the problem at one step.
+class NonlinearSystem {
+ public:
+  virtual ~NonlinearSystem() = default;
+  /// R (and K unless null) at the current iterate; false if the iterate is invalid.
+  virtual bool assemble(Vec R, Mat K) = 0;
+  /// Turns a solution of K x = -R into the increment update() expects.
+  virtual void prepare_increment(Vec x) {}
+  /// iterate += scale x.
+  virtual void update(Vec x, double scale) = 0;
+};
+
+class NewtonSolver {
+ public:
+  /// `ksp`, `R`, `K`, `x` are lent work objects of the problem's layout.
+  NewtonSolver(NewtonSettings settings, KSP ksp, Vec R, Mat K, Vec x);
+  NewtonReport solve(NonlinearSystem& system);
+
+ private:
+  NewtonIteration norms(double linear_its, double step) const;
+
+  NewtonSettings s_;
+  KSP ksp_;
+  Vec R_, x_;
+  Mat K_;
+};
+
+}  // namespace tunica::solver

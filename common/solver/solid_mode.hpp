@@ -1,0 +1,37 @@
+// The `solid` scene of tunica-solve (DESIGN 3 "solid only (inflation tests)"):
+// the wall region of mesh.msh alone, with the case's material, boundary
+// conditions, time stepping and solver settings. Reads and checks every
+// input before writing anything (bad input: InputError, exit 1, no output);
+// then writes <out>/results.xdmf + results.h5 step by step (the last
+// complete step stays readable if the run stops) and <out>/solver-log.json
+// (also after a numerical failure, which is then rethrown: exit 2).
+#pragma once
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "solver/time_stepper.hpp"
+
+namespace tunica::solver {
+
+struct SolidRunInputs {
+  std::string case_file, level = "coarse";
+  std::string mesh_file, fibers_file, out_dir;
+};
+
+struct SolidRunSummary {
+  long n_nodes = 0, n_tets = 0;
+  int n_ranks = 1;
+  std::vector<StepRecord> steps;
+  std::string results_file, log_file;
+};
+
+/// PETSc must be initialized. Collective over `comm`.
+SolidRunSummary run_solid(const SolidRunInputs& inputs, MPI_Comm comm);
+
+/// Adds the `-name value` pairs of `options` to PETSc's options database,
+/// except those already set (the command line and -options_file win).
+void add_default_petsc_options(const std::string& options, const std::string& file, const std::string& key);
+
+}  // namespace tunica::solver

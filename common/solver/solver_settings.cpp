@@ -1,0 +1,77 @@
+#include "solver/solver_settings.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace tunica::solver {
+
+namespace {
+
+double positive(const ConfigNode& n, const std::string& key, double v) {
+  if (!(v > 0) || !std::isfinite(v)) throw InputError(n.file(), "key " + n.key_path(key), "must be > 0");
+  return v;
+}
+
+long at_least(const ConfigNode& n, const std::string& key, long v, long lo) {
+  if (v < lo) throw InputError(n.file(), "key " + n.key_path(key), "must be >= " + std::to_string(lo));
+  return v;
+}
+
+}  // namespace
+
+TimeSettings read_time_settings(const ConfigNode& time) {
+  if (!time.defined()) throw InputError(time.file(), "key time", "missing (time: {dt: ..., steps: ...})");
+  time.allow_only({"dt", "steps", "end_time", "quasi_static", "scheme", "rho_inf", "output_every"});
+  TimeSettings t;
+  if (!time.has("dt")) throw InputError(time.file(), "key " + time.key_path("dt"), "missing (the time step)");
+  t.dt = positive(time, "dt", time.quantity("dt", Dimension::kTime));
+  if (time.has("steps") == time.has("end_time"))
+    throw InputError(time.file(), "key " + time.path(), "give either steps or end_time");
+  if (time.has("steps")) {
+    t.steps = int(at_least(time, "steps", time.integer("steps", 0), 1));
+  } else {
+    const double end = positive(time, "end_time", time.quantity("end_time", Dimension::kTime));
+    const double n = end / t.dt;
+    if (std::abs(n - std::round(n)) > 1e-9 * n || std::round(n) < 1)
+      throw InputError(time.file(), "key " + time.key_path("end_time"),
+                       "end_time must be a whole number of steps dt (got " + std::to_string(n) + ")");
+    t.steps = int(std::round(n));
+  }
+  t.quasi_static = time.flag("quasi_static", false);
+  const std::string scheme = time.choice("scheme", {"generalized-alpha", "backward-euler"}, "generalized-alpha");
+  if (scheme == "backward-euler") {
+    if (time.has("rho_inf"))
+      throw InputError(time.file(), "key " + time.key_path("rho_inf"), "rho_inf is unused with backward-euler");
+    t.scheme = backward_euler();
+  } else {
+    t.scheme = gen_alpha(time.number("rho_inf", 0.0), time.file(), "key " + time.key_path("rho_inf"));
+  }
+  t.output_every = int(at_least(time, "output_every", time.integer("output_every", 1), 1));
+  return t;
+}
+
+SolverSettings read_solver_settings(const ConfigNode& solver) {
+  SolverSettings s;
+  if (!solver.defined()) return s;
+  solver.allow_only({"newton", "max_cutbacks", "petsc_options", "stabilization"});
+  const ConfigNode newton = solver.child("newton");
+  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings"});
+  NewtonSettings& n = s.newton;
+  n.rtol = positive(newton, "rtol", newton.number("rtol", n.rtol));
+  n.atol = positive(newton, "atol", newton.number("atol", n.atol));
+  n.max_iterations = int(at_least(newton, "max_iterations", newton.integer("max_iterations", n.max_iterations), 1));
+  n.line_search = newton.flag("line_search", n.line_search);
+  n.max_halvings = int(at_least(newton, "max_halvings", newton.integer("max_halvings", n.max_halvings), 0));
+  s.max_cutbacks = int(at_least(solver, "max_cutbacks", solver.integer("max_cutbacks", s.max_cutbacks), 0));
+  s.petsc_options = solver.text("petsc_options", "");
+  const ConfigNode stab = solver.child("stabilization");
+  stab.allow_only({"c_m", "c_u"});
+  s.stabilization.c_m = stab.number("c_m", s.stabilization.c_m);
+  s.stabilization.c_u = stab.number("c_u", s.stabilization.c_u);
+  for (const char* key : {"c_m", "c_u"})
+    if (!(stab.number(key, 1.0) >= 0)) throw InputError(stab.file(), "key " + stab.key_path(key), "must be >= 0");
+  return s;
+}
+
+}  // namespace tunica::solver

@@ -1,0 +1,37 @@
+// The `time` and `solver` sections of case.yaml (docs/solver.md):
+//
+//   time:
+//     dt: 0.1 s              # nominal step (required)
+//     steps: 10              # or end_time: 1 s (one of the two)
+//     quasi_static: true     # inertia off, time = load parameter (default false)
+//     scheme: generalized-alpha   # or backward-euler
+//     rho_inf: 0             # generalized-alpha spectral radius, [0, 1] (default 0, the paper's)
+//     output_every: 1
+//   solver:
+//     newton: {rtol: 1e-8, atol: 1e-10, max_iterations: 20, line_search: true, max_halvings: 6}
+//     max_cutbacks: 5        # halvings of a step that does not converge
+//     petsc_options: "-ksp_type gmres -pc_type asm"   # defaults: MUMPS LU
+//     stabilization: {c_m: 0.01, c_u: 0.01}           # solid tau (fem/solid_kernel.hpp)
+//
+// Every key is checked; InputError naming the file and key (exit 1).
+#pragma once
+#include <string>
+
+#include "core/config.hpp"
+#include "fem/solid_kernel.hpp"
+#include "solver/newton.hpp"
+#include "solver/time_stepper.hpp"
+
+namespace tunica::solver {
+
+TimeSettings read_time_settings(const ConfigNode& time);
+
+struct SolverSettings {
+  NewtonSettings newton;
+  int max_cutbacks = 5;
+  std::string petsc_options;
+  fem::SolidStabilization stabilization;
+};
+SolverSettings read_solver_settings(const ConfigNode& solver);
+
+}  // namespace tunica::solver

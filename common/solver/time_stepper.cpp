@@ -1,0 +1,100 @@
+#include "solver/time_stepper.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+
+namespace tunica::solver {
+
+void UnifiedProblem::begin_step(const GenAlpha& g, double t, double dt) {
+  c_ = {g.alpha_m, g.delta(dt), g.delta_u(dt), inertia_};
+  stage_time_ = t + g.alpha_f * dt;  // t_{n+af}
+  state_.predict(g, dt);
+}
+
+bool UnifiedProblem::assemble(Vec R, Mat K) {
+  return assembler_.assemble(state_.u_stage(), state_.y_stage(), state_.ydot_stage(), c_, stage_time_, R, K);
+}
+
+std::string describe(const NewtonReport& r) {
+  std::ostringstream s;
+  s << r.iterations() << " Newton iterations, residual";
+  char buf[64];
+  for (const auto& h : r.history) {
+    std::snprintf(buf, sizeof buf, " %.3e", h.residual);
+    s << buf;
+  }
+  s << "; linear iterations";
+  for (size_t k = 0; k + 1 < r.history.size(); ++k) s << ' ' << r.history[k].linear_iterations;
+  if (!r.converged) s << " (" << r.failure << ")";
+  return s.str();
+}
+
+TimeStepper::TimeStepper(const fem::Assembler& assembler, UnifiedState& state, TimeSettings time,
+                         NewtonSettings newton, int max_cutbacks, KSP ksp)
+    : assembler_(assembler), state_(state), time_(time), newton_(newton), max_cutbacks_(max_cutbacks), ksp_(ksp) {
+  R_ = assembler.create_vector();
+  x_ = assembler.create_vector();
+  K_ = assembler.create_matrix();
+}
+
+void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step) {
+  UnifiedProblem problem(assembler_, state_, !time_.quasi_static);
+  NewtonSolver newton(newton_, ksp_, R_, K_, x_);
+  const bool root = assembler_.mesh().rank() == 0;  // logs once, not per rank
+  auto log = [root](const std::string& m) {
+    if (root) log_info(m);
+  };
+  std::optional<Progress> progress;
+  if (root) progress.emplace(time_.quasi_static ? "load steps" : "time steps", time_.steps);
+  double t = 0;
+  int level = 0;  // current sub-step = dt / 2^level
+  for (int n = 0; n < time_.steps; ++n) {
+    StepRecord record;
+    record.step = n + 1;
+    const double t_end = (n + 1) * time_.dt;
+    std::vector<NewtonReport> failures;
+    while (t_end - t > 1e-12 * time_.dt) {
+      const double dt = std::min(std::ldexp(time_.dt, -level), t_end - t);
+      problem.begin_step(time_.scheme, t, dt);
+      NewtonReport report = newton.solve(problem);
+      if (report.converged) {
+        state_.accept();
+        t += dt;
+        record.newton.push_back(report);
+        ++record.substeps;
+        if (level > 0 && report.iterations() <= newton_.max_iterations / 2) --level;  // grow back
+        continue;
+      }
+      failures.push_back(report);
+      if (level == max_cutbacks_) {
+        std::ostringstream what, history;
+        what << "Newton did not converge with the step cut " << level << " times to dt = " << dt;
+        for (const auto& f : failures) history << "\n  " << describe(f);
+        char step[96];
+        std::snprintf(step, sizeof step, "step %d (t = %g to %g)", n + 1, t, t + dt);
+        throw NumericalError(step, report.final_residual(), what.str() + ":" + history.str() + "\n",
+                             time_.quasi_static
+                                 ? "smaller load steps (time.steps), a slower ramp, or check the constraints "
+                                   "(a free rigid-body motion makes the tangent singular)"
+                                 : "a smaller time step (time.dt), a slower load ramp, or check the constraints");
+      }
+      ++level;
+      ++record.cutbacks;
+      log("step " + std::to_string(n + 1) + ": " + describe(report) + "; cutting the step to dt = " +
+               std::to_string(std::ldexp(time_.dt, -level)));
+    }
+    record.time = t;
+    for (const auto& r : record.newton)
+      log("step " + std::to_string(n + 1) + " t = " + std::to_string(t) + ": " + describe(r));
+    on_step(record);
+    if (progress) progress->step();
+  }
+  if (progress) progress->done();
+}
+
+}  // namespace tunica::solver

@@ -1,0 +1,78 @@
+// Time stepping of the unified continuum: generalized-alpha (or backward
+// Euler) steps, each solved by Newton (newton.hpp); quasi-static load
+// stepping is the same with inertia off, time being the load parameter.
+// A step that does not converge is retried with half the step (sub-steps
+// of the nominal step) up to max_cutbacks halvings, then a NumericalError
+// (exit 2) names the step, the residual history and a hint.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fem/assembly.hpp"
+#include "solver/newton.hpp"
+#include "solver/time_integration.hpp"
+#include "solver/unified_state.hpp"
+
+namespace tunica::solver {
+
+struct TimeSettings {
+  double dt = 0;          ///< nominal step
+  int steps = 0;          ///< number of nominal steps
+  bool quasi_static = false;
+  GenAlpha scheme;        ///< default rho_inf = 0 (the paper's)
+  int output_every = 1;   ///< write every n-th step (and always the last)
+};
+
+/// What happened in one nominal step.
+struct StepRecord {
+  int step = 0;           ///< 1-based
+  double time = 0;        ///< t_{n+1}
+  int substeps = 0;       ///< accepted sub-steps (1 without cut-back)
+  int cutbacks = 0;       ///< halvings of the step in this nominal step
+  std::vector<NewtonReport> newton;  ///< per accepted sub-step
+};
+
+/// The unified continuum at one step as Newton sees it.
+class UnifiedProblem : public NonlinearSystem {
+ public:
+  UnifiedProblem(const fem::Assembler& assembler, UnifiedState& state, bool inertia)
+      : assembler_(assembler), state_(state), inertia_(inertia) {}
+  /// Predictor of the step from t to t + dt.
+  void begin_step(const GenAlpha& g, double t, double dt);
+  bool assemble(Vec R, Mat K) override;
+  void prepare_increment(Vec x) override { assembler_.to_cartesian(x); }
+  void update(Vec x, double scale) override { state_.correct(x, scale); }
+
+ private:
+  const fem::Assembler& assembler_;
+  UnifiedState& state_;
+  bool inertia_;
+  fem::StageCoefficients c_;
+  double stage_time_ = 0;
+};
+
+class TimeStepper {
+ public:
+  /// `ksp` is configured by the caller (PETSc options); the other objects lent.
+  TimeStepper(const fem::Assembler& assembler, UnifiedState& state, TimeSettings time,
+              NewtonSettings newton, int max_cutbacks, KSP ksp);
+  /// Runs every step; `on_step` is called after each nominal step with the
+  /// state at its end (accepted). Throws NumericalError past the cut-back limit.
+  void run(const std::function<void(const StepRecord&)>& on_step);
+
+ private:
+  const fem::Assembler& assembler_;
+  UnifiedState& state_;
+  TimeSettings time_;
+  NewtonSettings newton_;
+  int max_cutbacks_;
+  KSP ksp_;
+  fem::PetscVec R_, x_;
+  fem::PetscMat K_;
+};
+
+/// One line per Newton report: iterations, residuals and linear iterations.
+std::string describe(const NewtonReport& r);
+
+}  // namespace tunica::solver

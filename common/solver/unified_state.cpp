@@ -1,0 +1,72 @@
+#include "solver/unified_state.hpp"
+
+namespace tunica::solver {
+
+using fem::update_ghosts;
+
+UnifiedState::UnifiedState(const fem::Assembler& assembler) {
+  for (int l = 0; l < 2; ++l) {
+    u_[l] = assembler.create_vector();
+    udot_[l] = assembler.create_vector();
+    y_[l] = assembler.create_vector();
+    ydot_[l] = assembler.create_vector();
+  }
+  u_af_ = assembler.create_vector();
+  y_af_ = assembler.create_vector();
+  ydot_am_ = assembler.create_vector();
+}
+
+void UnifiedState::predict(const GenAlpha& g, double dt) {
+  g_ = g;
+  dt_ = dt;
+  const double r = g.predictor_rate();  // ydot_{n+1} = (gamma - 1)/gamma ydot_n
+  TUNICA_PETSC(VecCopy(y_[0], y_[1]));
+  TUNICA_PETSC(VecCopy(u_[0], u_[1]));
+  TUNICA_PETSC(VecCopy(ydot_[0], ydot_[1]));
+  TUNICA_PETSC(VecScale(ydot_[1], r));
+  TUNICA_PETSC(VecCopy(udot_[0], udot_[1]));
+  TUNICA_PETSC(VecScale(udot_[1], r));
+  // Kinematics: Delta udot = (v_{n+af} - udot_{n+am})/alpha_m, here v_{n+af} = v_n.
+  fem::PetscVec d;
+  TUNICA_PETSC(VecDuplicate(udot_[0], d.out()));
+  TUNICA_PETSC(VecAXPBYPCZ(d, 1.0 - g.alpha_m, g.alpha_m, 0.0, udot_[0], udot_[1]));  // udot_{n+am}
+  TUNICA_PETSC(VecAYPX(d, -1.0, y_[0]));                                              // v_n - udot_{n+am}
+  TUNICA_PETSC(VecStrideSet(d, 3, 0.0));                                              // not a displacement
+  TUNICA_PETSC(VecAXPY(udot_[1], 1.0 / g.alpha_m, d));
+  TUNICA_PETSC(VecAXPY(u_[1], g.gamma * dt / g.alpha_m, d));
+  update_stage();
+}
+
+void UnifiedState::correct(Vec x, double scale) {
+  const double gdt = g_.gamma * dt_;
+  const double kin = g_.alpha_f * gdt / g_.alpha_m;  // d(udot_{n+1})/d(vdot_{n+1})
+  TUNICA_PETSC(VecAXPY(ydot_[1], scale, x));
+  TUNICA_PETSC(VecAXPY(y_[1], scale * gdt, x));
+  TUNICA_PETSC(VecAXPY(udot_[1], scale * kin, x));
+  TUNICA_PETSC(VecAXPY(u_[1], scale * gdt * kin, x));
+  TUNICA_PETSC(VecStrideSet(udot_[1], 3, 0.0));
+  TUNICA_PETSC(VecStrideSet(u_[1], 3, 0.0));
+  update_stage();
+}
+
+void UnifiedState::update_stage() {
+  const double af = g_.alpha_f, am = g_.alpha_m;
+  TUNICA_PETSC(VecAXPBYPCZ(u_af_, 1.0 - af, af, 0.0, u_[0], u_[1]));
+  TUNICA_PETSC(VecAXPBYPCZ(y_af_, 1.0 - af, af, 0.0, y_[0], y_[1]));
+  TUNICA_PETSC(VecAXPBYPCZ(ydot_am_, 1.0 - am, am, 0.0, ydot_[0], ydot_[1]));
+  update_ghosts(u_af_);
+  update_ghosts(y_af_);
+  update_ghosts(ydot_am_);
+}
+
+void UnifiedState::accept() {
+  TUNICA_PETSC(VecCopy(u_[1], u_[0]));
+  TUNICA_PETSC(VecCopy(udot_[1], udot_[0]));
+  TUNICA_PETSC(VecCopy(y_[1], y_[0]));
+  TUNICA_PETSC(VecCopy(ydot_[1], ydot_[0]));
+  update_ghosts(u_[0]);
+  update_ghosts(y_[0]);
+  update_ghosts(ydot_[0]);
+}
+
+}  // namespace tunica::solver

@@ -1,0 +1,51 @@
+// The generalized-alpha state of the unified continuum (FORMULATION 3.1-3.3):
+// displacement u, velocity v and pressure p at every node with their rates,
+// at t_n and t_{n+1}, and the stage values the residual is evaluated at.
+// Vectors are the assembler's ghosted block-4 vectors: y = (v, p) per node,
+// u in slots 0-2 (slot 3 unused, kept zero).
+//
+// The displacement is not a Newton unknown: the kinematic relation
+// udot_{n+am} = v_{n+af} is enforced in the predictor and kept by every
+// correction (Delta u_{n+1} = gamma dt (alpha_f gamma dt/alpha_m) Delta vdot_{n+1}),
+// so that d(u_{n+af})/d(vdot_{n+1}) = delta_u. All nodes here belong to the
+// Lagrangian solid; the fluid mode (ALE mesh motion) will restrict this to
+// the solid's nodes.
+#pragma once
+#include "fem/assembly.hpp"
+#include "solver/time_integration.hpp"
+
+namespace tunica::solver {
+
+class UnifiedState {
+ public:
+  explicit UnifiedState(const fem::Assembler& assembler);
+
+  /// Same-y predictor for the step t_n -> t_n + dt (FORMULATION 3.2), then
+  /// the kinematic correction of u, then the stage values.
+  void predict(const GenAlpha& g, double dt);
+  /// The Newton correction ydot_{n+1} += scale x (x: Cartesian increment of
+  /// (vdot, pdot)_{n+1}) and what follows from it (FORMULATION 3.3), then
+  /// the stage values.
+  void correct(Vec x, double scale);
+  /// t_{n+1} becomes t_n.
+  void accept();
+
+  /// Stage values (ghosts up to date): u_{n+af}, y_{n+af}, ydot_{n+am}.
+  Vec u_stage() const { return u_af_; }
+  Vec y_stage() const { return y_af_; }
+  Vec ydot_stage() const { return ydot_am_; }
+  /// Values at t_n (after accept(): the last accepted step), ghosts up to date.
+  Vec u() const { return u_[0]; }
+  Vec y() const { return y_[0]; }
+  Vec ydot() const { return ydot_[0]; }
+
+ private:
+  void update_stage();
+
+  GenAlpha g_;
+  double dt_ = 0;
+  fem::PetscVec u_[2], udot_[2], y_[2], ydot_[2];  // [0]: t_n, [1]: t_{n+1}
+  fem::PetscVec u_af_, y_af_, ydot_am_;
+};
+
+}  // namespace tunica::solver

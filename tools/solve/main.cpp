@@ -1,0 +1,83 @@
+// tunica-solve (unified-continuum solver, paper Sec. 3; Liu & Marsden 2018):
+// scene `solid` = the wall region of mesh.msh alone, quasi-static load
+// stepping or generalized-alpha dynamics (docs/solver.md). The fluid and FSI
+// scenes come with the next issues.
+//
+// Sample runs:
+//   tunica-solve --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/solid
+//   mpirun -np 2 tunica-solve --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out out -ksp_type gmres -pc_type asm
+//
+// Single-dash arguments (-ksp_type gmres, -options_file f) go to PETSc and
+// win over solver.petsc_options of case.yaml. Writes <out>/results.xdmf +
+// results.h5 (each step once complete) and <out>/solver-log.json; exit 1 for
+// bad input (nothing written), 2 for a numerical failure (step, residual
+// history, hint).
+#include <petscsys.h>
+
+#include <cstring>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/tool.hpp"
+#include "solver/solid_mode.hpp"
+
+namespace {
+
+bool is_number(const char* s) {
+  char* end = nullptr;
+  std::strtod(s, &end);
+  return end && end != s && *end == '\0';
+}
+
+// The arguments for CLI11: everything but PETSc's single-dash options and their values.
+std::vector<char*> tunica_arguments(int argc, char** argv) {
+  std::vector<char*> keep{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    const bool petsc = a[0] == '-' && a[1] != '-' && std::strcmp(a, "-h") != 0 && !is_number(a);
+    if (!petsc) {
+      keep.push_back(argv[i]);
+      continue;
+    }
+    if (i + 1 < argc && (argv[i + 1][0] != '-' || is_number(argv[i + 1]))) ++i;  // its value
+  }
+  return keep;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> args = tunica_arguments(argc, argv);
+  if (PetscInitialize(&argc, &argv, nullptr, nullptr)) return tunica::kExitInternal;
+  tunica::solver::SolidRunInputs in;
+  std::string scene = "solid";
+  const int code = tunica::run_tool(
+      "tunica-solve",
+      "Unified-continuum solver (Liu & Marsden 2018). Scene solid: the wall region alone.\n"
+      "Single-dash options (-ksp_type, -pc_type, -options_file, ...) are passed to PETSc.",
+      int(args.size()), args.data(),
+      [&](CLI::App& app) {
+        app.add_option("--case", in.case_file, "case.yaml (sections material, boundary_conditions, time, solver)")
+            ->required();
+        app.add_option("--level", in.level, "resolution level for level maps: coarse|medium|fine")->capture_default_str();
+        app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (the wall region is used)")->required();
+        app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
+        app.add_option("--out", in.out_dir, "output folder: results.xdmf, results.h5, solver-log.json")->required();
+        app.add_option("--scene", scene, "what to solve: solid (fluid and fsi: later issues)")
+            ->check(CLI::IsMember({"solid"}))
+            ->capture_default_str();
+      },
+      [&] {
+        const auto summary = tunica::solver::run_solid(in, PETSC_COMM_WORLD);
+        int rank = 0;
+        MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+        if (rank == 0)
+          tunica::log_info("wrote " + summary.results_file + " (" + std::to_string(summary.steps.size()) +
+                           " steps, " + std::to_string(summary.n_nodes) + " nodes, " +
+                           std::to_string(summary.n_tets) + " tetrahedra, " + std::to_string(summary.n_ranks) +
+                           " rank(s)) and " + summary.log_file);
+      });
+  PetscFinalize();
+  return code;
+}
