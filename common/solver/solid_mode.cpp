@@ -113,9 +113,15 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   const fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
   UnifiedState state(assembler);
   fem::PetscKsp ksp = make_linear_solver(comm);
+  std::vector<int> tets_per_rank(size_t(pm.n_ranks()));
+  const int mine = int(pm.local_tets().size());
+  MPI_Gather(&mine, 1, MPI_INT, tets_per_rank.data(), 1, MPI_INT, 0, comm);
+  std::string split;
+  for (int n : tets_per_rank) split += (split.empty() ? "" : "+") + std::to_string(n);
   if (rank == 0)
     log_info("solid: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
-             " tetrahedra, " + std::to_string(pm.n_ranks()) + " rank(s), " + std::to_string(constraints.n_constrained()) +
+             " tetrahedra on " + std::to_string(pm.n_ranks()) + " rank(s) (" + split + "), " +
+             std::to_string(constraints.n_constrained()) +
              " constrained directions, " + materials.wall->isochoric().name() + " + " +
              materials.wall->volumetric().name() + (time.quasi_static ? ", quasi-static" : ", dynamic"));
 
@@ -137,6 +143,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
                         {"nodes", summary.n_nodes},
                         {"tetrahedra", summary.n_tets},
                         {"ranks", summary.n_ranks},
+                        {"tetrahedra_per_rank", tets_per_rank},
                         {"quasi_static", time.quasi_static},
                         {"dt", time.dt},
                         {"steps", nlohmann::json::array()}};

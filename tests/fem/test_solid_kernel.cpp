@@ -126,6 +126,8 @@ struct KernelCase {
   bool goh, incompressible, inertia;
 };
 
+void PrintTo(const KernelCase& k, std::ostream* os) { *os << k.name; }
+
 class fem_solid_kernel : public ::testing::TestWithParam<KernelCase> {};
 
 TEST_P(fem_solid_kernel, tangent_matches_finite_differences) {

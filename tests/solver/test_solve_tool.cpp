@@ -1,0 +1,274 @@
+// tunica-solve as a user runs it: 2 MPI ranks give the 1-rank displacement
+// to solver tolerance; the XDMF outputs (fields, values against the
+// analytic strain and fibre invariant); bad input exits 1 with a message
+// naming the key and writes nothing; a numerical failure exits 2 naming the
+// step and leaves the completed steps readable; the dynamic mode.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "solver_testing.hpp"
+
+namespace tunica::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const TubeWall kTube;
+const char* kNeoHookean = "{model: neo-hookean, mu: 1e6, incompressible: true}";
+const char* kGoh = "{model: goh, mu: 41.4 kPa, k1: 2018.8 kPa, k2: 20, kappa: 0.226, theta: 47 deg, incompressible: true}";
+
+bool have_mpirun() { return run("command -v mpirun").code == 0; }
+std::string mpirun(int n) {
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(n) + " ";
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+// One mesh and fibres for the whole binary.
+struct Fixture {
+  TempDir dir{"solve-tool"};
+  std::string mesh = dir / "tube.msh", fibers = dir / "fibers.h5";
+  Fixture() {
+    write_quarter_tube(mesh, kTube, 0.05);
+    write_tube_fibers(fibers, mesh, 47 * M_PI / 180);
+  }
+};
+const Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+TEST(solver_tool, two_ranks_give_the_one_rank_displacement) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
+  const Fixture& f = fixture();
+  TempDir dir("solve-np");
+  write_file(dir / "case.yaml", inflation_case(kGoh, 1.6e5, 3, "solver: {newton: {rtol: 1e-10}}\n"));
+  std::vector<std::vector<double>> u;
+  for (int n : {1, 2}) {
+    const std::string out = dir / ("np" + std::to_string(n));
+    const RunResult r = run(mpirun(n) + bin("tunica-solve") + " --case " + (dir / "case.yaml") + " --mesh " + f.mesh +
+                            " --fibers " + f.fibers + " --out " + out);
+    ASSERT_EQ(r.code, 0) << r.output;
+    nlohmann::json log;
+    std::ifstream(out + "/solver-log.json") >> log;
+    EXPECT_EQ(int(log["ranks"]), n);
+    for (int tets : log["tetrahedra_per_rank"]) EXPECT_GT(tets, 0) << "an empty partition";
+    u.push_back(io::read_h5_dataset(out + "/results.h5", "/displacement/3"));
+  }
+  ASSERT_EQ(u[0].size(), u[1].size());
+  double diff = 0;
+  for (size_t i = 0; i < u[0].size(); ++i) diff = std::max(diff, std::abs(u[0][i] - u[1][i]));
+  std::printf("1 vs 2 ranks: max |u1 - u2| = %.2e cm, max |u| = %.2e cm\n", diff, max_abs(u[0]));
+  EXPECT_LE(diff, 1e-8 * max_abs(u[0]));
+}
+
+// Every field of every step, and two of them against the analytic solution
+// at each cell centroid: with c = r_i^2 - R_i^2 of the run, the hoop stretch
+// l^2 = (R^2 + c)/R^2 gives E_max = (l^2 - 1)/2 (neo-Hookean) and the GOH
+// invariant kappa (l^2 + l^-2 + 1) + (1 - 3 kappa)(cos^2 t + sin^2 t l^2) - 1.
+TEST(solver_tool, xdmf_outputs) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-out");
+  write_file(dir / "case.yaml",
+             "material:\n  wall: " + std::string(kGoh) +
+                 "\nboundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
+                 "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n"
+                 "  interface: {type: pressure, value: 120 mmHg, ramp: 1 s}\n"
+                 "time: {dt: 0.25 s, steps: 4, quasi_static: true, output_every: 2}\n");
+  const RunResult r = solve(dir / "case.yaml", f.mesh, dir / "out", "--fibers " + f.fibers);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto steps = io::read_xdmf_steps(dir / "out/results.xdmf");
+  ASSERT_EQ(steps.size(), 3u);  // t = 0, 0.5, 1
+  EXPECT_DOUBLE_EQ(steps[2].time, 1.0);
+  for (const char* name : {"displacement", "velocity", "pressure", "cauchy_stress", "von_mises",
+                           "max_principal_strain", "J", "fiber_invariant_a0", "fiber_invariant_b0"})
+    EXPECT_TRUE(steps[2].attributes.count(name)) << name;
+
+  const io::MshMesh mesh = io::read_msh(f.mesh, {{"wall"}, {}});
+  const Inflation inf = inner_radius(dir / "out", f.mesh, "interface");
+  const double c = inf.mean_radius[2] * inf.mean_radius[2] - kTube.Ri * kTube.Ri;
+  std::vector<size_t> dims;
+  const auto strain = io::read_h5_dataset(dir / "out/results.h5", "/max_principal_strain/2", &dims);
+  ASSERT_EQ(dims[0], mesh.tets.size());
+  const auto Ia = io::read_h5_dataset(dir / "out/results.h5", "/fiber_invariant_a0/2");
+  const auto Ib = io::read_h5_dataset(dir / "out/results.h5", "/fiber_invariant_b0/2");
+  const auto sigma = io::read_h5_dataset(dir / "out/results.h5", "/cauchy_stress/2", &dims);
+  ASSERT_EQ(dims[1], 9u);
+  const double kappa = 0.226, s2 = std::pow(std::sin(47 * M_PI / 180), 2);
+  double strain_err = 0, inv_err = 0, strain_max = 0, inv_max = 0, strain_mean_err = 0, inv_mean_err = 0;
+  double volume = 0, strain_fe = 0, strain_an = 0, inv_fe = 0, inv_an = 0;
+  for (size_t e = 0; e < mesh.tets.size(); ++e) {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (int v : mesh.tets[e]) x += mesh.nodes[size_t(v)] / 4;
+    const double R = std::hypot(x.x(), x.y()), l2 = (R * R + c) / (R * R);
+    const double E = (l2 - 1) / 2, I = kappa * (l2 + 1 / l2 + 1) + (1 - 3 * kappa) * ((1 - s2) + s2 * l2) - 1;
+    strain_err = std::max(strain_err, std::abs(strain[e] - E)), strain_max = std::max(strain_max, E);
+    strain_mean_err += std::abs(strain[e] - E) / double(mesh.tets.size());
+    const auto& t = mesh.tets[e];
+    const double V = (mesh.nodes[size_t(t[1])] - mesh.nodes[size_t(t[0])])
+                         .dot((mesh.nodes[size_t(t[2])] - mesh.nodes[size_t(t[0])])
+                                  .cross(mesh.nodes[size_t(t[3])] - mesh.nodes[size_t(t[0])])) / 6;
+    volume += V, strain_fe += V * strain[e], strain_an += V * E, inv_fe += V * 0.5 * (Ia[e] + Ib[e]), inv_an += V * I;
+    inv_mean_err += 0.5 * (std::abs(Ia[e] - I) + std::abs(Ib[e] - I)) / double(mesh.tets.size());
+    inv_err = std::max(inv_err, std::max(std::abs(Ia[e] - I), std::abs(Ib[e] - I))), inv_max = std::max(inv_max, I);
+    // Symmetric Cauchy stress.
+    EXPECT_NEAR(sigma[9 * e + 1], sigma[9 * e + 3], 1e-6 * std::abs(sigma[9 * e]) + 1e-6);
+  }
+  std::printf("cells: max principal strain error mean %.2e max %.2e (largest value %.3e), fibre invariant error mean %.2e max %.2e (largest %.3e)\n",
+              strain_mean_err, strain_err, strain_max, inv_mean_err, inv_err, inv_max);
+  std::printf("volume averages: max principal strain %.5f (analytic %.5f), fibre invariant %.5f (analytic %.5f)\n",
+              strain_fe / volume, strain_an / volume, inv_fe / volume, inv_an / volume);
+  // P1 strains are constant per element: pointwise O(h) (3 elements across
+  // the wall here), their volume averages much closer.
+  EXPECT_LE(std::abs(strain_fe - strain_an), 0.02 * strain_an);
+  EXPECT_LE(std::abs(inv_fe - inv_an), 0.02 * inv_an);
+  EXPECT_LE(strain_mean_err, 0.1 * strain_max);
+  EXPECT_LE(inv_mean_err, 0.15 * inv_max);
+}
+
+// A bad input exits 1, names the file and key, and writes nothing.
+struct BadCase {
+  const char* name;
+  std::string material;    // material.wall
+  std::string extra;       // appended to the case
+  std::string args;        // "fibers" -> the fixture's fibres, "other" -> fibres of another mesh, "" none
+  std::string expect;      // in the message
+  bool replace_bcs = false;
+};
+
+void PrintTo(const BadCase& b, std::ostream* os) { *os << b.name; }
+
+class solver_tool_bad_input : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(solver_tool_bad_input, exits_1_without_output) {
+  const BadCase& b = GetParam();
+  const Fixture& f = fixture();
+  TempDir dir("solve-bad");
+  std::string text = inflation_case(b.material, 1e5, 2, b.extra);
+  if (b.replace_bcs) text = "material:\n  wall: " + b.material + "\n" + b.extra;
+  write_file(dir / "case.yaml", text);
+  std::string args;
+  if (b.args == "fibers") args = "--fibers " + f.fibers;
+  if (b.args == "other") {
+    const std::string other = dir / "other.msh";
+    write_quarter_tube(other, kTube, 0.06);
+    write_tube_fibers(dir / "other.h5", other, 0.8);
+    args = "--fibers " + (dir / "other.h5");
+  }
+  const RunResult r = solve(dir / "case.yaml", f.mesh, dir / "out", args);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find(b.expect), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "output written for bad input";
+}
+
+const std::string kTime = "time: {dt: 0.5, steps: 2, quasi_static: true}\n";
+const std::string kBcs = "boundary_conditions:\n  wall_inlet: {type: fixed}\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    cases, solver_tool_bad_input,
+    ::testing::Values(
+        BadCase{"goh_without_fibres", kGoh, "", "", "--fibers"},
+        BadCase{"fibres_for_another_mesh", kGoh, "", "other", "another mesh"},
+        BadCase{"negative_mu", "{model: neo-hookean, mu: -1e6, incompressible: true}", "", "", "material.wall.mu"},
+        BadCase{"negative_bulk_modulus", "{model: neo-hookean, mu: 1e6, bulk_modulus: -5}", "", "",
+                "material.wall.bulk_modulus"},
+        BadCase{"negative_k1", "{model: goh, mu: 41.4 kPa, k1: -1 kPa, k2: 20, theta: 47 deg, incompressible: true}",
+                "", "fibers", "material.wall.k1"},
+        BadCase{"kappa_above_one_third",
+                "{model: goh, mu: 41.4 kPa, k1: 1 kPa, k2: 20, kappa: 0.4, theta: 47 deg, incompressible: true}", "",
+                "fibers", "material.wall.kappa"},
+        BadCase{"negative_kappa",
+                "{model: goh, mu: 41.4 kPa, k1: 1 kPa, k2: 20, kappa: -0.1, theta: 47 deg, incompressible: true}", "",
+                "fibers", "material.wall.kappa"},
+        BadCase{"unknown_face", kNeoHookean, "boundary_conditions:\n  wall_inlett: {type: fixed}\n" + kTime, "",
+                "did you mean 'wall_inlet'", true},
+        BadCase{"unknown_condition", kNeoHookean, "boundary_conditions:\n  wall_inlet: {type: clamped}\n" + kTime, "",
+                "boundary_conditions.wall_inlet.type", true},
+        BadCase{"pressure_without_value", kNeoHookean, "boundary_conditions:\n  interface: {type: pressure}\n" + kTime,
+                "", "boundary_conditions.interface.value", true},
+        BadCase{"pressure_wrong_unit", kNeoHookean,
+                "boundary_conditions:\n  interface: {type: pressure, value: 3 mm}\n" + kTime, "",
+                "boundary_conditions.interface.value", true},
+        BadCase{"bad_axis", kNeoHookean, "boundary_conditions:\n  wall_inlet: {type: fixed_axial, axis: [0, 0]}\n" + kTime,
+                "", "boundary_conditions.wall_inlet.axis", true},
+        BadCase{"non_planar_face_without_axis", kNeoHookean,
+                "boundary_conditions:\n  interface: {type: fixed_axial}\n" + kTime, "", "not planar", true},
+        BadCase{"missing_dt", kNeoHookean, kBcs + "time: {steps: 3}\n", "", "time.dt", true},
+        BadCase{"steps_and_end_time", kNeoHookean, kBcs + "time: {dt: 0.1, steps: 3, end_time: 1}\n", "",
+                "either steps or end_time", true},
+        BadCase{"rho_inf_out_of_range", kNeoHookean, kBcs + "time: {dt: 0.1, steps: 3, rho_inf: 2}\n", "",
+                "time.rho_inf", true},
+        BadCase{"unknown_solver_key", kNeoHookean, "solver: {newton: {rtoll: 1e-6}}\n", "", "solver.newton.rtoll"},
+        BadCase{"bad_petsc_options", kNeoHookean, "solver: {petsc_options: \"ksp_type gmres\"}\n", "",
+                "solver.petsc_options"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(solver_tool, missing_mesh_exits_1) {
+  TempDir dir("solve-nomesh");
+  write_file(dir / "case.yaml", inflation_case(kNeoHookean, 1e5, 2));
+  const RunResult r = solve(dir / "case.yaml", dir / "absent.msh", dir / "out");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("absent.msh"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+// Past the limit pressure of the incompressible neo-Hookean tube,
+// P_max = mu ln(R_o/R_i) = 0.405 mu, there is no equilibrium: exit 2 naming
+// the step and a hint, the steps before it readable in results.xdmf.
+TEST(solver_tool, numerical_failure_exits_2_and_keeps_the_completed_steps) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-fail");
+  write_file(dir / "case.yaml",
+             inflation_case(kNeoHookean, 6e5, 10, "solver: {max_cutbacks: 2, newton: {max_iterations: 12}}\n"));
+  const RunResult r = solve(dir / "case.yaml", f.mesh, dir / "out");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("numerical error: step "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hint:"), std::string::npos) << r.output;
+  const auto steps = io::read_xdmf_steps(dir / "out/results.xdmf");
+  EXPECT_GE(steps.size(), 5u);   // t = 0 .. 0.4 at least (P <= 2.4e5 < P_max)
+  EXPECT_LE(steps.size(), 7u);   // not past P_max = 4.05e5 (t = 0.675)
+  const auto u = io::read_h5_dataset(dir / "out/results.h5", "/displacement/" + std::to_string(steps.size() - 1));
+  EXPECT_GT(max_abs(u), 0.0);
+  nlohmann::json log;
+  std::ifstream(dir / "out/solver-log.json") >> log;
+  EXPECT_EQ(log["status"], "failed");
+}
+
+// Dynamic generalized-alpha: a cosine ramp over many wall periods
+// (T ~ 2 pi R/c, c = sqrt(mu/rho0) = 1000 cm/s: ~2 ms) gives the quasi-static
+// inflation; Newton keeps converging quadratically with the inertia terms.
+TEST(solver_tool, dynamic_slow_ramp_matches_quasi_static) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-dyn");
+  const std::string bcs =
+      "boundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
+      "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n"
+      "  interface: {type: pressure, value: 1e5, ramp: 0.05 s, ramp_shape: cosine}\n";
+  write_file(dir / "dyn.yaml", "material:\n  wall: " + std::string(kNeoHookean) + "\n" + bcs +
+                                   "time: {dt: 1 ms, steps: 60, rho_inf: 0.5}\n");
+  write_file(dir / "qs.yaml", "material:\n  wall: " + std::string(kNeoHookean) + "\n" + bcs +
+                                  "time: {dt: 5 ms, steps: 12, quasi_static: true}\n");
+  ASSERT_EQ(solve(dir / "dyn.yaml", f.mesh, dir / "dyn").code, 0);
+  ASSERT_EQ(solve(dir / "qs.yaml", f.mesh, dir / "qs").code, 0);
+  const Inflation dyn = inner_radius(dir / "dyn", f.mesh, "interface");
+  const Inflation qs = inner_radius(dir / "qs", f.mesh, "interface");
+  const double u_dyn = dyn.mean_radius.back() - kTube.Ri, u_qs = qs.mean_radius.back() - kTube.Ri;
+  std::printf("t = 60 ms: u_r dynamic %.6f, quasi-static %.6f cm (%.3f%%)\n", u_dyn, u_qs,
+              100 * std::abs(u_dyn - u_qs) / u_qs);
+  EXPECT_LE(std::abs(u_dyn - u_qs), 0.01 * u_qs);
+  nlohmann::json log;
+  std::ifstream(dir / "dyn/solver-log.json") >> log;
+  for (const auto& s : log["steps"]) EXPECT_LE(int(s["newton"][0]["iterations"]), 6);
+}
+
+}  // namespace
+}  // namespace tunica::testing
