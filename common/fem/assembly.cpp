@@ -31,7 +31,8 @@ PetscMat Assembler::create_matrix() const {
   TUNICA_PETSC(MatCreate(mesh_.comm(), K.out()));
   TUNICA_PETSC(MatSetSizes(K, n, n, PETSC_DETERMINE, PETSC_DETERMINE));
   TUNICA_PETSC(MatSetBlockSize(K, kDofsPerNode));
-  TUNICA_PETSC(MatSetType(K, MATAIJ));
+  TUNICA_PETSC(MatSetType(K, MATAIJ));  // -mat_type baij also works (MUMPS, ASM/ILU; not hypre)
+  TUNICA_PETSC(MatSetFromOptions(K));
   TUNICA_PETSC(MatXAIJSetPreallocation(K, kDofsPerNode, mesh_.diagonal_counts().data(),
                                        mesh_.off_diagonal_counts().data(), nullptr, nullptr));
   TUNICA_PETSC(MatSetOption(K, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
@@ -84,10 +85,12 @@ void Assembler::constrain(const std::array<int, N>& nodes, Eigen::Matrix<double,
 }
 
 bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, double time, Vec R, Mat K) const {
+  const double start = MPI_Wtime();
   TUNICA_PETSC(VecZeroEntries(R));
   if (K) TUNICA_PETSC(MatZeroEntries(K));
   const GhostedRead U(u), Y(y), Ydot(ydot);
   bool ok = true;
+  long evaluated = 0;
 
   ElementVector Re;
   ElementMatrix Ke;
@@ -97,6 +100,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     if (!kernel) continue;
     const ElementState s = gather(tet, U.data(), Y.data(), Ydot.data());
     ok = kernel->evaluate(s, c, Re, K ? &Ke : nullptr) && ok;
+    ++evaluated;
     const auto& nodes = mesh_.mesh().tets[size_t(tet)];
     constrain<4>(nodes, Re, K ? &Ke : nullptr);
     PetscInt rows[4];
@@ -150,6 +154,9 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   }
   int local_ok = ok ? 1 : 0, all_ok = 0;
   MPI_Allreduce(&local_ok, &all_ok, 1, MPI_INT, MPI_MIN, mesh_.comm());
+  (K ? stats_.tangent_assemblies : stats_.residual_assemblies) += 1;
+  (K ? stats_.tangent_elements : stats_.residual_elements) += evaluated;
+  (K ? stats_.tangent_seconds : stats_.residual_seconds) += MPI_Wtime() - start;
   return all_ok == 1;
 }
 

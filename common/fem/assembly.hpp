@@ -53,6 +53,14 @@ class Assembler {
 
   const PartitionedMesh& mesh() const { return mesh_; }
 
+  /// Work done by this rank so far (for solver-log.json and the benchmarks).
+  struct Stats {
+    long tangent_assemblies = 0, residual_assemblies = 0;
+    long tangent_elements = 0, residual_elements = 0;  ///< element kernel evaluations
+    double tangent_seconds = 0, residual_seconds = 0;  ///< wall time of assemble(), communication included
+  };
+  const Stats& stats() const { return stats_; }
+
  private:
   ElementState gather(int tet, const PetscScalar* u, const PetscScalar* y, const PetscScalar* ydot) const;
   template <int N>
@@ -64,6 +72,7 @@ class Assembler {
   std::vector<std::pair<const FaceKernel*, std::vector<BoundaryFace>>> loads_;  // this rank's faces
   const NodalConstraints& constraints_;
   const material::FiberPair* fibers_;
+  mutable Stats stats_;
 };
 
 }  // namespace tunica::fem

@@ -60,7 +60,9 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     // K x = -R.
     TUNICA_PETSC(VecScale(R_, -1.0));
     TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
+    const double start = MPI_Wtime();
     TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
+    report.linear_seconds += MPI_Wtime() - start;
     KSPConvergedReason reason;
     PetscInt its;
     TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));

@@ -36,6 +36,7 @@ struct NewtonReport {
   bool converged = false;
   std::vector<NewtonIteration> history;  ///< last entry: the final residual
   std::string failure;                   ///< why not converged
+  double linear_seconds = 0;             ///< wall time in KSPSolve (factorization included)
   int iterations() const { return history.empty() ? 0 : int(history.size()) - 1; }
   int linear_iterations() const;
   double final_residual() const { return history.empty() ? 0 : history.back().residual; }

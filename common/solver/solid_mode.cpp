@@ -11,6 +11,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "fem/quadrature.hpp"
 #include "fem/solid_kernel.hpp"
 #include "io/fiber_file.hpp"
 #include "io/msh_reader.hpp"
@@ -48,7 +49,7 @@ fem::PetscKsp make_linear_solver(MPI_Comm comm) {
 nlohmann::json step_json(const StepRecord& r) {
   nlohmann::json s = {{"step", r.step}, {"time", r.time}, {"substeps", r.substeps}, {"cutbacks", r.cutbacks}};
   for (const auto& n : r.newton) {
-    nlohmann::json it = {{"iterations", n.iterations()}};
+    nlohmann::json it = {{"iterations", n.iterations()}, {"linear_seconds", n.linear_seconds}};
     for (const auto& h : n.history) {
       it["residual"].push_back(h.residual);
       it["residual_v"].push_back(h.residual_v);
@@ -147,8 +148,28 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
                         {"quasi_static", time.quasi_static},
                         {"dt", time.dt},
                         {"steps", nlohmann::json::array()}};
+  const double start = MPI_Wtime();
   auto write_log = [&](const std::string& status, const std::string& error) {
     log["status"] = status;
+    log["wall_seconds"] = MPI_Wtime() - start;
+    // Work per rank summed, times as the slowest rank saw them.
+    const auto& st = assembler.stats();
+    long counts[4] = {st.tangent_assemblies, st.residual_assemblies, st.tangent_elements, st.residual_elements};
+    long counts_sum[4];
+    double secs[2] = {st.tangent_seconds, st.residual_seconds}, secs_max[2];
+    MPI_Allreduce(counts, counts_sum, 4, MPI_LONG, MPI_SUM, comm);
+    MPI_Allreduce(secs, secs_max, 2, MPI_DOUBLE, MPI_MAX, comm);
+    double linear = 0;
+    for (const auto& r : summary.steps)
+      for (const auto& n : r.newton) linear += n.linear_seconds;
+    log["assembly"] = {{"tangent_assemblies", st.tangent_assemblies},
+                       {"residual_assemblies", st.residual_assemblies},
+                       {"tangent_element_evaluations", counts_sum[2]},
+                       {"residual_element_evaluations", counts_sum[3]},
+                       {"quadrature_points_per_element", fem::kWallQuadraturePoints},
+                       {"tangent_seconds", secs_max[0]},
+                       {"residual_seconds", secs_max[1]}};
+    log["linear_solve_seconds"] = linear;
     if (!error.empty()) log["error"] = error;
     if (rank != 0) return;
     OutputSet out;
