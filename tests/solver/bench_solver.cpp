@@ -67,17 +67,17 @@ TEST(solver_bench, DISABLED_kernel_throughput) {
         fem::ElementMatrix K;
         const fem::StageCoefficients c{1.5, 1e-3, 1e-6 / 1.5, inertia};
         const int n = 200000;
-        double sink = 0;
+        volatile double sink = 0;  // keeps the loop
         const auto t0 = std::chrono::steady_clock::now();
         for (int i = 0; i < n; ++i) {
           s.u(0, 1) = 1e-3 * (i % 7);  // defeat hoisting
           kernel.evaluate(s, c, R, tangent ? &K : nullptr);
-          sink += R[0];
+          sink = sink + R[0];
         }
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("kernel %s %s %s: %.3g elements/s, %.3g quadrature-point evaluations/s (%g)\n", name,
+        std::printf("kernel %s %s %s: %.3g elements/s, %.3g quadrature-point evaluations/s\n", name,
                     tangent ? "residual+tangent" : "residual", inertia ? "dynamic" : "quasi-static", n / sec,
-                    n * fem::kWallQuadraturePoints / sec, sink * 0);
+                    n * fem::kWallQuadraturePoints / sec);
       }
 }
 

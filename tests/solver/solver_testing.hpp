@@ -69,7 +69,7 @@ inline void write_quarter_tube(const std::string& file, const TubeWall& t, doubl
   }
   gmsh::option::setNumber("Mesh.MeshSizeMin", h);
   gmsh::option::setNumber("Mesh.MeshSizeMax", h);
-  gmsh::option::setNumber("Mesh.Algorithm3D", 10);  // HXT
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay: deterministic (HXT is not, even on one thread)
   gmsh::option::setNumber("General.NumThreads", 1);  // the same mesh on every run
   gmsh::model::mesh::generate(3);
   gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);

@@ -270,5 +270,77 @@ TEST(solver_tool, dynamic_slow_ramp_matches_quasi_static) {
   for (const auto& s : log["steps"]) EXPECT_LE(int(s["newton"][0]["iterations"]), 6);
 }
 
+// radial_only on both annular ends (about the z axis) instead of fixed_axial,
+// with the symmetry planes (on the rims both constraints combine, the
+// circumferential direction there being the plane's normal): the
+// plane-strain solution satisfies both, so the inflation agrees, and the end
+// nodes move radially only.
+TEST(solver_tool, radial_only_ends) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-radial");
+  const std::string head = "material:\n  wall: " + std::string(kNeoHookean) + "\nboundary_conditions:\n";
+  const std::string load = "  interface: {type: pressure, value: 1e5, ramp: 1}\ntime: {dt: 0.25, steps: 4, quasi_static: true}\n";
+  write_file(dir / "sym.yaml", head + "  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
+                                      "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n" + load);
+  write_file(dir / "radial.yaml", head + "  wall_inlet: {type: radial_only, axis: [0, 0, 1], origin: [0, 0, 0]}\n"
+                                         "  wall_outlet: {type: radial_only, axis: [0, 0, 1], origin: [0, 0, 0]}\n"
+                                         "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n" + load);
+  for (const char* c : {"sym", "radial"}) {
+    const RunResult r = solve(dir / (std::string(c) + ".yaml"), f.mesh, dir / c);
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const Inflation sym = inner_radius(dir / "sym", f.mesh, "interface");
+  const Inflation radial = inner_radius(dir / "radial", f.mesh, "interface");
+  const double u_sym = sym.mean_radius.back() - kTube.Ri, u_radial = radial.mean_radius.back() - kTube.Ri;
+  std::printf("u_r: symmetry planes %.6f, radial_only ends %.6f cm\n", u_sym, u_radial);
+  EXPECT_NEAR(u_radial, u_sym, 0.005 * u_sym);
+  const io::MshMesh mesh = io::read_msh(f.mesh, {{"wall"}, {}});
+  const auto u = io::read_h5_dataset(dir / "radial/results.h5", "/displacement/4");
+  double off = 0, along = 0;
+  for (const char* face : {"wall_inlet", "wall_outlet"})
+    for (const auto& t : mesh.faces.at(face))
+      for (int v : t) {
+        const Eigen::Vector3d X = mesh.nodes[size_t(v)], U(u[3 * size_t(v)], u[3 * size_t(v) + 1], u[3 * size_t(v) + 2]);
+        const Eigen::Vector3d e_r = Eigen::Vector3d(X.x(), X.y(), 0).normalized();
+        off = std::max(off, (U - U.dot(e_r) * e_r).norm()), along = std::max(along, U.dot(e_r));
+      }
+  std::printf("end nodes: radial displacement up to %.3e, off-radial %.2e cm\n", along, off);
+  EXPECT_LE(off, 1e-12);
+}
+
+// Robin springs on the exterior, traction -k u per reference area: the
+// outer Cauchy stress is sigma_rr(r_o) = -k (r_o - R_o) R_o/r_o, so
+// P = int (sigma_tt - sigma_rr)/r dr + k (r_o - R_o) R_o/r_o.
+TEST(solver_tool, robin_exterior_against_analytic) {
+  TempDir dir("solve-robin");
+  const std::string mesh = dir / "m.msh";
+  write_quarter_tube(mesh, kTube, 0.035);
+  const double k = 2e6, P = 1.5e5, mu = 1e6;
+  write_file(dir / "c.yaml",
+             "material:\n  wall: " + std::string(kNeoHookean) +
+                 "\nboundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
+                 "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n"
+                 "  interface: {type: pressure, value: 1.5e5, ramp: 1}\n  exterior: {type: robin, stiffness: 2e6}\n"
+                 "time: {dt: 0.05, steps: 20, quasi_static: true}\n");
+  const RunResult r = solve(dir / "c.yaml", mesh, dir / "out");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Inflation inf = inner_radius(dir / "out", mesh, "interface");
+  auto total = [&](double c) {
+    const double ro = std::sqrt(kTube.Ro * kTube.Ro + c);
+    return inflation_pressure(neo_hookean_difference(mu), kTube.Ri, kTube.Ro, c) + k * (ro - kTube.Ro) * kTube.Ro / ro;
+  };
+  double lo = 0, hi = 0.1;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (total(mid) < P ? lo : hi) = mid;
+  }
+  const double exact = std::sqrt(kTube.Ri * kTube.Ri + lo), free_ri = inflated_radius(neo_hookean_difference(mu), kTube.Ri, kTube.Ro, P);
+  const double u_fe = inf.mean_radius.back() - kTube.Ri, u_exact = exact - kTube.Ri;
+  std::printf("u_r with springs: %.6f (analytic %.6f, %.3f%%), without: %.6f cm\n", u_fe, u_exact,
+              100 * std::abs(u_fe - u_exact) / u_exact, free_ri - kTube.Ri);
+  EXPECT_LE(std::abs(u_fe - u_exact), 0.015 * u_exact);
+  EXPECT_LT(u_exact, 0.8 * (free_ri - kTube.Ri));  // the springs matter
+}
+
 }  // namespace
 }  // namespace tunica::testing
