@@ -7,7 +7,8 @@
 # iterations per step, linear-solve and total times.
 # With CONVERGENCE=1 also the neo-Hookean inflation error down to h = 0.0125
 # (the finest level of docs/verification.md, too slow for the test suite).
-# Writes bench/results/solver-throughput.csv and its section of docs/benchmarks.md.
+# Writes bench/results/solver-throughput.csv and its section of docs/benchmarks.md
+# (RENDER_ONLY=1: only rewrite the section from the last run's files in $OUT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
@@ -18,6 +19,7 @@ CSV=bench/results/solver-throughput.csv
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p bench/results "$OUT"
 export TUNICA_BENCH_DIR=$OUT TUNICA_BENCH_H=$H
+if [ "${RENDER_ONLY:-0}" != 1 ]; then
 "$BIN/test_solver" --gtest_also_run_disabled_tests --gtest_filter=solver_bench.DISABLED_prepare > "$OUT/prepare.log"
 "$BIN/test_solver" --gtest_also_run_disabled_tests --gtest_filter=solver_bench.DISABLED_kernel_throughput \
   | grep '^kernel' > "$OUT/kernel.log"
@@ -73,6 +75,7 @@ if [ "${CONVERGENCE:-0}" = 1 ]; then
     | grep '^convergence' > "$OUT/convergence.log"
   cat "$OUT/convergence.log"
 fi
+fi  # RENDER_ONLY
 
 python3 - "$CSV" "$OUT" <<'EOF'
 import os, re, subprocess, sys, datetime
@@ -86,7 +89,11 @@ lines = ["<!-- solver-throughput:begin -->", "## Solver throughput (tunica-solve
          "(paper's abdominal aorta, kappa 0.226, 120 mmHg), linear pressure ramp in the given steps, default "
          "solver (MUMPS LU, AIJ matrix). Throughput = element-quadrature-point evaluations (5 per element) per "
          "second per core of `assemble()` with the tangent (kernels, MatSetValuesBlocked, assembly "
-         "communication); 2 ranks run oversubscribed on the same 2 cores.", "",
+         "communication); 2 ranks run oversubscribed on the same 2 cores. Linear its/step = Newton "
+         "its/step: one direct solve per iteration. The machine is shared with other jobs: equal work "
+         "can differ in time by up to 2x between rows. MUMPS runs on Debian's reference BLAS "
+         "(libblas3, no OpenBLAS installed), which dominates the linear-solve time; `-mat_type baij` "
+         "roughly doubles the assembly rate (block insertion) and works with MUMPS and ASM/ILU.", "",
          "| h (cm) | wall | ranks | nodes | tets | steps | Newton its/step | linear its/step | assembly (qp/s/core) | linear solve (s) | wall (s) |",
          "|---|---|---|---|---|---|---|---|---|---|---|"]
 for r in rows:

@@ -75,10 +75,11 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     }
     system.prepare_increment(x_);
 
-    // Line search: the full step with the tangent, then halvings without it.
+    // Line search: the full step with the tangent, then halvings without it;
+    // if none decreases the merit, go on from the smallest valid one.
     const double m0 = merit(current);
     double alpha = 1, applied = 0;
-    bool valid = false, accepted = false;
+    bool valid = false;
     int tried = 0;
     NewtonIteration trial;
     for (int h = 0; h <= (s_.line_search ? s_.max_halvings : 0); ++h) {
@@ -89,17 +90,13 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       valid = system.assemble(R_, h == 0 ? K_ : nullptr);
       if (!valid) continue;
       trial = norms(double(its), alpha);
-      if (!s_.line_search || merit(trial) <= (1 - 1e-4 * alpha) * m0 || converged(trial, k + 1)) {
-        accepted = true;
-        break;
-      }
+      if (!s_.line_search || merit(trial) <= (1 - 1e-4 * alpha) * m0 || converged(trial, k + 1)) break;
     }
     if (!valid) {
       system.update(x_, -applied);
       report.failure = "every line-search step inverts an element";
       return report;
     }
-    (void)accepted;  // not accepted: go on from the smallest step
     if (tried > 0 && !system.assemble(R_, K_)) {
       report.failure = "the accepted step inverts an element";
       return report;
