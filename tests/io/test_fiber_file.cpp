@@ -1,0 +1,110 @@
+// fibers.h5 (common/io/fiber_file.hpp): round trip, the mesh signature is the
+// same for the whole mesh and the wall only and changes with the wall's
+// connectivity, and every refusal names the file.
+#include "io/fiber_file.hpp"
+
+#include <hdf5.h>
+
+#include "core/error.hpp"
+#include "fem/quadrature.hpp"
+#include "io/xdmf.hpp"
+#include "io_test_util.hpp"
+#include "mesh/fsi_mesher.hpp"
+
+namespace tunica::io::test {
+namespace {
+
+// Fluid tet 0123, wall tets 1234 and 1245 (as in test_msh_reader.cpp, plus one).
+mesh::FsiMesh small_mesh() {
+  mesh::FsiMesh m;
+  m.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {2, 1, 0}};
+  m.tets = {{0, 1, 2, 3}, {1, 2, 3, 4}, {1, 2, 4, 5}};
+  m.region = {1, 2, 2};
+  m.face_names = {"inlet"};
+  m.faces = {{0, 2, 1}};
+  m.face_tag = {1};
+  return m;
+}
+
+FiberField field_for(const MshMesh& wall) {
+  FiberField f;
+  f.signature = fiber_mesh_signature(wall);
+  for (size_t e = 0; e < wall.tets.size() * fem::kWallQuadraturePoints; ++e)
+    f.fibers.push_back({Eigen::Vector3d(std::cos(0.1 * e), std::sin(0.1 * e), 0), Eigen::Vector3d::UnitZ()});
+  return f;
+}
+
+template <class F>
+std::string input_error(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+class io_fiber_file : public ScratchTest {};
+
+TEST_F(io_fiber_file, RoundTripAndSignature) {
+  mesh::write_msh(at("mesh.msh"), small_mesh());
+  const MshMesh all = read_msh(at("mesh.msh")), wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  const MeshSignature s = fiber_mesh_signature(wall);
+  EXPECT_EQ(s, fiber_mesh_signature(all));
+  EXPECT_EQ(s.n_nodes, 6);
+  EXPECT_EQ(s.n_wall_tets, 2);
+  FiberField f = field_for(wall);
+  f.points.assign(f.fibers.size(), Eigen::Vector3d(1, 2, 3));
+  write_fiber_file(at("fibers.h5"), f);
+  const auto back = read_fiber_file(at("fibers.h5"), wall);
+  ASSERT_EQ(back.size(), f.fibers.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    EXPECT_EQ(back[i].a0, f.fibers[i].a0);
+    EXPECT_EQ(back[i].b0, f.fibers[i].b0);
+  }
+  std::vector<size_t> dims;
+  read_h5_dataset(at("fibers.h5"), "/fiber_a0", &dims);
+  EXPECT_EQ(dims, (std::vector<size_t>{2, 5, 3}));
+  read_h5_dataset(at("fibers.h5"), "/quadrature_points", &dims);
+  EXPECT_EQ(dims, (std::vector<size_t>{2, 5, 3}));
+}
+
+TEST_F(io_fiber_file, RefusesFibresOfAnotherMesh) {
+  mesh::write_msh(at("mesh.msh"), small_mesh());
+  const MshMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  write_fiber_file(at("fibers.h5"), field_for(wall));
+  // Same counts, other connectivity: the hash tells them apart.
+  mesh::FsiMesh other = small_mesh();
+  other.tets[2] = {2, 1, 5, 4};  // the same tetrahedron, nodes in another (even) order
+  mesh::write_msh(at("other.msh"), other);
+  const MshMesh other_wall = read_msh(at("other.msh"), {{"wall"}, {}});
+  EXPECT_NE(fiber_mesh_signature(other_wall).wall_connectivity_hash, fiber_mesh_signature(wall).wall_connectivity_hash);
+  const std::string e = input_error([&] { read_fiber_file(at("fibers.h5"), other_wall); });
+  EXPECT_NE(e.find("fibres written for another mesh"), std::string::npos) << e;
+  EXPECT_NE(e.find(at("fibers.h5")), std::string::npos) << e;
+}
+
+TEST_F(io_fiber_file, RefusesBadFiles) {
+  mesh::write_msh(at("mesh.msh"), small_mesh());
+  const MshMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  EXPECT_NE(input_error([&] { read_fiber_file(at("absent.h5"), wall); }).find("not found"), std::string::npos);
+  spit(at("text.h5"), "not hdf5");
+  EXPECT_NE(input_error([&] { read_fiber_file(at("text.h5"), wall); }).find("not an HDF5 file"), std::string::npos);
+  // An HDF5 file that is not a fibre file.
+  {
+    const hid_t f = H5Fcreate(at("plain.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    H5Fclose(f);
+  }
+  EXPECT_NE(input_error([&] { read_fiber_file(at("plain.h5"), wall); }).find("not a Tunica fibre file"),
+            std::string::npos);
+  // Not unit vectors.
+  FiberField f = field_for(wall);
+  f.fibers[7].b0 = Eigen::Vector3d(0, 0, 2);
+  write_fiber_file(at("long.h5"), f);
+  const std::string e = input_error([&] { read_fiber_file(at("long.h5"), wall); });
+  EXPECT_NE(e.find("fiber_b0 [tet 1, point 2]"), std::string::npos) << e;
+  EXPECT_NE(e.find("not a unit vector"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace tunica::io::test
