@@ -342,5 +342,52 @@ TEST(solver_tool, robin_exterior_against_analytic) {
   EXPECT_LT(u_exact, 0.8 * (free_ri - kTube.Ri));  // the springs matter
 }
 
+// The mesh of the pipeline: tunica-case straight-tube (r 0.3, wall 0.3-0.33,
+// L 3 cm), tunica-spline, tunica-wall, tunica-mesh (fluid + wall); the solid
+// scene reads its wall region and the mesher's face names. Ends fixed,
+// 40 mmHg inside (the incompressible neo-Hookean tube's limit pressure is
+// mu ln(1.1) = 91 mmHg): away from the ends the wall is in plane strain, so
+// the mid-length inner radius follows the analytic relation.
+TEST(solver_tool, pipeline_straight_tube_mesh) {
+  TempDir dir("solve-pipeline");
+  const std::string d = dir.str();
+  for (const std::string cmd :
+       {bin("tunica-case") + " --kind straight-tube --out " + d,
+        bin("tunica-spline") + " --case " + d + "/case.yaml --out " + d + "/out",
+        bin("tunica-wall") + " --case " + d + "/case.yaml --out " + d + "/out",
+        bin("tunica-mesh") + " --lumen " + d + "/out/lumen.vtp --exterior " + d + "/out/exterior.vtp --out " + d +
+            "/out --size 0.06"}) {
+    const RunResult r = run(cmd);
+    ASSERT_EQ(r.code, 0) << cmd << "\n" << r.output;
+  }
+  const double mu = 1.2752e6, P = 40 * 1333.22387415;
+  write_file(dir / "solid.yaml",
+             "material:\n  wall: {model: neo-hookean, mu: 127.52 kPa, incompressible: true}\n"
+             "boundary_conditions:\n  wall_inlet: {type: fixed}\n  wall_outlet_tube: {type: fixed}\n"
+             "  interface: {type: pressure, value: 40 mmHg, ramp: 1 s}\n"
+             "time: {dt: 0.2 s, steps: 5, quasi_static: true}\n");
+  const std::string mesh_file = d + "/out/mesh.msh";
+  const RunResult r = solve(dir / "solid.yaml", mesh_file, dir / "res");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const io::MshMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
+  const auto u = io::read_h5_dataset(dir / "res/results.h5", "/displacement/5");
+  std::vector<int> nodes;
+  for (const auto& t : mesh.faces.at("interface")) nodes.insert(nodes.end(), t.begin(), t.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  double r_sum = 0, R_sum = 0, n = 0;
+  for (int v : nodes) {
+    const Eigen::Vector3d X = mesh.nodes[size_t(v)];
+    if (std::abs(X.z() - 1.5) > 0.3) continue;  // mid-length: 5 radii from the fixed ends
+    const Eigen::Vector3d x = X + Eigen::Vector3d(u[3 * size_t(v)], u[3 * size_t(v) + 1], u[3 * size_t(v) + 2]);
+    r_sum += std::hypot(x.x(), x.y()), R_sum += std::hypot(X.x(), X.y()), ++n;
+  }
+  const double exact = inflated_radius(neo_hookean_difference(mu), 0.3, 0.33, P);
+  const double u_fe = (r_sum - R_sum) / n, u_exact = exact - 0.3;
+  std::printf("mesher's tube, %zu wall nodes: mid-length u_r %.5f cm, analytic %.5f cm (%.2f%%)\n", mesh.nodes.size(),
+              u_fe, u_exact, 100 * (u_fe - u_exact) / u_exact);
+  EXPECT_LE(std::abs(u_fe - u_exact), 0.03 * u_exact);
+}
+
 }  // namespace
 }  // namespace tunica::testing
