@@ -342,6 +342,37 @@ TEST(solver_tool, robin_exterior_against_analytic) {
   EXPECT_LT(u_exact, 0.8 * (free_ri - kTube.Ri));  // the springs matter
 }
 
+// solver.petsc_options reach the KSP (GMRES + ASM/ILU: many linear
+// iterations per solve), the command line wins over them (back to one LU
+// solve per iteration), and both give the same displacement.
+TEST(solver_tool, petsc_options_from_the_case_and_the_command_line) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-ksp");
+  write_file(dir / "case.yaml",
+             inflation_case(kNeoHookean, 1e5, 2,
+                            "solver: {petsc_options: \"-ksp_type gmres -pc_type asm -sub_pc_type ilu -ksp_rtol 1e-12 "
+                            "-ksp_max_it 1000\"}\n"));
+  std::vector<std::vector<double>> u;
+  std::vector<int> linear;
+  for (const std::string args : {"", "-ksp_type preonly -pc_type lu -pc_factor_mat_solver_type mumps"}) {
+    const std::string out = dir / (args.empty() ? "case" : "cli");
+    const RunResult r = solve(dir / "case.yaml", f.mesh, out, args);
+    ASSERT_EQ(r.code, 0) << r.output;
+    nlohmann::json log;
+    std::ifstream(out + "/solver-log.json") >> log;
+    linear.push_back(0);
+    for (const auto& s : log["steps"])
+      for (int its : s["newton"][0]["linear_iterations"]) linear.back() = std::max(linear.back(), its);
+    u.push_back(io::read_h5_dataset(out + "/results.h5", "/displacement/2"));
+  }
+  std::printf("largest linear iterations per solve: GMRES+ASM %d, LU %d\n", linear[0], linear[1]);
+  EXPECT_GT(linear[0], 5);
+  EXPECT_EQ(linear[1], 1);
+  double diff = 0;
+  for (size_t i = 0; i < u[0].size(); ++i) diff = std::max(diff, std::abs(u[0][i] - u[1][i]));
+  EXPECT_LE(diff, 1e-7 * max_abs(u[1]));
+}
+
 // The mesh of the pipeline: tunica-case straight-tube (r 0.3, wall 0.3-0.33,
 // L 3 cm), tunica-spline, tunica-wall, tunica-mesh (fluid + wall); the solid
 // scene reads its wall region and the mesher's face names. Ends fixed,
