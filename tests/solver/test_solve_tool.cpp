@@ -373,6 +373,35 @@ TEST(solver_tool, petsc_options_from_the_case_and_the_command_line) {
   EXPECT_LE(diff, 1e-7 * max_abs(u[1]));
 }
 
+// Generalized-alpha is second order in time with inertia: the wall ringing
+// after a 1 ms cosine pressure ramp (period ~2 ms), u at t = 3 ms with dt,
+// dt/2, dt/4: successive differences shrink by ~4.
+TEST(solver_tool, dynamic_second_order_in_time) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-dt");
+  std::vector<std::vector<double>> u;
+  for (int n : {15, 30, 60}) {
+    const std::string name = "n" + std::to_string(n);
+    write_file(dir / (name + ".yaml"),
+               "material:\n  wall: " + std::string(kNeoHookean) +
+                   "\nboundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
+                   "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n"
+                   "  interface: {type: pressure, value: 1e5, ramp: 1 ms, ramp_shape: cosine}\n"
+                   "time: {dt: " + std::to_string(3e-3 / n) + ", steps: " + std::to_string(n) +
+                   ", rho_inf: 0.5, output_every: " + std::to_string(n) + "}\n"
+                   "solver: {newton: {rtol: 1e-12}}\n");
+    const RunResult r = solve(dir / (name + ".yaml"), f.mesh, dir / name);
+    ASSERT_EQ(r.code, 0) << r.output;
+    u.push_back(io::read_h5_dataset(dir / (name + "/results.h5"), "/displacement/1"));
+  }
+  double d1 = 0, d2 = 0;
+  for (size_t i = 0; i < u[0].size(); ++i)
+    d1 = std::max(d1, std::abs(u[0][i] - u[1][i])), d2 = std::max(d2, std::abs(u[1][i] - u[2][i]));
+  std::printf("dynamic, t = 3 ms: max |u(dt) - u(dt/2)| = %.3e, max |u(dt/2) - u(dt/4)| = %.3e cm, ratio %.2f (order %.2f)\n",
+              d1, d2, d1 / d2, std::log2(d1 / d2));
+  EXPECT_GE(std::log2(d1 / d2), 1.7);
+}
+
 // The mesh of the pipeline: tunica-case straight-tube (r 0.3, wall 0.3-0.33,
 // L 3 cm), tunica-spline, tunica-wall, tunica-mesh (fluid + wall); the solid
 // scene reads its wall region and the mesher's face names. Ends fixed,
