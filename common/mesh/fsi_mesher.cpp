@@ -175,7 +175,7 @@ std::vector<SurfaceFace> read_faces(const std::string& faces_json) {
 }
 
 // Default first-layer height over the element size (see build_fsi_mesh).
-constexpr double kFirstLayerShare = 0.2;
+constexpr double kFirstLayerShare = 0.25;
 
 MeshOptions read_mesh_options(const ConfigNode& mesh) {
   mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements"});

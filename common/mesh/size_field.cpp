@@ -77,6 +77,18 @@ SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, co
   const double median = finite.empty() ? extent : finite[finite.size() / 2];
   for (double& d : radius_)
     if (!std::isfinite(d)) d = median;
+  // The ray misreads a flow divider (its inward ray runs far up the parent
+  // vessel): the radius is also bounded by the smallest radius of curvature,
+  // |x_v - x_w| / |n_v - n_w| over the edges at v, which on a tube is r.
+  for (const auto& t : lumen.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto a = size_t(t[k]), b = size_t(t[(k + 1) % 3]);
+      const double turn = (normals[a] - normals[b]).norm();
+      if (!(turn > 0)) continue;
+      const double curvature_radius = (lumen.points[a] - lumen.points[b]).norm() / turn;
+      radius_[a] = std::min(radius_[a], curvature_radius);
+      radius_[b] = std::min(radius_[b], curvature_radius);
+    }
   smooth_on_surface(lumen, radius_, 5);
   limit_gradient(lumen, radius_, kRadiusSlope);
   thickness_.assign(lumen.points.size(), 0);
