@@ -33,6 +33,7 @@ using FaceMatrix = Eigen::Matrix<double, 12, 12>;
 struct StageCoefficients {
   double alpha_m = 1, delta = 1, delta_u = 1;
   bool inertia = true;
+  double dt = 0;  ///< the step, for the fluid's tau_M (C_T/dt^2); 0: no such term
 };
 
 /// One element at the stage t_{n+af}: reference nodes and the stage fields at

@@ -11,9 +11,9 @@
 namespace tunica::solver {
 
 void UnifiedProblem::begin_step(const GenAlpha& g, double t, double dt) {
-  c_ = {g.alpha_m, g.delta(dt), g.delta_u(dt), inertia_};
+  c_ = {g.alpha_m, g.delta(dt), state_.lagrangian() ? g.delta_u(dt) : 0.0, inertia_, dt};
   stage_time_ = t + g.alpha_f * dt;  // t_{n+af}
-  state_.predict(g, dt);
+  state_.predict(g, dt, t + dt);
 }
 
 bool UnifiedProblem::assemble(Vec R, Mat K) {

@@ -4,7 +4,7 @@ namespace tunica::solver {
 
 using fem::update_ghosts;
 
-UnifiedState::UnifiedState(const fem::Assembler& assembler) {
+UnifiedState::UnifiedState(const fem::Assembler& assembler, bool lagrangian) : lagrangian_(lagrangian) {
   for (int l = 0; l < 2; ++l) {
     u_[l] = assembler.create_vector();
     udot_[l] = assembler.create_vector();
@@ -16,7 +16,15 @@ UnifiedState::UnifiedState(const fem::Assembler& assembler) {
   ydot_am_ = assembler.create_vector();
 }
 
-void UnifiedState::predict(const GenAlpha& g, double dt) {
+void UnifiedState::prescribe(Vec base, Vec mask, std::function<double(double)> flow) {
+  TUNICA_PETSC(VecDuplicate(base, base_.out()));
+  TUNICA_PETSC(VecCopy(base, base_));
+  TUNICA_PETSC(VecDuplicate(mask, mask_.out()));
+  TUNICA_PETSC(VecCopy(mask, mask_));
+  flow_ = std::move(flow);
+}
+
+void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
   g_ = g;
   dt_ = dt;
   const double r = g.predictor_rate();  // ydot_{n+1} = (gamma - 1)/gamma ydot_n
@@ -34,6 +42,28 @@ void UnifiedState::predict(const GenAlpha& g, double dt) {
   TUNICA_PETSC(VecStrideSet(d, 3, 0.0));                                              // not a displacement
   TUNICA_PETSC(VecAXPY(udot_[1], 1.0 / g.alpha_m, d));
   TUNICA_PETSC(VecAXPY(u_[1], g.gamma * dt / g.alpha_m, d));
+  if (!lagrangian_) {
+    TUNICA_PETSC(VecZeroEntries(u_[1]));
+    TUNICA_PETSC(VecZeroEntries(udot_[1]));
+  }
+  if (flow_) {
+    // y_{n+1} <- (1 - mask) y_{n+1} + f base
+    fem::PetscVec m;
+    TUNICA_PETSC(VecDuplicate(y_[1], m.out()));
+    TUNICA_PETSC(VecPointwiseMult(m, mask_, y_[1]));
+    TUNICA_PETSC(VecAXPY(y_[1], -1.0, m));
+    TUNICA_PETSC(VecAXPY(y_[1], flow_(t_next), base_));
+    // consistent rate: r = ydot_n + (y_{n+1} - y_n - dt ydot_n)/(gamma dt) at the mask
+    fem::PetscVec r;
+    TUNICA_PETSC(VecDuplicate(y_[1], r.out()));
+    TUNICA_PETSC(VecWAXPY(r, -1.0, y_[0], y_[1]));
+    TUNICA_PETSC(VecAXPY(r, -dt, ydot_[0]));
+    TUNICA_PETSC(VecScale(r, 1.0 / (g.gamma * dt)));
+    TUNICA_PETSC(VecAXPY(r, 1.0, ydot_[0]));
+    TUNICA_PETSC(VecAXPY(r, -1.0, ydot_[1]));
+    TUNICA_PETSC(VecPointwiseMult(r, mask_, r));
+    TUNICA_PETSC(VecAXPY(ydot_[1], 1.0, r));
+  }
   update_stage();
 }
 
@@ -42,8 +72,10 @@ void UnifiedState::correct(Vec x, double scale) {
   const double kin = g_.alpha_f * gdt / g_.alpha_m;  // d(udot_{n+1})/d(vdot_{n+1})
   TUNICA_PETSC(VecAXPY(ydot_[1], scale, x));
   TUNICA_PETSC(VecAXPY(y_[1], scale * gdt, x));
-  TUNICA_PETSC(VecAXPY(udot_[1], scale * kin, x));
-  TUNICA_PETSC(VecAXPY(u_[1], scale * gdt * kin, x));
+  if (lagrangian_) {
+    TUNICA_PETSC(VecAXPY(udot_[1], scale * kin, x));
+    TUNICA_PETSC(VecAXPY(u_[1], scale * gdt * kin, x));
+  }
   TUNICA_PETSC(VecStrideSet(udot_[1], 3, 0.0));
   TUNICA_PETSC(VecStrideSet(u_[1], 3, 0.0));
   update_stage();

@@ -7,10 +7,18 @@
 // The displacement is not a Newton unknown: the kinematic relation
 // udot_{n+am} = v_{n+af} is enforced in the predictor and kept by every
 // correction (Delta u_{n+1} = gamma dt (alpha_f gamma dt/alpha_m) Delta vdot_{n+1}),
-// so that d(u_{n+af})/d(vdot_{n+1}) = delta_u. All nodes here belong to the
-// Lagrangian solid; the fluid mode (ALE mesh motion) will restrict this to
-// the solid's nodes.
+// so that d(u_{n+af})/d(vdot_{n+1}) = delta_u. With `lagrangian` (the solid
+// scene) every node moves so; without (the rigid-wall fluid scene) u stays
+// zero (the FSI scene will restrict the motion to the solid's nodes).
+//
+// Prescribed (non-homogeneous Dirichlet) velocities, e.g. the inflow: the
+// predictor writes v_{n+1} = f(t_{n+1}) base at the masked entries and the
+// rate consistent with the update rule, vdot_{n+1} = vdot_n + (v_{n+1} - v_n
+// - dt vdot_n)/(gamma dt); those entries are constrained (nodal_constraints),
+// so the Newton increments leave them.
 #pragma once
+#include <functional>
+
 #include "fem/assembly.hpp"
 #include "solver/time_integration.hpp"
 
@@ -18,11 +26,16 @@ namespace tunica::solver {
 
 class UnifiedState {
  public:
-  explicit UnifiedState(const fem::Assembler& assembler);
+  explicit UnifiedState(const fem::Assembler& assembler, bool lagrangian = true);
+  bool lagrangian() const { return lagrangian_; }
+
+  /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
+  /// base zero elsewhere). Copied.
+  void prescribe(Vec base, Vec mask, std::function<double(double)> flow);
 
   /// Same-y predictor for the step t_n -> t_n + dt (FORMULATION 3.2), then
   /// the kinematic correction of u, then the stage values.
-  void predict(const GenAlpha& g, double dt);
+  void predict(const GenAlpha& g, double dt, double t_next = 0);
   /// The Newton correction ydot_{n+1} += scale x (x: Cartesian increment of
   /// (vdot, pdot)_{n+1}) and what follows from it (FORMULATION 3.3), then
   /// the stage values.
@@ -42,6 +55,9 @@ class UnifiedState {
  private:
   void update_stage();
 
+  bool lagrangian_ = true;
+  fem::PetscVec base_, mask_;
+  std::function<double(double)> flow_;
   GenAlpha g_;
   double dt_ = 0;
   fem::PetscVec u_[2], udot_[2], y_[2], ydot_[2];  // [0]: t_n, [1]: t_{n+1}
