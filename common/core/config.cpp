@@ -247,7 +247,7 @@ const std::vector<std::string>& case_sections() {
   static const std::vector<std::string> sections = {
       "name",     "description", "scene", "geometry", "lumen",
       "wall",     "mesh",        "centerline", "fiber", "material",
-      "boundary_conditions",     "time",  "solver",   "prestress", "study"};
+      "boundary_conditions", "fluid", "time",  "solver",   "prestress", "study"};
   return sections;
 }
 

@@ -1,7 +1,7 @@
 // tunica-solve (unified-continuum solver, paper Sec. 3; Liu & Marsden 2018):
 // scene `solid` = the wall region of mesh.msh alone, quasi-static load
-// stepping or generalized-alpha dynamics (docs/solver.md). The fluid and FSI
-// scenes come with the next issues.
+// stepping or generalized-alpha dynamics; scene `fluid` = the fluid region
+// with rigid walls (docs/solver.md). The FSI scene comes with a later issue.
 //
 // Sample runs:
 //   tunica-solve --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/solid
@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
+#include "solver/fluid_mode.hpp"
 #include "solver/solid_mode.hpp"
 
 namespace {
@@ -64,14 +65,21 @@ int main(int argc, char** argv) {
         app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (the wall region is used)")->required();
         app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
         app.add_option("--out", in.out_dir, "output folder: results.xdmf, results.h5, solver-log.json")->required();
-        app.add_option("--scene", scene, "what to solve: solid (fluid and fsi: later issues)")
-            ->check(CLI::IsMember({"solid"}))
+        app.add_option("--scene", scene, "what to solve: solid, or fluid (rigid walls; fsi: a later issue)")
+            ->check(CLI::IsMember({"solid", "fluid"}))
             ->capture_default_str();
       },
       [&] {
-        const auto summary = tunica::solver::run_solid(in, PETSC_COMM_WORLD);
         int rank = 0;
         MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+        if (scene == "fluid") {
+          const auto f = tunica::solver::run_fluid({in.case_file, in.level, in.mesh_file, in.out_dir}, PETSC_COMM_WORLD);
+          if (rank == 0)
+            tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
+                             std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + " and " + f.log_file);
+          return;
+        }
+        const auto summary = tunica::solver::run_solid(in, PETSC_COMM_WORLD);
         if (rank == 0)
           tunica::log_info("wrote " + summary.results_file + " (" + std::to_string(summary.steps.size()) +
                            " steps, " + std::to_string(summary.n_nodes) + " nodes, " +

@@ -1,0 +1,310 @@
+#include "solver/fluid_mode.hpp"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "core/atomic_output.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "fem/face_kernels.hpp"
+#include "fem/fluid_kernel.hpp"
+#include "material/material_config.hpp"
+#include "solver/solid_mode.hpp"
+#include "solver/solid_output.hpp"
+#include "solver/solver_settings.hpp"
+
+namespace tunica::solver {
+
+namespace fs = std::filesystem;
+using Eigen::Vector3d;
+
+std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& faces) {
+  // Rim: inlet nodes on any other face.
+  std::set<int> inlet_nodes, rim;
+  for (const auto& t : faces) inlet_nodes.insert(t.begin(), t.end());
+  for (const auto& [name, tris] : mesh.faces) {
+    if (&tris == &faces) continue;
+    for (const auto& t : tris)
+      for (int v : t)
+        if (inlet_nodes.count(v)) rim.insert(v);
+  }
+  std::vector<int> index(mesh.nodes.size(), -1);
+  int n = 0;
+  for (int v : inlet_nodes)
+    if (!rim.count(v)) index[size_t(v)] = n++;
+  // P1 Poisson -lap w = 1, w = 0 on the rim, on the triangles.
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
+  for (const auto& t : faces) {
+    const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
+    const Vector3d nrm = (x1 - x0).cross(x2 - x0);
+    const double A = 0.5 * nrm.norm();
+    const Vector3d e[3] = {x2 - x1, x0 - x2, x1 - x0};  // opposite edges
+    const Vector3d u = nrm.normalized();
+    Vector3d g[3];
+    for (int a = 0; a < 3; ++a) g[a] = u.cross(e[a]) / (2 * A);  // grad N_a (up to a common sign)
+    for (int a = 0; a < 3; ++a) {
+      const int ia = index[size_t(t[size_t(a)])];
+      if (ia < 0) continue;
+      f[ia] += A / 3;
+      for (int b = 0; b < 3; ++b) {
+        const int ib = index[size_t(t[size_t(b)])];
+        if (ib >= 0) trip.emplace_back(ia, ib, A * g[a].dot(g[b]));
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(trip.begin(), trip.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+  const Eigen::VectorXd w = n > 0 ? Eigen::VectorXd(ldlt.solve(f)) : Eigen::VectorXd();
+  double flux = 0;  // int w dA, exact for P1
+  for (const auto& t : faces) {
+    const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
+    const double A = 0.5 * (x1 - x0).cross(x2 - x0).norm();
+    for (int v : t)
+      if (index[size_t(v)] >= 0) flux += A / 3 * w[index[size_t(v)]];
+  }
+  std::vector<double> profile(mesh.nodes.size(), 0.0);
+  if (!(flux > 0)) return profile;
+  for (int v : inlet_nodes)
+    if (index[size_t(v)] >= 0) profile[size_t(v)] = w[index[size_t(v)]] / flux;
+  return profile;
+}
+
+namespace {
+
+fem::PetscKsp make_ksp(MPI_Comm comm) {
+  fem::PetscKsp ksp;
+  TUNICA_PETSC(KSPCreate(comm, ksp.out()));
+  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  TUNICA_PETSC(KSPGetPC(ksp, &pc));
+  TUNICA_PETSC(PCSetType(pc, PCLU));
+  TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  TUNICA_PETSC(KSPSetFromOptions(ksp));
+  return ksp;
+}
+
+struct FaceMeasure {
+  double flow = 0, mean_pressure = 0, area = 0;
+};
+
+// Flow int v . n_out, mean pressure and area of a face at the state y (ghosted).
+FaceMeasure measure(const fem::PartitionedMesh& pm, const std::string& face, Vec y) {
+  const fem::GhostedRead Y(y);
+  double local[3] = {0, 0, 0}, all[3];
+  for (const auto& f : pm.local_faces(face)) {
+    Vector3d x[3], v[3];
+    double p[3];
+    for (int a = 0; a < 3; ++a) {
+      const int node = f.nodes[size_t(a)];
+      const int l = fem::kDofsPerNode * pm.local_index(node);
+      x[a] = pm.mesh().nodes[size_t(node)];
+      v[a] = Vector3d(Y.data()[l], Y.data()[l + 1], Y.data()[l + 2]);
+      p[a] = Y.data()[l + 3];
+    }
+    const Vector3d an = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);  // area times outward normal
+    local[0] += (v[0] + v[1] + v[2]).dot(an) / 3;
+    local[1] += (p[0] + p[1] + p[2]) / 3 * an.norm();
+    local[2] += an.norm();
+  }
+  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, pm.comm());
+  return {all[0], all[2] > 0 ? all[1] / all[2] : 0.0, all[2]};
+}
+
+struct Outlet {
+  std::string face;
+  double pressure = 0;
+};
+
+}  // namespace
+
+FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
+  // 1. Read and check every input.
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level);
+  const material::Materials materials = material::read_materials(config.section("material"));
+  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
+  const ConfigNode fl = config.section("fluid");
+  if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the fluid scene needs `fluid: {inlet: ...}`");
+  fl.allow_only({"inlet", "walls", "outlets", "stabilization"});
+  auto need_face = [&](const ConfigNode& n, const std::string& key, const std::string& face) {
+    if (!mesh.faces.count(face)) {
+      std::string names;
+      for (const auto& [name, t] : mesh.faces) names += (names.empty() ? "" : ", ") + name;
+      throw InputError(n.file(), "key " + n.key_path(key), "no face '" + face + "' in " + mesh.file + "; its faces: " + names);
+    }
+  };
+  if (!fl.has("inlet")) throw InputError(config.file(), "key fluid.inlet", "missing: {face: inlet, flow: Q cm^3/s}");
+  const ConfigNode inl = fl.child("inlet");
+  inl.allow_only({"face", "flow", "ramp"});
+  const std::string inlet = inl.text("face", "inlet");
+  need_face(inl, "face", inlet);
+  const double flow = inl.number("flow", 0.0);
+  const double ramp_time = inl.quantity("ramp", Dimension::kTime, 0.0);
+  if (!(ramp_time >= 0)) throw InputError(inl.file(), "key " + inl.key_path("ramp"), "must be >= 0");
+  std::vector<Outlet> outlets;
+  const ConfigNode outs = fl.child("outlets");
+  for (const std::string& name : outs.keys()) {
+    const ConfigNode o = outs.child(name);
+    need_face(outs, name, name);
+    o.allow_only({"type", "value"});
+    o.choice("type", {"pressure"}, "pressure");
+    outlets.push_back({name, o.quantity("value", Dimension::kPressure, 0.0)});
+  }
+  if (outlets.empty()) throw InputError(config.file(), "key fluid.outlets", "missing: at least one outlet face");
+  std::vector<std::string> walls;
+  if (fl.has("walls")) {
+    walls = fl.texts("walls");
+    for (const auto& w : walls) need_face(fl, "walls", w);
+  } else {
+    for (const auto& [name, t] : mesh.faces) {
+      bool other = name == inlet;
+      for (const auto& o : outlets) other = other || o.face == name;
+      if (!other) walls.push_back(name);
+    }
+  }
+  fem::FluidStabilization stab;
+  if (fl.has("stabilization")) {
+    const ConfigNode s = fl.child("stabilization");
+    s.allow_only({"c_t", "c_i", "c_tauc"});
+    stab.c_t = s.number("c_t", 4), stab.c_i = s.number("c_i", 36), stab.c_tauc = s.number("c_tauc", 1);
+    if (!(stab.c_t >= 0 && stab.c_i >= 0 && stab.c_tauc >= 0))
+      throw InputError(s.file(), "key " + s.path(), "constants must be >= 0");
+  }
+  const TimeSettings time = read_time_settings(config.section("time"));
+  const SolverSettings settings = read_solver_settings(config.section("solver"));
+  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
+  if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
+
+  // 2. The discrete problem.
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fem::PartitionedMesh pm(mesh, comm);
+  fem::NodalConstraints constraints(int(mesh.nodes.size()));
+  for (const auto& w : walls)
+    for (const auto& t : mesh.faces.at(w))
+      for (int v : t) constraints.fix(v);
+  for (const auto& t : mesh.faces.at(inlet))
+    for (int v : t) constraints.fix(v);
+  const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(inlet));
+  Vector3d n_out = Vector3d::Zero();  // from the oriented faces
+  for (const auto& f : pm.faces(inlet)) {
+    const Vector3d &x0 = mesh.nodes[size_t(f.nodes[0])], &x1 = mesh.nodes[size_t(f.nodes[1])],
+                   &x2 = mesh.nodes[size_t(f.nodes[2])];
+    n_out += (x1 - x0).cross(x2 - x0);
+  }
+  n_out.normalize();
+
+  std::vector<std::unique_ptr<fem::FaceKernel>> face_kernels;
+  std::vector<fem::FaceLoad> loads;
+  for (const auto& o : outlets) {
+    face_kernels.push_back(std::make_unique<fem::FollowerPressure>(o.pressure, fem::ramp(0, false)));
+    loads.push_back({o.face, face_kernels.back().get()});
+  }
+  const fem::FluidKernel kernel(materials.fluid, stab);
+  std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
+  kernels[size_t(mesh.region_index("fluid"))] = &kernel;
+  const fem::Assembler assembler(pm, kernels, loads, constraints, nullptr);
+  UnifiedState state(assembler, /*lagrangian=*/false);
+  {
+    fem::PetscVec base = assembler.create_vector(), mask = assembler.create_vector();
+    PetscScalar *b, *m;
+    TUNICA_PETSC(VecGetArray(base, &b));
+    TUNICA_PETSC(VecGetArray(mask, &m));
+    std::set<int> inlet_nodes;
+    for (const auto& t : mesh.faces.at(inlet)) inlet_nodes.insert(t.begin(), t.end());
+    for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
+      const int node = pm.owned_nodes()[i];
+      if (!inlet_nodes.count(node)) continue;
+      for (int c = 0; c < 3; ++c) {
+        b[4 * i + c] = -profile[size_t(node)] * n_out[c];
+        m[4 * i + c] = 1;
+      }
+    }
+    TUNICA_PETSC(VecRestoreArray(base, &b));
+    TUNICA_PETSC(VecRestoreArray(mask, &m));
+    const fem::LoadHistory r = fem::ramp(ramp_time, true);
+    state.prescribe(base, mask, [flow, r](double t) { return flow * r(t); });
+  }
+  fem::PetscKsp ksp = make_ksp(comm);
+  if (rank == 0)
+    log_info("fluid: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
+             " tetrahedra on " + std::to_string(pm.n_ranks()) + " rank(s), inlet '" + inlet + "', " +
+             std::to_string(outlets.size()) + " outlet(s)" + (time.quasi_static ? ", steady" : ", dynamic"));
+
+  // 3. Run.
+  FluidRunSummary summary;
+  summary.n_nodes = long(mesh.nodes.size());
+  summary.n_tets = long(mesh.tets.size());
+  summary.n_ranks = pm.n_ranks();
+  if (rank == 0) fs::create_directories(in.out_dir);
+  MPI_Barrier(comm);
+  SolidResults results(in.out_dir + "/results", assembler, false);
+  summary.results_file = results.writer().xdmf_file();
+  summary.log_file = in.out_dir + "/solver-log.json";
+  summary.outlets_file = in.out_dir + "/outlets.csv";
+  std::vector<std::string> measured{inlet};
+  for (const auto& o : outlets) measured.push_back(o.face);
+  std::string csv = "time";
+  for (const auto& f : measured) csv += "," + f + "_flow," + f + "_pressure," + f + "_area";
+  csv += "\n";
+  auto record = [&](double t) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.10g", t);
+    csv += buf;
+    for (const auto& f : measured) {
+      const FaceMeasure m = measure(pm, f, state.y());
+      std::snprintf(buf, sizeof buf, ",%.15g,%.15g,%.15g", m.flow, m.mean_pressure, m.area);
+      csv += buf;
+    }
+    csv += "\n";
+    if (rank == 0) {
+      OutputSet out;
+      std::ofstream(out.add(summary.outlets_file)) << csv;
+      out.commit();
+    }
+  };
+  results.write(0.0, state);
+  record(0.0);
+  nlohmann::json log = {{"scene", "fluid"},  {"case", config.file()}, {"mesh", in.mesh_file},
+                        {"nodes", summary.n_nodes}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
+                        {"dt", time.dt}, {"steady", time.quasi_static}};
+  const double start = MPI_Wtime();
+  auto write_log = [&](const std::string& status, const std::string& error) {
+    log["status"] = status;
+    log["wall_seconds"] = MPI_Wtime() - start;
+    if (!error.empty()) log["error"] = error;
+    if (rank != 0) return;
+    OutputSet out;
+    std::ofstream(out.add(summary.log_file)) << log.dump(1) << '\n';
+    out.commit();
+  };
+  TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
+  try {
+    stepper.run([&](const StepRecord& r) {
+      summary.steps.push_back(r);
+      nlohmann::json s = {{"step", r.step}, {"time", r.time}};
+      for (const auto& n : r.newton) s["newton_iterations"].push_back(n.iterations());
+      log["steps"].push_back(s);
+      if (r.step % time.output_every == 0 || r.step == time.steps) {
+        results.write(r.time, state);
+        record(r.time);
+      }
+    });
+  } catch (const NumericalError& e) {
+    write_log("failed", e.what());
+    throw;
+  }
+  write_log("completed", "");
+  return summary;
+}
+
+}  // namespace tunica::solver

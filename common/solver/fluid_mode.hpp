@@ -1,0 +1,52 @@
+// The `fluid` scene of tunica-solve (issue 8): the fluid region of mesh.msh
+// alone with rigid walls (a mesh from `tunica-mesh --lumen-only`, or the
+// fluid region of an FSI mesh). The same core as the solid scene: one
+// Assembler loop, here with the FluidKernel on region `fluid`, the
+// UnifiedState without mesh motion, the TimeStepper and Newton.
+//
+// Boundary conditions (case.yaml section `fluid`, docs/solver.md "Fluid"):
+//   fluid:
+//     inlet: {face: inlet, flow: 0.3}      # cm^3/s into the domain (steady)
+//     walls: [interface]                   # no-slip faces (default: every face
+//                                          # that is neither inlet nor outlet)
+//     outlets:
+//       outlet: {type: pressure, value: 0}  # traction h = -P n, P in dyn/cm^2
+//     stabilization: {c_t: 4, c_i: 36, c_tauc: 1}
+// Inflow profile: w solves -lap w = 1 on the inlet face (P1 on its
+// triangles), w = 0 on its rim (nodes shared with any other face); the
+// velocity is v = Q(t) w / (int w dA) (-n_out), so its flux is Q exactly
+// (P1 integral). Output: results.xdmf/.h5 (velocity, pressure, stress),
+// outlets.csv (per output step: time, then per inlet/outlet face flow
+// int v.n_out dA, mean pressure, area), solver-log.json.
+#pragma once
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "io/msh_reader.hpp"
+#include "solver/time_stepper.hpp"
+
+namespace tunica::solver {
+
+struct FluidRunInputs {
+  std::string case_file, level = "coarse";
+  std::string mesh_file, out_dir;
+};
+
+struct FluidRunSummary {
+  long n_nodes = 0, n_tets = 0;
+  int n_ranks = 1;
+  std::vector<StepRecord> steps;
+  std::string results_file, log_file, outlets_file;
+};
+
+/// PETSc must be initialized. Collective over `comm`.
+FluidRunSummary run_fluid(const FluidRunInputs& inputs, MPI_Comm comm);
+
+/// The unit-flux inflow profile of the inlet triangles `faces` (see above):
+/// per mesh node w / int w dA (zero off the inlet and on its rim), so that
+/// int profile dA = 1 exactly for the P1 interpolant.
+std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& faces);
+
+}  // namespace tunica::solver
