@@ -45,8 +45,9 @@ struct FluidRunSummary {
 FluidRunSummary run_fluid(const FluidRunInputs& inputs, MPI_Comm comm);
 
 /// The unit-flux inflow profile of the inlet triangles `faces` (see above):
-/// per mesh node w / int w dA (zero off the inlet and on its rim), so that
-/// int profile dA = 1 exactly for the P1 interpolant.
+/// per mesh node w / int w (n . n_t) dA (zero off the inlet and on its rim;
+/// n the face's mean normal, n_t a triangle's), so that the velocity
+/// profile * n passes a unit flux exactly (P1), planar face or not.
 std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& faces);
 
 }  // namespace tunica::solver
