@@ -1,0 +1,93 @@
+#include "solver/mesh_motion.hpp"
+
+#include <petscksp.h>
+
+#include <string>
+
+#include "core/error.hpp"
+
+namespace tunica::solver {
+
+namespace {
+
+std::vector<const fem::VolumeKernel*> region_kernel(const fem::PartitionedMesh& pm, int region,
+                                                     const fem::VolumeKernel* k) {
+  std::vector<const fem::VolumeKernel*> kernels(pm.mesh().region_names.size(), nullptr);
+  kernels.at(size_t(region)) = k;
+  return kernels;
+}
+
+fem::NodalConstraints mesh_constraints(const fem::PartitionedMesh& pm, int region, const MeshBoundary& b) {
+  const io::MshMesh& mesh = pm.mesh();
+  fem::NodalConstraints c(int(mesh.nodes.size()));
+  std::vector<char> moving(mesh.nodes.size(), 0);
+  for (size_t t = 0; t < mesh.tets.size(); ++t)
+    if (mesh.tet_region[t] == region)
+      for (int v : mesh.tets[t]) moving[size_t(v)] = 1;
+  for (const auto& [node, normal] : b.sliding) c.constrain(node, normal.normalized());
+  for (int node : b.prescribed) c.fix(node);
+  for (size_t v = 0; v < moving.size(); ++v)
+    if (!moving[v]) c.fix(int(v));
+  return c;
+}
+
+}  // namespace
+
+MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBoundary& boundary)
+    : constraints_(mesh_constraints(pm, region, boundary)),
+      assembler_(pm, region_kernel(pm, region, &kernel_), {}, constraints_, nullptr) {
+  K_ = assembler_.create_matrix();
+  R_ = assembler_.create_vector();
+  x_ = assembler_.create_vector();
+  zero_ = assembler_.create_vector();
+  fem::StageCoefficients c;
+  assembler_.assemble(zero_, zero_, zero_, c, 0.0, R_, K_);
+  // Rows no element of the region reaches (pressure slots of nodes outside
+  // it): a unit diagonal keeps the operator nonsingular; their increment is 0.
+  fem::PetscVec d = assembler_.create_vector();
+  TUNICA_PETSC(MatGetDiagonal(K_, d));
+  PetscScalar* a;
+  PetscInt n;
+  TUNICA_PETSC(VecGetLocalSize(d, &n));
+  TUNICA_PETSC(VecGetArray(d, &a));
+  for (PetscInt i = 0; i < n; ++i)
+    if (a[i] == 0) a[i] = 1;
+  TUNICA_PETSC(VecRestoreArray(d, &a));
+  TUNICA_PETSC(MatDiagonalSet(K_, d, INSERT_VALUES));
+
+  TUNICA_PETSC(KSPCreate(pm.comm(), ksp_.out()));
+  TUNICA_PETSC(KSPSetOptionsPrefix(ksp_, "mesh_"));
+  TUNICA_PETSC(KSPSetType(ksp_, KSPCG));
+  TUNICA_PETSC(KSPSetTolerances(ksp_, 1e-12, 1e-50, PETSC_DEFAULT, 500));
+  PC pc;
+  TUNICA_PETSC(KSPGetPC(ksp_, &pc));
+  TUNICA_PETSC(PCSetType(pc, PCGAMG));
+  TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
+  TUNICA_PETSC(KSPSetFromOptions(ksp_));
+  TUNICA_PETSC(KSPSetUp(ksp_));
+}
+
+int MeshMotion::extend(Vec u) {
+  fem::StageCoefficients c;
+  assembler_.assemble(u, zero_, zero_, c, 0.0, R_, nullptr);
+  TUNICA_PETSC(VecScale(R_, -1.0));
+  TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
+  KSPConvergedReason reason;
+  TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));
+  PetscInt its;
+  TUNICA_PETSC(KSPGetIterationNumber(ksp_, &its));
+  if (reason < 0) {
+    PetscReal norm;
+    TUNICA_PETSC(KSPGetResidualNorm(ksp_, &norm));
+    throw NumericalError("mesh motion (harmonic extension)", norm,
+                         "the linear solve did not converge (KSP reason " + std::to_string(int(reason)) + " after " +
+                             std::to_string(int(its)) + " iterations)",
+                         "try -mesh_pc_type hypre or -mesh_ksp_max_it");
+  }
+  assembler_.to_cartesian(x_);
+  TUNICA_PETSC(VecAXPY(u, 1.0, x_));
+  fem::update_ghosts(u);
+  return int(its);
+}
+
+}  // namespace tunica::solver
