@@ -2,6 +2,8 @@
 
 #include "fem/quadrature.hpp"
 
+#include <optional>
+
 namespace tunica::fem {
 
 namespace {
@@ -39,8 +41,8 @@ PetscMat Assembler::create_matrix() const {
   return K;
 }
 
-ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar* y,
-                               const PetscScalar* ydot) const {
+ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar* y, const PetscScalar* ydot,
+                               const PetscScalar* vhat) const {
   ElementState s;
   const auto& t = mesh_.mesh().tets[size_t(tet)];
   for (int a = 0; a < 4; ++a) {
@@ -51,6 +53,7 @@ ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar*
       s.u(i, a) = u[l + i];
       s.v(i, a) = y[l + i];
       s.vdot(i, a) = ydot[l + i];
+      if (vhat) s.vhat(i, a) = vhat[l + i];
     }
     s.p[a] = y[l + 3];
     s.pdot[a] = ydot[l + 3];
@@ -89,6 +92,8 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   TUNICA_PETSC(VecZeroEntries(R));
   if (K) TUNICA_PETSC(MatZeroEntries(K));
   const GhostedRead U(u), Y(y), Ydot(ydot);
+  std::optional<GhostedRead> W;
+  if (mesh_velocity_) W.emplace(mesh_velocity_);
   bool ok = true;
   long evaluated = 0;
 
@@ -98,7 +103,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   for (int tet : mesh_.local_tets()) {
     const VolumeKernel* kernel = kernels_[size_t(mesh_.mesh().tet_region[size_t(tet)])];
     if (!kernel) continue;
-    const ElementState s = gather(tet, U.data(), Y.data(), Ydot.data());
+    const ElementState s = gather(tet, U.data(), Y.data(), Ydot.data(), W ? W->data() : nullptr);
     ok = kernel->evaluate(s, c, Re, K ? &Ke : nullptr) && ok;
     ++evaluated;
     const auto& nodes = mesh_.mesh().tets[size_t(tet)];
@@ -175,9 +180,11 @@ void Assembler::visit_elements(
     Vec u, Vec y, Vec ydot,
     const std::function<void(int tet, const ElementState&, const VolumeKernel&)>& visit) const {
   const GhostedRead U(u), Y(y), Ydot(ydot);
+  std::optional<GhostedRead> W;
+  if (mesh_velocity_) W.emplace(mesh_velocity_);
   for (int tet : mesh_.local_tets())
     if (const VolumeKernel* kernel = kernels_[size_t(mesh_.mesh().tet_region[size_t(tet)])])
-      visit(tet, gather(tet, U.data(), Y.data(), Ydot.data()), *kernel);
+      visit(tet, gather(tet, U.data(), Y.data(), Ydot.data(), W ? W->data() : nullptr), *kernel);
 }
 
 }  // namespace tunica::fem

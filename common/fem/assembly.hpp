@@ -53,6 +53,11 @@ class Assembler {
 
   const PartitionedMesh& mesh() const { return mesh_; }
 
+  /// The mesh velocity vhat_{n+am} (a ghosted vector of this layout, lent,
+  /// ghosts up to date) that ALE kernels convect against; null: the mesh
+  /// is at rest (the default).
+  void set_mesh_velocity(Vec vhat) { mesh_velocity_ = vhat; }
+
   /// Work done by this rank so far (for solver-log.json and the benchmarks).
   struct Stats {
     long tangent_assemblies = 0, residual_assemblies = 0;
@@ -62,7 +67,8 @@ class Assembler {
   const Stats& stats() const { return stats_; }
 
  private:
-  ElementState gather(int tet, const PetscScalar* u, const PetscScalar* y, const PetscScalar* ydot) const;
+  ElementState gather(int tet, const PetscScalar* u, const PetscScalar* y, const PetscScalar* ydot,
+                      const PetscScalar* vhat) const;
   template <int N>
   void constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
                  Eigen::Matrix<double, 4 * N, 4 * N>* K) const;
@@ -72,6 +78,7 @@ class Assembler {
   std::vector<std::pair<const FaceKernel*, std::vector<BoundaryFace>>> loads_;  // this rank's faces
   const NodalConstraints& constraints_;
   const material::FiberPair* fibers_;
+  Vec mesh_velocity_ = nullptr;
   mutable Stats stats_;
 };
 

@@ -44,6 +44,9 @@ struct ElementState {
   TetNodes v;                 ///< velocity v_{n+af}
   TetNodes vdot;              ///< acceleration vdot_{n+am}
   Eigen::Vector4d p, pdot;    ///< pressure p_{n+af}, rate pdot_{n+am}
+  /// Mesh velocity vhat_{n+am} of an ALE (non-Lagrangian) region; zero on a
+  /// mesh at rest (the rigid-wall fluid) and unused by Lagrangian kernels.
+  TetNodes vhat = TetNodes::Zero();
   /// Fibre pairs at the wall quadrature points (kWallQuadraturePoints), or null.
   const material::FiberPair* fibers = nullptr;
 };

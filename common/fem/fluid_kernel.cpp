@@ -20,7 +20,7 @@ bool FluidKernel::evaluate(const ElementState& s, const StageCoefficients& cf, E
                            ElementMatrix* K) const {
   R.setZero();
   if (K) K->setZero();
-  const TetGeometry geo = tet_geometry(s.X);
+  const TetGeometry geo = tet_geometry(s.X + s.u);  // the current (moving) configuration
   if (!(geo.volume > 0)) return false;
   const TetGradients& g = geo.grad;
   const Mat3 G = tet_metric(geo.dxi_dx);
@@ -38,11 +38,11 @@ bool FluidKernel::evaluate(const ElementState& s, const StageCoefficients& cf, E
   for (int q = 0; q < quad.n_points; ++q) {
     const double w = 6.0 * geo.volume * quad.weight[size_t(q)];
     const TetShape& N = quad.shape[size_t(q)];
-    const Vec3 c = s.v * N;
+    const Vec3 c = (s.v - s.vhat) * N;  // dc/dv_b = N_b I: the tangent below holds for both
     const Vec3 vdot = cf.inertia ? Vec3(s.vdot * N) : Vec3::Zero();
     const double p = s.p.dot(N);
     double tm, tc;
-    tau(Vec3(ts.v * N), G, dt, tm, tc);
+    tau(Vec3((ts.v - ts.vhat) * N), G, dt, tm, tc);
     const Vec3 gv_c = grad_v * c;
     const Vec3 rM = rho * (vdot + gv_c) + grad_p;
     const Vec3 gv_rM = grad_v * rM;
@@ -85,7 +85,7 @@ bool FluidKernel::evaluate(const ElementState& s, const StageCoefficients& cf, E
 
 ElementOutput FluidKernel::output(const ElementState& s) const {
   ElementOutput o;
-  const TetGeometry geo = tet_geometry(s.X);
+  const TetGeometry geo = tet_geometry(s.X + s.u);
   const Mat3 grad_v = s.v * geo.grad.transpose();
   o.cauchy_stress = fluid_.viscous_stress(grad_v) - s.p.mean() * Mat3::Identity();
   const Mat3 d = o.cauchy_stress - o.cauchy_stress.trace() / 3.0 * Mat3::Identity();

@@ -1,10 +1,13 @@
 // The fluid element of the unified continuum (FORMULATION 2.2 and 3.4):
-// VMS for the incompressible Navier-Stokes equations on P1 tetrahedra, the
-// shared 5-point volume rule, here on a rigid mesh (no mesh motion:
-// geometry X, mesh velocity 0, so the advection velocity is c = v; the ALE
-// form with x = X + u_{n+af} and c = v - vhat comes with the FSI scene).
+// ALE-VMS for the incompressible Navier-Stokes equations on P1 tetrahedra,
+// the shared 5-point volume rule. The element lives on the moving
+// configuration x = X + u_{n+af} (u the mesh displacement) and convects
+// with c = v - vhat (vhat the mesh velocity at n+am); a mesh at rest
+// (u = vhat = 0) is the rigid-wall fluid. The tangent freezes the mesh
+// (no shape derivatives, FORMULATION 6): the mesh coupling is a
+// block-Gauss-Seidel inside Newton.
 //
-// With r_M = rho (vdot + (grad v) c) + grad p (no body force; the viscous
+// With r_M = rho (vdot + (grad_x v) c) + grad_x p (no body force; the viscous
 // part of r_M vanishes for P1), r_C = div v, v' = -tau_M r_M, p' = -tau_C r_C:
 //
 //   R_A,i^v = int { N_A rho (vdot_i + (grad v c)_i) - dN_A/dx_i p + (grad N_A . 2 mu eps(v))_i

@@ -1,8 +1,11 @@
 // The fluid element kernel (common/fem/fluid_kernel.hpp): the tangent
 // against central finite differences of the residual along the Newton
 // unknown ydot_{n+1} (ydot_{n+am} += alpha_m e, y_{n+af} += delta e), with
-// tau frozen as the tangent assumes; tau's formula; a uniform flow at rest
-// pressure has zero residual; the constants are parameters.
+// tau frozen as the tangent assumes, on a mesh at rest and on a moving one
+// (ALE: geometry X + u, convection c = v - vhat, mesh frozen in the
+// tangent); the ALE form against the same element placed at X + u, and its
+// invariance under a common shift of v and vhat; tau's formula; a uniform
+// flow at rest pressure has zero residual; the constants are parameters.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -15,7 +18,7 @@ namespace {
 
 const material::NewtonianFluid kBlood(1.06, 0.04);
 
-ElementState random_element(unsigned seed) {
+ElementState random_element(unsigned seed, bool moving = false) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   ElementState s;
@@ -24,6 +27,10 @@ ElementState random_element(unsigned seed) {
       0, 0.2, 0.1, 0.9;
   s.X *= 0.05;
   s.u.setZero();
+  s.vhat.setZero();
+  if (moving)  // a mesh displaced by up to 10 % of the element, moving at up to 10 cm/s
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 3; ++i) s.u(i, a) = 0.005 * u(rng), s.vhat(i, a) = 10 * u(rng);
   for (int a = 0; a < 4; ++a) {
     for (int i = 0; i < 3; ++i) {
       s.v(i, a) = 30 * u(rng);
@@ -75,11 +82,11 @@ void expect_blocks_match(const ElementMatrix& K, const ElementMatrix& K_fd, doub
     }
 }
 
-class FluidTangent : public ::testing::TestWithParam<std::tuple<unsigned, bool>> {};
+class FluidTangent : public ::testing::TestWithParam<std::tuple<unsigned, bool, bool>> {};
 
 TEST_P(FluidTangent, MatchesCentralDifferencesWithFrozenTau) {
-  const auto [seed, inertia] = GetParam();
-  const ElementState s = random_element(seed);
+  const auto [seed, inertia, moving] = GetParam();
+  const ElementState s = random_element(seed, moving);
   FluidStabilization stab;
   stab.freeze_tau = &s;
   const FluidKernel kernel(kBlood, stab);
@@ -93,7 +100,35 @@ TEST_P(FluidTangent, MatchesCentralDifferencesWithFrozenTau) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, FluidTangent,
-                         ::testing::Combine(::testing::Values(1u, 2u, 3u), ::testing::Bool()));
+                         ::testing::Combine(::testing::Values(1u, 2u, 3u), ::testing::Bool(), ::testing::Bool()));
+
+TEST(FluidKernel, AleElementIsTheElementAtItsCurrentPlace) {
+  // (X, u) and (X + u, 0) are the same element in space: same residual.
+  const FluidKernel kernel(kBlood);
+  const ElementState s = random_element(7, true);
+  ElementState placed = s;
+  placed.X = s.X + s.u;
+  placed.u.setZero();
+  StageCoefficients c;
+  c.dt = 1e-3;
+  ElementVector R, Rp;
+  ASSERT_TRUE(kernel.evaluate(s, c, R, nullptr));
+  ASSERT_TRUE(kernel.evaluate(placed, c, Rp, nullptr));
+  EXPECT_LT((R - Rp).norm(), 1e-12 * R.norm());
+  // The mesh velocity matters only through c = v - vhat: a common uniform
+  // shift of v and vhat leaves every term (r_M, grad v, c) unchanged.
+  ElementState shifted = s;
+  for (int a = 0; a < 4; ++a) shifted.v.col(a) += Vec3(40, -25, 10), shifted.vhat.col(a) += Vec3(40, -25, 10);
+  ElementVector Rs;
+  ASSERT_TRUE(kernel.evaluate(shifted, c, Rs, nullptr));
+  EXPECT_LT((R - Rs).norm(), 1e-11 * R.norm());
+  // ... while moving the mesh alone does change the convection.
+  ElementState still = s;
+  still.vhat.setZero();
+  ElementVector R0;
+  ASSERT_TRUE(kernel.evaluate(still, c, R0, nullptr));
+  EXPECT_GT((R - R0).norm(), 1e-3 * R.norm());
+}
 
 TEST(FluidKernel, TauFollowsTheFormula) {
   const FluidKernel kernel(kBlood);
