@@ -1,0 +1,33 @@
+// The pressure is discontinuous across the fluid-solid interface while the
+// velocity and displacement are continuous (FORMULATION 1, "Interface";
+// PERIGEE renumbers the interface nodes of the solid elements in the
+// pressure connectivity). Here the split is made on the mesh: every
+// interface node gets a twin, the solid's tetrahedra and boundary faces use
+// the twins, and `velocity_node` ties each twin to its fluid-side original.
+// The assembly then takes velocity and displacement of a node from its
+// velocity node (one set of unknowns on both sides) and its pressure from
+// the node itself (two pressures at an interface point). Twins are appended
+// after the original nodes, in ascending order of their originals.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "io/msh_reader.hpp"
+
+namespace tunica::fem {
+
+struct InterfaceSplit {
+  io::MshMesh mesh;                  ///< the twins appended; solid tets and faces renumbered
+  std::vector<int> velocity_node;    ///< per node of `mesh`: itself, or a twin's original
+  int n_twins = 0;
+  bool is_twin(int node) const { return velocity_node[size_t(node)] != node; }
+};
+
+/// Splits `mesh` along the nodes shared by region `solid` and any other
+/// region (the `interface`). Faces: the triangles of a physical surface
+/// that are faces of solid tetrahedra only move to the twins; those shared
+/// by both sides (the interface itself) keep the fluid-side nodes. A mesh
+/// with no shared nodes comes back unchanged (every node its own velocity node).
+InterfaceSplit split_interface_pressure(const io::MshMesh& mesh, const std::string& solid = "wall");
+
+}  // namespace tunica::fem
