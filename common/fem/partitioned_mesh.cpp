@@ -30,11 +30,15 @@ struct TetFace {
   bool operator<(const TetFace& o) const { return key < o.key || (key == o.key && tet < o.tet); }
 };
 
-std::vector<TetFace> tet_faces(const io::MshMesh& mesh) {
+// With `through` (per node), faces are keyed by those nodes instead: tied
+// twins then join the elements of both sides of the interface.
+std::vector<TetFace> tet_faces(const io::MshMesh& mesh, const std::vector<int>* through = nullptr) {
   std::vector<TetFace> f;
   f.reserve(4 * mesh.tets.size());
   for (size_t e = 0; e < mesh.tets.size(); ++e) {
-    const auto& t = mesh.tets[e];
+    std::array<int, 4> t = mesh.tets[e];
+    if (through)
+      for (int& v : t) v = (*through)[size_t(v)];
     for (int skip = 0; skip < 4; ++skip) {
       int n[3], k = 0;
       for (int v = 0; v < 4; ++v)
@@ -48,7 +52,14 @@ std::vector<TetFace> tet_faces(const io::MshMesh& mesh) {
 
 }  // namespace
 
-PartitionedMesh::PartitionedMesh(const io::MshMesh& mesh, MPI_Comm comm) : mesh_(&mesh), comm_(comm) {
+PartitionedMesh::PartitionedMesh(const io::MshMesh& mesh, MPI_Comm comm, std::vector<int> velocity_node)
+    : mesh_(&mesh), comm_(comm), velocity_node_(std::move(velocity_node)) {
+  if (velocity_node_.empty()) {
+    velocity_node_.resize(mesh.nodes.size());
+    std::iota(velocity_node_.begin(), velocity_node_.end(), 0);
+  }
+  if (velocity_node_.size() != mesh.nodes.size()) throw std::logic_error("velocity_node: one entry per node");
+  for (size_t v = 0; v < velocity_node_.size(); ++v) has_ties_ = has_ties_ || velocity_node_[v] != int(v);
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &n_ranks_);
   partition_elements();
@@ -63,7 +74,7 @@ void PartitionedMesh::partition_elements() {
   const int n = n_tets();
   tet_owner_.assign(size_t(n), 0);
   if (n_ranks_ > 1) {
-    const std::vector<TetFace> faces = tet_faces(*mesh_);
+    const std::vector<TetFace> faces = tet_faces(*mesh_, &velocity_node_);
     std::vector<std::vector<int>> neighbours(static_cast<size_t>(n));
     for (size_t i = 0; i + 1 < faces.size(); ++i)
       if (faces[i].key == faces[i + 1].key) {
@@ -130,7 +141,8 @@ void PartitionedMesh::number_nodes() {
   std::set<int> ghosts;
   for (int e : local_tets_)
     for (int v : mesh_->tets[size_t(e)])
-      if (node_owner_[size_t(v)] != rank_) ghosts.insert(v);
+      for (int w : {v, velocity_node_[size_t(v)]})
+        if (node_owner_[size_t(w)] != rank_) ghosts.insert(w);
   for (int v : ghosts) {
     local_index_[size_t(v)] = int(n_owned_) + int(ghost_solver_ids_.size());
     ghost_solver_ids_.push_back(solver_id_[size_t(v)]);
@@ -139,16 +151,21 @@ void PartitionedMesh::number_nodes() {
 
 void PartitionedMesh::count_neighbours() {
   std::vector<std::vector<int>> node_tets(static_cast<size_t>(n_nodes()));
+  // A node's rows also receive the elements of its twins (their velocity
+  // rows are its own), and couple to the velocity nodes of every node.
   for (int e = 0; e < n_tets(); ++e)
-    for (int v : mesh_->tets[size_t(e)])
+    for (int v : mesh_->tets[size_t(e)]) {
       if (node_owner_[size_t(v)] == rank_) node_tets[size_t(v)].push_back(e);
+      const int w = velocity_node_[size_t(v)];
+      if (w != v && node_owner_[size_t(w)] == rank_) node_tets[size_t(w)].push_back(e);
+    }
   d_nnz_.assign(size_t(n_owned_), 0);
   o_nnz_.assign(size_t(n_owned_), 0);
   std::vector<int> nb;
   for (size_t i = 0; i < owned_nodes_.size(); ++i) {
     nb.clear();
     for (int e : node_tets[size_t(owned_nodes_[i])])
-      for (int v : mesh_->tets[size_t(e)]) nb.push_back(v);
+      for (int v : mesh_->tets[size_t(e)]) nb.push_back(v), nb.push_back(velocity_node_[size_t(v)]);
     std::sort(nb.begin(), nb.end());
     nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
     for (int v : nb) ++(node_owner_[size_t(v)] == rank_ ? d_nnz_[i] : o_nnz_[i]);

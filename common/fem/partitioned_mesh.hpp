@@ -33,7 +33,11 @@ struct BoundaryFace {
 class PartitionedMesh {
  public:
   /// Collective over `comm`. `mesh` is lent and must outlive this object.
-  PartitionedMesh(const io::MshMesh& mesh, MPI_Comm comm);
+  /// `velocity_node` (optional, per node): the node whose velocity and
+  /// displacement a node shares (an interface twin's fluid-side original,
+  /// fem/interface_split.hpp; itself otherwise). Tied nodes count as
+  /// neighbours for the partition, the ghosts and the preallocation.
+  PartitionedMesh(const io::MshMesh& mesh, MPI_Comm comm, std::vector<int> velocity_node = {});
 
   const io::MshMesh& mesh() const { return *mesh_; }
   MPI_Comm comm() const { return comm_; }
@@ -59,6 +63,9 @@ class PartitionedMesh {
   /// -1 if this rank's elements do not touch it.
   int local_index(int node) const { return local_index_[size_t(node)]; }
   bool owns(int node) const { return node_owner_[size_t(node)] == rank_; }
+  /// The node carrying `node`'s velocity and displacement (itself unless tied).
+  int velocity_node(int node) const { return velocity_node_[size_t(node)]; }
+  bool has_ties() const { return has_ties_; }
 
   /// Per owned node (solver order): numbers of neighbouring nodes (itself
   /// included) owned by this rank and by others, for block preallocation.
@@ -79,7 +86,8 @@ class PartitionedMesh {
   const io::MshMesh* mesh_;
   MPI_Comm comm_;
   int rank_ = 0, n_ranks_ = 1;
-  std::vector<int> tet_owner_, local_tets_, node_owner_, owned_nodes_, local_index_;
+  std::vector<int> tet_owner_, local_tets_, node_owner_, owned_nodes_, local_index_, velocity_node_;
+  bool has_ties_ = false;
   std::vector<PetscInt> solver_id_, ghost_solver_ids_, d_nnz_, o_nnz_;
   PetscInt n_owned_ = 0, first_owned_ = 0;
   std::map<std::string, std::vector<BoundaryFace>> faces_;
