@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -79,7 +81,8 @@ void fail(const std::string& what) { throw std::runtime_error("HDF5: " + what); 
 
 }  // namespace
 
-XdmfWriter::XdmfWriter(const std::string& stem, MPI_Comm comm) : stem_(stem), comm_(comm) {
+XdmfWriter::XdmfWriter(const std::string& stem, MPI_Comm comm, XdmfResume resume)
+    : stem_(stem), comm_(comm) {
   int initialized = 0, finalized = 0;
   MPI_Initialized(&initialized);
   MPI_Finalized(&finalized);
@@ -88,6 +91,10 @@ XdmfWriter::XdmfWriter(const std::string& stem, MPI_Comm comm) : stem_(stem), co
     MPI_Comm_size(comm, &size);
     MPI_Comm_rank(comm, &rank_);
     parallel_ = size > 1;
+  }
+  if (resume.enabled) {
+    this->resume(resume.up_to_time);
+    return;
   }
   const fs::path dir = fs::path(stem).parent_path();
   if (rank_ == 0) {
@@ -107,6 +114,103 @@ XdmfWriter::XdmfWriter(const std::string& stem, MPI_Comm comm) : stem_(stem), co
   }
   file_ = H5Fcreate(h5_file().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
   if (file_ < 0) fail("cannot create " + h5_file());
+}
+
+// Every rank parses the .xdmf (read-only), so all agree on what is kept;
+// then the datasets of later steps are deleted collectively, in the same order.
+void XdmfWriter::resume(double up_to_time) {
+  const std::string xdmf = xdmf_file();
+  if (!fs::is_regular_file(xdmf) || !fs::is_regular_file(h5_file()))
+    throw InputError(xdmf, "", "no results to resume (" + xdmf + " and " + h5_file() + " are needed)");
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(xdmf.c_str()) != tinyxml2::XML_SUCCESS)
+    throw InputError(xdmf, "", std::string("not XML: ") + doc.ErrorStr());
+  const auto* root = doc.FirstChildElement("Xdmf");
+  const auto* domain = root ? root->FirstChildElement("Domain") : nullptr;
+  const auto* series = domain ? domain->FirstChildElement("Grid") : nullptr;
+  if (!series || !series->Attribute("CollectionType", "Temporal"))
+    throw InputError(xdmf, "Xdmf/Domain/Grid", "no temporal collection");
+  auto dataset = [&](const tinyxml2::XMLElement* item, const std::string& where) {
+    const char* text = item ? item->GetText() : nullptr;
+    std::string t = text ? text : "";
+    const auto colon = t.find(".h5:");
+    if (colon == std::string::npos) throw InputError(xdmf, where, "DataItem is not '<file>.h5:/path'");
+    t = t.substr(colon + 4);
+    t.erase(t.find_last_not_of(" \t\n\r") + 1);
+    return t;
+  };
+  auto rows = [&](const tinyxml2::XMLElement* item, const std::string& where) {
+    const char* d = item ? item->Attribute("Dimensions") : nullptr;
+    if (!d) throw InputError(xdmf, where, "DataItem without Dimensions");
+    return std::size_t(std::strtoull(d, nullptr, 10));
+  };
+  bool first = true;
+  for (const auto* g = series->FirstChildElement("Grid"); g; g = g->NextSiblingElement("Grid")) {
+    const std::string where = "grid " + std::to_string(steps_.size());
+    Step step{0, {}};
+    const auto* t = g->FirstChildElement("Time");
+    if (!t || t->QueryDoubleAttribute("Value", &step.time) != tinyxml2::XML_SUCCESS)
+      throw InputError(xdmf, where, "no Time Value");
+    if (first) {
+      const auto* topo = g->FirstChildElement("Topology");
+      const auto* geo = g->FirstChildElement("Geometry");
+      if (!topo || !geo) throw InputError(xdmf, where, "no Topology or Geometry");
+      shape_ = topo->Attribute("TopologyType", "Triangle") ? CellShape::kTriangle : CellShape::kTetrahedron;
+      n_cells_ = rows(topo->FirstChildElement("DataItem"), where);
+      n_nodes_ = rows(geo->FirstChildElement("DataItem"), where);
+    }
+    for (const auto* a = g->FirstChildElement("Attribute"); a; a = a->NextSiblingElement("Attribute")) {
+      const char* name = a->Attribute("Name");
+      const char* type = a->Attribute("AttributeType");
+      if (!name || !type) throw InputError(xdmf, where, "attribute without Name or AttributeType");
+      const std::string kind = type;
+      const int components = kind == "Scalar" ? 1 : kind == "Vector" ? 3 : kind == "Tensor6" ? 6 : 9;
+      Attribute attr{name, dataset(a->FirstChildElement("DataItem"), where),
+                     a->Attribute("Center", "Cell") ? Center::kCell : Center::kNode, components};
+      if (attr.path.rfind("/mesh/", 0) == 0) {
+        if (first) static_.push_back(attr);
+      } else {
+        step.attributes.push_back(attr);
+      }
+    }
+    first = false;
+    if (step.time > up_to_time + 1e-12 * std::max(1.0, std::abs(up_to_time))) break;
+    steps_.push_back(std::move(step));
+  }
+  if (n_nodes_ == 0) throw InputError(xdmf, "", "no step to resume from");
+
+  QuietHdf5 quiet;
+  Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+#ifdef H5_HAVE_PARALLEL
+  if (parallel_) H5Pset_fapl_mpio(fapl.id, comm_, MPI_INFO_NULL);
+#endif
+  file_ = H5Fopen(h5_file().c_str(), H5F_ACC_RDWR, fapl.id);
+  if (file_ < 0) throw InputError(h5_file(), "", "cannot open for resuming");
+  // /<group>/<k> for k >= kept steps: gone (their names are reused).
+  auto names = [](hid_t group) {
+    std::vector<std::string> out;
+    H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+               [](hid_t, const char* name, const auto*, void* data) -> herr_t {
+                 static_cast<std::vector<std::string>*>(data)->push_back(name);
+                 return 0;
+               },
+               &out);
+    return out;
+  };
+  for (const std::string& group : names(file_)) {
+    if (group == "mesh") continue;
+    Handle g{H5Gopen2(file_, group.c_str(), H5P_DEFAULT), H5Gclose};
+    if (g.id < 0) continue;
+    for (const std::string& k : names(g.id)) {
+      char* end = nullptr;
+      const unsigned long index = std::strtoul(k.c_str(), &end, 10);
+      if (end && *end == '\0' && index >= steps_.size()) H5Ldelete(g.id, k.c_str(), H5P_DEFAULT);
+    }
+  }
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail("cannot flush " + h5_file());
+  if (parallel_) MPI_Barrier(comm_);  // every rank parsed the old .xdmf before it is replaced
+  if (rank_ == 0) write_xdmf();
+  if (parallel_) MPI_Barrier(comm_);
 }
 
 XdmfWriter::~XdmfWriter() {
@@ -167,17 +271,19 @@ std::size_t XdmfWriter::write_rows(const std::string& path, int components, cons
   return std::size_t(n);
 }
 
-void XdmfWriter::write_mesh(const Rows<double>& points, const Rows<std::int64_t>& tets) {
+void XdmfWriter::write_mesh(const Rows<double>& points, const Rows<std::int64_t>& tets, CellShape shape) {
   if (n_nodes_ > 0) throw std::logic_error("XdmfWriter: the mesh is written once");
+  shape_ = shape;
+  const int per_cell = shape == CellShape::kTriangle ? 3 : 4;
   n_nodes_ = write_rows("/mesh/geometry", 3, points, 0);
   if (n_nodes_ == 0) throw std::invalid_argument("XdmfWriter: a mesh without nodes");
   // Every rank checks its rows; all throw together, before the collective write.
   int bad = 0;
-  for (std::size_t i = 0; i < 4 * tets.n_rows; ++i) bad |= tets.data[i] < 0 || std::size_t(tets.data[i]) >= n_nodes_;
+  for (std::size_t i = 0; i < std::size_t(per_cell) * tets.n_rows; ++i) bad |= tets.data[i] < 0 || std::size_t(tets.data[i]) >= n_nodes_;
   if (parallel_) MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_LOR, comm_);
-  if (bad) throw std::invalid_argument("XdmfWriter: a tetrahedron refers to a node outside 0.." +
+  if (bad) throw std::invalid_argument("XdmfWriter: a cell refers to a node outside 0.." +
                                        std::to_string(n_nodes_ - 1));
-  n_cells_ = write_rows("/mesh/topology", 4, tets, 0);
+  n_cells_ = write_rows("/mesh/topology", per_cell, tets, 0);
 }
 
 void XdmfWriter::check_field(const std::string& name, int components) const {
@@ -261,9 +367,10 @@ void XdmfWriter::write_xdmf() const {
   for (std::size_t k = 0; k < steps_.size(); ++k) {
     x += "    <Grid Name=\"step_" + std::to_string(k) + "\" GridType=\"Uniform\">\n";
     x += "      <Time Value=\"" + number(steps_[k].time) + "\" />\n";
-    x += "      <Topology TopologyType=\"Tetrahedron\" NumberOfElements=\"" + std::to_string(n_cells_) +
-         "\" NodesPerElement=\"4\">\n        " + item(dimensions(n_cells_, 4), "Int", "/mesh/topology") +
-         "\n      </Topology>\n";
+    const bool tri = shape_ == CellShape::kTriangle;
+    x += std::string("      <Topology TopologyType=\"") + (tri ? "Triangle" : "Tetrahedron") +
+         "\" NumberOfElements=\"" + std::to_string(n_cells_) + "\" NodesPerElement=\"" + (tri ? "3" : "4") +
+         "\">\n        " + item(dimensions(n_cells_, tri ? 3 : 4), "Int", "/mesh/topology") + "\n      </Topology>\n";
     x += "      <Geometry GeometryType=\"XYZ\">\n        " + item(dimensions(n_nodes_, 3), "Float", "/mesh/geometry") +
          "\n      </Geometry>\n";
     for (const auto& a : static_) x += attribute(a);

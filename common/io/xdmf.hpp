@@ -1,7 +1,8 @@
 // XDMF (v3) time series over HDF5, for ParaView (DESIGN: results.xdmf +
 // results.h5). Layout of <stem>.h5:
 //   /mesh/geometry          n_nodes x 3 doubles
-//   /mesh/topology          n_cells x 4 int64 (tetrahedra, 0-based node ids)
+//   /mesh/topology          n_cells x 4 int64 (tetrahedra, 0-based node ids), or
+//                           n_cells x 3 (triangles: a surface series, e.g. the WSS)
 //   /mesh/<field>           static fields (e.g. region), referenced by every step
 //   /time/<step>            1 double: the time of step <step> (0, 1, 2, ...)
 //   /<field>/<step>         n x c doubles (c = 1, 3, 6, 9), n = n_nodes or n_cells
@@ -16,6 +17,12 @@
 // offset of its first row (a PETSc ownership range), and every call is
 // collective over the communicator; the blocks must tile [0, n) exactly.
 // With MPI not initialized, MPI_COMM_NULL or one rank, it writes serially.
+//
+// Resume (a restarted run, solver/checkpoint.hpp): XdmfResume opens an
+// existing pair instead, keeps the steps at times <= up_to_time (the
+// checkpoint's), deletes the datasets of every later step (listed or cut
+// off half-way) and goes on numbering after the kept ones; the mesh and the
+// static fields are kept as they are.
 // Covered by tests/io/test_xdmf.cpp.
 #pragma once
 #include <mpi.h>
@@ -24,6 +31,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tunica::io {
@@ -37,19 +45,37 @@ struct Rows {
   std::size_t row_offset = 0;
 };
 
+/// Rows [first, second) of n for rank `rank` of `size`: even contiguous
+/// blocks that tile [0, n), for data every rank holds in full.
+inline std::pair<std::size_t, std::size_t> row_block(std::size_t n, int rank, int size) {
+  return {n * std::size_t(rank) / std::size_t(size), n * std::size_t(rank + 1) / std::size_t(size)};
+}
+
 enum class Center { kNode, kCell };
+/// The cells of the series: volume (4 nodes) or surface (3 nodes).
+enum class CellShape { kTetrahedron, kTriangle };
+
+/// Continue an existing series (see above) instead of creating it.
+struct XdmfResume {
+  bool enabled = false;
+  double up_to_time = 0;
+};
 
 class XdmfWriter {
  public:
   /// Creates (truncates) <stem>.h5; <stem>.xdmf appears at the first end_step().
-  explicit XdmfWriter(const std::string& stem, MPI_Comm comm = MPI_COMM_WORLD);
+  /// With `resume`: opens the existing pair (InputError naming the .xdmf if
+  /// it is missing or not ours) and keeps its steps up to resume.up_to_time.
+  explicit XdmfWriter(const std::string& stem, MPI_Comm comm = MPI_COMM_WORLD, XdmfResume resume = {});
   ~XdmfWriter();
   XdmfWriter(const XdmfWriter&) = delete;
   XdmfWriter& operator=(const XdmfWriter&) = delete;
 
-  /// Once, before any step: point coordinates (x, y, z per row) and
-  /// tetrahedra (4 global node ids per row).
-  void write_mesh(const Rows<double>& points, const Rows<std::int64_t>& tets);
+  /// Once, before any step (not when resuming): point coordinates (x, y, z
+  /// per row) and cells (4 global node ids per row for tetrahedra, 3 for
+  /// triangles).
+  void write_mesh(const Rows<double>& points, const Rows<std::int64_t>& cells,
+                  CellShape shape = CellShape::kTetrahedron);
   /// A field that does not change (region id, element volume): written once
   /// under /mesh/<name>, shown at every step.
   void write_static(const std::string& name, Center center, int components, const Rows<double>& rows);
@@ -83,6 +109,7 @@ class XdmfWriter {
   std::size_t write_rows(const std::string& path, int components, const Rows<T>& rows, std::size_t expected);
   void check_field(const std::string& name, int components) const;
   void write_xdmf() const;
+  void resume(double up_to_time);
 
   std::string stem_;
   MPI_Comm comm_ = MPI_COMM_NULL;
@@ -90,6 +117,7 @@ class XdmfWriter {
   int rank_ = 0;
   std::int64_t file_ = -1;  // hid_t
   std::size_t n_nodes_ = 0, n_cells_ = 0;
+  CellShape shape_ = CellShape::kTetrahedron;
   std::vector<Attribute> static_;
   std::vector<Step> steps_;
   bool step_open_ = false;

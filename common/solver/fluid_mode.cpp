@@ -2,7 +2,6 @@
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -16,10 +15,14 @@
 #include "core/progress.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/fluid_kernel.hpp"
+#include "io/curve_plot.hpp"
 #include "material/material_config.hpp"
-#include "solver/solid_mode.hpp"
+#include "solver/checkpoint.hpp"
+#include "solver/linear_solver.hpp"
+#include "solver/run_log.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
+#include "solver/wall_shear.hpp"
 
 namespace tunica::solver {
 
@@ -80,18 +83,6 @@ std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<st
 }
 
 namespace {
-
-fem::PetscKsp make_ksp(MPI_Comm comm) {
-  fem::PetscKsp ksp;
-  TUNICA_PETSC(KSPCreate(comm, ksp.out()));
-  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
-  PC pc;
-  TUNICA_PETSC(KSPGetPC(ksp, &pc));
-  TUNICA_PETSC(PCSetType(pc, PCLU));
-  TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-  TUNICA_PETSC(KSPSetFromOptions(ksp));
-  return ksp;
-}
 
 struct FaceMeasure {
   double flow = 0, mean_pressure = 0, area = 0;
@@ -234,7 +225,12 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
     const fem::LoadHistory r = fem::ramp(ramp_time, true);
     state.prescribe(base, mask, [flow, r](double t) { return flow * r(t); });
   }
-  fem::PetscKsp ksp = make_ksp(comm);
+  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  WallShearOutput wss(pm, walls, materials.fluid.viscosity(),
+                      wss_window_start(time.steps * time.dt, time.period, time.quasi_static));
+  Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
+  checkpoint.add_values("wall_shear", [&] { return wss.state(); }, [&](const auto& v) { wss.restore(v); });
+  const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
   if (rank == 0)
     log_info("fluid: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
              " tetrahedra on " + std::to_string(pm.n_ranks()) + " rank(s), inlet '" + inlet + "', " +
@@ -247,7 +243,8 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   summary.n_ranks = pm.n_ranks();
   if (rank == 0) fs::create_directories(in.out_dir);
   MPI_Barrier(comm);
-  SolidResults results(in.out_dir + "/results", assembler, false);
+  SolidResults results(in.out_dir + "/results", assembler, false, {in.restart, start.time});
+  wss.open(in.out_dir + "/wall_shear", {in.restart, start.time});
   summary.results_file = results.writer().xdmf_file();
   summary.log_file = in.out_dir + "/solver-log.json";
   summary.outlets_file = in.out_dir + "/outlets.csv";
@@ -256,6 +253,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   std::string csv = "time";
   for (const auto& f : measured) csv += "," + f + "_flow," + f + "_pressure," + f + "_area";
   csv += "\n";
+  if (in.restart) csv = csv_rows_up_to(summary.outlets_file, start.time);
   auto record = [&](double t) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.10g", t);
@@ -272,38 +270,40 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
       out.commit();
     }
   };
-  results.write(0.0, state);
-  record(0.0);
-  nlohmann::json log = {{"scene", "fluid"},  {"case", config.file()}, {"mesh", in.mesh_file},
-                        {"nodes", summary.n_nodes}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
-                        {"dt", time.dt}, {"steady", time.quasi_static}};
-  const double start = MPI_Wtime();
-  auto write_log = [&](const std::string& status, const std::string& error) {
-    log["status"] = status;
-    log["wall_seconds"] = MPI_Wtime() - start;
-    if (!error.empty()) log["error"] = error;
-    if (rank != 0) return;
-    OutputSet out;
-    std::ofstream(out.add(summary.log_file)) << log.dump(1) << '\n';
-    out.commit();
+  auto write_outputs = [&](double t) {
+    results.write(t, state);
+    wss.write(t);
+    record(t);
   };
+  if (!in.restart) {
+    wss.sample(0.0, state.y());
+    write_outputs(0.0);
+  }
+  RunLog log(summary.log_file,
+             {{"scene", "fluid"}, {"case", config.file()}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
+              {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks}, {"dt", time.dt},
+              {"steady", time.quasi_static}, {"linear_solver", settings.linear == LinearSolverKind::kDirect ? "direct" : "fieldsplit"}},
+             comm);
+  if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
   try {
-    stepper.run([&](const StepRecord& r) {
-      summary.steps.push_back(r);
-      nlohmann::json s = {{"step", r.step}, {"time", r.time}};
-      for (const auto& n : r.newton) s["newton_iterations"].push_back(n.iterations());
-      log["steps"].push_back(s);
-      if (r.step % time.output_every == 0 || r.step == time.steps) {
-        results.write(r.time, state);
-        record(r.time);
-      }
-    });
+    stepper.run(
+        [&](const StepRecord& r) {
+          summary.steps.push_back(r);
+          log.add(r);
+          wss.sample(r.time, state.y());
+          if (r.step % time.output_every == 0 || r.step == time.steps) write_outputs(r.time);
+          if (checkpoint.due(r.step)) checkpoint.write({r.step, r.time, r.level}, state);
+        },
+        start);
   } catch (const NumericalError& e) {
-    write_log("failed", e.what());
+    log.write("failed", e.what(), assembler);
+    if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");  // up to the failure
     throw;
   }
-  write_log("completed", "");
+  log.write("completed", "", assembler);
+  wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
+  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
   return summary;
 }
 

@@ -32,6 +32,7 @@ namespace tunica::solver {
 struct FluidRunInputs {
   std::string case_file, level = "coarse";
   std::string mesh_file, out_dir;
+  bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
 };
 
 struct FluidRunSummary {

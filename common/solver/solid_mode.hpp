@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/linear_solver.hpp"  // add_default_petsc_options
 #include "solver/time_stepper.hpp"
 
 namespace tunica::solver {
@@ -18,6 +19,7 @@ namespace tunica::solver {
 struct SolidRunInputs {
   std::string case_file, level = "coarse";
   std::string mesh_file, fibers_file, out_dir;
+  bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
 };
 
 struct SolidRunSummary {
@@ -29,9 +31,5 @@ struct SolidRunSummary {
 
 /// PETSc must be initialized. Collective over `comm`.
 SolidRunSummary run_solid(const SolidRunInputs& inputs, MPI_Comm comm);
-
-/// Adds the `-name value` pairs of `options` to PETSc's options database,
-/// except those already set (the command line and -options_file win).
-void add_default_petsc_options(const std::string& options, const std::string& file, const std::string& key);
 
 }  // namespace tunica::solver

@@ -39,19 +39,16 @@ class NaturalField {
   PetscVec v_;
 };
 
-// Rows [begin, end) of n for this rank: the geometry and topology blocks.
-std::pair<std::size_t, std::size_t> block(std::size_t n, int rank, int size) {
-  return {n * std::size_t(rank) / std::size_t(size), n * std::size_t(rank + 1) / std::size_t(size)};
-}
-
 }  // namespace
 
-SolidResults::SolidResults(const std::string& stem, const fem::Assembler& assembler, bool fibers)
-    : assembler_(assembler), fibers_(fibers), writer_(stem, assembler.mesh().comm()) {
+SolidResults::SolidResults(const std::string& stem, const fem::Assembler& assembler, bool fibers,
+                           io::XdmfResume resume)
+    : assembler_(assembler), fibers_(fibers), writer_(stem, assembler.mesh().comm(), resume) {
+  if (resume.enabled) return;
   const PartitionedMesh& pm = assembler.mesh();
   const io::MshMesh& m = pm.mesh();
-  const auto [n0, n1] = block(m.nodes.size(), pm.rank(), pm.n_ranks());
-  const auto [t0, t1] = block(m.tets.size(), pm.rank(), pm.n_ranks());
+  const auto [n0, n1] = io::row_block(m.nodes.size(), pm.rank(), pm.n_ranks());
+  const auto [t0, t1] = io::row_block(m.tets.size(), pm.rank(), pm.n_ranks());
   std::vector<double> xyz;
   for (std::size_t i = n0; i < n1; ++i) xyz.insert(xyz.end(), {m.nodes[i].x(), m.nodes[i].y(), m.nodes[i].z()});
   std::vector<std::int64_t> tets;

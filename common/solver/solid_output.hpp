@@ -17,8 +17,9 @@ namespace tunica::solver {
 
 class SolidResults {
  public:
-  /// Creates <stem>.h5 and writes the mesh (collective).
-  SolidResults(const std::string& stem, const fem::Assembler& assembler, bool fibers);
+  /// Creates <stem>.h5 and writes the mesh (collective); with `resume`,
+  /// continues the existing series instead (a restart).
+  SolidResults(const std::string& stem, const fem::Assembler& assembler, bool fibers, io::XdmfResume resume = {});
   /// Writes the state at t_n (state.u(), y(), ydot()) as one step at `time`.
   void write(double time, const UnifiedState& state);
   const io::XdmfWriter& writer() const { return writer_; }

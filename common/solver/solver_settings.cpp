@@ -22,7 +22,8 @@ long at_least(const ConfigNode& n, const std::string& key, long v, long lo) {
 
 TimeSettings read_time_settings(const ConfigNode& time) {
   if (!time.defined()) throw InputError(time.file(), "key time", "missing (time: {dt: ..., steps: ...})");
-  time.allow_only({"dt", "steps", "end_time", "quasi_static", "scheme", "rho_inf", "output_every"});
+  time.allow_only({"dt", "steps", "end_time", "quasi_static", "scheme", "rho_inf", "output_every",
+                   "checkpoint_every", "period"});
   TimeSettings t;
   if (!time.has("dt")) throw InputError(time.file(), "key " + time.key_path("dt"), "missing (the time step)");
   t.dt = positive(time, "dt", time.quantity("dt", Dimension::kTime));
@@ -48,13 +49,15 @@ TimeSettings read_time_settings(const ConfigNode& time) {
     t.scheme = gen_alpha(time.number("rho_inf", 0.0), time.file(), "key " + time.key_path("rho_inf"));
   }
   t.output_every = int(at_least(time, "output_every", time.integer("output_every", 1), 1));
+  t.checkpoint_every = int(at_least(time, "checkpoint_every", time.integer("checkpoint_every", 0), 0));
+  if (time.has("period")) t.period = positive(time, "period", time.quantity("period", Dimension::kTime));
   return t;
 }
 
 SolverSettings read_solver_settings(const ConfigNode& solver) {
   SolverSettings s;
   if (!solver.defined()) return s;
-  solver.allow_only({"newton", "max_cutbacks", "petsc_options", "stabilization"});
+  solver.allow_only({"newton", "max_cutbacks", "linear", "petsc_options", "stabilization"});
   const ConfigNode newton = solver.child("newton");
   newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings"});
   NewtonSettings& n = s.newton;
@@ -64,6 +67,7 @@ SolverSettings read_solver_settings(const ConfigNode& solver) {
   n.line_search = newton.flag("line_search", n.line_search);
   n.max_halvings = int(at_least(newton, "max_halvings", newton.integer("max_halvings", n.max_halvings), 0));
   s.max_cutbacks = int(at_least(solver, "max_cutbacks", solver.integer("max_cutbacks", s.max_cutbacks), 0));
+  s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit"}, "direct"));
   s.petsc_options = solver.text("petsc_options", "");
   const ConfigNode stab = solver.child("stabilization");
   stab.allow_only({"c_m", "c_u"});

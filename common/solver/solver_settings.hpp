@@ -7,10 +7,13 @@
 //     scheme: generalized-alpha   # or backward-euler
 //     rho_inf: 0             # generalized-alpha spectral radius, [0, 1] (default 0, the paper's)
 //     output_every: 1
+//     checkpoint_every: 0    # checkpoint.h5 every n steps and after the last (0: none)
+//     period: 1 s            # cardiac cycle: TAWSS/OSI over the last one (fluid)
 //   solver:
 //     newton: {rtol: 1e-8, atol: 1e-10, max_iterations: 20, line_search: true, max_halvings: 6}
 //     max_cutbacks: 5        # halvings of a step that does not converge
-//     petsc_options: "-ksp_type gmres -pc_type asm"   # defaults: MUMPS LU
+//     linear: direct         # or fieldsplit (solver/linear_solver.hpp)
+//     petsc_options: "-ksp_type gmres -pc_type asm"   # override the linear preset
 //     stabilization: {c_m: 0.01, c_u: 0.01}           # solid tau (fem/solid_kernel.hpp)
 //
 // Every key is checked; InputError naming the file and key (exit 1).
@@ -19,6 +22,7 @@
 
 #include "core/config.hpp"
 #include "fem/solid_kernel.hpp"
+#include "solver/linear_solver.hpp"
 #include "solver/newton.hpp"
 #include "solver/time_stepper.hpp"
 
@@ -29,6 +33,7 @@ TimeSettings read_time_settings(const ConfigNode& time);
 struct SolverSettings {
   NewtonSettings newton;
   int max_cutbacks = 5;
+  LinearSolverKind linear = LinearSolverKind::kDirect;
   std::string petsc_options;
   fem::SolidStabilization stabilization;
 };

@@ -1,5 +1,6 @@
 #include "solver/time_stepper.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -42,7 +43,7 @@ TimeStepper::TimeStepper(const fem::Assembler& assembler, UnifiedState& state, T
   K_ = assembler.create_matrix();
 }
 
-void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step) {
+void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, const ResumePoint& from) {
   UnifiedProblem problem(assembler_, state_, !time_.quasi_static);
   NewtonSolver newton(newton_, ksp_, R_, K_, x_);
   const bool root = assembler_.mesh().rank() == 0;  // logs once, not per rank
@@ -50,10 +51,10 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step) {
     if (root) log_info(m);
   };
   std::optional<Progress> progress;
-  if (root) progress.emplace(time_.quasi_static ? "load steps" : "time steps", time_.steps);
-  double t = 0;
-  int level = 0;  // current sub-step = dt / 2^level
-  for (int n = 0; n < time_.steps; ++n) {
+  if (root) progress.emplace(time_.quasi_static ? "load steps" : "time steps", std::max(time_.steps - from.step, 0));
+  double t = from.time;
+  int level = from.level;  // current sub-step = dt / 2^level
+  for (int n = from.step; n < time_.steps; ++n) {
     StepRecord record;
     record.step = n + 1;
     const double t_end = (n + 1) * time_.dt;
@@ -89,6 +90,7 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step) {
                std::to_string(std::ldexp(time_.dt, -level)));
     }
     record.time = t;
+    record.level = level;
     for (const auto& r : record.newton)
       log("step " + std::to_string(n + 1) + " t = " + std::to_string(t) + ": " + describe(r));
     on_step(record);

@@ -22,6 +22,8 @@ struct TimeSettings {
   bool quasi_static = false;
   GenAlpha scheme;        ///< default rho_inf = 0 (the paper's)
   int output_every = 1;   ///< write every n-th step (and always the last)
+  int checkpoint_every = 0;  ///< checkpoint every n-th step and the last (0: never; solver/checkpoint.hpp)
+  double period = 0;      ///< the cycle (0: none), for cycle averages (TAWSS, OSI)
 };
 
 /// What happened in one nominal step.
@@ -31,6 +33,14 @@ struct StepRecord {
   int substeps = 0;       ///< accepted sub-steps (1 without cut-back)
   int cutbacks = 0;       ///< halvings of the step in this nominal step
   std::vector<NewtonReport> newton;  ///< per accepted sub-step
+  int level = 0;          ///< sub-step dt/2^level the next step starts with (a restart needs it)
+};
+
+/// Where a run starts: step 0 at t = 0, or the end of a checkpointed step.
+struct ResumePoint {
+  int step = 0;      ///< nominal steps done
+  double time = 0;   ///< t at their end
+  int level = 0;     ///< StepRecord::level of the last of them
 };
 
 /// The unified continuum at one step as Newton sees it.
@@ -57,9 +67,10 @@ class TimeStepper {
   /// `ksp` is configured by the caller (PETSc options); the other objects lent.
   TimeStepper(const fem::Assembler& assembler, UnifiedState& state, TimeSettings time,
               NewtonSettings newton, int max_cutbacks, KSP ksp);
-  /// Runs every step; `on_step` is called after each nominal step with the
-  /// state at its end (accepted). Throws NumericalError past the cut-back limit.
-  void run(const std::function<void(const StepRecord&)>& on_step);
+  /// Runs the steps after `from` (a restart) to time.steps; `on_step` is
+  /// called after each nominal step with the state at its end (accepted).
+  /// Throws NumericalError past the cut-back limit.
+  void run(const std::function<void(const StepRecord&)>& on_step, const ResumePoint& from = {});
 
  private:
   const fem::Assembler& assembler_;

@@ -91,6 +91,11 @@ void UnifiedState::update_stage() {
   update_ghosts(ydot_am_);
 }
 
+void UnifiedState::restore(const std::function<void(Vec u, Vec udot, Vec y, Vec ydot)>& fill) {
+  fill(u_[0], udot_[0], y_[0], ydot_[0]);
+  for (Vec v : {u_[0].get(), udot_[0].get(), y_[0].get(), ydot_[0].get()}) update_ghosts(v);
+}
+
 void UnifiedState::accept() {
   TUNICA_PETSC(VecCopy(u_[1], u_[0]));
   TUNICA_PETSC(VecCopy(udot_[1], udot_[0]));

@@ -51,6 +51,10 @@ class UnifiedState {
   Vec u() const { return u_[0]; }
   Vec y() const { return y_[0]; }
   Vec ydot() const { return ydot_[0]; }
+  Vec udot() const { return udot_[0]; }
+  /// A restart: `fill` sets the owned entries of u, udot, y, ydot at t_n
+  /// (solver numbering); the ghosts are updated after.
+  void restore(const std::function<void(Vec u, Vec udot, Vec y, Vec ydot)>& fill);
 
  private:
   void update_stage();

@@ -240,6 +240,71 @@ TEST_F(io_xdmf, RefusesMisuse) {
   EXPECT_THROW(bad.write_mesh(block(p, 3, 0, kNodes), block(tets, 4, 0, 1)), std::invalid_argument);
 }
 
+// A restart: the series is reopened at step 1's time; steps 2 and a
+// half-written 3 go (their datasets too), new steps 2, 3 follow, and the
+// whole reads as if written in one go.
+TEST_F(io_xdmf, ResumeKeepsTheStepsUpToATime) {
+  {
+    XdmfWriter w(at("results"));
+    write_mesh(w, 0, kNodes, 0, kCells);
+    for (int step = 0; step < 3; ++step) write_step(w, step, 0, kNodes, 0, kCells);
+    w.begin_step(0.3);
+    const auto v = global_rows(9, 0, kNodes, 3);  // stale values under /velocity/3
+    w.write_field("velocity", Center::kNode, 3, block(v, 3, 0, kNodes));
+  }
+  {
+    XdmfWriter w(at("results"), MPI_COMM_NULL, {true, 0.1});
+    EXPECT_EQ(w.n_steps(), 2);
+    EXPECT_EQ(read_xdmf_steps(at("results.xdmf")).size(), 2u);
+    std::vector<hsize_t> dims;
+    const hid_t f = H5Fopen(at("results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    EXPECT_LE(H5Lexists(f, "/velocity/2", H5P_DEFAULT), 0);
+    EXPECT_LE(H5Lexists(f, "/velocity/3", H5P_DEFAULT), 0);
+    EXPECT_GT(H5Lexists(f, "/velocity/1", H5P_DEFAULT), 0);
+    H5Fclose(f);
+    for (int step = 2; step < 4; ++step) write_step(w, step, 0, kNodes, 0, kCells);
+  }
+  check_series(at("results.xdmf"), 4);
+  EXPECT_THROW(XdmfWriter(at("none"), MPI_COMM_NULL, {true, 0.0}), InputError);
+}
+
+TEST_F(io_xdmf, TriangleSurfaceSeries) {
+  const auto p = points();
+  const std::vector<std::int64_t> tris = {0, 1, 2, 2, 3, 4};
+  {
+    XdmfWriter w(at("surface"));
+    w.write_mesh(block(p, 3, 0, kNodes), block(tris, 3, 0, 2), CellShape::kTriangle);
+    w.begin_step(0.5);
+    const std::vector<double> wss = {1, 2, 3, 4, 5, 6};
+    w.write_field("wss_face", Center::kCell, 3, block(wss, 3, 0, 2));
+    w.end_step();
+  }
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.LoadFile(at("surface.xdmf").c_str()), tinyxml2::XML_SUCCESS);
+  const auto* g = doc.FirstChildElement("Xdmf")->FirstChildElement("Domain")->FirstChildElement("Grid")->FirstChildElement("Grid");
+  const auto* topology = g->FirstChildElement("Topology");
+  EXPECT_STREQ(topology->Attribute("TopologyType"), "Triangle");
+  EXPECT_EQ(topology->UnsignedAttribute("NodesPerElement"), 3u);
+  EXPECT_EQ(topology->UnsignedAttribute("NumberOfElements"), 2u);
+  std::vector<std::size_t> dims;
+  EXPECT_EQ(read_h5_dataset(at("surface.h5"), "/mesh/topology", &dims), (std::vector<double>{0, 1, 2, 2, 3, 4}));
+  EXPECT_EQ(dims, (std::vector<std::size_t>{2, 3}));
+  {
+    XdmfWriter w(at("surface"), MPI_COMM_NULL, {true, 1.0});  // resumes a surface series as one
+    w.begin_step(1.5);
+    const std::vector<double> wss = {0, 0, 0, 1, 1, 1};
+    w.write_field("wss_face", Center::kCell, 3, block(wss, 3, 0, 2));
+    w.end_step();
+  }
+  tinyxml2::XMLDocument again;
+  ASSERT_EQ(again.LoadFile(at("surface.xdmf").c_str()), tinyxml2::XML_SUCCESS);
+  const auto steps = read_xdmf_steps(at("surface.xdmf"));
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[1].attributes.at("wss_face"), "surface.h5:/wss_face/1");
+  const auto* g2 = again.FirstChildElement("Xdmf")->FirstChildElement("Domain")->FirstChildElement("Grid")->FirstChildElement("Grid")->NextSiblingElement("Grid");
+  EXPECT_STREQ(g2->FirstChildElement("Topology")->Attribute("TopologyType"), "Triangle");
+}
+
 // ---- Two ranks: this binary runs itself under mpirun -----------------------
 
 // Each rank writes its share; rank 0 holds no cell rows (a rank with nothing

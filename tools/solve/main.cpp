@@ -6,10 +6,13 @@
 // Sample runs:
 //   tunica-solve --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/solid
 //   mpirun -np 2 tunica-solve --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out out -ksp_type gmres -pc_type asm
+//   tunica-solve --scene fluid --case case.yaml --mesh lumen/mesh.msh --out runs/flow --restart
 //
 // Single-dash arguments (-ksp_type gmres, -options_file f) go to PETSc and
 // win over solver.petsc_options of case.yaml. Writes <out>/results.xdmf +
-// results.h5 (each step once complete) and <out>/solver-log.json; exit 1 for
+// results.h5 (each step once complete), <out>/solver-log.json, the fluid's
+// outlets.csv (+ .png), wall_shear.xdmf and wall_shear_cycle.vtp, and
+// checkpoint.h5 when asked (time.checkpoint_every); exit 1 for
 // bad input (nothing written), 2 for a numerical failure (step, residual
 // history, hint).
 #include <petscsys.h>
@@ -68,12 +71,15 @@ int main(int argc, char** argv) {
         app.add_option("--scene", scene, "what to solve: solid, or fluid (rigid walls; fsi: a later issue)")
             ->check(CLI::IsMember({"solid", "fluid"}))
             ->capture_default_str();
+        app.add_flag("--restart", in.restart,
+                     "continue from <out>/checkpoint.h5 (time.checkpoint_every), appending to the outputs there");
       },
       [&] {
         int rank = 0;
         MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
         if (scene == "fluid") {
-          const auto f = tunica::solver::run_fluid({in.case_file, in.level, in.mesh_file, in.out_dir}, PETSC_COMM_WORLD);
+          const auto f = tunica::solver::run_fluid({in.case_file, in.level, in.mesh_file, in.out_dir, in.restart},
+                                                   PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
                              std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + " and " + f.log_file);

@@ -1,0 +1,72 @@
+// Checkpoint and restart of tunica-solve (every scene; docs/solver.md
+// "Checkpoint and restart").
+//
+// Every `time.checkpoint_every` nominal steps, and after the last step, the
+// state at t_n is written to <out>/checkpoint.h5 under a temporary name and
+// renamed into place once complete (the previous checkpoint stays valid
+// until then). `tunica-solve --restart` reads it and continues with the
+// next step; since the step from t_n depends only on what is stored, the
+// restarted run repeats the uninterrupted one (bit for bit on the same
+// ranks; tests/solver/test_checkpoint.cpp).
+//
+// checkpoint.h5 (float64 datasets):
+//   /u, /udot, /y, /ydot   n_nodes x 4, mesh order (read_msh rows), whatever
+//                          the partition: u, its rate, (v, p), their rates at t_n
+//   /time, /step, /level   t_n, nominal steps done, the sub-step level (cut-backs)
+//   /n_nodes, /n_tets      of the mesh it belongs to, and
+//   /mesh_signature        FNV-1a 64 of its tetrahedra (two 32-bit halves)
+//   /values/<name>         extra state registered with add_values: the
+//                          outlets' ODE states (RCR), the WSS statistics, ...
+// The state is gathered on rank 0, which writes the file; every rank reads it.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fem/partitioned_mesh.hpp"
+#include "solver/time_stepper.hpp"
+#include "solver/unified_state.hpp"
+
+namespace tunica::solver {
+
+class Checkpoint {
+ public:
+  /// `mesh` is lent. every = 0: never written; last_step: the run's last step
+  /// (always checkpointed when every > 0).
+  Checkpoint(std::string file, const fem::PartitionedMesh& mesh, int every, int last_step);
+
+  /// Extra state that is the same on every rank (e.g. an outlet's Pi, its
+  /// last flow): `save` is called at each write, `load` at read with what
+  /// was saved. Names: letters, digits, _ -.
+  void add_values(const std::string& name, std::function<std::vector<double>()> save,
+                  std::function<void(const std::vector<double>&)> load);
+
+  /// Whether the end of nominal step `step` is checkpointed.
+  bool due(int step) const { return every_ > 0 && (step % every_ == 0 || step == last_step_); }
+  /// Collective: writes the state at t_n (state.u(), udot(), y(), ydot()).
+  void write(const ResumePoint& at, const UnifiedState& state) const;
+  /// Collective: reads the file into the state and the registered values.
+  /// InputError (naming the file) if it is missing, not a checkpoint, of
+  /// another mesh, lacks a registered value, or is at or past the last step.
+  ResumePoint read(UnifiedState& state) const;
+
+  const std::string& file() const { return file_; }
+
+ private:
+  struct Values {
+    std::string name;
+    std::function<std::vector<double>()> save;
+    std::function<void(const std::vector<double>&)> load;
+  };
+  std::string file_;
+  const fem::PartitionedMesh& mesh_;
+  int every_, last_step_;
+  std::vector<Values> values_;
+};
+
+/// The header and the rows of a CSV time series (first column the time)
+/// with time <= up_to_time: what a restarted run keeps of its outlets.csv.
+/// InputError naming the file if it is missing.
+std::string csv_rows_up_to(const std::string& file, double up_to_time);
+
+}  // namespace tunica::solver

@@ -1,0 +1,40 @@
+// The linear solver of the Newton steps (FORMULATION 8; docs/solver.md
+// "Linear solver"), chosen by case.yaml `solver.linear`:
+//
+//   direct      preonly + LU (MUMPS): robust, for the small meshes of the
+//               tests and benchmarks (the default).
+//   fieldsplit  FGMRES on the (v | p) block system with a Schur-complement
+//               field split (PCFIELDSPLIT over the interlaced block size 4:
+//               split "v" = components 0-2, "p" = 3), full factorization,
+//               the Schur complement preconditioned by the SIMPLE-type
+//               S_p = K_pp - K_pv diag(K_vv)^-1 K_vp (`selfp`), and one
+//               hypre BoomerAMG V-cycle on K_vv and on S_p: for large meshes,
+//               where the direct solve's memory and time grow too fast.
+//
+// Every choice is a set of PETSc options given as defaults: solver.petsc_options
+// and the command line override any of them (e.g. -fieldsplit_v_ksp_type
+// gmres -fieldsplit_v_ksp_rtol 1e-2 for PERIGEE's nested "SCR" variant,
+// -ksp_rtol, -pc_fieldsplit_schur_fact_type upper).
+#pragma once
+#include <mpi.h>
+
+#include <string>
+
+#include "fem/petsc.hpp"
+
+namespace tunica::solver {
+
+enum class LinearSolverKind { kDirect, kFieldSplit };
+
+/// "direct" | "fieldsplit" (the case.yaml names).
+LinearSolverKind linear_solver_kind(const std::string& name);
+
+/// A KSP configured for `kind`, then from the PETSc options database.
+fem::PetscKsp make_linear_solver(MPI_Comm comm, LinearSolverKind kind);
+
+/// Adds the `-name value` pairs of `options` to PETSc's options database,
+/// except those already set (the command line and -options_file win).
+/// InputError naming `file` and `key` for a token that is not an option.
+void add_default_petsc_options(const std::string& options, const std::string& file, const std::string& key);
+
+}  // namespace tunica::solver

@@ -1,0 +1,113 @@
+// Shared by the fluid-scene tests: the straight tube r = 0.3 cm, L = 3 cm
+// meshed with the gmsh API (faces inlet, outlet, interface), mu = 0.04 P,
+// rho = 1.06, Q = 0.3 cm^3/s (Re ~ 17); the steady case.yaml; outlets.csv rows.
+#pragma once
+#include <gmsh.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../support/testing.hpp"
+
+namespace tunica::testing {
+
+constexpr double kR = 0.3, kL = 3.0, kMu = 0.04, kRho = 1.06, kQ = 0.3;
+
+// Volume `fluid`; faces inlet (z = 0), outlet (z = L), interface (r = R),
+// tetrahedra of size h; wall_h > 0 grades the size linearly in r from h on
+// the axis to wall_h on the wall (a gmsh MathEval background field); length L.
+inline void write_tube(const std::string& file, double h, double ry = kR, double wall_h = 0, double L = kL) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("lumen");
+  namespace occ = gmsh::model::occ;
+  const int v = occ::addCylinder(0, 0, 0, 0, 0, L, kR);
+  if (ry != kR) {
+    occ::dilate({{3, v}}, 0, 0, 0, 1, ry / kR, 1);
+  }
+  occ::synchronize();
+  gmsh::vectorpair surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  std::map<std::string, std::vector<int>> faces;
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+    faces[z1 < 1e-6 ? "inlet" : z0 > L - 1e-6 ? "outlet" : "interface"].push_back(tag);
+  }
+  gmsh::model::addPhysicalGroup(3, {v}, 1);
+  gmsh::model::setPhysicalName(3, 1, "fluid");
+  int tag = 10;
+  for (const auto& [name, tags] : faces) {
+    gmsh::model::addPhysicalGroup(2, tags, tag);
+    gmsh::model::setPhysicalName(2, tag++, name);
+  }
+  if (wall_h > 0) {
+    const int f = gmsh::model::mesh::field::add("MathEval");
+    gmsh::model::mesh::field::setString(f, "F", std::to_string(wall_h) + " + " + std::to_string(h - wall_h) +
+                                                    " * (1 - sqrt(x*x + y*y) / " + std::to_string(kR) + ")");
+    gmsh::model::mesh::field::setAsBackgroundMesh(f);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  }
+  gmsh::option::setNumber("Mesh.MeshSizeMin", wall_h > 0 ? wall_h : h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::write(file);
+  gmsh::finalize();
+}
+
+inline std::string fluid_case(const std::string& extra = "") {
+  std::ostringstream s;
+  s << "material:\n  fluid: {density: " << kRho << ", viscosity: " << kMu << "}\n"
+    << "fluid:\n  inlet: {face: inlet, flow: " << kQ << "}\n  walls: [interface]\n"
+    << "  outlets:\n    outlet: {type: pressure, value: 0}\n"
+    << "time: {dt: 1, steps: 1, quasi_static: true}\n"
+    << "solver:\n  newton: {rtol: 1e-10, atol: 1e-12}\n"
+    << extra;
+  return s.str();
+}
+
+// The last row of outlets.csv: name -> value.
+inline std::map<std::string, double> last_row(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::map<std::string, double> row;
+  std::stringstream h(header), l(last);
+  for (std::string name, value; std::getline(h, name, ',') && std::getline(l, value, ',');)
+    row[name] = std::stod(value);
+  return row;
+}
+
+/// `text` with its first `from` replaced by `to` (from must occur).
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+inline bool have_mpirun() { return run("command -v mpirun").code == 0; }
+inline std::string mpirun(int n) {
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(n) + " ";
+}
+
+/// tunica-solve --scene fluid on `ranks` ranks (1: without mpirun).
+inline RunResult solve_fluid(const std::string& case_file, const std::string& mesh, const std::string& out,
+                             const std::string& extra = "", int ranks = 1) {
+  return run((ranks > 1 ? mpirun(ranks) : std::string()) + bin("tunica-solve") + " --scene fluid --case " + case_file +
+             " --mesh " + mesh + " --out " + out + " " + extra);
+}
+
+}  // namespace tunica::testing
