@@ -61,7 +61,7 @@ struct Runs {
   TempDir dir{"checkpoint"};
   std::string mesh = dir / "tube.msh";
   Runs() {
-    write_tube(mesh, 0.1, kR, 0, 1.0);
+    write_tube(mesh, 0.1, kR, 1.0);
     for (int n : {3, 5, 6}) write_file(dir / ("steps" + std::to_string(n) + ".yaml"), dynamic_case(n));
   }
   std::string yaml(int steps) const { return dir / ("steps" + std::to_string(steps) + ".yaml"); }
@@ -187,7 +187,7 @@ TEST(checkpoint, bad_restarts_exit_one) {
   EXPECT_EQ(res.code, 1) << res.output;
   EXPECT_NE(res.output.find("nothing to continue"), std::string::npos) << res.output;
   // Another mesh.
-  write_tube(dir / "other.msh", 0.12, kR, 0, 1.0);
+  write_tube(dir / "other.msh", 0.12, kR, 1.0);
   res = solve_fluid(r.yaml(6), dir / "other.msh", dir / "done", "--restart");
   EXPECT_EQ(res.code, 1) << res.output;
   EXPECT_NE(res.output.find("another mesh"), std::string::npos) << res.output;

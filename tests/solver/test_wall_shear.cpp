@@ -2,8 +2,9 @@
 // - the cycle statistics on synthetic series whose TAWSS and OSI are known
 //   in closed form (a reversing axial field, a rotating one, a constant one),
 //   and their checkpoint state;
-// - steady Poiseuille flow through tunica-solve: |tau| = 4 mu Q/(pi r^3)
-//   along the wall, pointing downstream, TAWSS = |tau| and OSI = 0;
+// - steady Poiseuille flow through tunica-solve on meshes with wall layers:
+//   |tau| = 4 mu Q/(pi r^3) along the wall, pointing downstream, converging
+//   with the first layer's thickness; TAWSS = |tau| and OSI = 0;
 // - a dynamic run with a flow that speeds up without reversing: OSI = 0,
 //   TAWSS = the time average of the written series.
 #include <gtest/gtest.h>
@@ -81,53 +82,67 @@ SurfaceSeries read_wss(const std::string& out, int step) {
   return s;
 }
 
-// Steady Poiseuille in a tube of length 1 (the Poisson inflow profile is the
-// exact parabola on a circle: developed from the inlet), mesh graded from
-// h = 0.08 on the axis to 0.02 on the wall.
-TEST(wall_shear, poiseuille_wall_shear_stress) {
-  const TempDir dir("wss-poiseuille");
-  const double L = 1.0, exact = 4 * kMu * kQ / (M_PI * std::pow(kR, 3));
-  write_tube(dir / "tube.msh", 0.08, kR, 0.02, L);
+double magnitude(const std::vector<double>& w, size_t k) {
+  return std::sqrt(w[3 * k] * w[3 * k] + w[3 * k + 1] * w[3 * k + 1] + w[3 * k + 2] * w[3 * k + 2]);
+}
+
+struct WallShearError {
+  double mean = 0, worst = 0, transverse = 0;
+};
+
+// Steady Poiseuille in a tube of length 0.6 (the Poisson inflow profile is
+// close to the parabola: developed from the inlet) with wall layers whose
+// first is `first_layer` thick: |tau| at the wall nodes of the middle third
+// against 4 mu Q/(pi r^3); TAWSS = |tau| and OSI = 0 (one steady sample).
+WallShearError poiseuille_wss(const TempDir& dir, double first_layer) {
+  const double L = 0.6, exact = 4 * kMu * kQ / (M_PI * std::pow(kR, 3));
+  const std::string tag = "l" + std::to_string(int(std::lround(first_layer * 1e4)));
+  write_layered_tube(dir / (tag + ".msh"), 0.08, first_layer, L, 0.05);
   write_file(dir / "case.yaml", fluid_case());
-  const RunResult r = solve_fluid(dir / "case.yaml", dir / "tube.msh", dir / "out");
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto steps = io::read_xdmf_steps(dir / "out/wall_shear.xdmf");
-  ASSERT_EQ(steps.size(), 2u);
-  EXPECT_TRUE(steps[1].attributes.count("wss") && steps[1].attributes.count("wss_face"));
-  const SurfaceSeries s = read_wss(dir / "out", 1);
-  ASSERT_EQ(s.dims.size(), 2u);
-  ASSERT_EQ(s.dims[1], 3u);
-  double sum = 0, worst = 0, transverse = 0;
+  const RunResult r = solve_fluid(dir / "case.yaml", dir / (tag + ".msh"), dir / tag);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto steps = io::read_xdmf_steps(dir / (tag + "/wall_shear.xdmf"));
+  EXPECT_EQ(steps.size(), 2u);
+  EXPECT_TRUE(steps.back().attributes.count("wss") && steps.back().attributes.count("wss_face"));
+  const SurfaceSeries s = read_wss(dir / tag, 1);
+  EXPECT_EQ(s.dims[1], 3u);
+  WallShearError e;
   int n = 0;
   for (size_t k = 0; k < s.dims[0]; ++k) {
     const double z = s.xyz[3 * k + 2];
     if (z < L / 3 || z > 2 * L / 3) continue;
-    const double mag = std::sqrt(s.wss[3 * k] * s.wss[3 * k] + s.wss[3 * k + 1] * s.wss[3 * k + 1] +
-                                 s.wss[3 * k + 2] * s.wss[3 * k + 2]);
-    sum += mag, ++n;
-    worst = std::max(worst, std::abs(mag - exact) / exact);
-    transverse = std::max(transverse, std::hypot(s.wss[3 * k], s.wss[3 * k + 1]) / mag);
+    const double mag = magnitude(s.wss, k);
+    e.mean += mag, ++n;
+    e.worst = std::max(e.worst, std::abs(mag - exact) / exact);
+    e.transverse = std::max(e.transverse, std::hypot(s.wss[3 * k], s.wss[3 * k + 1]) / mag);
     EXPECT_GT(s.wss[3 * k + 2], 0) << "downstream";
   }
-  ASSERT_GT(n, 100);
-  const double mean_err = std::abs(sum / n - exact) / exact;
-  std::printf("Poiseuille WSS over %d wall nodes of the middle third: mean %.5f, exact 4 mu Q/(pi r^3) = %.5f "
-              "(error %.2f %%), worst node %.2f %%, largest transverse part %.3f\n",
-              n, sum / n, exact, 100 * mean_err, 100 * worst, transverse);
-  // Measured 2.7 % mean, 10 % worst node (h_wall = 0.02): the P1 gradient of a
-  // wall tetrahedron is the parabola's slope about halfway into it, an O(h/R) bias.
-  EXPECT_LT(mean_err, 0.04);
-  EXPECT_LT(worst, 0.15);
-  EXPECT_LT(transverse, 0.1);
-
-  const io::PolyData cycle = io::read_vtp(dir / "out/wall_shear_cycle.vtp");
-  ASSERT_EQ(cycle.points.size(), s.dims[0]);
-  for (size_t k = 0; k < s.dims[0]; ++k) {
-    const double mag = std::sqrt(s.wss[3 * k] * s.wss[3 * k] + s.wss[3 * k + 1] * s.wss[3 * k + 1] +
-                                 s.wss[3 * k + 2] * s.wss[3 * k + 2]);
-    EXPECT_NEAR(cycle.point_data.at("TAWSS").values[k], mag, 1e-12 * exact);
+  EXPECT_GT(n, 50);
+  e.mean = std::abs(e.mean / n - exact) / exact;
+  std::printf("first layer %.4f cm: WSS over %d wall nodes of the middle third: mean error %.2f %% of 4 mu Q/(pi r^3) "
+              "= %.5f, worst node %.2f %%, largest transverse part %.4f\n",
+              first_layer, n, 100 * e.mean, exact, 100 * e.worst, e.transverse);
+  const io::PolyData cycle = io::read_vtp(dir / (tag + "/wall_shear_cycle.vtp"));
+  EXPECT_EQ(cycle.points.size(), s.dims[0]);
+  for (size_t k = 0; k < std::min(s.dims[0], cycle.points.size()); ++k) {
+    EXPECT_NEAR(cycle.point_data.at("TAWSS").values[k], magnitude(s.wss, k), 1e-12 * exact);
     EXPECT_EQ(cycle.point_data.at("OSI").values[k], 0.0);
   }
+  return e;
+}
+
+TEST(wall_shear, poiseuille_wall_shear_stress) {
+  const TempDir dir("wss-poiseuille");
+  const WallShearError coarse = poiseuille_wss(dir, 0.012), fine = poiseuille_wss(dir, 0.006);
+  // The P1 gradient of a wall tetrahedron is the parabola's slope about
+  // halfway into it: a bias of order (first layer)/(2 r), hence the wall
+  // layers (isotropic tetrahedra graded to 0.02 cm at the wall: 4.3 %).
+  // Measured: mean 1.66 % / 0.44 %, worst node 2.2 % / 0.8 %, transverse 1e-3.
+  EXPECT_LT(fine.mean, 0.01);
+  EXPECT_LT(fine.mean, coarse.mean);
+  EXPECT_LT(coarse.mean, 0.03);
+  EXPECT_LT(fine.worst, 0.02);
+  EXPECT_LT(fine.transverse, 0.01);
 }
 
 // A flow ramped up over the run (cosine ramp longer than the run): tau grows
@@ -135,7 +150,7 @@ TEST(wall_shear, poiseuille_wall_shear_stress) {
 // trapezoidal mean of |tau| of the written steps.
 TEST(wall_shear, accelerating_flow_has_zero_osi) {
   const TempDir dir("wss-dynamic");
-  write_tube(dir / "tube.msh", 0.1, kR, 0, 1.0);
+  write_tube(dir / "tube.msh", 0.1, kR, 1.0);
   write_file(dir / "case.yaml", replaced(replaced(fluid_case(), "flow: 0.3}", "flow: 0.3, ramp: 0.1}"),
                                         "time: {dt: 1, steps: 1, quasi_static: true}", "time: {dt: 0.01, steps: 5}"));
   const RunResult r = solve_fluid(dir / "case.yaml", dir / "tube.msh", dir / "out");
