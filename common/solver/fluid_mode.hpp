@@ -17,7 +17,10 @@
 // velocity is v = Q(t) w / (int w dA) (-n_out), so its flux is Q exactly
 // (P1 integral). Output: results.xdmf/.h5 (velocity, pressure, stress),
 // outlets.csv (per output step: time, then per inlet/outlet face flow
-// int v.n_out dA, mean pressure, area), solver-log.json.
+// int v.n_out dA, mean pressure, area) and its plot outlets.png,
+// wall_shear.xdmf/.h5 (WSS on the wall faces) and wall_shear_cycle.vtp
+// (TAWSS, OSI; solver/wall_shear.hpp), solver-log.json, checkpoint.h5
+// (time.checkpoint_every; --restart continues from it: solver/checkpoint.hpp).
 #pragma once
 #include <mpi.h>
 

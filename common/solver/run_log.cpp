@@ -9,7 +9,8 @@
 namespace tunica::solver {
 
 nlohmann::json step_json(const StepRecord& r) {
-  nlohmann::json s = {{"step", r.step}, {"time", r.time}, {"substeps", r.substeps}, {"cutbacks", r.cutbacks}};
+  nlohmann::json s = {{"step", r.step},         {"time", r.time},         {"substeps", r.substeps},
+                      {"cutbacks", r.cutbacks}, {"seconds", r.seconds}};
   int newton = 0, linear = 0;
   for (const auto& n : r.newton) {
     nlohmann::json it = {{"iterations", n.iterations()}, {"linear_seconds", n.linear_seconds}};

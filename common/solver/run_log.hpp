@@ -16,7 +16,7 @@
 
 namespace tunica::solver {
 
-/// One step: {step, time, substeps, cutbacks, newton_iterations,
+/// One step: {step, time, substeps, cutbacks, seconds, newton_iterations,
 /// linear_iterations (sums), newton: [{iterations, residual[], residual_v[],
 /// residual_p[], linear_iterations[], step_length[], linear_seconds}]}.
 nlohmann::json step_json(const StepRecord& r);

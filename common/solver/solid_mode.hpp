@@ -4,7 +4,8 @@
 // input before writing anything (bad input: InputError, exit 1, no output);
 // then writes <out>/results.xdmf + results.h5 step by step (the last
 // complete step stays readable if the run stops) and <out>/solver-log.json
-// (also after a numerical failure, which is then rethrown: exit 2).
+// (also after a numerical failure, which is then rethrown: exit 2), and
+// checkpoint.h5 with time.checkpoint_every (restart: solver/checkpoint.hpp).
 #pragma once
 #include <mpi.h>
 

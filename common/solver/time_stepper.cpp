@@ -57,6 +57,7 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
   for (int n = from.step; n < time_.steps; ++n) {
     StepRecord record;
     record.step = n + 1;
+    const double start = MPI_Wtime();
     const double t_end = (n + 1) * time_.dt;
     std::vector<NewtonReport> failures;
     while (t_end - t > 1e-12 * time_.dt) {
@@ -91,6 +92,7 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
     }
     record.time = t;
     record.level = level;
+    record.seconds = MPI_Wtime() - start;
     for (const auto& r : record.newton)
       log("step " + std::to_string(n + 1) + " t = " + std::to_string(t) + ": " + describe(r));
     on_step(record);

@@ -34,6 +34,7 @@ struct StepRecord {
   int cutbacks = 0;       ///< halvings of the step in this nominal step
   std::vector<NewtonReport> newton;  ///< per accepted sub-step
   int level = 0;          ///< sub-step dt/2^level the next step starts with (a restart needs it)
+  double seconds = 0;     ///< wall time of the step (predictors, assemblies, solves)
 };
 
 /// Where a run starts: step 0 at t = 0, or the end of a checkpointed step.
