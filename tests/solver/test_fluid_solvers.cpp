@@ -1,7 +1,8 @@
 // The fluid scene's linear solvers and parallel runs: the field-split (v | p)
 // Schur preconditioner with BoomerAMG gives the direct solve's Poiseuille
 // pressure drop to solver tolerance, logging its Krylov iterations per
-// step; 2 MPI ranks give the 1-rank flow; outlets.png is a valid PNG.
+// step, and its options yield to the command line; 2 MPI ranks give the
+// 1-rank flow; outlets.png is a valid PNG.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -52,6 +53,18 @@ TEST(fluid_solvers, fieldsplit_gives_the_direct_pressure_drop) {
   EXPECT_NEAR(dp_split, dp_direct, 1e-7 * dp_direct);
   EXPECT_NEAR(b["outlet_flow"], a["outlet_flow"], 1e-7 * kQ);
   EXPECT_GT(krylov, int(log["steps"][0]["newton_iterations"]));  // an iterative solve: more than one per Newton step
+  // The preset's options are defaults: the command line overrides them
+  // (a loose Krylov tolerance: fewer Krylov iterations per Newton iteration).
+  const RunResult loose = solve_fluid(f.dir / "split.yaml", f.mesh, f.dir / "loose", "-ksp_rtol 1e-3");
+  ASSERT_EQ(loose.code, 0) << loose.output;
+  const nlohmann::json ll = read_log(f.dir / "loose");
+  const double per_newton = double(krylov) / int(log["steps"][0]["newton_iterations"]);
+  const double per_newton_loose = double(int(ll["steps"][0]["linear_iterations"])) / int(ll["steps"][0]["newton_iterations"]);
+  std::printf("FGMRES iterations per Newton iteration: rtol 1e-8 (preset) %.1f, -ksp_rtol 1e-3 %.1f\n", per_newton,
+              per_newton_loose);
+  EXPECT_LT(per_newton_loose, 0.7 * per_newton);
+  auto c = last_row(f.dir / "loose/outlets.csv");
+  EXPECT_NEAR(c["inlet_pressure"] - c["outlet_pressure"], dp_direct, 1e-7 * dp_direct);  // Newton still converges
   // The direct solve logs one "iteration" per Newton step.
   const nlohmann::json dl = read_log(f.dir / "direct");
   EXPECT_EQ(int(dl["steps"][0]["linear_iterations"]), int(dl["steps"][0]["newton_iterations"]));
