@@ -183,7 +183,8 @@ lines = ["<!-- solver-fluid:begin -->", "## Solver throughput (tunica-solve, flu
          "(docs/solver.md \"Linear solver\"), Krylov rtol 1e-8. s/step = wall time of a time step (assemblies, "
          "solves); assembly throughput = element-quadrature-point evaluations (5 per element) per second per "
          "core of `assemble()` with the tangent; linear its/step = Krylov iterations (the direct solve counts "
-         "one per Newton iteration). 2 ranks share the same 2 cores with other jobs: times vary by up to 2x.", "",
+         "one per Newton iteration). 2 ranks share the same 2 cores with other jobs "
+         f"(load average {os.getloadavg()[1]:.1f} over the 5 minutes before rendering): times vary by up to 2x.", "",
          "| level | linear | ranks | nodes | tets | steps | s/step | Newton its/step | linear its/step | assembly (qp/s/core) | assembly (s) | linear solve (s) | wall (s) |",
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 lines += ["| " + " | ".join(r) + " |" for r in rows]
