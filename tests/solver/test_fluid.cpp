@@ -3,16 +3,80 @@
 // (Re ~ 17): the inflow flux equals Q to round-off, the pressure drop
 // between the inlet and outlet mean pressures against Hagen-Poiseuille
 // 8 mu L Q / (pi r^4), and its convergence under refinement; bad input.
+#include <gmsh.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "fluid_testing.hpp"
+#include "../support/testing.hpp"
 
 namespace tunica::testing {
 namespace {
+
+constexpr double kR = 0.3, kL = 3.0, kMu = 0.04, kRho = 1.06, kQ = 0.3;
+
+// Volume `fluid`; faces inlet (z = 0), outlet (z = L), interface (r = R).
+void write_tube(const std::string& file, double h, double ry = kR) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("lumen");
+  namespace occ = gmsh::model::occ;
+  const int v = occ::addCylinder(0, 0, 0, 0, 0, kL, kR);
+  if (ry != kR) {
+    occ::dilate({{3, v}}, 0, 0, 0, 1, ry / kR, 1);
+  }
+  occ::synchronize();
+  gmsh::vectorpair surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  std::map<std::string, std::vector<int>> faces;
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+    faces[z1 < 1e-6 ? "inlet" : z0 > kL - 1e-6 ? "outlet" : "interface"].push_back(tag);
+  }
+  gmsh::model::addPhysicalGroup(3, {v}, 1);
+  gmsh::model::setPhysicalName(3, 1, "fluid");
+  int tag = 10;
+  for (const auto& [name, tags] : faces) {
+    gmsh::model::addPhysicalGroup(2, tags, tag);
+    gmsh::model::setPhysicalName(2, tag++, name);
+  }
+  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::write(file);
+  gmsh::finalize();
+}
+
+std::string fluid_case(const std::string& extra = "") {
+  std::ostringstream s;
+  s << "material:\n  fluid: {density: " << kRho << ", viscosity: " << kMu << "}\n"
+    << "fluid:\n  inlet: {face: inlet, flow: " << kQ << "}\n  walls: [interface]\n"
+    << "  outlets:\n    outlet: {type: pressure, value: 0}\n"
+    << "time: {dt: 1, steps: 1, quasi_static: true}\n"
+    << "solver:\n  newton: {rtol: 1e-10, atol: 1e-12}\n"
+    << extra;
+  return s.str();
+}
+
+// The last row of outlets.csv: name -> value.
+std::map<std::string, double> last_row(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::map<std::string, double> row;
+  std::stringstream h(header), l(last);
+  for (std::string name, value; std::getline(h, name, ',') && std::getline(l, value, ',');)
+    row[name] = std::stod(value);
+  return row;
+}
 
 struct PoiseuilleRun {
   double inlet_flow = 0, outlet_flow = 0, drop = 0;
