@@ -1,0 +1,29 @@
+// The `fiber` section of case.yaml (docs/case-format.md, docs/fiber.md):
+//
+//   fiber:
+//     method: morphology            # morphology | relative-distance | absolute-distance | stress
+//     theta: 47 deg                 # from e_a toward e_c, [0, 90] deg
+//     gamma: 0 deg                  # out of the e_c-e_a plane toward e_r, [-90, 90] deg
+//     branches: {side: {theta: 40 deg}}   # per region (branch), overrides theta/gamma
+//     phi: {form: power, exponent: 2, epsilon: 1e-3}   # Algorithm 2's scaling function
+//     radial: closest-point         # closest-point | closest-node (the paper's nodes)
+//     stress: {poisson_ratio: 0.45, robin: 0.1, pressure: 1e-4}
+//
+// theta falls back to material.wall.theta (a goh wall), then to 47 deg (the
+// paper's Sec. 3.2 value); the two sections may not disagree. Unknown keys
+// and out-of-range values: InputError naming the key (exit 1).
+// Tests: tests/fiber/test_fiber_tool.cpp.
+#pragma once
+#include "core/config.hpp"
+#include "fiber/generator.hpp"
+
+namespace tunica::fiber {
+
+/// Settings from `config` (the defaults of FiberSettings where absent).
+FiberSettings read_fiber_settings(const CaseConfig& config);
+
+/// Checks theta in [0, 90] deg and gamma in [-90, 90] deg; `where` names the
+/// source in the InputError ("--theta", "key fiber.theta").
+void check_fiber_angles(const material::FiberAngles& a, const std::string& file, const std::string& where);
+
+}  // namespace tunica::fiber

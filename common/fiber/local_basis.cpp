@@ -1,0 +1,150 @@
+#include "fiber/local_basis.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "mesh/size_field.hpp"
+
+namespace tunica::fiber {
+
+namespace {
+
+using Face = std::array<int, 3>;
+
+Face sorted(Face f) {
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+// Closest point of triangle (a, b, c) to p as barycentric weights (Ericson,
+// Real-Time Collision Detection 5.1.5: Voronoi regions of vertices, edges, face).
+Vec3 closest_barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {1 - v - w, v, w};
+}
+
+}  // namespace
+
+bool complete_basis(const Vec3& e_r, const Vec3& pseudo_axial, LocalBasis& basis) {
+  const Vec3 c = pseudo_axial.cross(e_r);
+  const double n = c.norm();
+  if (!(n > 1e-6 * pseudo_axial.norm())) return false;
+  basis.e_r = e_r;
+  basis.e_c = c / n;
+  basis.e_a = e_r.cross(basis.e_c).normalized();
+  return true;
+}
+
+WallSurface::WallSurface(const std::vector<Vec3>& nodes, const std::vector<std::array<int, 4>>& wall_tets,
+                         const std::vector<std::array<int, 3>>& triangles, bool into_wall) {
+  // Each triangle's wall tetrahedron: the vertex opposite the face tells the side.
+  std::vector<std::pair<Face, int>> opposite;
+  opposite.reserve(4 * wall_tets.size());
+  for (const auto& t : wall_tets)
+    for (int k = 0; k < 4; ++k)
+      opposite.push_back({sorted({t[size_t((k + 1) % 4)], t[size_t((k + 2) % 4)], t[size_t((k + 3) % 4)]}), t[size_t(k)]});
+  std::sort(opposite.begin(), opposite.end());
+  std::vector<int> local(nodes.size(), -1);
+  io::PolyData surface;
+  for (Face tri : triangles) {
+    const Face key = sorted(tri);
+    const auto it = std::lower_bound(opposite.begin(), opposite.end(), std::make_pair(key, -1));
+    if (it == opposite.end() || it->first != key)
+      throw std::invalid_argument("WallSurface: a triangle is not a face of a wall tetrahedron");
+    const Vec3 &a = nodes[size_t(tri[0])], &b = nodes[size_t(tri[1])], &c = nodes[size_t(tri[2])];
+    const double side = (b - a).cross(c - a).dot(nodes[size_t(it->second)] - a);  // > 0: normal into the tet
+    if ((side > 0) != into_wall) std::swap(tri[1], tri[2]);
+    for (int& v : tri) {
+      if (local[size_t(v)] < 0) local[size_t(v)] = int(points_.size()), points_.push_back(nodes[size_t(v)]);
+      v = local[size_t(v)];
+    }
+    triangles_.push_back(tri);
+  }
+  surface.points = points_;
+  surface.triangles = triangles_;
+  normals_ = mesh::vertex_normals(surface);
+  incident_.resize(points_.size());
+  for (size_t t = 0; t < triangles_.size(); ++t)
+    for (int v : triangles_[t]) incident_[size_t(v)].push_back(int(t));
+  locator_ = std::make_unique<geometry::PointLocator>(points_);
+}
+
+WallSurface::~WallSurface() = default;
+
+WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode) const {
+  Hit hit;
+  const int node = locator_->nearest(x, &hit.distance);
+  hit.point = points_[size_t(node)];
+  hit.normal = normals_[size_t(node)];
+  if (mode == ClosestOnSurface::kNode) return hit;
+  double best = hit.distance * hit.distance;
+  for (int t : incident_[size_t(node)]) {
+    const auto& tri = triangles_[size_t(t)];
+    const Vec3 &a = points_[size_t(tri[0])], &b = points_[size_t(tri[1])], &c = points_[size_t(tri[2])];
+    const Vec3 w = closest_barycentric(x, a, b, c);
+    const Vec3 p = w[0] * a + w[1] * b + w[2] * c;
+    const double d2 = (x - p).squaredNorm();
+    if (d2 >= best) continue;
+    best = d2;
+    hit.point = p;
+    hit.normal = (w[0] * normals_[size_t(tri[0])] + w[1] * normals_[size_t(tri[1])] + w[2] * normals_[size_t(tri[2])])
+                     .normalized();
+  }
+  hit.distance = std::sqrt(best);
+  return hit;
+}
+
+RadialField::RadialField(const io::MshMesh& mesh, RadialOptions options) : options_(options) {
+  const int wall = mesh.region_index("wall");
+  if (wall < 0) throw InputError(mesh.file, "physical volumes", "no volume 'wall' (fibres live in the wall)");
+  std::vector<std::array<int, 4>> tets;
+  for (size_t e = 0; e < mesh.tets.size(); ++e)
+    if (mesh.tet_region[e] == wall) tets.push_back(mesh.tets[e]);
+  for (const char* face : {"interface", "exterior"})
+    if (!mesh.faces.count(face) || mesh.faces.at(face).empty())
+      throw InputError(mesh.file, std::string("physical surface ") + face,
+                       "absent or empty: the radial direction needs the interior (interface) and exterior wall surfaces");
+  interior_ = std::make_unique<WallSurface>(mesh.nodes, tets, mesh.faces.at("interface"), true);
+  exterior_ = std::make_unique<WallSurface>(mesh.nodes, tets, mesh.faces.at("exterior"), false);
+}
+
+Vec3 RadialField::at(const Vec3& x) const {
+  const auto in = interior_->closest(x, options_.closest), ex = exterior_->closest(x, options_.closest);
+  const double sum = in.distance + ex.distance;
+  if (!(sum > 0)) return in.normal;
+  // w_ex = d_in / (d_ex + d_in): the nearer surface weighs more.
+  const Vec3 r = (in.distance * ex.normal + ex.distance * in.normal) / sum;
+  const double n = r.norm();
+  // Opposite normals at equal distance (a wall thinner than its curvature
+  // allows) would cancel; the nearer surface's normal then decides.
+  return n > 1e-12 ? Vec3(r / n) : (in.distance <= ex.distance ? in.normal : ex.normal);
+}
+
+}  // namespace tunica::fiber
