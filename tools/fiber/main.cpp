@@ -40,7 +40,7 @@ double median_radius(const std::vector<tunica::centerline::Centerline>& lines) {
 
 int main(int argc, char** argv) {
   std::string case_file, level = "coarse", out_dir = ".", mesh_file, centerlines_file, method;
-  double theta_deg = 0, gamma_deg = 0;
+  double theta_deg = 47, gamma_deg = 0;
   int threads = 0;
   CLI::Option *theta_opt = nullptr, *gamma_opt = nullptr;
   const int code = tunica::run_tool(
