@@ -1,5 +1,6 @@
 # The scene decides the stages (DESIGN.md section 3), from the stages that
-# exist so far. Centerlines serve the fibres: only a GOH (fibre) wall needs them. SCENE_WALL comes from case.yaml's scene.wall (runs/.../scene.mk).
+# exist so far. Centerlines serve the fibres: only a GOH (fibre) wall needs them,
+# and its fibres (fibers.h5: t-junction's fibres-only comparison too). SCENE_WALL comes from case.yaml's scene.wall (runs/.../scene.mk).
 STAGES_rigid       := lumen mesh-scene
 STAGES_neo-hookean := lumen wall mesh-scene
-STAGES_goh         := lumen wall mesh-scene centerlines
+STAGES_goh         := lumen wall mesh-scene centerlines fibers-scene

@@ -15,7 +15,7 @@ CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctg
 
 include pipeline/scene.mk
 
-.PHONY: check-case input lumen wall mesh mesh-scene centerlines run-scene
+.PHONY: check-case input lumen wall mesh mesh-scene centerlines fibers fibers-scene run-scene
 check-case:
 	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
 	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
@@ -27,7 +27,7 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # Named explicitly, the stamps are not intermediate files (make would delete
 # them after each run, and then extract the sections again every time).
-SECTION_NAMES := geometry lumen wall mesh centerline
+SECTION_NAMES := geometry lumen wall mesh centerline fiber material
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
@@ -48,6 +48,9 @@ endif
 mesh: check-case $(RUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(RUN)/scene.mk mesh-scene
+fibers: check-case $(RUN)/scene.mk
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(RUN)/scene.mk fibers-scene
 
 # ---- stage 0: the SimVascular inputs (generated, or checked and copied) -------
 $(RUN)/input.stamp: $(SECTIONS)/geometry.yaml $(CASE_FILES) $(BIN)/tunica-case
@@ -83,6 +86,15 @@ CENTERLINES := $(RUN)/centerlines.vtp
 $(CENTERLINES): $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline
 	$(BIN)/tunica-centerline --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
 centerlines: $(CENTERLINES)
+
+ifdef SCENE_FILE
+# ---- stage 5: fibre generator (paper Sec. 2.2, 2.3; docs/fiber.md) --------------
+# Reads the fiber section and, for theta/gamma, material.wall.
+FIBERS := $(RUN)/fibers.h5 $(RUN)/fibers.vtu
+$(FIBERS) &: $(MESH) $(CENTERLINES) $(SECTIONS)/fiber.yaml $(SECTIONS)/material.yaml $(BIN)/tunica-fiber
+	$(BIN)/tunica-fiber --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
+fibers-scene: $(FIBERS)
+endif
 
 # ---- executables: CMake builds them (a no-op when up to date); a stage re-runs
 # only when its executable was actually relinked (make re-reads the mtime).

@@ -1,9 +1,11 @@
 // The morphology-based local basis {e_r, e_c, e_a} of the arterial wall
 // (paper Sec. 2.2, "Generation of local basis vectors for a single vessel"):
 //
-//  1. e_r at a surface node: the area-weighted vertex normal
-//     (mesh::vertex_normals) of the interior (`interface`) or exterior
-//     (`exterior`) wall surface, pointing toward the exterior;
+//  1. e_r at a surface node: the vertex normal of the interior (`interface`)
+//     or exterior (`exterior`) wall surface, pointing toward the exterior (a
+//     quadratic least-squares fit over the node's 2-ring in the frame of the
+//     area-weighted normal: the irregular fans of the mesher tilt the
+//     area-weighted normal itself by up to 3 degrees on a coarse tube);
 //     inside the wall the distance-weighted sum
 //       e_r(x) = w_ex e_r(x_ex) + w_in e_r(x_in),
 //       w_ex = d_in / (d_ex + d_in),  w_in = d_ex / (d_ex + d_in),
@@ -73,7 +75,7 @@ class WallSurface {
   };
   Hit closest(const Vec3& x, ClosestOnSurface mode) const;
 
-  /// Area-weighted unit vertex normal of surface node `i` (local index).
+  /// Unit vertex normal (fitted) of surface node `i` (local index).
   const Vec3& node_normal(int i) const { return normals_[size_t(i)]; }
   size_t n_nodes() const { return points_.size(); }
 

@@ -4,8 +4,8 @@
 // the analytic geometry of tunica-case (geometry/idealized.hpp), never from
 // the centerlines or the code under test:
 //  - true branch of a wall point: the branch whose wall shell
-//    r <= d <= r (1 + delta) (with 5% of r tolerance) holds it, d the exact
-//    distance to that branch's analytic axis, r the lumen radius of its
+//    r <= d <= r (1 + delta) (with 5% of r tolerance) holds it, d the
+//    distance to that branch's analytic axis (sampled every 2e-3 cm), r the lumen radius of its
 //    nearest contour; points in no shell or in several are unknown;
 //  - branch of an associated (centerline) point: argmin_b d_b / r_b (the
 //    inlet branch on ties);
@@ -26,6 +26,7 @@
 #include "centerline/tube_function.hpp"
 #include "core/config.hpp"
 #include "geometry/idealized.hpp"
+#include "geometry/surface_ops.hpp"
 #include "io/msh_reader.hpp"
 #include "io/vtk_io.hpp"
 
@@ -88,7 +89,11 @@ class TrueGeometry {
         br.centres.push_back(ct.path_point.pos);
         br.radii.push_back(r / double(ct.contour_points.size()));
       }
-      for (const auto& p : b.path.points) br.path.push_back(p.pos);
+      // The exact axis sampled every 2e-3 cm: the nearest sample is within
+      // 2e-6 cm of the exact distance for wall points (sqrt(r^2 + 1e-6) - r).
+      br.path = geometry::idealized_axis(kind_, values_, b.name, 2e-3);
+      br.axis = std::make_shared<geometry::PointLocator>(br.path);
+      br.contours = std::make_shared<geometry::PointLocator>(br.centres);
       branches_.push_back(br);
     }
     for (size_t b = 1; b < branches_.size(); ++b) junction_.push_back(junction_ball(b));
@@ -97,15 +102,14 @@ class TrueGeometry {
   size_t n_branches() const { return branches_.size(); }
   const std::string& name(size_t b) const { return branches_[b].name; }
   double axis_distance(size_t b, const Eigen::Vector3d& x) const {
-    return geometry::distance_to_axis(kind_, values_, branches_[b].name, x);
+    double d = 0;
+    branches_[b].axis->nearest(x, &d);
+    return d;
   }
   /// Lumen radius of branch b at its contour nearest to x.
   double radius(size_t b, const Eigen::Vector3d& x) const {
     const auto& br = branches_[b];
-    size_t best = 0;
-    for (size_t i = 1; i < br.centres.size(); ++i)
-      if ((br.centres[i] - x).squaredNorm() < (br.centres[best] - x).squaredNorm()) best = i;
-    return br.radii[best];
+    return br.radii[size_t(br.contours->nearest(x))];
   }
   /// The branch whose wall shell holds x, or -1 (none or several).
   int wall_branch(const Eigen::Vector3d& x) const {
@@ -118,6 +122,17 @@ class TrueGeometry {
       }
     }
     return found;
+  }
+  /// For points in no shell or several: the branch whose wall mid-surface
+  /// r (1 + delta/2) is relatively nearest.
+  int nearest_branch(const Eigen::Vector3d& x) const {
+    int best = 0;
+    double key = INFINITY;
+    for (size_t b = 0; b < branches_.size(); ++b) {
+      const double r = radius(b, x), k = std::abs(axis_distance(b, x) - r * (1 + delta_ / 2)) / r;
+      if (k < key) key = k, best = int(b);
+    }
+    return best;
   }
   /// The branch a centerline point lies on: argmin d_b / r_b.
   int point_branch(const Eigen::Vector3d& p) const {
@@ -140,9 +155,7 @@ class TrueGeometry {
   /// Unit tangent of the analytic axis of branch b nearest to x (flow direction).
   Eigen::Vector3d axis_tangent(size_t b, const Eigen::Vector3d& x) const {
     const auto& p = branches_[b].path;
-    size_t best = 0;
-    for (size_t i = 1; i < p.size(); ++i)
-      if ((p[i] - x).squaredNorm() < (p[best] - x).squaredNorm()) best = i;
+    const size_t best = size_t(branches_[b].axis->nearest(x));
     const size_t a = best > 0 ? best - 1 : 0, c = std::min(best + 1, p.size() - 1);
     return (p[c] - p[a]).normalized();
   }
@@ -153,6 +166,7 @@ class TrueGeometry {
     std::string name;
     std::vector<Eigen::Vector3d> centres, path;
     std::vector<double> radii;
+    std::shared_ptr<geometry::PointLocator> axis, contours;
   };
   std::pair<Eigen::Vector3d, double> junction_ball(size_t b) const {
     const auto& path = branches_[b].path;
