@@ -116,7 +116,7 @@ Association CenterlineNetwork::associate(const Vec3& x, Metric metric, int exclu
     const int i = locators_[k]->nearest(x, &d);
     const double ratio = d / radii_[k][size_t(i)];
     const double key = metric == Metric::kRelative ? ratio : d;
-    if (key < best_key) best_key = key, best = {int(k), i, d, ratio};
+    if (key < best_key || best.line < 0) best_key = key, best = {int(k), i, d, ratio};
   }
   return best;
 }

@@ -137,6 +137,20 @@ WallSurface::WallSurface(const std::vector<Vec3>& nodes, const std::vector<std::
   for (size_t t = 0; t < triangles_.size(); ++t)
     for (int v : triangles_[t]) incident_[size_t(v)].push_back(int(t));
   normals_ = jet_normals(points_, triangles_, incident_, mesh::vertex_normals(surface));
+  near_.resize(points_.size());
+  for (size_t v = 0; v < points_.size(); ++v) {
+    auto& n = near_[v];
+    for (int t : incident_[v])
+      for (int w : triangles_[size_t(t)]) n.insert(n.end(), incident_[size_t(w)].begin(), incident_[size_t(w)].end());
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  for (const auto& t : triangles_) {
+    const Vec3 c = (points_[size_t(t[0])] + points_[size_t(t[1])] + points_[size_t(t[2])]) / 3;
+    double r = 0;
+    for (int v : t) r = std::max(r, (points_[size_t(v)] - c).norm());
+    centre_.push_back(c), reach_.push_back(r);
+  }
   locator_ = std::make_unique<geometry::PointLocator>(points_);
 }
 
@@ -149,7 +163,9 @@ WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode) cons
   hit.normal = normals_[size_t(node)];
   if (mode == ClosestOnSurface::kNode) return hit;
   double best = hit.distance * hit.distance;
-  for (int t : incident_[size_t(node)]) {
+  for (int t : near_[size_t(node)]) {
+    const double lower = (x - centre_[size_t(t)]).norm() - reach_[size_t(t)];  // no closer point on t
+    if (lower > 0 && lower * lower >= best) continue;
     const auto& tri = triangles_[size_t(t)];
     const Vec3 &a = points_[size_t(tri[0])], &b = points_[size_t(tri[1])], &c = points_[size_t(tri[2])];
     const Vec3 w = closest_barycentric(x, a, b, c);

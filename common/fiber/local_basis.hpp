@@ -19,9 +19,10 @@
 // surface *nodes* and their normals. On a coarse mesh a node can lie half an
 // element away around the circumference, so its normal is off the radial
 // direction at x by half the angular node spacing (7 degrees at 25 nodes per
-// circle). The default refines the closest node to the closest point on its
-// incident triangles and interpolates the vertex normals there (Phong
-// normal), which is what the paper's construction converges to under mesh
+// circle). The default refines the closest node to the closest point on the
+// triangles around it (those touching its 1-ring: on the mesher's irregular
+// triangulations the foot point is not always on the node's own triangles)
+// and interpolates the vertex normals there (Phong normal), which is what the paper's construction converges to under mesh
 // refinement. Both are kd-tree searches (geometry::PointLocator), never scans.
 // Tests: tests/fiber/test_local_basis.cpp.
 #pragma once
@@ -50,7 +51,7 @@ bool complete_basis(const Vec3& e_r, const Vec3& pseudo_axial, LocalBasis& basis
 
 enum class ClosestOnSurface {
   kNode,   ///< the paper: closest node, its vertex normal
-  kPoint,  ///< closest point on the closest node's triangles, interpolated normal
+  kPoint,  ///< closest point on the triangles around the closest node, interpolated normal
 };
 
 struct RadialOptions {
@@ -83,6 +84,9 @@ class WallSurface {
   std::vector<Vec3> points_, normals_;
   std::vector<std::array<int, 3>> triangles_;        // local node ids, oriented
   std::vector<std::vector<int>> incident_;           // per node: its triangles
+  std::vector<std::vector<int>> near_;               // per node: the triangles of its 1-ring's nodes
+  std::vector<Vec3> centre_;                         // per triangle: centroid
+  std::vector<double> reach_;                        // per triangle: max centroid-vertex distance
   std::unique_ptr<geometry::PointLocator> locator_;
 };
 

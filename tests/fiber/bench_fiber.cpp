@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -136,6 +137,43 @@ TEST(fiber_bench, DISABLED_evaluation) {
     const auto& [centre, radius] = g.junction_ball_of(b);
     j << g.name(b) << "," << centre.x() << "," << centre.y() << "," << centre.z() << "," << radius << "\n";
   }
+}
+
+}  // namespace
+}  // namespace tunica::testing
+
+namespace tunica::testing {
+namespace {
+
+// Where the time of one quadrature point goes: the kd-tree query alone, the
+// radial field, the association (on a run folder, TUNICA_BENCH_RUN).
+TEST(fiber_bench, DISABLED_components) {
+  const std::string dir = env("TUNICA_BENCH_RUN");
+  ASSERT_FALSE(dir.empty());
+  const auto mesh = io::read_msh(dir + "/mesh.msh", {{"wall"}, {"interface", "exterior"}});
+  const auto lines = centerline::centerlines_from_polydata(io::read_vtp(dir + "/centerlines.vtp"));
+  std::vector<Eigen::Vector3d> x;
+  for (const auto& t : mesh.tets) {
+    fem::TetNodes X;
+    for (int a = 0; a < 4; ++a) X.col(a) = mesh.nodes[size_t(t[size_t(a)])];
+    const auto q = fem::tet_quadrature_points(X, fem::wall_quadrature());
+    x.insert(x.end(), q.begin(), q.begin() + fem::kWallQuadraturePoints);
+  }
+  auto time = [&](const char* what, const auto& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    double sink = 0;
+    for (const auto& p : x) sink += f(p);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("component,%s,%.3g us/point (%g)\n", what, 1e6 * s / double(x.size()), sink);
+  };
+  const geometry::PointLocator nodes(mesh.nodes);
+  time("PointLocator over the wall nodes", [&](const Eigen::Vector3d& p) { return double(nodes.nearest(p)); });
+  const fiber::RadialField radial(mesh);
+  time("radial field", [&](const Eigen::Vector3d& p) { return radial.at(p).x(); });
+  const fiber::CenterlineNetwork net(lines);
+  time("association", [&](const Eigen::Vector3d& p) { return net.associate(p, fiber::Metric::kRelative).ratio; });
+  const fiber::MorphologyBasis basis(mesh, lines, fiber::Method::kMorphology, {});
+  time("whole basis", [&](const Eigen::Vector3d& p) { return basis.at(p).basis.e_a.x(); });
 }
 
 }  // namespace

@@ -152,7 +152,8 @@ TEST_P(FiberBifurcation, Algorithm2KeepsParentPointsOnTheParent) {
     EXPECT_GT(m.points[0], 1000);
     EXPECT_EQ(m.wrong[0], 0) << "parent-branch points associated with a child centerline";
     expect_valid_field(f, 47 * kDeg, 0);
-    for (const auto& b : fiber::MorphologyBasis(c.mesh, c.lines, method, {}).bifurcations())
+    const fiber::MorphologyBasis basis(c.mesh, c.lines, method, {});
+    for (const auto& b : basis.bifurcations())
       std::printf("  bifurcation: parent %s (exit radius %.3f), child %s (%.3f)\n", c.lines[size_t(b.parent)].outlet.c_str(),
                   b.parent_radius, c.lines[size_t(b.child)].outlet.c_str(), b.child_radius);
   }
