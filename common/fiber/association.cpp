@@ -109,15 +109,17 @@ CenterlineNetwork::~CenterlineNetwork() = default;
 
 Association CenterlineNetwork::associate(const Vec3& x, Metric metric, int exclude) const {
   Association best;
-  double best_key = std::numeric_limits<double>::infinity();
+  double best_key = std::numeric_limits<double>::infinity(), min_ratio = best_key;
   for (size_t k = 0; k < lines_.size(); ++k) {
     if (int(k) == exclude) continue;
     double d = 0;
     const int i = locators_[k]->nearest(x, &d);
     const double ratio = d / radii_[k][size_t(i)];
     const double key = metric == Metric::kRelative ? ratio : d;
-    if (key < best_key || best.line < 0) best_key = key, best = {int(k), i, d, ratio};
+    min_ratio = std::min(min_ratio, ratio);
+    if (key < best_key || best.line < 0) best_key = key, best = {int(k), i, d, ratio, 0};
   }
+  best.min_ratio = min_ratio;
   return best;
 }
 

@@ -75,7 +75,8 @@ enum class Metric { kAbsolute, kRelative };
 struct Association {
   int line = -1, point = -1;  ///< the associated point: line index, point index
   double distance = 0;        ///< d = |x - associated point|
-  double ratio = 0;           ///< d / r with the radius used (relative metric)
+  double ratio = 0;           ///< d / r of the associated point (the network's radii)
+  double min_ratio = 0;       ///< the smallest d^k / r^k over the lines (= ratio for the relative metric)
 };
 
 /// The centerlines with a kd-tree per line, the radii Algorithm 1 uses and

@@ -72,9 +72,11 @@ MorphologyBasis::MorphologyBasis(const io::MshMesh& mesh, const std::vector<cent
   network_ = std::make_unique<CenterlineNetwork>(lines, radii);
 }
 
-MorphologyBasis::Result MorphologyBasis::at(const Vec3& x) const {
+MorphologyBasis::Result MorphologyBasis::at(const Vec3& x) const { return at(x, RadialField::Seed{}); }
+
+MorphologyBasis::Result MorphologyBasis::at(const Vec3& x, const RadialField::Seed& seed) const {
   Result r;
-  const Vec3 e_r = radial_.at(x);
+  const Vec3 e_r = radial_.at(x, seed);
   r.association = network_->associate(x, metric_);
   if (complete_basis(e_r, network_->tangent(r.association.line, r.association.point), r.basis)) return r;
   r.fallback = true;
@@ -133,9 +135,12 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
       fem::TetNodes X;
       for (int a = 0; a < 4; ++a) X.col(a) = mesh.nodes[size_t(t[size_t(a)])];
       const auto qp = fem::tet_quadrature_points(X, rule);
+      // One kd-tree search per surface and element (at the centroid, the
+      // rule's first point); each point's closest point is walked to from there.
+      const auto seed = morphology.radial().seed(X.rowwise().mean());
       for (int q = 0; q < nq; ++q) {
         const size_t i = size_t(k) * size_t(nq) + size_t(q);
-        auto r = morphology.at(qp[size_t(q)]);
+        auto r = morphology.at(qp[size_t(q)], seed);
         local_fallbacks += r.fallback;
         if (stress) r.basis = principal_basis((*tet_stress)[size_t(k)], r.basis);
         out.field.points[i] = qp[size_t(q)];
@@ -152,8 +157,8 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
   // Centerlines of another geometry leave wall points far from every line.
   size_t worst = 0;
   for (size_t i = 0; i < n; ++i)
-    if (out.association[i].ratio > out.association[worst].ratio) worst = i;
-  if (n) out.max_ratio = out.association[worst].ratio;
+    if (out.association[i].min_ratio > out.association[worst].min_ratio) worst = i;
+  if (n) out.max_ratio = out.association[worst].min_ratio;
   if (out.max_ratio > kMaxRelativeDistance) {
     char buf[256];
     const Vec3& p = out.field.points[worst];

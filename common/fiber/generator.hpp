@@ -66,6 +66,8 @@ class MorphologyBasis {
   /// the same metric gives e_a'; failing that, the coordinate axis least
   /// aligned with e_r.
   Result at(const Vec3& x) const;
+  /// at(x) with the radial field's searches started from `seed` (see RadialField::seed).
+  Result at(const Vec3& x, const RadialField::Seed& seed) const;
   const RadialField& radial() const { return radial_; }
   const CenterlineNetwork& network() const { return *network_; }
   const std::vector<Bifurcation>& bifurcations() const { return bifurcations_; }
@@ -87,7 +89,7 @@ struct WallFibers {
   std::vector<Association> node_association;
   std::vector<std::string> line_names;    ///< outlet name per centerline
   size_t fallbacks = 0;                   ///< quadrature points where at() fell back
-  double max_ratio = 0;                   ///< largest relative distance of an associated point
+  double max_ratio = 0;                   ///< largest over the points of the smallest relative distance to a line
   double seconds = 0;                     ///< the quadrature-point loop
   long n_points() const { return long(field.fibers.size()); }
 };

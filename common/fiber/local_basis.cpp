@@ -137,46 +137,64 @@ WallSurface::WallSurface(const std::vector<Vec3>& nodes, const std::vector<std::
   for (size_t t = 0; t < triangles_.size(); ++t)
     for (int v : triangles_[t]) incident_[size_t(v)].push_back(int(t));
   normals_ = jet_normals(points_, triangles_, incident_, mesh::vertex_normals(surface));
-  near_.resize(points_.size());
-  for (size_t v = 0; v < points_.size(); ++v) {
-    auto& n = near_[v];
-    for (int t : incident_[v])
-      for (int w : triangles_[size_t(t)]) n.insert(n.end(), incident_[size_t(w)].begin(), incident_[size_t(w)].end());
-    std::sort(n.begin(), n.end());
-    n.erase(std::unique(n.begin(), n.end()), n.end());
-  }
-  for (const auto& t : triangles_) {
-    const Vec3 c = (points_[size_t(t[0])] + points_[size_t(t[1])] + points_[size_t(t[2])]) / 3;
-    double r = 0;
-    for (int v : t) r = std::max(r, (points_[size_t(v)] - c).norm());
-    centre_.push_back(c), reach_.push_back(r);
-  }
+  across_.assign(triangles_.size(), {-1, -1, -1});
+  std::vector<std::pair<std::array<int, 2>, std::pair<int, int>>> edges;  // sorted edge -> (triangle, opposite slot)
+  for (size_t t = 0; t < triangles_.size(); ++t)
+    for (int i = 0; i < 3; ++i) {
+      std::array<int, 2> e = {triangles_[t][size_t((i + 1) % 3)], triangles_[t][size_t((i + 2) % 3)]};
+      if (e[0] > e[1]) std::swap(e[0], e[1]);
+      edges.push_back({e, {int(t), i}});
+    }
+  std::sort(edges.begin(), edges.end());
+  for (size_t k = 0; k + 1 < edges.size(); ++k)
+    if (edges[k].first == edges[k + 1].first) {
+      const auto [t0, i0] = edges[k].second;
+      const auto [t1, i1] = edges[k + 1].second;
+      across_[size_t(t0)][size_t(i0)] = t1, across_[size_t(t1)][size_t(i1)] = t0;
+    }
   locator_ = std::make_unique<geometry::PointLocator>(points_);
 }
 
 WallSurface::~WallSurface() = default;
 
-WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode) const {
+WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode, int seed) const {
   Hit hit;
-  const int node = locator_->nearest(x, &hit.distance);
+  const bool seeded = seed >= 0 && mode == ClosestOnSurface::kPoint;
+  const int node = seeded ? seed : locator_->nearest(x, &hit.distance);
+  if (seeded) hit.distance = (x - points_[size_t(seed)]).norm();
   hit.point = points_[size_t(node)];
   hit.normal = normals_[size_t(node)];
   if (mode == ClosestOnSurface::kNode) return hit;
   double best = hit.distance * hit.distance;
-  for (int t : near_[size_t(node)]) {
-    const double lower = (x - centre_[size_t(t)]).norm() - reach_[size_t(t)];  // no closer point on t
-    if (lower > 0 && lower * lower >= best) continue;
+  int best_t = -1;
+  Vec3 best_w(0, 0, 0);
+  auto test = [&](int t) {
     const auto& tri = triangles_[size_t(t)];
     const Vec3 &a = points_[size_t(tri[0])], &b = points_[size_t(tri[1])], &c = points_[size_t(tri[2])];
     const Vec3 w = closest_barycentric(x, a, b, c);
-    const Vec3 p = w[0] * a + w[1] * b + w[2] * c;
-    const double d2 = (x - p).squaredNorm();
-    if (d2 >= best) continue;
-    best = d2;
-    hit.point = p;
-    hit.normal = (w[0] * normals_[size_t(tri[0])] + w[1] * normals_[size_t(tri[1])] + w[2] * normals_[size_t(tri[2])])
-                     .normalized();
+    const double d2 = (x - (w[0] * a + w[1] * b + w[2] * c)).squaredNorm();
+    if (d2 < best * (1 - 1e-14) || best_t < 0) best = d2, best_t = t, best_w = w;
+    return d2;
+  };
+  for (int t : incident_[size_t(node)]) test(t);
+  // Walk: a foot point on an edge may be bettered across it, one at a vertex
+  // around that vertex; stop when nothing improves (a local minimum).
+  for (int step = 0; step < 16 && best_t >= 0; ++step) {
+    const int t = best_t;
+    const int zeros = (best_w[0] == 0) + (best_w[1] == 0) + (best_w[2] == 0);
+    if (zeros == 1) {
+      const int i = best_w[0] == 0 ? 0 : best_w[1] == 0 ? 1 : 2;
+      if (across_[size_t(t)][size_t(i)] >= 0) test(across_[size_t(t)][size_t(i)]);
+    } else if (zeros == 2) {
+      const int v = triangles_[size_t(t)][size_t(best_w[0] != 0 ? 0 : best_w[1] != 0 ? 1 : 2)];
+      if (v != node) for (int u : incident_[size_t(v)]) test(u);
+    }
+    if (best_t == t) break;
   }
+  const auto& tri = triangles_[size_t(best_t)];
+  hit.point = best_w[0] * points_[size_t(tri[0])] + best_w[1] * points_[size_t(tri[1])] + best_w[2] * points_[size_t(tri[2])];
+  hit.normal = (best_w[0] * normals_[size_t(tri[0])] + best_w[1] * normals_[size_t(tri[1])] +
+                best_w[2] * normals_[size_t(tri[2])]).normalized();
   hit.distance = std::sqrt(best);
   return hit;
 }
@@ -195,8 +213,15 @@ RadialField::RadialField(const io::MshMesh& mesh, RadialOptions options) : optio
   exterior_ = std::make_unique<WallSurface>(mesh.nodes, tets, mesh.faces.at("exterior"), false);
 }
 
-Vec3 RadialField::at(const Vec3& x) const {
-  const auto in = interior_->closest(x, options_.closest), ex = exterior_->closest(x, options_.closest);
+RadialField::Seed RadialField::seed(const Vec3& x) const {
+  return {interior_->nearest_node(x), exterior_->nearest_node(x)};
+}
+
+Vec3 RadialField::at(const Vec3& x) const { return at(x, Seed{}); }
+
+Vec3 RadialField::at(const Vec3& x, const Seed& seed) const {
+  const auto in = interior_->closest(x, options_.closest, seed.interior);
+  const auto ex = exterior_->closest(x, options_.closest, seed.exterior);
   const double sum = in.distance + ex.distance;
   if (!(sum > 0)) return in.normal;
   // w_ex = d_in / (d_ex + d_in): the nearer surface weighs more.

@@ -20,9 +20,11 @@
 // element away around the circumference, so its normal is off the radial
 // direction at x by half the angular node spacing (7 degrees at 25 nodes per
 // circle). The default refines the closest node to the closest point on the
-// triangles around it (those touching its 1-ring: on the mesher's irregular
-// triangulations the foot point is not always on the node's own triangles)
-// and interpolates the vertex normals there (Phong normal), which is what the paper's construction converges to under mesh
+// surface, searched on the node's triangles and then walking across the edge
+// (or around the vertex) the best foot point lies on while the distance
+// decreases: on the mesher's irregular triangulations the foot point is not
+// always on the closest node's own triangles. The vertex normals are
+// interpolated there (Phong normal), which is what the paper's construction converges to under mesh
 // refinement. Both are kd-tree searches (geometry::PointLocator), never scans.
 // Tests: tests/fiber/test_local_basis.cpp.
 #pragma once
@@ -51,7 +53,7 @@ bool complete_basis(const Vec3& e_r, const Vec3& pseudo_axial, LocalBasis& basis
 
 enum class ClosestOnSurface {
   kNode,   ///< the paper: closest node, its vertex normal
-  kPoint,  ///< closest point on the triangles around the closest node, interpolated normal
+  kPoint,  ///< closest point on the surface near the closest node, interpolated normal
 };
 
 struct RadialOptions {
@@ -74,7 +76,12 @@ class WallSurface {
     Vec3 point, normal;  ///< the closest point and the unit normal there
     double distance = 0;
   };
-  Hit closest(const Vec3& x, ClosestOnSurface mode) const;
+  /// `seed` >= 0 (closest-point mode only): start the search at that node
+  /// instead of the kd-tree's closest node (a nearby point's, e.g. the
+  /// element centroid's: the walk then finds the same local minimum).
+  Hit closest(const Vec3& x, ClosestOnSurface mode, int seed = -1) const;
+  /// The closest node (kd-tree).
+  int nearest_node(const Vec3& x) const { return locator_->nearest(x); }
 
   /// Unit vertex normal (fitted) of surface node `i` (local index).
   const Vec3& node_normal(int i) const { return normals_[size_t(i)]; }
@@ -84,9 +91,7 @@ class WallSurface {
   std::vector<Vec3> points_, normals_;
   std::vector<std::array<int, 3>> triangles_;        // local node ids, oriented
   std::vector<std::vector<int>> incident_;           // per node: its triangles
-  std::vector<std::vector<int>> near_;               // per node: the triangles of its 1-ring's nodes
-  std::vector<Vec3> centre_;                         // per triangle: centroid
-  std::vector<double> reach_;                        // per triangle: max centroid-vertex distance
+  std::vector<std::array<int, 3>> across_;           // per triangle: neighbour across the edge opposite vertex i, or -1
   std::unique_ptr<geometry::PointLocator> locator_;
 };
 
@@ -97,6 +102,13 @@ class RadialField {
   /// faces (InputError naming the mesh file otherwise).
   RadialField(const io::MshMesh& mesh, RadialOptions options = {});
   Vec3 at(const Vec3& x) const;
+  /// Search seeds for points near `x` (their closest nodes on both surfaces).
+  struct Seed {
+    int interior = -1, exterior = -1;
+  };
+  Seed seed(const Vec3& x) const;
+  /// at(x) starting from `seed` (closest-point mode; the nodes mode ignores it).
+  Vec3 at(const Vec3& x, const Seed& seed) const;
   const WallSurface& interior() const { return *interior_; }
   const WallSurface& exterior() const { return *exterior_; }
 
