@@ -107,7 +107,9 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
     bool found = false;
     for (size_t k = 0; k < lines.size(); ++k)
       if (branch_of(lines[k].outlet) == branch) angles[k] = a, found = true;
-    if (!found) throw InputError(centerlines_file, "fiber.branches." + branch, "no centerline ends at outlet_" + branch);
+    if (!found)
+      throw InputError(centerlines_file, "key fiber.branches." + branch,
+                       "no centerline ends at outlet_" + branch + " (a fiber.branches entry names a branch)");
   }
   std::vector<int> wall_tets;
   for (size_t e = 0; e < mesh.tets.size(); ++e)

@@ -44,9 +44,9 @@ std::vector<Mat3> wall_stress(const std::string& mesh_file, const StressSettings
   in.case_file = case_file;
   in.mesh_file = mesh_file;
   in.out_dir = work_dir + "/solve";
-  const auto summary = solver::run_solid(in, PETSC_COMM_WORLD);
+  solver::run_solid(in, PETSC_COMM_WORLD);
   std::vector<std::size_t> dims;
-  const auto v = io::read_h5_dataset(summary.results_file, "/cauchy_stress/1", &dims);
+  const auto v = io::read_h5_dataset(in.out_dir + "/results.h5", "/cauchy_stress/1", &dims);
   std::vector<Mat3> out(v.size() / 9);
   for (size_t e = 0; e < out.size(); ++e)
     for (int i = 0; i < 3; ++i)

@@ -4,7 +4,8 @@
 //       morphology method on 1 and 2 threads, for the run folders listed in
 //       TUNICA_BENCH_RUNS ("case=folder ..." with mesh.msh, centerlines.vtp)
 //   fiber_bench.DISABLED_evaluation   per quadrature point of a run folder's
-//       fibres (TUNICA_BENCH_RUN, TUNICA_BENCH_CASE, TUNICA_BENCH_FIBERS =
+//       fibres (TUNICA_BENCH_RUN, TUNICA_BENCH_CASE, TUNICA_BENCH_CASE_FILE
+//       (default cases/<case>/case.yaml), TUNICA_BENCH_FIBERS =
 //       "method=fibers.h5 ..."): the angle of e_a to the analytic axis, the
 //       junction-region flag, the wrong-branch flag, the neighbour smoothness;
 //       writes CSV files into TUNICA_BENCH_DIR.
@@ -70,7 +71,7 @@ TEST(fiber_bench, DISABLED_evaluation) {
   ASSERT_FALSE(run_dir.empty() || kind.empty());
   FiberCase c;
   c.kind = kind;
-  c.case_file = run_dir + "/case.yaml";
+  c.case_file = env("TUNICA_BENCH_CASE_FILE", "cases/" + kind + "/case.yaml");
   c.mesh_file = run_dir + "/mesh.msh";
   c.centerlines_file = run_dir + "/centerlines.vtp";
   c.mesh = io::read_msh(c.mesh_file, {{"wall"}, {"interface", "exterior"}});

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,11 @@ struct FiberCase {
 };
 
 /// tunica-case, -spline, -wall, -mesh, -centerline for `kind` at level
-/// coarse, once per test binary.
+/// coarse, once per test binary. Except for straight-tube (the case's own
+/// coarse level), the surfaces and the mesh are coarser than the case's
+/// coarse level, for the test time (the mesher alone takes 10-40 s): 24
+/// edges per circumference, elements of 0.4 local radii, one boundary layer
+/// in the fluid (which the fibres do not see).
 inline const FiberCase& fiber_case(const std::string& kind) {
   static std::map<std::string, std::unique_ptr<FiberCase>> cache;
   auto& slot = cache[kind];
@@ -52,8 +57,21 @@ inline const FiberCase& fiber_case(const std::string& kind) {
   c.dir = std::make_unique<TempDir>("fiber-" + kind);
   const std::string d = c.dir->str(), out = d + "/out";
   c.case_file = d + "/case.yaml";
+  {
+    const RunResult r = run(bin("tunica-case") + " --kind " + kind + " --out " + d);
+    if (r.code != 0) {
+      c.error = r.output;
+      return c;
+    }
+  }
+  if (kind != "straight-tube") {
+    std::ifstream in(c.case_file);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    text = std::regex_replace(text, std::regex("\nlumen:[^\n]*(\n  [^\n]*)*"), "\nlumen: {elements_per_circle: 24}");
+    text = std::regex_replace(text, std::regex("\nmesh:[^\n]*(\n  [^\n]*)*"), "");
+    write_file(c.case_file, text + "\nmesh: {size: {relative: 0.4}, layers: 1}\n");
+  }
   const std::string cmds[] = {
-      bin("tunica-case") + " --kind " + kind + " --out " + d,
       bin("tunica-spline") + " --case " + c.case_file + " --out " + out,
       bin("tunica-wall") + " --case " + c.case_file + " --out " + out,
       bin("tunica-mesh") + " --case " + c.case_file + " --lumen " + out + "/lumen.vtp --exterior " + out +

@@ -53,36 +53,37 @@ void expect_valid_field(const fiber::WallFibers& f, double theta, double gamma) 
 
 // Wall points (quadrature points) whose associated point lies on another
 // branch than the point's own, outside the junction regions; per true branch.
+// Inside the junction regions the same count goes to the `in_junction` members.
 struct Misses {
-  std::vector<long> points, wrong;
-  long unknown = 0, junction = 0;
+  std::vector<long> points, wrong, junction_points, junction_wrong;
+  long unknown = 0;
 };
 Misses count_misses(const FiberCase& c, const TrueGeometry& g, const fiber::WallFibers& f) {
   Misses m;
-  m.points.assign(g.n_branches(), 0), m.wrong.assign(g.n_branches(), 0);
+  for (auto* v : {&m.points, &m.wrong, &m.junction_points, &m.junction_wrong}) v->assign(g.n_branches(), 0);
   for (size_t i = 0; i < f.field.points.size(); ++i) {
     const auto& x = f.field.points[i];
-    if (g.junction(x) >= 0) {
-      ++m.junction;
-      continue;
-    }
     const int b = g.wall_branch(x);
     if (b < 0) {
       ++m.unknown;
       continue;
     }
-    ++m.points[size_t(b)];
+    const bool junction = g.junction(x) >= 0;
+    ++(junction ? m.junction_points : m.points)[size_t(b)];
     const auto& as = f.association[i];
-    if (g.point_branch(c.lines[size_t(as.line)].points[size_t(as.point)]) != b) ++m.wrong[size_t(b)];
+    if (g.point_branch(c.lines[size_t(as.line)].points[size_t(as.point)]) != b)
+      ++(junction ? m.junction_wrong : m.wrong)[size_t(b)];
   }
   return m;
 }
 
 void print_misses(const char* label, const TrueGeometry& g, const Misses& m) {
-  std::printf("  %-18s", label);
+  std::printf("  %-18s outside:", label);
+  for (size_t b = 0; b < g.n_branches(); ++b) std::printf(" %s %ld/%ld", g.name(b).c_str(), m.wrong[b], m.points[b]);
+  std::printf("; junction regions:");
   for (size_t b = 0; b < g.n_branches(); ++b)
-    std::printf(" %s %ld/%ld", g.name(b).c_str(), m.wrong[b], m.points[b]);
-  std::printf("  (junction regions %ld, unknown %ld points)\n", m.junction, m.unknown);
+    std::printf(" %s %ld/%ld", g.name(b).c_str(), m.junction_wrong[b], m.junction_points[b]);
+  std::printf(" (%ld points in no or several wall shells)\n", m.unknown);
 }
 
 TEST(FiberCases, StraightTubeMatchesTheAnalyticFrame) {
@@ -117,7 +118,7 @@ TEST(FiberCases, ParallelBranchesRelativeDistanceNeverTakesTheOtherBranch) {
   const auto& c = fiber_case("parallel-branches");
   ASSERT_TRUE(c.error.empty()) << c.error;
   const TrueGeometry g(c);
-  std::printf("parallel-branches: wrong-branch points / points per branch, outside the junction region\n");
+  std::printf("parallel-branches: wall points on another branch's centerline / wall points, per true branch\n");
   long absolute_wrong = 0;
   for (auto method : {fiber::Method::kAbsoluteDistance, fiber::Method::kRelativeDistance, fiber::Method::kMorphology}) {
     const auto f = generate(c, method);
@@ -143,12 +144,19 @@ TEST_P(FiberBifurcation, Algorithm2KeepsParentPointsOnTheParent) {
   const auto& c = fiber_case(GetParam());
   ASSERT_TRUE(c.error.empty()) << c.error;
   const TrueGeometry g(c);
-  std::printf("%s: wrong-branch points / points per branch, outside the junction regions\n", GetParam().c_str());
+  std::printf("%s: wall points on another branch's centerline / wall points, per true branch\n", GetParam().c_str());
+  std::vector<long> parent_junction_wrong;
   for (auto method : {fiber::Method::kAbsoluteDistance, fiber::Method::kRelativeDistance, fiber::Method::kMorphology}) {
     const auto f = generate(c, method);
     const Misses m = count_misses(c, g, f);
     print_misses(fiber::method_name(method).c_str(), g, m);
+    parent_junction_wrong.push_back(m.junction_wrong[0]);
     if (method != fiber::Method::kMorphology) continue;
+    // The paper's point, measured inside the junction regions: Algorithm 2
+    // sends fewer parent points to a child than Algorithm 1 alone, which
+    // sends fewer than the absolute distance.
+    EXPECT_LT(parent_junction_wrong[2], parent_junction_wrong[1]);
+    EXPECT_LT(parent_junction_wrong[1], parent_junction_wrong[0]);
     EXPECT_GT(m.points[0], 1000);
     EXPECT_EQ(m.wrong[0], 0) << "parent-branch points associated with a child centerline";
     expect_valid_field(f, 47 * kDeg, 0);
