@@ -145,7 +145,7 @@ for k, m in enumerate(methods):
               colormap(a / 45), bounds)
 for i in range(101):  # colour bar 0..45 deg
     cv.rect(10 + 4 * i, 2 * ph + 30, 13 + 4 * i, 2 * ph + 42, tuple(int(c) for c in colormap(np.array([i / 100]))[0]))
-cv.text(10, 2 * ph + 46, "0"), cv.text(190, 2 * ph + 46, "22.5"), cv.text(400, 2 * ph + 46, "45 deg")
+cv.text(10, 2 * ph + 46, "0"), cv.text(190, 2 * ph + 46, "22.5"), cv.text(400, 2 * ph + 46, "45")
 cv.save(os.path.join(FIG, "t-junction-axis.png"))
 
 # Histogram of the junction-region error per method.
@@ -170,6 +170,7 @@ lines += ["![t-junction junction-region histogram](fiber-evaluation/t-junction-h
 lines += ["## Wrong-branch association", "",
           "| case | method | all points | outside the junction regions | parent in the junction regions | children in the junction regions |",
           "|---|---|---|---|---|---|"]
+wrong = {}
 for case in ("parallel-branches", "abdominal-aorta"):
     ms = ["absolute-distance", "relative-distance", "morphology"]
     cv = None
@@ -181,6 +182,8 @@ for case in ("parallel-branches", "abdominal-aorta"):
         share = lambda s: f"{100 * w[s].mean():.2f} % ({int(w[s].sum())} of {int(s.sum())})" if s.any() else "-"
         lines.append(f"| {case} | {LABEL[m]} | {share(np.ones_like(w))} | {share(out)} | {share(jun & parent)} | "
                      f"{share(jun & child)} |")
+        wrong[(case, m)] = {k: 100 * w[sel].mean() for k, sel in
+                            (("out", out), ("parent", jun & parent), ("child", jun & child))}
         # Figure: wrong points red over the wall (projected on the plane of the two widest extents).
         X = np.c_[d["x"], d["y"], d["z"]]
         ext = X.max(0) - X.min(0)
@@ -204,20 +207,31 @@ lines += ["", "![parallel-branches](fiber-evaluation/parallel-branches-wrong.png
           "![abdominal-aorta](fiber-evaluation/abdominal-aorta-wrong.png)", "",
           "*abdominal-aorta, the same (projection on the plane of the two largest extents); panels as above.*", ""]
 
-# Reading of the numbers.
+# Reading of the numbers (stated from the tables above).
+W = lambda c, m, k: wrong[(c, m)][k]
+A = lambda m, r: summary[(m, r)]
 lines += ["## Reading", "",
-          "- Absolute distance fails where a branch runs close to another (parallel-branches: the large "
-          "branch's wall facing the small one) and all around the junctions of small children on a large "
-          "parent (abdominal-aorta), because the child lines pass through the parent wall there.",
-          "- Algorithm 1 alone fixes the parallel branches completely outside the junction region; at the "
-          "junctions it still sends parent points to the children, whose recorded radii are inflated "
-          "near the parent.",
-          "- Algorithm 2 removes those parent errors (the paper's aim); the price is that the child's own "
-          "wall inside the parent's canal surface, the first part of the child next to the junction, then "
-          "takes the parent's axis (column \"children in the junction regions\").",
-          "- The stress method gives no centerline association; its axial error is larger everywhere "
-          "(its middle and minimum principal stresses are close in the thin wall and swap where the "
-          "bending of the junction adds axial stress), and it is the least smooth.", ""]
+          f"- Absolute distance: outside the junction regions {W('parallel-branches', 'absolute-distance', 'out'):.2f} % "
+          "of the parallel-branches points take the other branch's line (the large branch's wall facing the small "
+          f"one); at the junctions of the abdominal aorta {W('abdominal-aorta', 'absolute-distance', 'parent'):.1f} % "
+          "of the aorta's points take a child line, whose points pass through the aortic wall there.",
+          f"- Algorithm 1 alone: {W('parallel-branches', 'relative-distance', 'out'):.2f} % outside the junction "
+          f"regions on parallel-branches; at the junctions {W('abdominal-aorta', 'relative-distance', 'parent'):.2f} % "
+          f"(aorta) and {W('parallel-branches', 'relative-distance', 'parent'):.2f} % (parallel-branches) of the parent "
+          "points still go to a child, whose recorded radii are inflated next to the parent.",
+          f"- Algorithms 1 + 2: parent points in the junction regions on a child line drop to "
+          f"{W('abdominal-aorta', 'morphology', 'parent'):.2f} % (aorta) and "
+          f"{W('parallel-branches', 'morphology', 'parent'):.2f} % (parallel-branches), the paper's aim; the price is the "
+          "child's own wall inside the parent's canal surface (the first part of the child at the junction), which "
+          f"now takes the parent's axis: {W('abdominal-aorta', 'relative-distance', 'child'):.2f} -> "
+          f"{W('abdominal-aorta', 'morphology', 'child'):.2f} % of the aorta's child points in the junction regions. "
+          f"On t-junction this makes the junction-region axial error of Algorithms 1 + 2 ({A('morphology', 'junction'):.2f} "
+          f"deg) {'larger' if A('morphology', 'junction') > A('relative-distance', 'junction') else 'smaller'} than that "
+          f"of Algorithm 1 alone ({A('relative-distance', 'junction'):.2f} deg): the side branch's first part, inside "
+          "the main tube's canal surface, is given the main axis.",
+          f"- Stress method: mean axial error {A('stress', 'outside'):.2f} deg outside the junction region (morphology "
+          f"{A('morphology', 'outside'):.2f}) and {A('stress', 'junction'):.2f} deg inside (morphology "
+          f"{A('morphology', 'junction'):.2f}), and the least smooth field (table above).", ""]
 thr = os.path.join(OUT, "throughput.csv")
 if os.path.exists(thr):
     lines += ["## Speed", "", "Morphology method, quadrature-point loop (best of 3):", "",

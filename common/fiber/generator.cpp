@@ -72,9 +72,12 @@ MorphologyBasis::MorphologyBasis(const io::MshMesh& mesh, const std::vector<cent
   network_ = std::make_unique<CenterlineNetwork>(lines, radii);
 }
 
-MorphologyBasis::Result MorphologyBasis::at(const Vec3& x) const { return at(x, RadialField::Seed{}); }
+MorphologyBasis::Result MorphologyBasis::at(const Vec3& x) const {
+  RadialField::Seed none;
+  return at(x, none);
+}
 
-MorphologyBasis::Result MorphologyBasis::at(const Vec3& x, const RadialField::Seed& seed) const {
+MorphologyBasis::Result MorphologyBasis::at(const Vec3& x, RadialField::Seed& seed) const {
   Result r;
   const Vec3 e_r = radial_.at(x, seed);
   r.association = network_->associate(x, metric_);
@@ -138,8 +141,9 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
       for (int a = 0; a < 4; ++a) X.col(a) = mesh.nodes[size_t(t[size_t(a)])];
       const auto qp = fem::tet_quadrature_points(X, rule);
       // One kd-tree search per surface and element (at the centroid, the
-      // rule's first point); each point's closest point is walked to from there.
-      const auto seed = morphology.radial().seed(X.rowwise().mean());
+      // rule's first point); each point's closest point is walked to from
+      // there, then from the previous point's triangle.
+      auto seed = morphology.radial().seed(X.rowwise().mean());
       for (int q = 0; q < nq; ++q) {
         const size_t i = size_t(k) * size_t(nq) + size_t(q);
         auto r = morphology.at(qp[size_t(q)], seed);

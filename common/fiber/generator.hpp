@@ -67,7 +67,7 @@ class MorphologyBasis {
   /// aligned with e_r.
   Result at(const Vec3& x) const;
   /// at(x) with the radial field's searches started from `seed` (see RadialField::seed).
-  Result at(const Vec3& x, const RadialField::Seed& seed) const;
+  Result at(const Vec3& x, RadialField::Seed& seed) const;
   const RadialField& radial() const { return radial_; }
   const CenterlineNetwork& network() const { return *network_; }
   const std::vector<Bifurcation>& bifurcations() const { return bifurcations_; }

@@ -157,13 +157,15 @@ WallSurface::WallSurface(const std::vector<Vec3>& nodes, const std::vector<std::
 
 WallSurface::~WallSurface() = default;
 
-WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode, int seed) const {
+WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode, int seed, int* triangle) const {
   Hit hit;
   const bool seeded = seed >= 0 && mode == ClosestOnSurface::kPoint;
-  const int node = seeded ? seed : locator_->nearest(x, &hit.distance);
+  const bool hinted = seeded && triangle && *triangle >= 0;
+  const int node = hinted ? -1 : seeded ? seed : locator_->nearest(x, &hit.distance);
+  if (hinted) seed = triangles_[size_t(*triangle)][0];
   if (seeded) hit.distance = (x - points_[size_t(seed)]).norm();
-  hit.point = points_[size_t(node)];
-  hit.normal = normals_[size_t(node)];
+  hit.point = points_[size_t(seeded ? seed : node)];
+  hit.normal = normals_[size_t(seeded ? seed : node)];
   if (mode == ClosestOnSurface::kNode) return hit;
   double best = hit.distance * hit.distance;
   int best_t = -1;
@@ -176,7 +178,8 @@ WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode, int 
     if (d2 < best * (1 - 1e-14) || best_t < 0) best = d2, best_t = t, best_w = w;
     return d2;
   };
-  for (int t : incident_[size_t(node)]) test(t);
+  if (hinted) test(*triangle);
+  else for (int t : incident_[size_t(node)]) test(t);
   // Walk: a foot point on an edge may be bettered across it, one at a vertex
   // around that vertex; stop when nothing improves (a local minimum).
   for (int step = 0; step < 16 && best_t >= 0; ++step) {
@@ -196,6 +199,7 @@ WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode, int 
   hit.normal = (best_w[0] * normals_[size_t(tri[0])] + best_w[1] * normals_[size_t(tri[1])] +
                 best_w[2] * normals_[size_t(tri[2])]).normalized();
   hit.distance = std::sqrt(best);
+  if (triangle) *triangle = best_t;
   return hit;
 }
 
@@ -217,11 +221,14 @@ RadialField::Seed RadialField::seed(const Vec3& x) const {
   return {interior_->nearest_node(x), exterior_->nearest_node(x)};
 }
 
-Vec3 RadialField::at(const Vec3& x) const { return at(x, Seed{}); }
+Vec3 RadialField::at(const Vec3& x) const {
+  Seed none;
+  return at(x, none);
+}
 
-Vec3 RadialField::at(const Vec3& x, const Seed& seed) const {
-  const auto in = interior_->closest(x, options_.closest, seed.interior);
-  const auto ex = exterior_->closest(x, options_.closest, seed.exterior);
+Vec3 RadialField::at(const Vec3& x, Seed& seed) const {
+  const auto in = interior_->closest(x, options_.closest, seed.interior, &seed.interior_triangle);
+  const auto ex = exterior_->closest(x, options_.closest, seed.exterior, &seed.exterior_triangle);
   const double sum = in.distance + ex.distance;
   if (!(sum > 0)) return in.normal;
   // w_ex = d_in / (d_ex + d_in): the nearer surface weighs more.

@@ -78,8 +78,10 @@ class WallSurface {
   };
   /// `seed` >= 0 (closest-point mode only): start the search at that node
   /// instead of the kd-tree's closest node (a nearby point's, e.g. the
-  /// element centroid's: the walk then finds the same local minimum).
-  Hit closest(const Vec3& x, ClosestOnSurface mode, int seed = -1) const;
+  /// element centroid's: the walk then finds the same local minimum); with
+  /// `*triangle` >= 0 too, at that triangle (the previous nearby point's).
+  /// `triangle` (optional) receives the triangle of the closest point.
+  Hit closest(const Vec3& x, ClosestOnSurface mode, int seed = -1, int* triangle = nullptr) const;
   /// The closest node (kd-tree).
   int nearest_node(const Vec3& x) const { return locator_->nearest(x); }
 
@@ -102,13 +104,16 @@ class RadialField {
   /// faces (InputError naming the mesh file otherwise).
   RadialField(const io::MshMesh& mesh, RadialOptions options = {});
   Vec3 at(const Vec3& x) const;
-  /// Search seeds for points near `x` (their closest nodes on both surfaces).
+  /// Search seeds for points near `x` (their closest nodes on both surfaces,
+  /// then the triangles of the last point searched from it).
   struct Seed {
     int interior = -1, exterior = -1;
+    int interior_triangle = -1, exterior_triangle = -1;
   };
   Seed seed(const Vec3& x) const;
-  /// at(x) starting from `seed` (closest-point mode; the nodes mode ignores it).
-  Vec3 at(const Vec3& x, const Seed& seed) const;
+  /// at(x) starting from `seed`, which it updates (closest-point mode; the
+  /// nodes mode ignores it).
+  Vec3 at(const Vec3& x, Seed& seed) const;
   const WallSurface& interior() const { return *interior_; }
   const WallSurface& exterior() const { return *exterior_; }
 
