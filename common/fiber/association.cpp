@@ -1,6 +1,7 @@
 #include "fiber/association.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -102,24 +103,61 @@ CenterlineNetwork::CenterlineNetwork(std::vector<centerline::Centerline> lines, 
       throw std::invalid_argument("CenterlineNetwork: a line needs >= 2 points and one radius per point");
     tangents_.push_back(unit_tangents(lines_[k].points));
     locators_.push_back(std::make_unique<geometry::PointLocator>(lines_[k].points));
+    constexpr size_t kChunk = 24;
+    std::vector<Chunk> chunks;
+    for (size_t b = 0; b < lines_[k].points.size(); b += kChunk) {
+      Chunk c;
+      c.lo = c.hi = lines_[k].points[b];
+      for (size_t i = b; i < std::min(b + kChunk, lines_[k].points.size()); ++i) {
+        c.lo = c.lo.cwiseMin(lines_[k].points[i]), c.hi = c.hi.cwiseMax(lines_[k].points[i]);
+        c.max_radius = std::max(c.max_radius, radii_[k][i]);
+      }
+      chunks.push_back(c);
+    }
+    chunks_.push_back(chunks);
   }
 }
 
 CenterlineNetwork::~CenterlineNetwork() = default;
 
 Association CenterlineNetwork::associate(const Vec3& x, Metric metric, int exclude) const {
+  // Lower bounds of d^k / r^k per line (relative metric; d^k for the
+  // absolute one, only to order the lines); lines in increasing bound, so
+  // that the first searches set a best that prunes the others.
+  const size_t n = lines_.size();
+  constexpr size_t kMaxLines = 64;
+  std::array<std::pair<double, int>, kMaxLines> order_store;
+  std::vector<std::pair<double, int>> order_heap;
+  std::pair<double, int>* order = n <= kMaxLines ? order_store.data() : (order_heap.resize(n), order_heap.data());
+  size_t m = 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (int(k) == exclude) continue;
+    double ratio = std::numeric_limits<double>::infinity(), d = ratio;
+    for (const auto& c : chunks_[k]) {
+      const double box = (x.cwiseMax(c.lo).cwiseMin(c.hi) - x).norm();
+      d = std::min(d, box), ratio = std::min(ratio, box / c.max_radius);
+    }
+    order[m++] = {metric == Metric::kRelative ? ratio : d, int(k)};
+  }
+  std::sort(order, order + m);
   Association best;
   double best_key = std::numeric_limits<double>::infinity(), min_ratio = best_key;
-  for (size_t k = 0; k < lines_.size(); ++k) {
-    if (int(k) == exclude) continue;
+  for (size_t j = 0; j < m; ++j) {
+    const int k = order[j].second;
+    // Skip a line that cannot be strictly better, nor equal with a lower index
+    // (ties go to the lower index, as in a plain loop over the lines).
+    // The absolute metric visits every line: min_ratio must stay exact there.
+    const double bound = order[j].first;
+    if (metric == Metric::kRelative && best.line >= 0 && (bound > best_key || (bound == best_key && k > best.line)))
+      break;  // sorted by (bound, index): no later line can do better
     double d = 0;
-    const int i = locators_[k]->nearest(x, &d);
-    const double ratio = d / radii_[k][size_t(i)];
+    const int i = locators_[size_t(k)]->nearest(x, &d);
+    const double ratio = d / radii_[size_t(k)][size_t(i)];
     const double key = metric == Metric::kRelative ? ratio : d;
     min_ratio = std::min(min_ratio, ratio);
-    if (key < best_key || best.line < 0) best_key = key, best = {int(k), i, d, ratio, 0};
+    if (best.line < 0 || key < best_key || (key == best_key && k < best.line)) best_key = key, best = {k, i, d, ratio, 0};
   }
-  best.min_ratio = min_ratio;
+  best.min_ratio = metric == Metric::kRelative ? best.ratio : min_ratio;
   return best;
 }
 

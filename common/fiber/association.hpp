@@ -102,6 +102,15 @@ class CenterlineNetwork {
   std::vector<std::vector<double>> radii_;
   std::vector<std::vector<Vec3>> tangents_;
   std::vector<std::unique_ptr<geometry::PointLocator>> locators_;
+  // Runs of consecutive points with their bounding box and largest radius:
+  // lower bounds of d^k and d^k/r^k that skip a line's kd-tree search when it
+  // cannot beat the best line so far (exact; with Algorithm 2 a child's
+  // shared trunk carries tiny radii and is skipped almost everywhere).
+  struct Chunk {
+    Eigen::Vector3d lo, hi;
+    double max_radius = 0;
+  };
+  std::vector<std::vector<Chunk>> chunks_;
 };
 
 }  // namespace tunica::fiber

@@ -236,6 +236,43 @@ TEST(FiberUnit, Algorithm2ScalesTheChildInsideTheParentCanal) {
   EXPECT_EQ(CenterlineNetwork({main, side}, r).associate(Vec(2.2, 1.0, 0), Metric::kRelative).line, 1);
 }
 
+// The pruned search (chunk bounds, lines in bound order) against a scan of
+// every point of every line, on a T with Algorithm 2's radii and a third,
+// parallel line: the same line, point and ratio, ties to the lower index.
+TEST(FiberUnit, AssociationEqualsTheScanOfAllPoints) {
+  auto side_r = [](const Vec& p) { return 0.33 - 0.11 * std::clamp(p.y() - 0.01, 0.0, 0.5) / 0.5; };
+  const auto main = polyline("outlet_main", {{0, 0, 0}, {4, 0, 0}}, 0.025, [](const Vec&) { return 0.33; });
+  const auto side = polyline("outlet_side", {{0, 0.01, 0}, {2, 0.01, 0}, {2, 2, 0}}, 0.025, side_r);
+  const auto other = polyline("outlet_other", {{0, 0, 0.8}, {4, 0, 0.8}}, 0.05, [](const Vec&) { return 0.2; });
+  const std::vector<centerline::Centerline> lines = {main, side, other};
+  const auto radii = scaled_radii(lines, find_bifurcations(lines), ScalingFunction{});
+  for (const auto& r : {std::vector<std::vector<double>>{}, radii}) {
+    const CenterlineNetwork net(lines, r);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.5, 4.5), v(-0.6, 2.2), w(-0.5, 1.2);
+    for (int n = 0; n < 5000; ++n) {
+      const Vec x(u(rng), v(rng), w(rng));
+      for (auto metric : {Metric::kRelative, Metric::kAbsolute}) {
+        int best_line = -1, best_point = -1;
+        double best_key = INFINITY, min_ratio = INFINITY;
+        for (size_t k = 0; k < lines.size(); ++k) {
+          int i_k = 0;
+          for (size_t i = 1; i < lines[k].points.size(); ++i)
+            if ((x - lines[k].points[i]).norm() < (x - lines[k].points[size_t(i_k)]).norm()) i_k = int(i);
+          const double d = (x - lines[k].points[size_t(i_k)]).norm(), ratio = d / net.radius(int(k), i_k);
+          min_ratio = std::min(min_ratio, ratio);
+          const double key = metric == Metric::kRelative ? ratio : d;
+          if (key < best_key) best_key = key, best_line = int(k), best_point = i_k;
+        }
+        const auto a = net.associate(x, metric);
+        ASSERT_EQ(a.line, best_line) << "x = " << x.transpose();
+        ASSERT_EQ(a.point, best_point) << "x = " << x.transpose();
+        ASSERT_NEAR(a.min_ratio, min_ratio, 1e-12 * min_ratio);
+      }
+    }
+  }
+}
+
 TEST(FiberUnit, PrincipalBasisOrdersMaxMidMinAsCircumferentialAxialRadial) {
   const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, Vec(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Matrix3d sigma = Q * Vec(-1.0, 0.2, 5.0).asDiagonal() * Q.transpose();  // e_r, e_a, e_c columns

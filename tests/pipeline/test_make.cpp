@@ -88,6 +88,9 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   // Centerlines serve the fibres: a GOH scene needs them, others do not build them.
   const bool goh = r.output.find("wall=goh") != std::string::npos;
   EXPECT_EQ(fs::exists(run_dir + "/centerlines.vtp"), goh) << r.output;
+  // ... and fibers.h5 (issue 6), for the mesh of the same run.
+  EXPECT_EQ(fs::exists(run_dir + "/fibers.h5"), goh) << r.output;
+  EXPECT_EQ(fs::exists(run_dir + "/fibers.vtu"), goh) << r.output;
 
   // The mesh: lumen only for a rigid wall; conforming, no sliver (issue 4), read
   // back from mesh.msh independently of the mesher's own checks.
@@ -111,6 +114,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << "re-ran the wall:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-centerline"), std::string::npos) << "re-ran the centerlines:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-mesh"), std::string::npos) << "re-ran the mesher:\n" << r.output;
+  EXPECT_EQ(r.output.find("tunica-fiber"), std::string::npos) << "re-ran the fibre generator:\n" << r.output;
   EXPECT_EQ(stamps(run_dir), before) << "a second run changed files";
 }
 
