@@ -7,7 +7,7 @@ set -euo pipefail
 PACKAGES=(
   g++ cmake pkg-config make git libgtest-dev
   libgmsh-dev gmsh petsc-dev libcgal-dev libvtk9-dev libyaml-cpp-dev
-  libeigen3-dev libhdf5-openmpi-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libhdf5-openmpi-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev
   python3 python3-matplotlib
 )
 

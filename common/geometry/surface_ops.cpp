@@ -193,9 +193,11 @@ double hausdorff_distance(const io::PolyData& a, const io::PolyData& b) {
       PMP::parameters::number_of_points_per_area_unit(4000));
 }
 
-// nanoflann's static kd-tree: a query allocates nothing (about 4x faster than
-// CGAL's Orthogonal_k_neighbor_search, which builds a queue per query; the
-// fibre generator makes several queries per wall quadrature point).
+// nanoflann's static kd-tree (libnanoflann-dev): a query allocates nothing,
+// unlike CGAL's Orthogonal_k_neighbor_search, which builds a queue per query
+// (measured on the t-junction's wall nodes: 1.1 us per query with CGAL, 0.23
+// to 0.74 us with nanoflann on the shared machine); the fibre generator makes
+// several queries per wall quadrature point.
 struct PointLocator::Impl {
   struct Cloud {
     std::vector<Eigen::Vector3d> p;
