@@ -235,7 +235,8 @@ lines += ["## Reading", "",
 thr = os.path.join(OUT, "throughput.csv")
 if os.path.exists(thr):
     lines += ["## Speed", "", "Morphology method, quadrature-point loop (best of 3):", "",
-              "| case | tetrahedra | centerlines | threads | points | seconds | points/s |", "|---|---|---|---|---|---|---|"]
+              "| case | tetrahedra | centerlines | threads | points | seconds | points/s | points per CPU second |",
+              "|---|---|---|---|---|---|---|---|"]
     for row in csv.reader(open(thr)):
         lines.append("| " + " | ".join(row[1:]) + " |")
     if os.path.exists(os.path.join(OUT, "load.txt")):
@@ -254,8 +255,11 @@ if os.path.exists(thr):
            f"(load at the end: `{load_text.split('load average:')[-1].strip()}`): quadrature points per second of "
            "the loop over the wall quadrature points (e_r, Algorithms 1 and 2, e_c, e_a, a0, b0 at each of the 5 "
            "points per tetrahedron), best of 3; reading the files and building the kd-trees is not included. "
-           "Target of issue 6: 1e6 points/s on 2 cores.", "",
-           "| case | wall tetrahedra | centerlines | threads | points | seconds | points/s |", "|---|---|---|---|---|---|---|"]
+           "points/s is wall clock, which the other jobs on the 2 cores slow down; points per CPU second is the "
+           "rate of one core of this machine when it runs alone (the loop shares nothing between threads, so 2 idle "
+           "cores give about twice that). Target of issue 6: 1e6 points/s on 2 cores.", "",
+           "| case | wall tetrahedra | centerlines | threads | points | seconds | points/s | points per CPU second |",
+           "|---|---|---|---|---|---|---|---|"]
     sec += ["| " + " | ".join(r[1:]) + " |" for r in rows]
     sec += ["<!-- fiber-throughput:end -->"]
     text = open("docs/benchmarks.md").read()

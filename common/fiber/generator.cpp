@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -133,6 +134,7 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
     return material::goh_fiber_pair(b.e_c, b.e_a, b.e_r, a.theta, a.gamma);
   };
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   parallel_chunks(long(wall_tets.size()), s.threads, [&](long begin, long end) {
     size_t local_fallbacks = 0;
     for (long k = begin; k < end; ++k) {
@@ -158,6 +160,7 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
     fallbacks += local_fallbacks;
   });
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   out.fallbacks = fallbacks;
 
   // Centerlines of another geometry leave wall points far from every line.

@@ -90,7 +90,8 @@ struct WallFibers {
   std::vector<std::string> line_names;    ///< outlet name per centerline
   size_t fallbacks = 0;                   ///< quadrature points where at() fell back
   double max_ratio = 0;                   ///< largest over the points of the smallest relative distance to a line
-  double seconds = 0;                     ///< the quadrature-point loop
+  double seconds = 0;                     ///< the quadrature-point loop, wall clock
+  double cpu_seconds = 0;                 ///< the same, CPU time of all threads (std::clock)
   long n_points() const { return long(field.fibers.size()); }
 };
 

@@ -50,14 +50,15 @@ TEST(fiber_bench, DISABLED_throughput) {
     for (int threads : {1, 2}) {
       fiber::FiberSettings s;
       s.threads = threads;
-      double best = 1e300;
+      double best = 1e300, cpu = 1e300;
       long n = 0;
       for (int rep = 0; rep < 3; ++rep) {  // best of 3: the machine is shared
         const auto f = fiber::generate_fibers(mesh, lines, s, dir + "/centerlines.vtp");
-        best = std::min(best, f.seconds), n = f.n_points();
+        best = std::min(best, f.seconds), cpu = std::min(cpu, f.cpu_seconds), n = f.n_points();
       }
-      std::printf("throughput,%s,%zu,%zu,%d,%ld,%.4f,%.4g\n", name.c_str(), mesh.tets.size(), lines.size(), threads, n,
-                  best, double(n) / best);
+      // Points per CPU second: what one core does when it is not shared.
+      std::printf("throughput,%s,%zu,%zu,%d,%ld,%.4f,%.4g,%.4g\n", name.c_str(), mesh.tets.size(), lines.size(), threads,
+                  n, best, double(n) / best, double(n) / cpu);
     }
   }
 }
