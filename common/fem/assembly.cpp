@@ -1,5 +1,8 @@
 #include "fem/assembly.hpp"
 
+#include <algorithm>
+
+#include "fem/face_kernels.hpp"
 #include "fem/quadrature.hpp"
 
 namespace tunica::fem {
@@ -11,9 +14,35 @@ using RowMajor = Eigen::Matrix<double, R, C, Eigen::RowMajor>;
 
 Assembler::Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel*> kernels,
                      std::vector<FaceLoad> loads, const NodalConstraints& constraints,
-                     const material::FiberPair* fibers)
+                     const material::FiberPair* fibers, std::vector<CoupledFace> coupled)
     : mesh_(mesh), kernels_(std::move(kernels)), constraints_(constraints), fibers_(fibers) {
   for (const FaceLoad& load : loads) loads_.push_back({load.kernel, mesh_.local_faces(load.face)});
+  for (const CoupledFace& cf : coupled) {
+    Coupled c{cf.coupling, mesh_.local_faces(cf.face), {}, {}, {}};
+    const auto& faces = mesh_.faces(cf.face);
+    for (const BoundaryFace& f : faces) c.nodes.insert(c.nodes.end(), f.nodes.begin(), f.nodes.end());
+    std::sort(c.nodes.begin(), c.nodes.end());
+    c.nodes.erase(std::unique(c.nodes.begin(), c.nodes.end()), c.nodes.end());
+    c.b.assign(4 * c.nodes.size(), 0.0);
+    for (const BoundaryFace& f : faces) {
+      TriNodes X;
+      for (int a = 0; a < 3; ++a) X.col(a) = mesh_.mesh().nodes[size_t(f.nodes[size_t(a)])];
+      const Vec3 an = tri_area_normal(X) / 3.0;  // int N_A n dA, exact on a flat P1 face
+      for (int node : f.nodes) {
+        const size_t k = size_t(std::lower_bound(c.nodes.begin(), c.nodes.end(), node) - c.nodes.begin());
+        for (int i = 0; i < 3; ++i) c.b[4 * k + size_t(i)] += an[i];
+      }
+    }
+    for (size_t k = 0; k < c.nodes.size(); ++k) {
+      c.solver_ids.push_back(mesh_.solver_id(c.nodes[k]));
+      if (const NodeBasis* nb = constraints_.basis(c.nodes[k])) {  // the node's basis, as constrain() does
+        Eigen::Map<Vec3> bk(c.b.data() + 4 * k);
+        bk = nb->Q.transpose() * Vec3(bk);
+        for (int i = 0; i < nb->n_constrained; ++i) bk[i] = 0;
+      }
+    }
+    coupled_.push_back(std::move(c));
+  }
 }
 
 PetscVec Assembler::create_vector() const {
@@ -33,8 +62,20 @@ PetscMat Assembler::create_matrix() const {
   TUNICA_PETSC(MatSetBlockSize(K, kDofsPerNode));
   TUNICA_PETSC(MatSetType(K, MATAIJ));  // -mat_type baij also works (MUMPS, ASM/ILU; not hypre)
   TUNICA_PETSC(MatSetFromOptions(K));
-  TUNICA_PETSC(MatXAIJSetPreallocation(K, kDofsPerNode, mesh_.diagonal_counts().data(),
-                                       mesh_.off_diagonal_counts().data(), nullptr, nullptr));
+  std::vector<PetscInt> d = mesh_.diagonal_counts(), o = mesh_.off_diagonal_counts();
+  const PetscInt n_other = PetscInt(mesh_.n_nodes()) - mesh_.n_owned();
+  for (const Coupled& c : coupled_) {
+    // An upper bound: every node of the face, whether a mesh neighbour already or not.
+    PetscInt mine = 0;
+    for (int node : c.nodes) mine += mesh_.owns(node) ? 1 : 0;
+    for (int node : c.nodes)
+      if (mesh_.owns(node)) {
+        const size_t i = size_t(mesh_.local_index(node));
+        d[i] = std::min(d[i] + mine, mesh_.n_owned());
+        o[i] = std::min(o[i] + PetscInt(c.nodes.size()) - mine, n_other);
+      }
+  }
+  TUNICA_PETSC(MatXAIJSetPreallocation(K, kDofsPerNode, d.data(), o.data(), nullptr, nullptr));
   TUNICA_PETSC(MatSetOption(K, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   return K;
 }
@@ -112,31 +153,26 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     }
   }
 
-  FaceVector Rf;
-  FaceMatrix Kf;
-  RowMajor<12, 12> Kfr;
-  for (const auto& [kernel, faces] : loads_)
-    for (const BoundaryFace& f : faces) {
-      FaceState s;
-      s.time = time;
-      for (int a = 0; a < 3; ++a) {
-        const int node = f.nodes[size_t(a)];
-        const int l = kDofsPerNode * mesh_.local_index(node);
-        s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
-        for (int i = 0; i < 3; ++i) s.u(i, a) = U.data()[l + i], s.v(i, a) = Y.data()[l + i];
-      }
-      Rf.setZero();
-      if (K) Kf.setZero();
-      kernel->evaluate(s, c, Rf, K ? &Kf : nullptr);
-      constrain<3>(f.nodes, Rf, K ? &Kf : nullptr);
-      PetscInt rows[3];
-      for (int a = 0; a < 3; ++a) rows[a] = mesh_.solver_id(f.nodes[size_t(a)]);
-      TUNICA_PETSC(VecSetValuesBlocked(R, 3, rows, Rf.data(), ADD_VALUES));
-      if (K) {
-        Kfr = Kf;
-        TUNICA_PETSC(MatSetValuesBlocked(K, 3, rows, 3, rows, Kfr.data(), ADD_VALUES));
-      }
+  for (const auto& [kernel, faces] : loads_) assemble_faces(*kernel, faces, U.data(), Y.data(), c, time, R, K);
+
+  std::vector<PetscScalar> row;
+  for (const Coupled& cp : coupled_) {
+    double P = 0, dP_dQ = 0;
+    cp.coupling->pressure(face_flux(cp.local_faces, U.data(), Y.data()), P, dP_dQ);
+    const FollowerPressure load(P, [](double) { return 1.0; });
+    assemble_faces(load, cp.local_faces, U.data(), Y.data(), c, time, R, K);
+    if (!K) continue;
+    // delta dP/dQ b b^T: the rows this rank owns, each against every node of the face.
+    const size_t m = cp.nodes.size();
+    row.resize(16 * m);
+    for (size_t a = 0; a < m; ++a) {
+      if (!mesh_.owns(cp.nodes[a])) continue;
+      for (size_t i = 0; i < 4; ++i)
+        for (size_t k = 0; k < 4 * m; ++k) row[i * 4 * m + k] = c.delta * dP_dQ * cp.b[4 * a + i] * cp.b[k];
+      TUNICA_PETSC(MatSetValuesBlocked(K, 1, &cp.solver_ids[a], PetscInt(m), cp.solver_ids.data(), row.data(),
+                                       ADD_VALUES));
     }
+  }
 
   if (K)
     for (int node : mesh_.owned_nodes())
@@ -158,6 +194,53 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   (K ? stats_.tangent_elements : stats_.residual_elements) += evaluated;
   (K ? stats_.tangent_seconds : stats_.residual_seconds) += MPI_Wtime() - start;
   return all_ok == 1;
+}
+
+void Assembler::assemble_faces(const FaceKernel& kernel, const std::vector<BoundaryFace>& faces,
+                               const PetscScalar* u, const PetscScalar* y, const StageCoefficients& c, double time,
+                               Vec R, Mat K) const {
+  FaceVector Rf;
+  FaceMatrix Kf;
+  RowMajor<12, 12> Kfr;
+  for (const BoundaryFace& f : faces) {
+    FaceState s;
+    s.time = time;
+    for (int a = 0; a < 3; ++a) {
+      const int node = f.nodes[size_t(a)];
+      const int l = kDofsPerNode * mesh_.local_index(node);
+      s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
+      for (int i = 0; i < 3; ++i) s.u(i, a) = u[l + i], s.v(i, a) = y[l + i];
+    }
+    Rf.setZero();
+    if (K) Kf.setZero();
+    kernel.evaluate(s, c, Rf, K ? &Kf : nullptr);
+    constrain<3>(f.nodes, Rf, K ? &Kf : nullptr);
+    PetscInt rows[3];
+    for (int a = 0; a < 3; ++a) rows[a] = mesh_.solver_id(f.nodes[size_t(a)]);
+    TUNICA_PETSC(VecSetValuesBlocked(R, 3, rows, Rf.data(), ADD_VALUES));
+    if (K) {
+      Kfr = Kf;
+      TUNICA_PETSC(MatSetValuesBlocked(K, 3, rows, 3, rows, Kfr.data(), ADD_VALUES));
+    }
+  }
+}
+
+double Assembler::face_flux(const std::vector<BoundaryFace>& local_faces, const PetscScalar* u,
+                            const PetscScalar* y) const {
+  double local = 0, all = 0;
+  for (const BoundaryFace& f : local_faces) {
+    TriNodes x;
+    Vec3 v_sum = Vec3::Zero();
+    for (int a = 0; a < 3; ++a) {
+      const int node = f.nodes[size_t(a)];
+      const int l = kDofsPerNode * mesh_.local_index(node);
+      x.col(a) = mesh_.mesh().nodes[size_t(node)] + Vec3(u[l], u[l + 1], u[l + 2]);
+      v_sum += Vec3(y[l], y[l + 1], y[l + 2]);
+    }
+    local += v_sum.dot(tri_area_normal(x)) / 3.0;  // exact for P1 v on a flat face
+  }
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, mesh_.comm());
+  return all;
 }
 
 void Assembler::to_cartesian(Vec x) const {

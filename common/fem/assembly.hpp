@@ -7,6 +7,19 @@
 // Inputs are the stage fields as ghosted vectors (ghosts up to date):
 // u = u_{n+af} in slots 0-2 of each block, y = (v, p)_{n+af},
 // ydot = (vdot, pdot)_{n+am}. Collective over the mesh's communicator.
+//
+// Flux-coupled faces (lumped-parameter outlets, FORMULATION 5): the traction
+// h = -P(Q) n depends on the flux of the whole face, Q = int v_{n+af} . n da,
+// so every velocity of the face enters every row of it:
+//   R_A += P int N_A n da  (the follower-pressure kernel with that P),
+//   K   += delta dP/dQ b b^T,  b_A = int N_A n dA (reference geometry),
+// a rank-one term per face. It is assembled as a dense block over the
+// face's nodes, preallocated in create_matrix(), so that the tangent stays
+// one AIJ matrix: Newton stays exact with any KSP/PC (MUMPS LU, ASM,
+// field splits). The cost is (3m)^2 entries for a face of m nodes (m = 400:
+// 1.4e6). With a moving face (FSI) b is the reference one: the residual is
+// exact, the rank-one tangent then approximate. Verified against central
+// differences of the assembled residual in tests/fem/test_coupled_face.cpp.
 #pragma once
 #include <functional>
 #include <string>
@@ -24,6 +37,21 @@ struct FaceLoad {
   const FaceKernel* kernel;  ///< lent
 };
 
+/// P(Q) of a flux-coupled face (see above), e.g. a resistance or RCR outlet.
+class FluxCoupling {
+ public:
+  virtual ~FluxCoupling() = default;
+  /// The face pressure P and dP/dQ at the stage flux Q (the same value on
+  /// every rank; called once per assembly, the last call being at the
+  /// current Newton iterate).
+  virtual void pressure(double Q, double& P, double& dP_dQ) const = 0;
+};
+
+struct CoupledFace {
+  std::string face;             ///< physical surface of the mesh
+  const FluxCoupling* coupling;  ///< lent
+};
+
 class Assembler {
  public:
   /// All arguments are lent and must outlive the assembler. `kernels` has one
@@ -31,11 +59,11 @@ class Assembler {
   /// holds kWallQuadraturePoints pairs per tetrahedron (mesh order).
   Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel*> kernels,
             std::vector<FaceLoad> loads, const NodalConstraints& constraints,
-            const material::FiberPair* fibers);
+            const material::FiberPair* fibers, std::vector<CoupledFace> coupled = {});
 
   /// A ghosted vector of block size 4 over the solver numbering.
   PetscVec create_vector() const;
-  /// A matrix preallocated from the mesh graph.
+  /// A matrix preallocated from the mesh graph (and the coupled faces' blocks).
   PetscMat create_matrix() const;
 
   /// R (and K unless null) at the stage; `time` = t_{n+af} for the loads.
@@ -53,6 +81,11 @@ class Assembler {
 
   const PartitionedMesh& mesh() const { return mesh_; }
 
+  /// int v . n da over a face on the current geometry x = X + u, from
+  /// ghosted local arrays; summed over the ranks (collective), each face
+  /// counted by the rank that assembles its tetrahedron.
+  double face_flux(const std::vector<BoundaryFace>& local_faces, const PetscScalar* u, const PetscScalar* y) const;
+
   /// Work done by this rank so far (for solver-log.json and the benchmarks).
   struct Stats {
     long tangent_assemblies = 0, residual_assemblies = 0;
@@ -63,6 +96,8 @@ class Assembler {
 
  private:
   ElementState gather(int tet, const PetscScalar* u, const PetscScalar* y, const PetscScalar* ydot) const;
+  void assemble_faces(const FaceKernel& kernel, const std::vector<BoundaryFace>& faces, const PetscScalar* u,
+                      const PetscScalar* y, const StageCoefficients& c, double time, Vec R, Mat K) const;
   template <int N>
   void constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
                  Eigen::Matrix<double, 4 * N, 4 * N>* K) const;
@@ -72,6 +107,14 @@ class Assembler {
   std::vector<std::pair<const FaceKernel*, std::vector<BoundaryFace>>> loads_;  // this rank's faces
   const NodalConstraints& constraints_;
   const material::FiberPair* fibers_;
+  struct Coupled {
+    const FluxCoupling* coupling;
+    std::vector<BoundaryFace> local_faces;  // this rank's
+    std::vector<int> nodes;                 // every node of the face, ascending
+    std::vector<PetscInt> solver_ids;       // of `nodes`
+    std::vector<double> b;                  // 4 per node: int N_A n dA in the node basis, constrained parts 0
+  };
+  std::vector<Coupled> coupled_;
   mutable Stats stats_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fem/quadrature.hpp"
+
 namespace tunica::fem {
 
 namespace {
@@ -36,6 +38,29 @@ void RobinSupport::evaluate(const FaceState& s, const StageCoefficients& c, Face
       R.segment<3>(4 * A) += M * (k_ * s.u.col(B) + c_ * s.v.col(B));
       if (K) K->block<3, 3>(4 * A, 4 * B) += (c.delta_u * k_ + c.delta * c_) * M * Mat3::Identity();
     }
+}
+
+void BackflowStabilization::evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                                     FaceMatrix* K) const {
+  const TriNodes x = s.X + s.u;
+  const Vec3 an = tri_area_normal(x);
+  const double area = an.norm();
+  if (!(area > 0)) return;
+  const Vec3 n = an / area;
+  const TriQuadrature& quad = tri_quadrature(TriRule::kPoints3);
+  for (int q = 0; q < quad.n_points; ++q) {
+    const TriShape& N = quad.shape[size_t(q)];
+    const Vec3 v = s.v * N;
+    const double vn = v.dot(n);
+    if (vn >= 0) continue;  // outflow: nothing (and no derivative)
+    const double w = 2 * area * quad.weight[size_t(q)] * beta_ * rho_;
+    for (int A = 0; A < 3; ++A) {
+      R.segment<3>(4 * A) -= w * N[A] * vn * v;
+      if (!K) continue;
+      const Mat3 D = vn * Mat3::Identity() + v * n.transpose();
+      for (int B = 0; B < 3; ++B) K->block<3, 3>(4 * A, 4 * B) -= c.delta * w * N[A] * N[B] * D;
+    }
+  }
 }
 
 LoadHistory ramp(double duration, bool cosine) {

@@ -45,6 +45,29 @@ class RobinSupport : public FaceKernel {
   double k_, c_;
 };
 
+/// Backflow stabilization of an outlet (FORMULATION 5; Esmaily Moghadam et
+/// al. 2011): where the flow enters through the outlet, the traction
+/// h = beta rho (v.n)_- v, (x)_- = min(x, 0), removes the kinetic energy
+/// carried in, which the convective term would otherwise add:
+///   R_A,i += -beta rho int N_A (v.n)_- v_i da
+/// on the current face (x = X + u_{n+af}, v = v_{n+af}; rigid walls: the
+/// mesh velocity is zero; with mesh motion c = v - vhat would replace v.n,
+/// which FaceState does not carry yet). Tangent delta dR/dv, with the
+/// switch's derivative (PERIGEE drops it, FORMULATION 5):
+///   K_Ai,Bj = -delta beta rho int N_A N_B ((v.n)_- delta_ij + H(-v.n) v_i n_j) da,
+/// not symmetric; the geometry's derivative (delta_u) is left out.
+/// 3-point rule (degree 2). Checked by central differences in
+/// tests/fem/test_coupled_face.cpp.
+class BackflowStabilization : public FaceKernel {
+ public:
+  BackflowStabilization(double density, double beta = 0.2) : rho_(density), beta_(beta) {}
+  void evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                FaceMatrix* K) const override;
+
+ private:
+  double rho_, beta_;
+};
+
 /// Cosine or linear ramp from 0 at t = 0 to 1 at t = duration, then 1
 /// (duration 0: a step). The cosine ramp (1 - cos(pi t/T))/2 avoids the
 /// jump in the load rate (paper Sec. 3.2, after Balzani et al.).

@@ -17,6 +17,7 @@
 #include "fem/face_kernels.hpp"
 #include "fem/fluid_kernel.hpp"
 #include "material/material_config.hpp"
+#include "solver/fluid_boundary.hpp"
 #include "solver/solid_mode.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
@@ -120,11 +121,6 @@ FaceMeasure measure(const fem::PartitionedMesh& pm, const std::string& face, Vec
   return {all[0], all[2] > 0 ? all[1] / all[2] : 0.0, all[2]};
 }
 
-struct Outlet {
-  std::string face;
-  double pressure = 0;
-};
-
 }  // namespace
 
 FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
@@ -135,42 +131,8 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the fluid scene needs `fluid: {inlet: ...}`");
   fl.allow_only({"inlet", "walls", "outlets", "stabilization"});
-  auto need_face = [&](const ConfigNode& n, const std::string& key, const std::string& face) {
-    if (!mesh.faces.count(face)) {
-      std::string names;
-      for (const auto& [name, t] : mesh.faces) names += (names.empty() ? "" : ", ") + name;
-      throw InputError(n.file(), "key " + n.key_path(key), "no face '" + face + "' in " + mesh.file + "; its faces: " + names);
-    }
-  };
-  if (!fl.has("inlet")) throw InputError(config.file(), "key fluid.inlet", "missing: {face: inlet, flow: Q cm^3/s}");
-  const ConfigNode inl = fl.child("inlet");
-  inl.allow_only({"face", "flow", "ramp"});
-  const std::string inlet = inl.text("face", "inlet");
-  need_face(inl, "face", inlet);
-  const double flow = inl.number("flow", 0.0);
-  const double ramp_time = inl.quantity("ramp", Dimension::kTime, 0.0);
-  if (!(ramp_time >= 0)) throw InputError(inl.file(), "key " + inl.key_path("ramp"), "must be >= 0");
-  std::vector<Outlet> outlets;
-  const ConfigNode outs = fl.child("outlets");
-  for (const std::string& name : outs.keys()) {
-    const ConfigNode o = outs.child(name);
-    need_face(outs, name, name);
-    o.allow_only({"type", "value"});
-    o.choice("type", {"pressure"}, "pressure");
-    outlets.push_back({name, o.quantity("value", Dimension::kPressure, 0.0)});
-  }
-  if (outlets.empty()) throw InputError(config.file(), "key fluid.outlets", "missing: at least one outlet face");
-  std::vector<std::string> walls;
-  if (fl.has("walls")) {
-    walls = fl.texts("walls");
-    for (const auto& w : walls) need_face(fl, "walls", w);
-  } else {
-    for (const auto& [name, t] : mesh.faces) {
-      bool other = name == inlet;
-      for (const auto& o : outlets) other = other || o.face == name;
-      if (!other) walls.push_back(name);
-    }
-  }
+  const FluidBoundary bc = read_fluid_boundary(fl, mesh);
+  const std::string& inlet = bc.inlet;
   fem::FluidStabilization stab;
   if (fl.has("stabilization")) {
     const ConfigNode s = fl.child("stabilization");
@@ -189,11 +151,12 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   MPI_Comm_rank(comm, &rank);
   const fem::PartitionedMesh pm(mesh, comm);
   fem::NodalConstraints constraints(int(mesh.nodes.size()));
-  for (const auto& w : walls)
+  for (const auto& w : bc.walls)
     for (const auto& t : mesh.faces.at(w))
       for (int v : t) constraints.fix(v);
-  for (const auto& t : mesh.faces.at(inlet))
-    for (int v : t) constraints.fix(v);
+  if (!bc.inlet_pressure)
+    for (const auto& t : mesh.faces.at(inlet))
+      for (int v : t) constraints.fix(v);
   const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(inlet));
   Vector3d n_out = Vector3d::Zero();  // from the oriented faces
   for (const auto& f : pm.faces(inlet)) {
@@ -203,18 +166,21 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   }
   n_out.normalize();
 
-  std::vector<std::unique_ptr<fem::FaceKernel>> face_kernels;
-  std::vector<fem::FaceLoad> loads;
-  for (const auto& o : outlets) {
-    face_kernels.push_back(std::make_unique<fem::FollowerPressure>(o.pressure, fem::ramp(0, false)));
-    loads.push_back({o.face, face_kernels.back().get()});
+  std::vector<OutletSpec> faces = bc.outlets;
+  if (bc.inlet_pressure) {  // a traction inlet: a pressure face, no backflow term
+    faces.push_back({});
+    faces.back().face = inlet;
+    faces.back().pressure = bc.inlet_value;
+    faces.back().backflow = 0;
   }
+  const OutletConditions outlets(faces, materials.fluid.density(), time.quasi_static);
   const fem::FluidKernel kernel(materials.fluid, stab);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("fluid"))] = &kernel;
-  const fem::Assembler assembler(pm, kernels, loads, constraints, nullptr);
+  const fem::Assembler assembler(pm, kernels, outlets.loads(), constraints, nullptr, outlets.coupled());
   UnifiedState state(assembler, /*lagrangian=*/false);
-  {
+  for (LumpedState* l : outlets.lumped()) state.attach(l);
+  if (!bc.inlet_pressure) {
     fem::PetscVec base = assembler.create_vector(), mask = assembler.create_vector();
     PetscScalar *b, *m;
     TUNICA_PETSC(VecGetArray(base, &b));
@@ -231,14 +197,15 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
     }
     TUNICA_PETSC(VecRestoreArray(base, &b));
     TUNICA_PETSC(VecRestoreArray(mask, &m));
-    const fem::LoadHistory r = fem::ramp(ramp_time, true);
-    state.prescribe(base, mask, [flow, r](double t) { return flow * r(t); });
+    const Waveform Q = bc.inlet_value;
+    state.prescribe(base, mask, [Q](double t) { return Q(t); });
   }
   fem::PetscKsp ksp = make_ksp(comm);
   if (rank == 0)
     log_info("fluid: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
              " tetrahedra on " + std::to_string(pm.n_ranks()) + " rank(s), inlet '" + inlet + "', " +
-             std::to_string(outlets.size()) + " outlet(s)" + (time.quasi_static ? ", steady" : ", dynamic"));
+             std::to_string(bc.outlets.size()) + " outlet(s)" + (time.quasi_static ? ", steady" : ", dynamic"));
+  if (rank == 0) log_info("fluid: inlet " + std::string(bc.inlet_pressure ? "pressure " : "flow ") + bc.inlet_value.describe());
 
   // 3. Run.
   FluidRunSummary summary;
@@ -252,7 +219,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   summary.log_file = in.out_dir + "/solver-log.json";
   summary.outlets_file = in.out_dir + "/outlets.csv";
   std::vector<std::string> measured{inlet};
-  for (const auto& o : outlets) measured.push_back(o.face);
+  for (const auto& o : bc.outlets) measured.push_back(o.face);
   std::string csv = "time";
   for (const auto& f : measured) csv += "," + f + "_flow," + f + "_pressure," + f + "_area";
   csv += "\n";

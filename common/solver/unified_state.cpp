@@ -27,6 +27,7 @@ void UnifiedState::prescribe(Vec base, Vec mask, std::function<double(double)> f
 void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
   g_ = g;
   dt_ = dt;
+  for (LumpedState* l : lumped_) l->begin_step(g, dt);
   const double r = g.predictor_rate();  // ydot_{n+1} = (gamma - 1)/gamma ydot_n
   TUNICA_PETSC(VecCopy(y_[0], y_[1]));
   TUNICA_PETSC(VecCopy(u_[0], u_[1]));
@@ -99,6 +100,7 @@ void UnifiedState::accept() {
   update_ghosts(u_[0]);
   update_ghosts(y_[0]);
   update_ghosts(ydot_[0]);
+  for (LumpedState* l : lumped_) l->accept();
 }
 
 }  // namespace tunica::solver

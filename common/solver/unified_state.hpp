@@ -16,13 +16,29 @@
 // rate consistent with the update rule, vdot_{n+1} = vdot_n + (v_{n+1} - v_n
 // - dt vdot_n)/(gamma dt); those entries are constrained (nodal_constraints),
 // so the Newton increments leave them.
+//
+// Lumped (0D) unknowns, e.g. the capacitor pressure of an RCR outlet, are
+// advanced by the same scheme: attached LumpedStates are told each step's
+// generalized-alpha parameters in predict() and accept the step with the 3D
+// state.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "fem/assembly.hpp"
 #include "solver/time_integration.hpp"
 
 namespace tunica::solver {
+
+/// 0D unknowns advanced with the unified state (see above).
+class LumpedState {
+ public:
+  virtual ~LumpedState() = default;
+  /// A step t_n -> t_n + dt starts (again, after a cut-back) from t_n.
+  virtual void begin_step(const GenAlpha& g, double dt) = 0;
+  /// The step converged: t_{n+1} becomes t_n.
+  virtual void accept() = 0;
+};
 
 class UnifiedState {
  public:
@@ -32,6 +48,8 @@ class UnifiedState {
   /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
   /// base zero elsewhere). Copied.
   void prescribe(Vec base, Vec mask, std::function<double(double)> flow);
+  /// Advances `lumped` (lent) with this state.
+  void attach(LumpedState* lumped) { lumped_.push_back(lumped); }
 
   /// Same-y predictor for the step t_n -> t_n + dt (FORMULATION 3.2), then
   /// the kinematic correction of u, then the stage values.
@@ -58,6 +76,7 @@ class UnifiedState {
   bool lagrangian_ = true;
   fem::PetscVec base_, mask_;
   std::function<double(double)> flow_;
+  std::vector<LumpedState*> lumped_;
   GenAlpha g_;
   double dt_ = 0;
   fem::PetscVec u_[2], udot_[2], y_[2], ydot_[2];  // [0]: t_n, [1]: t_{n+1}
