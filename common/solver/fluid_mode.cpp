@@ -168,7 +168,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
 
   std::vector<OutletSpec> faces = bc.outlets;
   if (bc.inlet_pressure) {  // a traction inlet: a pressure face, no backflow term
-    faces.push_back({});
+    faces.emplace_back();
     faces.back().face = inlet;
     faces.back().pressure = bc.inlet_value;
     faces.back().backflow = 0;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../support/testing.hpp"
+#include "fluid_testing.hpp"
 
 namespace tunica::testing {
 namespace {
@@ -18,40 +19,7 @@ namespace {
 constexpr double kR = 0.3, kL = 3.0, kMu = 0.04, kRho = 1.06, kQ = 0.3;
 
 // Volume `fluid`; faces inlet (z = 0), outlet (z = L), interface (r = R).
-void write_tube(const std::string& file, double h, double ry = kR) {
-  gmsh::initialize();
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::model::add("lumen");
-  namespace occ = gmsh::model::occ;
-  const int v = occ::addCylinder(0, 0, 0, 0, 0, kL, kR);
-  if (ry != kR) {
-    occ::dilate({{3, v}}, 0, 0, 0, 1, ry / kR, 1);
-  }
-  occ::synchronize();
-  gmsh::vectorpair surfaces;
-  gmsh::model::getEntities(surfaces, 2);
-  std::map<std::string, std::vector<int>> faces;
-  for (const auto& [dim, tag] : surfaces) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-    faces[z1 < 1e-6 ? "inlet" : z0 > kL - 1e-6 ? "outlet" : "interface"].push_back(tag);
-  }
-  gmsh::model::addPhysicalGroup(3, {v}, 1);
-  gmsh::model::setPhysicalName(3, 1, "fluid");
-  int tag = 10;
-  for (const auto& [name, tags] : faces) {
-    gmsh::model::addPhysicalGroup(2, tags, tag);
-    gmsh::model::setPhysicalName(2, tag++, name);
-  }
-  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
-  gmsh::option::setNumber("General.NumThreads", 1);
-  gmsh::model::mesh::generate(3);
-  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-  gmsh::write(file);
-  gmsh::finalize();
-}
+void write_tube(const std::string& file, double h, double ry = kR) { testing::write_tube(file, h, kR, kL, ry); }
 
 std::string fluid_case(const std::string& extra = "") {
   std::ostringstream s;

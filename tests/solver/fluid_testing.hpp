@@ -1,0 +1,99 @@
+// Shared by the fluid-scene tests: lumen meshes written with the gmsh API
+// (a straight tube, a bent tube), reading outlets.csv.
+#pragma once
+#include <gmsh.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace tunica::testing {
+
+namespace internal {
+// Physical groups (volume `fluid`, surface names from name_of(tag)) and a
+// deterministic mesh of size h; writes gmsh 4.1 and closes the session.
+template <class NameOf>
+void tag_and_mesh(const std::string& file, int volume, double h, NameOf name_of) {
+  gmsh::vectorpair surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  std::map<std::string, std::vector<int>> faces;
+  for (const auto& [dim, tag] : surfaces) faces[name_of(tag)].push_back(tag);
+  gmsh::model::addPhysicalGroup(3, {volume}, 1);
+  gmsh::model::setPhysicalName(3, 1, "fluid");
+  int tag = 10;
+  for (const auto& [name, tags] : faces) {
+    gmsh::model::addPhysicalGroup(2, tags, tag);
+    gmsh::model::setPhysicalName(2, tag++, name);
+  }
+  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);     // Delaunay: deterministic
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::write(file);
+  gmsh::finalize();
+}
+}  // namespace internal
+
+/// The tube 0 <= z <= L of radius r (semi-axis ry along y: an elliptic
+/// section if ry != r), size h: volume `fluid`; faces inlet (z = 0),
+/// outlet (z = L), interface (the wall).
+inline void write_tube(const std::string& file, double h, double r, double L, double ry = 0) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("lumen");
+  namespace occ = gmsh::model::occ;
+  const int v = occ::addCylinder(0, 0, 0, 0, 0, L, r);
+  if (ry > 0 && ry != r) occ::dilate({{3, v}}, 0, 0, 0, 1, ry / r, 1);
+  occ::synchronize();
+  internal::tag_and_mesh(file, v, h, [L](int tag) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
+    return z1 < 1e-6 ? "inlet" : z0 > L - 1e-6 ? "outlet" : "interface";
+  });
+}
+
+/// A bent tube: the torus segment of tube radius r around the z axis at
+/// bend radius Rb over `angle` (rad), size h. Faces: inlet (the cap in the
+/// plane y = 0), outlet (the cap at `angle`), interface.
+inline void write_bent_tube(const std::string& file, double h, double r, double Rb, double angle) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("bent");
+  namespace occ = gmsh::model::occ;
+  const int v = occ::addTorus(0, 0, 0, Rb, r, -1, angle);
+  occ::synchronize();
+  // The caps are the planar faces, their centres at angle 0 (inlet) and `angle` (outlet).
+  internal::tag_and_mesh(file, v, h, [](int tag) {
+    std::string type;
+    gmsh::model::getType(2, tag, type);
+    if (type != "Plane") return "interface";
+    double x, y, z;
+    gmsh::model::occ::getCenterOfMass(2, tag, x, y, z);
+    return std::abs(y) < 1e-9 ? "inlet" : "outlet";
+  });
+}
+
+/// The columns of outlets.csv by name (every row).
+inline std::map<std::string, std::vector<double>> read_columns(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream h(header);
+  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream l(line);
+    size_t k = 0;
+    for (std::string v; std::getline(l, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::stod(v));
+  }
+  return cols;
+}
+
+}  // namespace tunica::testing
