@@ -25,7 +25,7 @@ namespace {
 
 constexpr double kPeriod = 0.2, kAmplitude = 4;
 
-std::string bent_case(double beta) {
+std::string bent_case(double beta, int steps) {
   return "material:\n  fluid: {density: 1.06, viscosity: 0.04}\n"
          "fluid:\n"
          "  inlet: {face: inlet, flow: {type: fourier, a0: 1.0, b: [4], period: 0.2 s}}\n"
@@ -33,7 +33,7 @@ std::string bent_case(double beta) {
          "  outlets:\n    outlet: {type: resistance, R: 1000, backflow: " +
          std::to_string(beta) +
          "}\n"
-         "time: {dt: 0.01, steps: 40}\n"
+         "time: {dt: 0.01, steps: " + std::to_string(steps) + "}\n"
          "solver:\n  newton: {rtol: 1e-6, atol: 1e-10, max_iterations: 12}\n  max_cutbacks: 2\n";
 }
 
@@ -43,8 +43,8 @@ struct BentRun {
   std::string out;
 };
 
-BentRun run_bent(const TempDir& dir, const std::string& mesh, double beta, const std::string& tag) {
-  write_file(dir / (tag + ".yaml"), bent_case(beta));
+BentRun run_bent(const TempDir& dir, const std::string& mesh, double beta, int steps, const std::string& tag) {
+  write_file(dir / (tag + ".yaml"), bent_case(beta, steps));
   BentRun r;
   r.out = dir / tag;
   r.result = run(bin("tunica-solve") + " --scene fluid --case " + (dir / (tag + ".yaml")) + " --mesh " + mesh +
@@ -88,7 +88,7 @@ TEST(Backflow, ReversedFlowTwoCyclesOnABentTube) {
   const std::string mesh = dir / "bent.msh";
   write_bent_tube(mesh, 0.05, 0.15, 0.6, M_PI / 2);
 
-  const BentRun with = run_bent(dir, mesh, 0.2, "with");
+  const BentRun with = run_bent(dir, mesh, 0.2, 40, "with");
   ASSERT_EQ(with.result.code, 0) << with.result.output;
   const auto& t = with.csv.at("time");
   ASSERT_EQ(t.size(), 41u);
@@ -117,8 +117,14 @@ TEST(Backflow, ReversedFlowTwoCyclesOnABentTube) {
 
   const Measures mw = measure(with, mesh);
 
-  // The same without the stabilization.
-  const BentRun without = run_bent(dir, mesh, 0.0, "without");
+  // The first cycle without the stabilization. Measured (h = 0.05, dt =
+  // 0.01): it completes too at this Reynolds number, with more cut-backs and
+  // Newton iterations (23 sub-steps and 131 iterations for the cycle, vs 44
+  // and 232 for the two stabilized ones) and a faster velocity on the outlet
+  // face in the reversed phase: up to 94.4 cm/s, vs 71.0 cm/s with beta = 0.2
+  // (over both of its cycles). No divergence was seen on this coarse mesh,
+  // also with Q = 1 + 8 sin(2 pi t/T) (both runs complete with cut-backs).
+  const BentRun without = run_bent(dir, mesh, 0.0, 20, "without");
   const Measures mo = measure(without, mesh);
   std::printf("with beta = 0.2: exit 0, %d steps, %d sub-steps, %d Newton iterations, outlet speed <= %.1f cm/s, "
               "<= %.1f cm/s in the reversed phase\n",
@@ -126,6 +132,8 @@ TEST(Backflow, ReversedFlowTwoCyclesOnABentTube) {
   std::printf("with beta = 0:   exit %d, %d steps, %d sub-steps, %d Newton iterations, outlet speed <= %.1f cm/s, "
               "<= %.1f cm/s in the reversed phase\n",
               without.result.code, mo.steps, mo.substeps, mo.newton, mo.outlet_speed, mo.reversed_speed);
+  EXPECT_EQ(without.result.code, 0) << without.result.output;
+  EXPECT_GT(mo.reversed_speed, 1.15 * mw.reversed_speed);
 }
 
 }  // namespace
