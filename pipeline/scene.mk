@@ -1,5 +1,5 @@
 # The scene decides the stages (DESIGN.md section 3), from the stages that
 # exist so far. Centerlines serve the fibres: only a GOH (fibre) wall needs them. SCENE_WALL comes from case.yaml's scene.wall (runs/.../scene.mk).
-STAGES_rigid       := lumen mesh-scene
+STAGES_rigid       := lumen mesh-scene solve-scene
 STAGES_neo-hookean := lumen wall mesh-scene
 STAGES_goh         := lumen wall mesh-scene centerlines

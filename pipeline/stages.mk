@@ -15,7 +15,7 @@ CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctg
 
 include pipeline/scene.mk
 
-.PHONY: check-case input lumen wall mesh mesh-scene centerlines run-scene
+.PHONY: check-case input lumen wall mesh mesh-scene centerlines solve solve-scene run-scene
 check-case:
 	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
 	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
@@ -27,7 +27,7 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # Named explicitly, the stamps are not intermediate files (make would delete
 # them after each run, and then extract the sections again every time).
-SECTION_NAMES := geometry lumen wall mesh centerline
+SECTION_NAMES := geometry lumen wall mesh centerline material fluid time solver
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
@@ -48,6 +48,9 @@ endif
 mesh: check-case $(RUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(RUN)/scene.mk mesh-scene
+solve: check-case $(RUN)/scene.mk
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(RUN)/scene.mk solve-scene
 
 # ---- stage 0: the SimVascular inputs (generated, or checked and copied) -------
 $(RUN)/input.stamp: $(SECTIONS)/geometry.yaml $(CASE_FILES) $(BIN)/tunica-case
@@ -76,6 +79,21 @@ $(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL)) $(SECTIONS)/mesh.yaml $(SCENE_FILE) 
 	$(BIN)/tunica-mesh --case $(CASE_YAML) --level $(LEVEL) --lumen $(RUN)/lumen.vtp \
 	  $(if $(RIGID),--lumen-only,--exterior $(RUN)/exterior.vtp) --out $(RUN)
 mesh-scene: $(MESH)
+
+# ---- stage 7: the solver. A rigid wall: the flow in the lumen (scene fluid,
+# docs/solver.md "Fluid"), from the sections material, fluid, time, solver.
+# A failed run removes the outputs (.DELETE_ON_ERROR), so the target exists
+# only when the run completed.
+SOLVE := $(RUN)/solve/outlets.csv $(RUN)/solve/results.xdmf $(RUN)/solve/results.h5 $(RUN)/solve/solver-log.json
+ifneq ($(RIGID),)
+$(SOLVE) &: $(RUN)/mesh.msh $(SECTIONS)/material.yaml $(SECTIONS)/fluid.yaml $(SECTIONS)/time.yaml \
+            $(SECTIONS)/solver.yaml $(BIN)/tunica-solve
+	$(BIN)/tunica-solve --scene fluid --case $(CASE_YAML) --level $(LEVEL) --mesh $(RUN)/mesh.msh --out $(RUN)/solve
+solve-scene: $(SOLVE)
+else
+solve-scene:
+	@echo "error: $(CASE_NAME): scene wall=$(SCENE_WALL): the solve stage runs rigid-wall scenes only so far (FSI: a later issue)" >&2; exit 1
+endif
 endif
 
 # ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---

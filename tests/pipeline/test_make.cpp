@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "../support/testing.hpp"
+#include "make_testing.hpp"
 #include "io/msh_reader.hpp"
 
 #include <Eigen/Geometry>
@@ -21,12 +22,6 @@ using namespace tunica::testing;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string make(const std::string& runs, const std::string& args) {
-  // The tests use the executables already built (NO_BUILD), outputs in a temp folder.
-  return "make --no-print-directory -C " TUNICA_SOURCE_DIR " -f Makefile.cases NO_BUILD=1 BUILD=" +
-         fs::path(TUNICA_BIN_DIR).parent_path().string() + " RUNS=" + runs + " " + args;
-}
 
 std::map<std::string, fs::file_time_type> stamps(const std::string& dir) {
   std::map<std::string, fs::file_time_type> m;
