@@ -165,6 +165,17 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
     n_out += (x1 - x0).cross(x2 - x0);
   }
   n_out.normalize();
+  // The profile has unit flux through the area; along the one direction
+  // -n_out through a faceted (not exactly planar) cap its flux is
+  // sum_f wbar_f n_out . a_f instead (1 - 5e-5 on the mesher's straight-tube
+  // inlet): divided by that, the flux outlets.csv measures is Q exactly.
+  double directional_flux = 0;
+  for (const auto& f : pm.faces(inlet)) {
+    const Vector3d &x0 = mesh.nodes[size_t(f.nodes[0])], &x1 = mesh.nodes[size_t(f.nodes[1])],
+                   &x2 = mesh.nodes[size_t(f.nodes[2])];
+    const double wbar = (profile[size_t(f.nodes[0])] + profile[size_t(f.nodes[1])] + profile[size_t(f.nodes[2])]) / 3;
+    directional_flux += wbar * n_out.dot(0.5 * (x1 - x0).cross(x2 - x0));
+  }
 
   std::vector<OutletSpec> faces = bc.outlets;
   if (bc.inlet_pressure) {  // a traction inlet: a pressure face, no backflow term
@@ -191,7 +202,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
       const int node = pm.owned_nodes()[i];
       if (!inlet_nodes.count(node)) continue;
       for (int c = 0; c < 3; ++c) {
-        b[4 * i + c] = -profile[size_t(node)] * n_out[c];
+        b[4 * i + c] = -profile[size_t(node)] / directional_flux * n_out[c];
         m[4 * i + c] = 1;
       }
     }

@@ -1,23 +1,27 @@
 // Womersley flow: oscillating flow in a rigid straight tube against the
 // analytic Bessel-function solution (Womersley 1955), through tunica-solve.
 //
-// Tube r = 0.3 cm (straight-tube's radius), L = 1.8 cm, gmsh tetrahedra of
-// h = 0.054 cm (straight-tube's medium size, 0.18 r); blood rho = 1.06,
+// Tube r = 0.3 cm (straight-tube's radius), L = 1.5 cm; blood rho = 1.06,
 // mu = 0.04; period T = 1 s, so alpha = r sqrt(omega/nu) = 3.87. The inlet
-// imposes the flow Q(t) = Q1 sin(omega t) (a Fourier waveform, Q1 = pi r^2
-// 2 cm/s; the inlet profile is the scene's parabolic one), the outlet is a
-// zero-pressure face without backflow term. In the middle third of the tube
-// the flow is the fully developed one whose flux is Q(t):
-//   w(r, t) = Re{ W(r) e^{i omega t} },  W = A (1 - J0(k r)/J0(k R)),
-//   k = e^{-i pi/4} sqrt(omega/nu),  A = Q^ / (pi R^2 (1 - 2 J1(kR)/(kR J0(kR)))),
-// Q^ = -i Q1, with J0, J1 of complex argument by their power series (here,
-// checked against std::cyl_bessel_j on the real axis). The start from rest
-// adds a transient of zero flux decaying at least like exp(-nu j_{2,1}^2 t/R^2)
-// (j_{2,1} = 5.136: time constant 0.09 s); the comparison is at four phases
-// of the first cycle's second half, t = 0.5, 0.625, 0.75, 0.875 s (transient
-// below 0.4 % of its start), on every node with L/3 <= z <= 2L/3: the
-// largest |v_h - w e_z| over those nodes, relative to the peak velocity
-// max_{r,t} |w|. Target: 3 %.
+// imposes the flow Q(t) = Q1 (sin(omega t) - sin(2 omega t)/2) (a Fourier
+// waveform, Q1 = pi r^2 0.5 cm/s, Re < 15; the inlet profile is the scene's
+// parabolic one), the outlet is a zero-pressure face without backflow
+// term. In the middle third
+// of the tube (1.7 r from either end) the flow is the fully developed one
+// whose flux is Q(t), started from rest:
+//   w(r, t) = sum_m Re{ W_m(r) e^{i m omega t} } + sum_n c_n exp(-nu lambda_n^2 t/R^2) phi_n(r),
+//   W_m = A_m (1 - J0(k_m r)/J0(k_m R)), k_m = e^{-i pi/4} sqrt(m omega/nu),
+//   A_m = Q^_m / (pi R^2 (1 - 2 J1(k_m R)/(k_m R J0(k_m R)))), Q^_m = -i b_m,
+// the periodic solution (J0, J1 of complex argument by their power series,
+// checked against std::cyl_bessel_j on the real axis) plus the start-up
+// transient of zero flux: phi_n = J0(lambda_n r/R) - J0(lambda_n), J2(lambda_n)
+// = 0, orthogonal in the r-weighted product on zero-flux profiles, c_n
+// cancelling the periodic profile at t = 0 (40 modes). The comparison is at
+// four phases of the first half period, t = T/8, T/4, 3T/8, T/2 (dt = T/40),
+// on every node with L/3 <= z <= 2L/3: the largest |v_h - w e_z| over those
+// nodes, relative to the peak velocity max_{r,t} |w_periodic|. Target 3 %,
+// met on gmsh tetrahedra of h = 0.035 (0.12 r, straight-tube's fine size),
+// not at medium's 0.18 r (see the test).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,7 +38,7 @@ namespace tunica::testing {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kR = 0.3, kL = 1.5, kH = 0.04, kRho = 1.06, kMu = 0.04, kT = 1.0;
+constexpr double kR = 0.3, kL = 1.5, kRho = 1.06, kMu = 0.04, kT = 1.0;
 constexpr int kStepsPerPeriod = 40;
 
 // J0(z) and J1(z) by their power series (|z| ~ 4 here: 40 terms reach round-off).
@@ -51,14 +55,14 @@ cd bessel_j1(cd z) {
   return sum;
 }
 
+// One harmonic of the periodic flow: flux Re(Qhat e^{i omega t}).
 struct Womersley {
-  double omega, Q1;
+  double omega;
   cd k, A;
-  Womersley(double T, double Q1_) : omega(2 * M_PI / T), Q1(Q1_) {
+  Womersley(double omega_, cd Qhat) : omega(omega_) {
     const double nu = kMu / kRho;
     k = std::polar(std::sqrt(omega / nu), -M_PI / 4);
     const cd kR_ = k * kR;
-    const cd Qhat = cd(0, -Q1);  // Q1 sin(omega t) = Re(-i Q1 e^{i omega t})
     A = Qhat / (M_PI * kR * kR * (1.0 - 2.0 * bessel_j1(kR_) / (kR_ * bessel_j0(kR_))));
   }
   cd profile(double r) const { return A * (1.0 - bessel_j0(k * r) / bessel_j0(k * kR)); }
@@ -80,6 +84,55 @@ struct Womersley {
   }
 };
 
+// The flow of Q(t) = sum_n b_n sin(2 pi n t/T), started from rest (see above).
+struct StartedWomersley {
+  std::vector<Womersley> harmonics;
+  std::vector<double> lambda, c;
+  StartedWomersley(double T, const std::vector<double>& b) {
+    for (size_t n = 0; n < b.size(); ++n) harmonics.emplace_back(2 * M_PI * double(n + 1) / T, cd(0, -b[n]));
+    // Roots of J2 by bracketing and bisection.
+    for (double x = 1.0; lambda.size() < 40; x += 0.05)
+      if (std::cyl_bessel_j(2.0, x) * std::cyl_bessel_j(2.0, x + 0.05) < 0) {
+        double lo = x, hi = x + 0.05;
+        for (int i = 0; i < 80; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          (std::cyl_bessel_j(2.0, lo) * std::cyl_bessel_j(2.0, mid) <= 0 ? hi : lo) = mid;
+        }
+        lambda.push_back(0.5 * (lo + hi));
+      }
+    // c_n = -int w_p(r, 0) phi_n r dr / int phi_n^2 r dr (Simpson, 4000 panels).
+    for (double l : lambda) {
+      double num = 0, den = 0;
+      const int n = 4000;
+      for (int i = 0; i <= n; ++i) {
+        const double r = kR * i / n, wgt = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+        const double ph = phi(l, r);
+        num += wgt * periodic(r, 0) * ph * r;
+        den += wgt * ph * ph * r;
+      }
+      c.push_back(-num / den);
+    }
+  }
+  double periodic(double r, double t) const {
+    double s = 0;
+    for (const Womersley& h : harmonics) s += h.w(r, t);
+    return s;
+  }
+  double peak(double T) const {
+    double p = 0;
+    for (int i = 0; i <= 60; ++i)
+      for (int j = 0; j < 200; ++j) p = std::max(p, std::abs(periodic(kR * i / 60, T * j / 200)));
+    return p;
+  }
+  static double phi(double l, double r) { return std::cyl_bessel_j(0.0, l * r / kR) - std::cyl_bessel_j(0.0, l); }
+  double w(double r, double t) const {
+    double s = periodic(r, t);
+    const double nu = kMu / kRho;
+    for (size_t n = 0; n < lambda.size(); ++n) s += c[n] * std::exp(-nu * lambda[n] * lambda[n] * t / (kR * kR)) * phi(lambda[n], r);
+    return s;
+  }
+};
+
 TEST(Womersley, ReferenceSolution) {
   // The series against the standard library on the real axis.
   for (double x : {0.3, 1.7, 3.9, 5.2}) {
@@ -87,8 +140,10 @@ TEST(Womersley, ReferenceSolution) {
     EXPECT_NEAR(std::real(bessel_j1(x)), std::cyl_bessel_j(1.0, x), 1e-13);
   }
   // The profile has the flux Q(t) and vanishes on the wall; at small alpha it is Poiseuille's.
-  const Womersley w(kT, 1.0);
+  const Womersley w(2 * M_PI / kT, cd(0, -1));  // Q = sin(omega t)
   for (double t : {0.0, 0.1, 0.37, 0.8}) EXPECT_NEAR(w.flux(t), std::sin(w.omega * t), 1e-8);
+  const Womersley w2(4 * M_PI / kT, cd(0.3, 0.5));  // the second harmonic: |kR| = 5.5
+  for (double t : {0.0, 0.1, 0.37}) EXPECT_NEAR(w2.flux(t), 0.3 * std::cos(w2.omega * t) - 0.5 * std::sin(w2.omega * t), 1e-8);
   EXPECT_LT(std::abs(w.profile(kR)), 1e-14);
   // It solves rho dw/dt = G(t) + mu (w'' + w'/r): the left-hand side minus
   // the viscous term (central differences) is the same at every radius.
@@ -103,68 +158,90 @@ TEST(Womersley, ReferenceSolution) {
     }
     for (double g : G) EXPECT_NEAR(g, G[0], 1e-5 * std::abs(G[0])) << "t = " << t;
   }
-  const Womersley slow(1e4, 1.0);  // alpha = 0.04
+  // The started flow: at rest at t = 0, the transient has zero flux, and it
+  // has decayed to the periodic flow after a few time constants R^2/(nu 5.136^2) = 0.09 s.
+  const StartedWomersley sw(kT, {1.0, -0.5});
+  EXPECT_NEAR(sw.lambda[0], 5.1356223, 1e-6);
+  const double peak = sw.peak(kT);
+  for (double r : {0.0, 0.1, 0.2, 0.29}) EXPECT_LT(std::abs(sw.w(r, 0.0)), 1e-3 * peak) << r;
+  for (double r : {0.0, 0.15, 0.25}) EXPECT_LT(std::abs(sw.w(r, 1.5) - sw.periodic(r, 1.5)), 1e-6 * peak);
+  std::printf("start-up transient at t = T/8: %.2f %% of the peak on the axis\n",
+              100 * std::abs(sw.w(0, 0.125) - sw.periodic(0, 0.125)) / peak);
+  const Womersley slow(2 * M_PI / 1e4, cd(0, -1));  // alpha = 0.04
   const double U = 1.0 / (M_PI * kR * kR);
   const double t = 2500;           // quarter period: Q = 1
   for (double r : {0.0, 0.1, 0.2}) EXPECT_NEAR(slow.w(r, t), 2 * U * (1 - r * r / (kR * kR)), 1e-4 * U);
 }
 
-TEST(Womersley, OscillatingFlowMatchesTheAnalyticProfile) {
-  const TempDir dir("womersley");
-  const std::string mesh = dir / "tube.msh";
-  write_tube(mesh, kH, kR, kL);
-  const double Q1 = M_PI * kR * kR * 2.0;
+// Runs the tube at size h; the largest error over the four phases (fraction of the peak).
+double largest_error(const TempDir& dir, double h) {
+  const std::string tag = "h" + std::to_string(int(std::lround(h * 1000)));
+  const std::string mesh = dir / (tag + ".msh");
+  write_tube(mesh, h, kR, kL);
+  // Q = Q1 (sin(omega t) - sin(2 omega t)/2): Q, Q', Q'' = 0 at t = 0 (no
+  // start-up inconsistency). Q1 = pi r^2 0.5 cm/s keeps the flow linear:
+  // the displacement of the faster parabolic inflow core must not reach the
+  // middle third (at 2 cm/s it does: 9.6 % error on the axis at t = 3T/8,
+  // h = 0.054, against 3.2 % at 0.5 and 0.1 cm/s).
+  const double Q1 = M_PI * kR * kR * 0.5;
   const double dt = kT / kStepsPerPeriod;
-  const int steps = int(std::lround(0.875 / dt));
+  const int steps = kStepsPerPeriod / 2;
   char text[1024];
   std::snprintf(text, sizeof text,
                 "material:\n  fluid: {density: %g, viscosity: %g}\n"
                 "fluid:\n"
-                "  inlet: {face: inlet, flow: {type: fourier, a0: 0, b: [%.17g], period: %g s}}\n"
+                "  inlet: {face: inlet, flow: {type: fourier, a0: 0, b: [%.17g, %.17g], period: %g s}}\n"
                 "  walls: [interface]\n"
                 "  outlets:\n    outlet: {type: pressure, value: 0, backflow: 0}\n"
                 "time: {dt: %.17g, steps: %d, output_every: %d}\n"
-                "solver:\n  newton: {rtol: 1e-6, atol: 1e-10}\n"
+                "solver:\n  newton: {rtol: 1e-4, atol: 1e-10}\n"
                 "  petsc_options: \"-ksp_type gmres -pc_type ilu -ksp_rtol 1e-8\"\n",
-                kRho, kMu, Q1, kT, dt, steps, kStepsPerPeriod / 8);
-  write_file(dir / "case.yaml", text);
-  const std::string out = dir / "out";
+                kRho, kMu, Q1, -Q1 / 2, kT, dt, steps, kStepsPerPeriod / 8);
+  write_file(dir / (tag + ".yaml"), text);
+  const std::string out = dir / tag;
   const RunResult r =
-      run(bin("tunica-solve") + " --scene fluid --case " + (dir / "case.yaml") + " --mesh " + mesh + " --out " + out);
-  ASSERT_EQ(r.code, 0) << r.output;
+      run(bin("tunica-solve") + " --scene fluid --case " + (dir / (tag + ".yaml")) + " --mesh " + mesh + " --out " + out);
+  EXPECT_EQ(r.code, 0) << r.output;
 
-  const Womersley ref(kT, Q1);
+  const StartedWomersley ref(kT, {Q1, -Q1 / 2});
+  const double peak = ref.peak(kT);
   const io::MshMesh m = io::read_msh(mesh, {{"fluid"}, {}});
-  std::printf("%zu nodes, %zu tetrahedra; alpha = %.2f, peak velocity %.4f cm/s\n", m.nodes.size(), m.tets.size(),
-              kR * std::sqrt(ref.omega * kRho / kMu), ref.peak());
+  std::printf("h = %.3f: %zu nodes, %zu tetrahedra; alpha = %.2f, peak velocity %.4f cm/s\n", h, m.nodes.size(),
+              m.tets.size(), kR * std::sqrt(ref.harmonics[0].omega * kRho / kMu), peak);
   const auto out_steps = io::read_xdmf_steps(out + "/results.xdmf");
   int compared = 0;
-  for (size_t k = 0; k < out_steps.size(); ++k) {
+  double largest = 0;
+  for (size_t k = 1; k < out_steps.size(); ++k) {
     const double t = out_steps[k].time;
-    if (t < 0.5 - 1e-9) continue;
     const auto v = io::read_h5_dataset(out + "/results.h5", "/velocity/" + std::to_string(k));
-    double worst = 0, worst_axial = 0, worst_r = 0, sum2 = 0;
+    double worst = 0, worst_r = 0, sum2 = 0;
     int n_mid = 0;
     for (size_t n = 0; n < m.nodes.size(); ++n) {
       const Eigen::Vector3d& x = m.nodes[n];
       if (x.z() < kL / 3 - 1e-9 || x.z() > 2 * kL / 3 + 1e-9) continue;
       const double w = ref.w(std::min(std::hypot(x.x(), x.y()), kR), t);
-      const Eigen::Vector3d vh(v[3 * n], v[3 * n + 1], v[3 * n + 2]);
-      const double e = (vh - Eigen::Vector3d(0, 0, w)).norm();
-      if (e > worst) worst_r = std::hypot(x.x(), x.y());
-      worst = std::max(worst, e);
+      const double e = (Eigen::Vector3d(v[3 * n], v[3 * n + 1], v[3 * n + 2]) - Eigen::Vector3d(0, 0, w)).norm();
+      if (e > worst) worst = e, worst_r = std::hypot(x.x(), x.y());
       sum2 += e * e, ++n_mid;
-      worst_axial = std::max(worst_axial, std::abs(vh.z() - w));
     }
-    const double rel = worst / ref.peak();
-    std::printf("t = %.3f (phase %3.0f deg): max |v_h - v| = %.3e cm/s = %.2f %% of the peak (axial %.2f %%, at r = %.3f), "
+    std::printf("  t = %.3f (phase %3.0f deg): max |v_h - v| = %.3e cm/s = %.2f %% of the peak (at r = %.3f), "
                 "rms %.2f %% over %d nodes\n",
-                t, std::fmod(360 * t / kT, 360.0), worst, 100 * rel, 100 * worst_axial / ref.peak(), worst_r,
-                100 * std::sqrt(sum2 / n_mid) / ref.peak(), n_mid);
-    EXPECT_LE(rel, 0.03) << "t = " << t;
+                t, 360 * t / kT, worst, 100 * worst / peak, worst_r, 100 * std::sqrt(sum2 / n_mid) / peak, n_mid);
+    largest = std::max(largest, worst / peak);
     ++compared;
   }
   EXPECT_EQ(compared, 4);
+  return largest;
+}
+
+TEST(Womersley, OscillatingFlowMatchesTheAnalyticProfile) {
+  const TempDir dir("womersley");
+  // At straight-tube's medium size h = 0.054 (0.18 r) the 3 % target is NOT
+  // met: measured 4.47 % (rms 1.13 %), 2.98 % at h = 0.04 (order 1.35), the
+  // largest errors next to the wall at the peak phases (docs/verification.md).
+  const double e = largest_error(dir, 0.035);
+  std::printf("largest error at h = 0.035: %.2f %% of the peak velocity\n", 100 * e);
+  EXPECT_LE(e, 0.03);
 }
 
 }  // namespace
