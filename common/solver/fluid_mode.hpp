@@ -5,17 +5,15 @@
 // UnifiedState without mesh motion, the TimeStepper and Newton.
 //
 // Boundary conditions (case.yaml section `fluid`, docs/solver.md "Fluid"):
-//   fluid:
-//     inlet: {face: inlet, flow: 0.3}      # cm^3/s into the domain (steady)
-//     walls: [interface]                   # no-slip faces (default: every face
-//                                          # that is neither inlet nor outlet)
-//     outlets:
-//       outlet: {type: pressure, value: 0}  # traction h = -P n, P in dyn/cm^2
-//     stabilization: {c_t: 4, c_i: 36, c_tauc: 1}
+// inlet Q(t) or P(t), no-slip walls, pressure/resistance/RCR outlets with
+// backflow stabilization, parsed by fluid_boundary.hpp (waveforms:
+// waveform.hpp, outlet models: outlets.hpp); `stabilization: {c_t, c_i,
+// c_tauc}` is read here.
 // Inflow profile: w solves -lap w = 1 on the inlet face (P1 on its
 // triangles), w = 0 on its rim (nodes shared with any other face); the
-// velocity is v = Q(t) w / (int w dA) (-n_out), so its flux is Q exactly
-// (P1 integral). Output: results.xdmf/.h5 (velocity, pressure, stress),
+// velocity is v = Q(t) w / F (-n_out), F the flux of w along -n_out
+// through the inlet triangles, so its flux is Q exactly (P1 integral) on a
+// planar or faceted cap. Output: results.xdmf/.h5 (velocity, pressure, stress),
 // outlets.csv (per output step: time, then per inlet/outlet face flow
 // int v.n_out dA, mean pressure, area), solver-log.json.
 #pragma once
