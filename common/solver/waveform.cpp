@@ -277,7 +277,7 @@ Waveform read_typed(const ConfigNode& n, Dimension dim) {
   const double scale = n.number("scale", 1.0);
   if (!std::isfinite(scale)) throw key_error(n, "scale", "must be a finite number");
   const double T = n.quantity("period", Dimension::kTime, 0.0);
-  if (!(T >= 0)) throw key_error(n, "period", "must be > 0");
+  if (!(T >= 0)) throw key_error(n, "period", "must be > 0 (or absent: the table spans one period)");
   const auto how = n.choice("interpolation", {"linear", "spline"}, "linear") == "spline" ? Waveform::Interpolation::kSpline
                                                                                       : Waveform::Interpolation::kLinear;
   std::vector<double> t, w;
@@ -295,11 +295,6 @@ Waveform read_typed(const ConfigNode& n, Dimension dim) {
 }
 
 }  // namespace
-
-void read_waveform_table(const std::string& file, std::vector<double>& t, std::vector<double>& w) {
-  std::vector<int> lines;
-  read_table(file, t, w, lines);
-}
 
 Waveform read_waveform(const ConfigNode& parent, const std::string& key, Dimension dim, const std::string& ramp_key) {
   const ConfigNode n = parent.child(key);

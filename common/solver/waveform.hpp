@@ -75,8 +75,4 @@ class Waveform {
 Waveform read_waveform(const ConfigNode& parent, const std::string& key, Dimension dim,
                        const std::string& ramp_key = "");
 
-/// The rows of a table file (the `file` of a table waveform): InputError
-/// naming `file` and the line for a malformed or unordered row.
-void read_waveform_table(const std::string& file, std::vector<double>& t, std::vector<double>& w);
-
 }  // namespace tunica::solver
