@@ -8,6 +8,7 @@
 #include <fstream>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "core/progress.hpp"
 #include "geometry/surface_ops.hpp"
 #include "mesh/quality.hpp"
+#include "mesh/wall_extrusion.hpp"
 
 namespace tunica::mesh {
 namespace geo = gmsh::model::geo;
@@ -115,27 +117,50 @@ Vector3d centroid_of(int dim, int tag) {
   return tags.empty() ? Vector3d(NAN, NAN, NAN) : Vector3d(m / double(tags.size()));
 }
 
-// The cap whose plane and disk are nearest to `p` (distance to the plane plus
-// the excess over the radius).
-size_t nearest_cap(const std::vector<SurfaceFace>& caps, const Vector3d& p, double* distance = nullptr) {
-  size_t best = 0;
-  double bd = INFINITY;
-  for (size_t k = 0; k < caps.size(); ++k) {
-    const Vector3d d = p - caps[k].center;
-    const double axial = std::abs(d.dot(caps[k].normal));
-    const double radial = (d - d.dot(caps[k].normal) * caps[k].normal).norm();
-    const double score = axial + std::max(0.0, radial - 1.5 * caps[k].radius);
-    if (score < bd) bd = score, best = k;
-  }
-  if (distance) *distance = bd;
-  return best;
-}
+struct RawTet {
+  std::array<long, 4> n;  // gmsh node tags
+  int region;
+  bool prism;  // one of the 3 tets of a split prism
+};
 
-// Quad (p, q, r, s), in cyclic order, cut by the diagonal through its lowest node.
-std::array<Tri, 2> split_quad(const std::array<long, 4>& q) {
-  const int k = int(std::min_element(q.begin(), q.end()) - q.begin());
-  const long a = q[size_t(k)], b = q[size_t((k + 1) % 4)], c = q[size_t((k + 2) % 4)], d = q[size_t((k + 3) % 4)];
-  return {Tri{a, b, c}, Tri{a, c, d}};
+// The wall in `layers` layers over the triangles of the lumen surfaces (the
+// interface), each turned away from the fluid tet it bounds.
+WallExtrusion extrude_wall_layers(const std::vector<RawTet>& raw, const std::vector<int>& lumen_surfaces,
+                                  const std::map<size_t, Vector3d>& position, const io::PolyData& lumen_wall,
+                                  const io::PolyData& exterior_wall, const std::vector<SurfaceFace>& caps, int layers) {
+  WallExtrusionInput in;
+  std::map<Tri, long> opposite;  // interface triangle -> the fluid node opposite it
+  for (int s : lumen_surfaces) {
+    std::vector<size_t> etags, enodes;
+    gmsh::model::mesh::getElementsByType(2, etags, enodes, s);
+    for (size_t e = 0; e + 2 < enodes.size(); e += 3) {
+      const Tri t = {long(enodes[e]), long(enodes[e + 1]), long(enodes[e + 2])};
+      in.triangles.push_back(t);
+      opposite[sorted(t)] = -1;
+    }
+  }
+  for (const auto& r : raw) {
+    if (r.region != 1) continue;
+    for (int k = 0; k < 4; ++k) {
+      const auto it = opposite.find(sorted({r.n[size_t((k + 1) % 4)], r.n[size_t((k + 2) % 4)], r.n[size_t((k + 3) % 4)]}));
+      if (it != opposite.end()) it->second = r.n[size_t(k)];
+    }
+  }
+  std::set<long> nodes;
+  for (auto& t : in.triangles) {
+    const long o = opposite.at(sorted(t));
+    if (o < 0) throw NumericalError("wall extrusion", NAN, "an interface triangle bounds no fluid tetrahedron");
+    const Vector3d &a = position.at(size_t(t[0])), &b = position.at(size_t(t[1])), &c = position.at(size_t(t[2]));
+    if ((b - a).cross(c - a).dot(position.at(size_t(o)) - a) > 0) std::swap(t[1], t[2]);
+    nodes.insert(t.begin(), t.end());
+  }
+  for (long v : nodes) in.node_tags.push_back(v), in.node_xyz.push_back(position.at(size_t(v)));
+  in.exterior = &exterior_wall;
+  in.lumen = &lumen_wall;
+  in.caps = caps;
+  in.layers = layers;
+  in.first_tag = long(position.rbegin()->first) + 1;
+  return extrude_wall(in);
 }
 
 }  // namespace
@@ -239,6 +264,29 @@ std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& in) {
   return {{{a, b, c, e}, {a, e, c, f}, {a, e, f, d}}};
 }
 
+// The cap whose plane and disk are nearest to `p` (distance to the plane plus
+// the excess over the radius).
+size_t nearest_cap(const std::vector<SurfaceFace>& caps, const Vector3d& p, double* distance) {
+  size_t best = 0;
+  double bd = INFINITY;
+  for (size_t k = 0; k < caps.size(); ++k) {
+    const Vector3d d = p - caps[k].center;
+    const double axial = std::abs(d.dot(caps[k].normal));
+    const double radial = (d - d.dot(caps[k].normal) * caps[k].normal).norm();
+    const double score = axial + std::max(0.0, radial - 1.5 * caps[k].radius);
+    if (score < bd) bd = score, best = k;
+  }
+  if (distance) *distance = bd;
+  return best;
+}
+
+// Quad (p, q, r, s), in cyclic order, cut by the diagonal through its lowest node.
+std::array<std::array<long, 3>, 2> split_quad(const std::array<long, 4>& q) {
+  const int k = int(std::min_element(q.begin(), q.end()) - q.begin());
+  const long a = q[size_t(k)], b = q[size_t((k + 1) % 4)], c = q[size_t((k + 2) % 4)], d = q[size_t((k + 3) % 4)];
+  return {{{a, b, c}, {a, c, d}}};
+}
+
 FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
                        const std::string& lumen_file, const io::PolyData& exterior,
                        const std::vector<SurfaceFace>& exterior_faces, const std::string& exterior_file,
@@ -310,9 +358,16 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   const io::PolyData lumen_wall_faces = wall_faces(lumen, lumen_wall->id, sign_lumen);
   const io::PolyData ext_wall_faces =
       wall ? wall_faces(exterior, find_face(exterior_faces, "wall")->id, sign_ext) : io::PolyData{};
-  const SizeField sizes(lumen_wall_faces, ext_wall_faces,
-                        {options.size, options.relative_size, result.wall_elements});
-  result.size = sizes.max_size(), result.min_size = sizes.min_size();
+  // Elements across the wall: n extruded layers (wall_extrusion.hpp), or,
+  // where the extrusion fails, a Delaunay wall at the size that gives them.
+  bool extrude = wall && result.wall_elements > 0;
+  auto size_field = [&] {
+    return std::make_unique<const SizeField>(lumen_wall_faces, ext_wall_faces,
+                                             SizeRule{options.size, options.relative_size, result.wall_elements, extrude});
+  };
+  auto sizes_ptr = size_field();
+  const SizeField* sizes = sizes_ptr.get();
+  result.size = sizes->max_size(), result.min_size = sizes->min_size();
   // The layer next to the wall is split into tets whose smallest dihedral
   // angle falls with h_1 / s (s the triangle size): below about 0.15 it drops
   // under 5 degrees, and gmsh's triangles near a junction run larger than the
@@ -320,7 +375,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   // follows the local radius (gmsh scales the extrusion by a view), so thin
   // and thick branches get the same layer in radii.
   const double first_share = layer_heights(options.layers, options.ratio, 1.0).front();
-  const auto& radii = sizes.radii();
+  const std::vector<double> radii = sizes->radii();
   result.bl_reference_radius = *std::min_element(radii.begin(), radii.end());
   if (options.bl_thickness > 0) {
     result.bl_thickness = options.bl_thickness;
@@ -357,13 +412,16 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   GmshSession session;
   // A thick layer can cross itself where the wall is concave toward the lumen
   // (gmsh's 3D mesher then reports intersecting facets): retry with thinner ones.
-  const FsiMesh blank = result;
-  for (int attempt = 0;; ++attempt) {
+  FsiMesh blank = result;
+  for (int attempt = 0;;) {
     result = blank;
     if (attempt > 0) {
       result.bl_thickness = blank.bl_thickness * std::pow(0.5, attempt);
       result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
     }
+    // The volumes gmsh meshes: the wall only when it is not extruded.
+    const bool gmsh_wall = wall && !extrude;
+    result.wall_mesh = !wall ? "" : extrude ? "layers" : "delaunay";
     try {
       gmsh::option::setNumber("Geometry.ExtrudeReturnLateralEntities", 0);
       // 2. The discrete model: lumen wall (node tags 1..) and exterior wall.
@@ -396,7 +454,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
           gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
         };
         add_surface(1, lumen, lumen_ids, lumen_wall->id, 0, sign_lumen);
-        if (wall)
+        if (gmsh_wall)
           add_surface(2, exterior, exterior_ids, find_face(exterior_faces, "wall")->id, ext_offset, sign_ext);
         try {
           gmsh::model::mesh::classifySurfaces(angle * M_PI / 180.0, true, true, M_PI);
@@ -421,7 +479,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         (votes > 0 ? lumen_surfaces : ext_surfaces).push_back(t);
       }
       if (lumen_surfaces.empty()) throw NumericalError("surface classification", NAN, "no lumen surface after classification");
-      if (wall && ext_surfaces.empty()) throw NumericalError("surface classification", NAN, "no exterior surface after classification");
+      if (gmsh_wall && ext_surfaces.empty()) throw NumericalError("surface classification", NAN, "no exterior surface after classification");
 
       // Rim curves per cap.
       auto rims = [&](const std::vector<int>& surfs, const std::vector<SurfaceFace>& cap_faces,
@@ -446,7 +504,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       std::vector<SurfaceFace> ext_caps;
       for (const auto& c : caps) ext_caps.push_back(*find_face(exterior_faces.empty() ? caps : exterior_faces, c.name));
       std::vector<std::vector<int>> ext_rims;
-      if (wall) ext_rims = rims(ext_surfaces, ext_caps, exterior_file);
+      if (gmsh_wall) ext_rims = rims(ext_surfaces, ext_caps, exterior_file);
 
       // 3. Boundary layer, inward (negative heights along outward normals).
       gmsh::vectorpair sources, extruded;
@@ -491,7 +549,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       // 4. Annular caps and the wall volume.
       std::vector<int> annular(caps.size(), -1);
       int wall_volume = -1;
-      if (wall) {
+      if (gmsh_wall) {
         std::vector<int> shell = ext_surfaces;
         shell.insert(shell.end(), lumen_surfaces.begin(), lumen_surfaces.end());
         for (size_t k = 0; k < caps.size(); ++k) {
@@ -515,7 +573,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         SizeRegion region = SizeRegion::fluid;
         if (dim < 2 || (dim == 2 && interface_tags.count(tag))) region = SizeRegion::interface;
         else if ((dim == 2 && wall_tags.count(tag)) || (dim == 3 && tag == wall_volume)) region = SizeRegion::wall;
-        return sizes.size(Vector3d(x, y, z), region);
+        return sizes->size(Vector3d(x, y, z), region);
       });
       gmsh::option::setNumber("Mesh.MeshSizeMax", result.size);
       gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * result.min_size);
@@ -541,7 +599,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         if (fresh) result.nodes.push_back(position.at(size_t(tag)));
         return it->second;
       };
-      std::vector<std::pair<std::array<long, 4>, int>> raw;  // gmsh node tags, region
+      std::vector<RawTet> raw;
       auto collect = [&](int volume, int region) {
         std::vector<int> types;
         std::vector<std::vector<size_t>> etags, enodes;
@@ -550,13 +608,13 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
           const auto& n = enodes[i];
           if (types[i] == 4) {
             for (size_t e = 0; e + 3 < n.size(); e += 4)
-              raw.push_back({{long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}, region});
+              raw.push_back({{long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3])}, region, false});
           } else if (types[i] == 6) {
             for (size_t e = 0; e + 5 < n.size(); e += 6) {
               ++result.prisms;
               for (const auto& t : split_prism({long(n[e]), long(n[e + 1]), long(n[e + 2]), long(n[e + 3]),
                                                  long(n[e + 4]), long(n[e + 5])}))
-                raw.push_back({t, region});
+                raw.push_back({t, region, true});
             }
           } else {
             throw NumericalError("volume meshing", double(types[i]),
@@ -567,9 +625,27 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       };
       for (int v : bl_volumes) collect(v, 1);
       collect(core, 1);
-      if (wall) collect(wall_volume, 2);
+      if (gmsh_wall) collect(wall_volume, 2);
+      std::vector<std::pair<Tri, std::string>> extruded_faces;  // gmsh node tags, face name
+      if (extrude) {
+        const auto layers = extrude_wall_layers(raw, lumen_surfaces, position, lumen_wall_faces, ext_wall_faces, caps,
+                                                int(std::ceil(result.wall_elements)));
+        if (!layers.failure.empty()) {
+          log_info("wall extrusion: " + layers.failure + "; meshing the wall by Delaunay instead");
+          extrude = false;
+          sizes_ptr = size_field();
+          sizes = sizes_ptr.get();
+          blank.size = sizes->max_size(), blank.min_size = sizes->min_size();
+          continue;
+        }
+        for (size_t i = 0; i < layers.new_tags.size(); ++i) position[size_t(layers.new_tags[i])] = layers.new_xyz[i];
+        for (const auto& t : layers.tets) raw.push_back({t, 2, true});
+        for (const auto& t : layers.exterior) extruded_faces.push_back({t, "exterior"});
+        for (size_t k = 0; k < caps.size(); ++k)
+          for (const auto& t : layers.cap_faces[k]) extruded_faces.push_back({t, "wall_" + caps[k].name});
+      }
       std::map<Tri, std::array<int, 2>> face_count;  // per sorted face: fluid and wall tets
-      for (auto& [t, region] : raw) {
+      for (auto& [t, region, prism] : raw) {
         std::array<int, 4> ids;
         for (int k = 0; k < 4; ++k) ids[size_t(k)] = node(t[size_t(k)]);
         const auto& N = result.nodes;
@@ -581,6 +657,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
                                "try a smaller --size or a thinner boundary layer");
         result.tets.push_back(ids);
         result.region.push_back(region);
+        result.from_prism.push_back(char(prism));
         static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
         for (const auto& f : faces) ++face_count[sorted({t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]})][size_t(region - 1)];
       }
@@ -619,7 +696,8 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       for (int s : lumen_surfaces) tag_entity(s, name_tag("interface"));
       for (int s : ext_surfaces) tag_entity(s, name_tag("exterior"));
       for (size_t k = 0; k < caps.size(); ++k)
-        if (wall) tag_entity(annular[k], name_tag("wall_" + caps[k].name));
+        if (gmsh_wall) tag_entity(annular[k], name_tag("wall_" + caps[k].name));
+      for (const auto& [t, name] : extruded_faces) tag_of[sorted(t)] = name_tag(name);
       // Core caps and the lateral faces of the layer: the fluid cap nearest each.
       gmsh::model::getEntities(surfaces, 2);
       for (auto [d, s] : surfaces)
@@ -644,6 +722,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       break;
     } catch (const std::string& e) {
       if (attempt < 2 && e.find("HXT") != std::string::npos) {
+        ++attempt;
         log_info("gmsh: " + e + "; retrying with a boundary layer of " + std::to_string(0.5 * result.bl_thickness) +
                  " cm" + (result.bl_scaled ? " at the reference radius" : ""));
         continue;
@@ -727,6 +806,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   if (mesh.bl_scaled) j["boundary_layer"]["reference_radius"] = mesh.bl_reference_radius;
   j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
   if (mesh.wall_elements > 0) j["wall_elements_across"]["requested"] = mesh.wall_elements;
+  if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
   std::ofstream(file) << j.dump(2) << "\n";
 }
 

@@ -55,6 +55,7 @@ struct FsiMesh {
   std::vector<Eigen::Vector3d> nodes;
   std::vector<std::array<int, 4>> tets;  ///< 0-based node ids, positive volume
   std::vector<int> region;               ///< per tet: 1 fluid, 2 wall
+  std::vector<char> from_prism;          ///< per tet: 1 when one of the 3 tets of a split prism (boundary layer, extruded wall)
   std::vector<std::array<int, 3>> faces; ///< tagged boundary triangles
   std::vector<int> face_tag;             ///< per face: index into face_names + 1
   std::vector<std::string> face_names;   ///< inlet, outlet_<b>, interface, exterior, wall_inlet, ...
@@ -66,6 +67,7 @@ struct FsiMesh {
   double min_size = 0;                   ///< the smallest
   double min_local_radius = 0, max_local_radius = 0;
   double wall_elements = 0;              ///< requested elements across the wall (0: not asked)
+  std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "delaunay", "" (no wall)
 };
 
 /// Runs the mesher. `exterior` is ignored with options.lumen_only.
@@ -94,5 +96,13 @@ double min_dihedral_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, cons
 /// Splits prism (a,b,c bottom; d,e,f top, d over a) into 3 tets whose quad
 /// faces are cut by the diagonal through their lowest node id.
 std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& p);
+
+/// Quad (p, q, r, s), in cyclic order, cut by the diagonal through its
+/// lowest node: the cut split_prism makes of a prism's quad faces.
+std::array<std::array<long, 3>, 2> split_quad(const std::array<long, 4>& q);
+
+/// The cap whose plane and disk are nearest to `p` (distance to the plane plus
+/// the excess over 1.5 radii); `distance` (optional) receives that score.
+size_t nearest_cap(const std::vector<SurfaceFace>& caps, const Eigen::Vector3d& p, double* distance = nullptr);
 
 }  // namespace tunica::mesh

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace tunica::mesh {
@@ -274,19 +275,21 @@ WallAcross wall_elements_across(const FsiMesh& mesh, int stride) {
       continue;
     }
     const auto w = walk(topo, 2, v, mesh.nodes[size_t(v)], n[size_t(v)], 100000);
-    if (!w.reached || w.elements == 0) {
+    // Counted: the pieces the tets cut the ray into (a column of an extruded
+    // wall runs along tet edges: its n pieces are n elements across).
+    if (!w.reached || w.steps == 0) {
       ++r.rejected;
       continue;
     }
     ++r.samples;
-    total += w.elements;
+    total += w.steps;
     length += w.length;
-    r.min = std::min(r.min, w.elements);
-    r.max = std::max(r.max, w.elements);
+    r.min = std::min(r.min, w.steps);
+    r.max = std::max(r.max, w.steps);
     r.thickness_min = std::min(r.thickness_min, w.length);
     r.thickness_max = std::max(r.thickness_max, w.length);
-    if (r.histogram.size() <= size_t(w.elements)) r.histogram.resize(size_t(w.elements) + 1, 0);
-    ++r.histogram[size_t(w.elements)];
+    if (r.histogram.size() <= size_t(w.steps)) r.histogram.resize(size_t(w.steps) + 1, 0);
+    ++r.histogram[size_t(w.steps)];
   }
   if (r.samples > 0) {
     r.mean = double(total) / double(r.samples);
@@ -373,6 +376,45 @@ BoundaryLayerMeasure boundary_layer_measure(const FsiMesh& mesh, int stride, dou
   return r;
 }
 
+std::vector<WorstTet> worst_tetrahedra(const FsiMesh& mesh, size_t count) {
+  const auto& N = mesh.nodes;
+  std::vector<std::pair<double, int>> angle;
+  for (size_t e = 0; e < mesh.tets.size(); ++e) {
+    const auto& t = mesh.tets[e];
+    angle.push_back({min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]), int(e)});
+  }
+  count = std::min(count, angle.size());
+  std::partial_sort(angle.begin(), angle.begin() + long(count), angle.end());
+  const bool marked = mesh.from_prism.size() == mesh.tets.size();
+  std::vector<char> layer_node(N.size(), 0);
+  std::vector<std::vector<int>> node_tags(N.size());
+  if (marked)
+    for (size_t e = 0; e < mesh.tets.size(); ++e)
+      if (mesh.from_prism[e] && mesh.region[e] == 1)
+        for (int v : mesh.tets[e]) layer_node[size_t(v)] = 1;
+  for (size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int v : mesh.faces[f]) node_tags[size_t(v)].push_back(mesh.face_tag[f]);
+  std::vector<WorstTet> worst;
+  for (size_t i = 0; i < count; ++i) {
+    WorstTet w;
+    w.tet = angle[i].second;
+    w.min_dihedral_deg = angle[i].first;
+    w.region = mesh.region.empty() ? 1 : mesh.region[size_t(w.tet)];
+    const bool prism = marked && mesh.from_prism[size_t(w.tet)];
+    bool top = false;
+    std::set<int> tags;
+    for (int v : mesh.tets[size_t(w.tet)]) {
+      w.centroid += N[size_t(v)] / 4.0;
+      top = top || layer_node[size_t(v)];
+      tags.insert(node_tags[size_t(v)].begin(), node_tags[size_t(v)].end());
+    }
+    w.part = w.region == 2 ? (prism ? "wall layer" : "wall") : prism ? "layer" : top ? "layer top" : "core";
+    for (int t : tags) w.touches.push_back(mesh.face_names[size_t(t - 1)]);
+    worst.push_back(w);
+  }
+  return worst;
+}
+
 nlohmann::json quality_report(const FsiMesh& mesh, const QualityOptions& options) {
   nlohmann::json j;
   bool wall = false;
@@ -419,6 +461,14 @@ nlohmann::json quality_report(const FsiMesh& mesh, const QualityOptions& options
                            {"mean_relative_deviation", bl.mean_relative_deviation},
                            {"max_relative_deviation", bl.max_relative_deviation}}}};
   j["size"] = mesh.size;
+  auto& worst = j["worst_tetrahedra"] = nlohmann::json::array();
+  for (const auto& w : worst_tetrahedra(mesh, options.worst))
+    worst.push_back({{"tet", w.tet},
+                     {"region", w.region == 2 ? "wall" : "fluid"},
+                     {"part", w.part},
+                     {"min_dihedral_deg", w.min_dihedral_deg},
+                     {"centroid", {w.centroid.x(), w.centroid.y(), w.centroid.z()}},
+                     {"touches", w.touches}});
   return j;
 }
 

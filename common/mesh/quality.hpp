@@ -64,6 +64,10 @@ RegionQuality region_quality(const std::vector<Eigen::Vector3d>& nodes, const st
 /// are walked through but not counted). A ray that leaves the wall
 /// through a face other than `exterior` (a wall cap, the interface) or not at
 /// all within max_steps is rejected and not part of the statistics.
+/// wall_elements_across() counts `steps`: the pieces of positive length the
+/// wall tets cut the ray into (a piece inside a tet, or along a face or edge
+/// of one: the ray up a column of the extruded wall runs along its edges).
+/// For a ray in general position steps == elements.
 struct WallCrossing {
   int elements = 0;      ///< tets whose interior the ray crosses
   int steps = 0;         ///< tets walked through (elements plus those touched on their boundary)
@@ -108,10 +112,26 @@ BoundaryLayerMeasure boundary_layer_measure(const FsiMesh& mesh, int stride = 1,
 /// (zero elsewhere), as used above.
 std::vector<Eigen::Vector3d> interface_normals(const FsiMesh& mesh);
 
+/// Where the worst tetrahedra (smallest dihedral angle) lie: `part` is
+/// "layer" (a split boundary-layer prism), "layer top" (a core tet touching a
+/// layer node), "core", "wall" (Delaunay wall) or "wall layer" (a split prism
+/// of the extruded wall); `touches` names the tagged faces its nodes lie on.
+struct WorstTet {
+  int tet = -1;
+  int region = 0;
+  std::string part;
+  double min_dihedral_deg = 180;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  std::vector<std::string> touches;
+};
+/// The `count` tets with the smallest dihedral angles, worst first.
+std::vector<WorstTet> worst_tetrahedra(const FsiMesh& mesh, size_t count);
+
 struct QualityOptions {
   int wall_stride = 1;  ///< sample every k-th interface node for the wall count
   int bl_stride = 1;    ///< ... and for the boundary layer
   double bl_min_cos = 0.9;
+  size_t worst = 10;  ///< worst tetrahedra listed
 };
 
 /// mesh-quality.json: {"regions": {"fluid"|"wall": {nodes, tetrahedra, volume,

@@ -119,6 +119,7 @@ double SizeField::fluid_size(size_t v) const {
 double SizeField::wall_size(size_t v) const {
   const double fluid = fluid_size(v);
   if (rule_.wall_elements <= 0 || thickness_[v] <= 0) return fluid;
+  if (rule_.wall_layers) return std::min(fluid, thickness_[v] / (rule_.wall_elements * kWallLayerShare));
   return std::min(fluid, kAcross * thickness_[v] / rule_.wall_elements);
 }
 

@@ -22,12 +22,20 @@ struct SizeRule {
   double absolute = 0;       ///< cm; > 0: this size everywhere in the fluid (capped by the wall rule)
   double relative = 0.2;     ///< else: relative x local radius
   double wall_elements = 0;  ///< > 0: elements across the wall thickness (the wall size is t / this x kAcross)
+  bool wall_layers = false;  ///< the wall is extruded in wall_elements layers (wall_extrusion.hpp): the size
+                             ///< only keeps the layers from getting flat (kWallLayerShare)
 };
 
 /// Triangles crossed by a radial segment through a layer of tets of size h
 /// are about 1.5 t / h for isotropic Delaunay tets (measured, docs/mesh.md):
 /// the wall size t / n x kAcross gives at least n elements across.
 constexpr double kAcross = 1.5;
+
+/// An extruded wall layer (t / n thick) is at least this times the interface
+/// size: split prisms lose dihedral angle as they flatten (a right prism over
+/// an equilateral triangle, split in 3: 6.6 deg at height / side 0.1, 16 deg at
+/// 0.25, 24 deg at 0.4), and the columns shear where the wall curves.
+constexpr double kWallLayerShare = 0.4;
 
 /// Largest slope of the local radius along the wall (dimensionless): where a
 /// small branch meets a large vessel the radius, hence the size and the layer

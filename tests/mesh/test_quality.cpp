@@ -157,6 +157,24 @@ TEST(WallElementsAcross, NormalRaysFromTheInterfaceNodesOfAShearedSlab) {
   EXPECT_EQ(half.samples + half.rejected, ((n + 1) * (n + 1) + 1) / 2);
 }
 
+TEST(WallElementsAcross, NormalRaysUpStraightColumnsCountOnePiecePerLayer) {
+  // Unsheared: the normal ray from an inner interface node runs up a vertical
+  // box edge, along tet edges only (0 interiors crossed): the count is the
+  // pieces the layers cut it into, one per layer, as for an extruded wall.
+  const int n = 3;
+  const auto m = kuhn_block(n, n, {0, 0.4, 1.0, 1.3, 2.0}, 2, 0, 0, wall_tags);
+  const Vector3d inner(1, 2, 0);
+  const auto w = mesh::walk_ray(m, 2, -1, inner, Vector3d(0, 0, 1));
+  EXPECT_EQ(w.elements, 0);
+  EXPECT_EQ(w.steps, 4);
+  EXPECT_TRUE(w.reached);
+  const auto across = mesh::wall_elements_across(m);
+  EXPECT_GE(across.samples, (n - 1) * (n - 1));  // at least the inner nodes
+  EXPECT_EQ(across.min, 4);
+  EXPECT_EQ(across.max, 4);
+  EXPECT_NEAR(across.thickness_mean, 2.0, 1e-9);
+}
+
 TEST(BoundaryLayer, StepsOfAHandBuiltStack) {
   // Fluid below the interface z = 0: layers 0.1, 0.2, 0.4 (wall first), then a core box.
   auto m = kuhn_block(3, 2, {-1.7, -0.7, -0.3, -0.1, 0}, 1, 0, 0, [](const std::string& side) {

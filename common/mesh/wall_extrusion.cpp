@@ -1,0 +1,251 @@
+#include "mesh/wall_extrusion.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "geometry/surface_ops.hpp"
+#include "mesh/size_field.hpp"
+
+namespace tunica::mesh {
+using Eigen::Vector3d;
+
+namespace {
+
+using Edge = std::pair<int, int>;
+Edge edge_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+// Boundary edges (in one triangle only) of a triangle set.
+std::vector<Edge> boundary_edges(const std::vector<std::array<int, 3>>& tris) {
+  std::map<Edge, int> count;
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) ++count[edge_key(t[size_t(k)], t[size_t((k + 1) % 3)])];
+  std::vector<Edge> rim;
+  for (const auto& [e, n] : count)
+    if (n == 1) rim.push_back(e);
+  return rim;
+}
+
+// Distance along the in-plane ray x + s d to the nearest of the segments
+// (projected on the plane of unit normal n); +inf when it meets none.
+double ray_to_segments(const Vector3d& x, const Vector3d& d, const Vector3d& n,
+                       const std::vector<std::array<Vector3d, 2>>& segments) {
+  const Vector3d e1 = d.normalized(), e2 = n.cross(e1).normalized();
+  double best = INFINITY;
+  for (const auto& [p, q] : segments) {
+    // In (e1, e2) coordinates from x: the ray is the positive e1 axis.
+    const double p1 = (p - x).dot(e1), p2 = (p - x).dot(e2), q1 = (q - x).dot(e1), q2 = (q - x).dot(e2);
+    if ((p2 > 0 && q2 > 0) || (p2 < 0 && q2 < 0) || p2 == q2) continue;
+    const double u = p2 / (p2 - q2);
+    const double s = p1 + u * (q1 - p1);
+    if (s > 0) best = std::min(best, s);
+  }
+  return best;
+}
+
+}  // namespace
+
+WallExtrusion extrude_wall(const WallExtrusionInput& in) {
+  WallExtrusion out;
+  const int n = std::max(1, in.layers);
+  const size_t nv = in.node_tags.size();
+  std::unordered_map<long, int> local;
+  for (size_t i = 0; i < nv; ++i) local[in.node_tags[i]] = int(i);
+  io::PolyData surface;
+  surface.points = in.node_xyz;
+  for (const auto& t : in.triangles) surface.triangles.push_back({local.at(t[0]), local.at(t[1]), local.at(t[2])});
+  const auto& X = surface.points;
+  const auto& T = surface.triangles;
+
+  // Rings, rim nodes and their caps (lumen rims lie on the cap planes).
+  std::vector<std::vector<int>> ring(nv);
+  for (const auto& t : T)
+    for (int k = 0; k < 3; ++k) ring[size_t(t[size_t(k)])].push_back(t[size_t((k + 1) % 3)]);
+  for (auto& r : ring) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  const auto rim = boundary_edges(T);
+  std::vector<int> rim_cap(nv, -1);
+  for (const auto& [a, b] : rim) rim_cap[size_t(a)] = rim_cap[size_t(b)] = int(nearest_cap(in.caps, X[size_t(a)]));
+  // The exterior's rims per cap, for the columns of the rim nodes.
+  std::vector<std::vector<std::array<Vector3d, 2>>> ext_rims(in.caps.size());
+  {
+    const auto& E = *in.exterior;
+    for (const auto& [a, b] : boundary_edges(E.triangles)) {
+      const Vector3d &p = E.points[size_t(a)], &q = E.points[size_t(b)];
+      ext_rims[nearest_cap(in.caps, 0.5 * (p + q))].push_back({p, q});
+    }
+  }
+
+  // Directions: the area-weighted normals (those along which quality.cpp
+  // counts the elements across), turned into the cap plane near a cap.
+  std::vector<Vector3d> dir = vertex_normals(surface);
+  std::vector<double> length(nv, INFINITY);
+  double thickness = 0;
+  {
+    const auto first = geometry::ray_hit_distances(*in.exterior, X, dir, 0);
+    std::vector<double> finite;
+    for (double t : first)
+      if (std::isfinite(t)) finite.push_back(t);
+    if (finite.empty()) {
+      out.failure = "no interface normal meets the exterior";
+      return out;
+    }
+    std::nth_element(finite.begin(), finite.begin() + long(finite.size() / 2), finite.end());
+    thickness = finite[finite.size() / 2];
+  }
+  auto turn_to_caps = [&](size_t v) {
+    if (rim_cap[v] >= 0) {
+      const Vector3d& c = in.caps[size_t(rim_cap[v])].normal;
+      dir[v] = (dir[v] - dir[v].dot(c) * c).normalized();
+      return;
+    }
+    for (const auto& cap : in.caps) {
+      const double axial = std::abs((X[v] - cap.center).dot(cap.normal));
+      const double radial = ((X[v] - cap.center) - (X[v] - cap.center).dot(cap.normal) * cap.normal).norm();
+      if (radial > 1.5 * cap.radius + 2 * thickness) continue;
+      const double w = std::max(0.0, 1.0 - axial / (2 * thickness));
+      if (w > 0) dir[v] = (dir[v] - w * dir[v].dot(cap.normal) * cap.normal).normalized();
+    }
+  };
+  for (size_t v = 0; v < nv; ++v) turn_to_caps(v);
+
+  // Column lengths: to the exterior along each direction; a column that meets
+  // the lumen again first (across a junction) has none.
+  const io::PolyData& lumen = *in.lumen;
+  auto cast = [&](const std::vector<int>& which) {
+    std::vector<Vector3d> o, d;
+    std::vector<int> free_nodes;
+    for (int v : which) {
+      if (rim_cap[size_t(v)] >= 0) {
+        const auto& cap = in.caps[size_t(rim_cap[size_t(v)])];
+        length[size_t(v)] = ray_to_segments(X[size_t(v)], dir[size_t(v)], cap.normal, ext_rims[size_t(rim_cap[size_t(v)])]);
+      } else {
+        o.push_back(X[size_t(v)]), d.push_back(dir[size_t(v)]), free_nodes.push_back(v);
+      }
+    }
+    if (free_nodes.empty()) return;
+    const auto hit = geometry::ray_hit_distances(*in.exterior, o, d, 0);
+    const auto back = geometry::ray_hit_distances(lumen, o, d, 0.05 * thickness);
+    for (size_t i = 0; i < free_nodes.size(); ++i)
+      length[size_t(free_nodes[i])] = back[i] < hit[i] ? INFINITY : hit[i];
+  };
+  std::vector<int> all(nv);
+  for (size_t v = 0; v < nv; ++v) all[v] = int(v);
+  cast(all);
+
+  auto tag = [&](int v, int k) { return k == 0 ? in.node_tags[size_t(v)] : in.first_tag + long(v) * n + (k - 1); };
+  auto position = [&](int v, int k) -> Vector3d { return X[size_t(v)] + (double(k) / n) * length[size_t(v)] * dir[size_t(v)]; };
+
+  // Builds (or only checks) the split prisms; returns the nodes of bad ones.
+  auto build = [&](bool keep, std::string* first_bad) {
+    std::vector<char> bad(nv, 0);
+    double worst = 180;
+    for (size_t v = 0; v < nv; ++v)
+      if (!std::isfinite(length[v]) || !(length[v] > 0)) bad[v] = 1;
+    for (const auto& t : T) {
+      if (bad[size_t(t[0])] || bad[size_t(t[1])] || bad[size_t(t[2])]) {
+        for (int v : t) bad[size_t(v)] = 1;
+        continue;
+      }
+      // The sign each split tet has in a straight prism over this triangle.
+      const Vector3d up = (X[size_t(t[1])] - X[size_t(t[0])]).cross(X[size_t(t[2])] - X[size_t(t[0])]);
+      const double h = std::sqrt(up.norm());
+      bool ok = true;
+      for (int k = 0; k < n && ok; ++k) {
+        // Prism slots: bottom 0-2, top 3-5 (tags p, ideal and actual positions).
+        std::array<long, 6> p;
+        std::array<Vector3d, 6> ideal, actual;
+        for (int i = 0; i < 3; ++i) {
+          const int v = t[size_t(i)];
+          p[size_t(i)] = tag(v, k), p[size_t(i + 3)] = tag(v, k + 1);
+          ideal[size_t(i)] = X[size_t(v)], ideal[size_t(i + 3)] = X[size_t(v)] + h * up.normalized();
+          actual[size_t(i)] = position(v, k), actual[size_t(i + 3)] = position(v, k + 1);
+        }
+        auto slot = [&](long id) { return size_t(std::find(p.begin(), p.end(), id) - p.begin()); };
+        for (auto tet : split_prism(p)) {
+          const size_t a = slot(tet[0]), b = slot(tet[1]), c = slot(tet[2]), d = slot(tet[3]);
+          const double sign = tet_volume(ideal[a], ideal[b], ideal[c], ideal[d]) > 0 ? 1 : -1;
+          const double vol = sign * tet_volume(actual[a], actual[b], actual[c], actual[d]);
+          const double angle = vol > 0 ? min_dihedral_deg(actual[a], actual[b], actual[c], actual[d]) : 0;
+          worst = std::min(worst, angle);
+          if (angle < in.min_dihedral_deg) {
+            ok = false;
+            if (first_bad && first_bad->empty()) {
+              std::ostringstream m;
+              const Vector3d centroid = 0.25 * (actual[a] + actual[b] + actual[c] + actual[d]);
+              m << (vol > 0 ? "a tet of " + std::to_string(angle) + " degrees" : std::string("an inverted tet")) << " at ("
+                << centroid.x() << ", " << centroid.y() << ", " << centroid.z() << ")";
+              *first_bad = m.str();
+            }
+            break;
+          }
+          if (keep) {
+            if (sign < 0) std::swap(tet[2], tet[3]);
+            out.tets.push_back(tet);
+          }
+        }
+      }
+      if (!ok)
+        for (int v : t) bad[size_t(v)] = 1;
+    }
+    out.min_dihedral_deg = worst;
+    return bad;
+  };
+
+  // Where columns cross, miss or re-enter: average their directions with
+  // their neighbours' (widening by one ring each round), then cast again.
+  std::vector<char> smoothed(nv, 0);
+  for (int round = 0;; ++round) {
+    const auto bad = build(false, nullptr);
+    std::vector<int> region;
+    for (size_t v = 0; v < nv; ++v)
+      if (bad[v]) region.push_back(int(v));
+    if (region.empty()) break;
+    if (round == in.smoothing_rounds) {
+      std::string where;
+      build(false, &where);
+      out.failure = std::to_string(region.size()) + " of " + std::to_string(nv) + " wall columns stay invalid after " +
+                    std::to_string(round) + " rounds of smoothing" + (where.empty() ? "" : ", e.g. " + where);
+      return out;
+    }
+    std::vector<char> grow(nv, 0);
+    for (int v : region) {
+      grow[size_t(v)] = 1;
+      for (int w : ring[size_t(v)]) grow[size_t(w)] = 1;
+    }
+    std::vector<int> moved;
+    std::vector<Vector3d> next = dir;
+    for (size_t v = 0; v < nv; ++v) {
+      if (!grow[v]) continue;
+      Vector3d sum = dir[v];
+      for (int w : ring[v]) sum += dir[size_t(w)];
+      next[v] = sum.normalized();
+      moved.push_back(int(v));
+      smoothed[v] = 1;
+    }
+    dir = next;
+    for (int v : moved) turn_to_caps(size_t(v));
+    cast(moved);
+  }
+  out.smoothed_columns = int(std::count(smoothed.begin(), smoothed.end(), 1));
+
+  build(true, nullptr);
+  for (size_t v = 0; v < nv; ++v)
+    for (int k = 1; k <= n; ++k) out.new_tags.push_back(tag(int(v), k)), out.new_xyz.push_back(position(int(v), k));
+  for (const auto& t : T) out.exterior.push_back({tag(t[0], n), tag(t[1], n), tag(t[2], n)});
+  out.cap_faces.resize(in.caps.size());
+  for (const auto& [a, b] : rim) {
+    const auto cap = size_t(nearest_cap(in.caps, 0.5 * (X[size_t(a)] + X[size_t(b)])));
+    for (int k = 0; k < n; ++k)
+      for (const auto& tri : split_quad({tag(a, k), tag(b, k), tag(b, k + 1), tag(a, k + 1)}))
+        out.cap_faces[cap].push_back(tri);
+  }
+  return out;
+}
+
+}  // namespace tunica::mesh

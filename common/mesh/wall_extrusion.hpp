@@ -1,0 +1,54 @@
+// The wall as n layers of prisms between the fixed lumen interface mesh and
+// the exterior surface (issue 4, "wall resolution"): every interface node is
+// joined to the exterior by a straight column of n equal steps along its
+// outward normal, every interface triangle gives n prisms, each split into 3
+// tets by the lowest-node rule of split_prism (so neighbours cut their shared
+// quads alike). A ray along the normal then crosses exactly n elements,
+// whatever the interface size, which only needs to keep the layers from
+// getting too flat (SizeField, kWallLayerShare).
+//
+// Columns near a cap are turned into the cap plane (rim columns lie in it,
+// so the annular caps stay planar). Where columns converge (a concave
+// junction) or a ray misses the exterior or re-enters the lumen, the
+// directions of the offending columns are averaged with their neighbours',
+// a few times; if tets stay inverted or flatter than min_dihedral_deg, the
+// extrusion reports failure and the caller meshes the wall by Delaunay.
+#pragma once
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "io/vtk_io.hpp"
+#include "mesh/fsi_mesher.hpp"
+
+namespace tunica::mesh {
+
+struct WallExtrusionInput {
+  std::vector<long> node_tags;                 ///< the interface nodes (any ids, all distinct)
+  std::vector<Eigen::Vector3d> node_xyz;       ///< their positions
+  std::vector<std::array<long, 3>> triangles;  ///< interface triangles, normal away from the fluid
+  const io::PolyData* exterior = nullptr;      ///< exterior wall faces (caps dropped)
+  const io::PolyData* lumen = nullptr;         ///< lumen wall faces (caps dropped): a column may not re-enter it
+  std::vector<SurfaceFace> caps;               ///< the exterior caps (planes), in cap order
+  int layers = 1;
+  long first_tag = 0;                          ///< ids of new nodes start here
+  double min_dihedral_deg = 5;                 ///< flatter tets count as failures
+  int smoothing_rounds = 30;
+};
+
+struct WallExtrusion {
+  std::vector<long> new_tags;                 ///< the nodes added (layers 1..n of every column)
+  std::vector<Eigen::Vector3d> new_xyz;
+  std::vector<std::array<long, 4>> tets;      ///< positive volume
+  std::vector<std::array<long, 3>> exterior;  ///< top triangles
+  std::vector<std::vector<std::array<long, 3>>> cap_faces;  ///< per cap: the lateral faces of the rim columns
+  double min_dihedral_deg = 180;
+  int smoothed_columns = 0;                   ///< columns whose direction was averaged
+  std::string failure;                        ///< empty when the extrusion is valid
+};
+
+WallExtrusion extrude_wall(const WallExtrusionInput& in);
+
+}  // namespace tunica::mesh
