@@ -360,7 +360,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       wall ? wall_faces(exterior, find_face(exterior_faces, "wall")->id, sign_ext) : io::PolyData{};
   // Elements across the wall: n extruded layers (wall_extrusion.hpp), or,
   // where the extrusion fails, a Delaunay wall at the size that gives them.
-  bool extrude = wall && result.wall_elements > 0;
+  bool extrude = wall;
   auto size_field = [&] {
     return std::make_unique<const SizeField>(lumen_wall_faces, ext_wall_faces,
                                              SizeRule{options.size, options.relative_size, result.wall_elements, extrude});
@@ -422,6 +422,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
     // The volumes gmsh meshes: the wall only when it is not extruded.
     const bool gmsh_wall = wall && !extrude;
     result.wall_mesh = !wall ? "" : extrude ? "layers" : "delaunay";
+    result.wall_layers = sizes->wall_layers();
     try {
       gmsh::option::setNumber("Geometry.ExtrudeReturnLateralEntities", 0);
       // 2. The discrete model: lumen wall (node tags 1..) and exterior wall.
@@ -583,7 +584,31 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       // HXT: Delaunay with its own sliver removal; the default Delaunay leaves
       // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
       gmsh::option::setNumber("Mesh.Algorithm3D", 10);
+      // The interface by MeshAdapt: the default Frontal-Delaunay works in the
+      // reparametrized patches' planes and leaves needles (8.6 deg on
+      // curved-tube), which the layer stretches into 4-5 degree tets at its top;
+      // MeshAdapt improves in 3D (smallest angle 29.7 deg there).
+      if (!std::getenv("TUNICA_NO_ADAPT"))
+      for (int s : lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, 1);
+      // EXPERIMENT
+      if (const char* opts = std::getenv("TUNICA_GMSH_OPTS")) {
+        std::istringstream ss(opts);
+        std::string kv;
+        while (std::getline(ss, kv, ';')) {
+          const auto eq = kv.find('=');
+          if (eq != std::string::npos) gmsh::option::setNumber(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
+        }
+      }
       gmsh::model::mesh::generate(3);
+      if (const char* opt = std::getenv("TUNICA_OPTIMIZE")) {
+        std::string m = opt;
+        const auto colon = m.find(':');
+        const int niter = colon == std::string::npos ? 1 : std::stoi(m.substr(colon + 1));
+        m = m.substr(0, colon);
+        gmsh::vectorpair vols;
+        if (std::getenv("TUNICA_OPT_CORE")) vols.push_back({3, core});
+        gmsh::model::mesh::optimize(m == "default" ? "" : m, true, niter, vols);
+      }
       gmsh::model::mesh::removeSizeCallback();
 
       // 5. Collect the elements; number the nodes used by volume elements.
@@ -629,7 +654,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       std::vector<std::pair<Tri, std::string>> extruded_faces;  // gmsh node tags, face name
       if (extrude) {
         const auto layers = extrude_wall_layers(raw, lumen_surfaces, position, lumen_wall_faces, ext_wall_faces, caps,
-                                                int(std::ceil(result.wall_elements)));
+                                                sizes->wall_layers());
         if (!layers.failure.empty()) {
           log_info("wall extrusion: " + layers.failure + "; meshing the wall by Delaunay instead");
           extrude = false;
@@ -807,6 +832,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
   if (mesh.wall_elements > 0) j["wall_elements_across"]["requested"] = mesh.wall_elements;
   if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
+  if (mesh.wall_layers > 0) j["wall_layers"] = mesh.wall_layers;
   std::ofstream(file) << j.dump(2) << "\n";
 }
 

@@ -68,6 +68,7 @@ struct FsiMesh {
   double min_local_radius = 0, max_local_radius = 0;
   double wall_elements = 0;              ///< requested elements across the wall (0: not asked)
   std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "delaunay", "" (no wall)
+  int wall_layers = 0;                   ///< layers of an extruded wall
 };
 
 /// Runs the mesher. `exterior` is ignored with options.lumen_only.

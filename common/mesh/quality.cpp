@@ -406,8 +406,18 @@ std::vector<WorstTet> worst_tetrahedra(const FsiMesh& mesh, size_t count) {
     for (int v : mesh.tets[size_t(w.tet)]) {
       w.centroid += N[size_t(v)] / 4.0;
       top = top || layer_node[size_t(v)];
+      w.layer_nodes += layer_node[size_t(v)];
       tags.insert(node_tags[size_t(v)].begin(), node_tags[size_t(v)].end());
     }
+    const auto& t = mesh.tets[size_t(w.tet)];
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+        for (int c = b + 1; c < 4; ++c) {
+          if (b == a || c == a) continue;
+          const Vector3d u = N[size_t(t[size_t(b)])] - N[size_t(t[size_t(a)])], v = N[size_t(t[size_t(c)])] - N[size_t(t[size_t(a)])];
+          const double cosine = std::clamp(u.dot(v) / (u.norm() * v.norm()), -1.0, 1.0);
+          w.min_face_angle_deg = std::min(w.min_face_angle_deg, std::acos(cosine) * 180 / M_PI);
+        }
     w.part = w.region == 2 ? (prism ? "wall layer" : "wall") : prism ? "layer" : top ? "layer top" : "core";
     for (int t : tags) w.touches.push_back(mesh.face_names[size_t(t - 1)]);
     worst.push_back(w);
@@ -468,7 +478,10 @@ nlohmann::json quality_report(const FsiMesh& mesh, const QualityOptions& options
                      {"part", w.part},
                      {"min_dihedral_deg", w.min_dihedral_deg},
                      {"centroid", {w.centroid.x(), w.centroid.y(), w.centroid.z()}},
-                     {"touches", w.touches}});
+                     {"touches", w.touches},
+                     {"nodes", mesh.tets[size_t(w.tet)]},
+                     {"layer_nodes", w.layer_nodes},
+                     {"min_face_angle_deg", w.min_face_angle_deg}});
   return j;
 }
 

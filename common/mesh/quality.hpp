@@ -123,6 +123,8 @@ struct WorstTet {
   double min_dihedral_deg = 180;
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   std::vector<std::string> touches;
+  int layer_nodes = 0;  ///< of its 4 nodes, those of boundary-layer prisms
+  double min_face_angle_deg = 180;  ///< smallest angle of its 4 triangles (a needle face bounds the dihedral)
 };
 /// The `count` tets with the smallest dihedral angles, worst first.
 std::vector<WorstTet> worst_tetrahedra(const FsiMesh& mesh, size_t count);

@@ -105,6 +105,15 @@ SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, co
       if (!std::isfinite(t)) t = known.empty() ? 0 : known[known.size() / 2];
     smooth_on_surface(lumen, thickness_, 3);
   }
+  // An extruded wall with no count asked gets layers about one element size
+  // thick (split prisms are best near height = side), at least one.
+  layers_ = int(std::ceil(rule_.wall_elements));
+  if (rule_.wall_layers && layers_ <= 0 && !exterior.triangles.empty()) {
+    std::vector<double> per_size;
+    for (size_t v = 0; v < radius_.size(); ++v) per_size.push_back(thickness_[v] / fluid_size(v));
+    std::nth_element(per_size.begin(), per_size.begin() + long(per_size.size() / 2), per_size.end());
+    layers_ = std::max(1, int(std::lround(per_size[per_size.size() / 2])));
+  }
   min_size_ = INFINITY, max_size_ = 0;
   for (size_t v = 0; v < radius_.size(); ++v) {
     const double h = std::min(fluid_size(v), exterior.triangles.empty() ? INFINITY : wall_size(v));
@@ -118,8 +127,9 @@ double SizeField::fluid_size(size_t v) const {
 
 double SizeField::wall_size(size_t v) const {
   const double fluid = fluid_size(v);
-  if (rule_.wall_elements <= 0 || thickness_[v] <= 0) return fluid;
-  if (rule_.wall_layers) return std::min(fluid, thickness_[v] / (rule_.wall_elements * kWallLayerShare));
+  if (thickness_[v] <= 0) return fluid;
+  if (rule_.wall_layers) return std::min(fluid, thickness_[v] / (layers_ * kWallLayerShare));
+  if (rule_.wall_elements <= 0) return fluid;
   return std::min(fluid, kAcross * thickness_[v] / rule_.wall_elements);
 }
 

@@ -22,8 +22,9 @@ struct SizeRule {
   double absolute = 0;       ///< cm; > 0: this size everywhere in the fluid (capped by the wall rule)
   double relative = 0.2;     ///< else: relative x local radius
   double wall_elements = 0;  ///< > 0: elements across the wall thickness (the wall size is t / this x kAcross)
-  bool wall_layers = false;  ///< the wall is extruded in wall_elements layers (wall_extrusion.hpp): the size
-                             ///< only keeps the layers from getting flat (kWallLayerShare)
+  bool wall_layers = false;  ///< the wall is extruded in layers (wall_extrusion.hpp), wall_elements of them, or,
+                             ///< when that is 0, about one fluid element size thick: the size only keeps
+                             ///< the layers from getting flat (kWallLayerShare)
 };
 
 /// Triangles crossed by a radial segment through a layer of tets of size h
@@ -59,6 +60,8 @@ class SizeField {
   const std::vector<double>& thicknesses() const { return thickness_; }
   /// Smallest and largest size the rule gives over the lumen vertices.
   double min_size() const { return min_size_; }
+  /// Layers of an extruded wall (SizeRule::wall_layers); 0 otherwise.
+  int wall_layers() const { return rule_.wall_layers ? layers_ : 0; }
   double max_size() const { return max_size_; }
 
  private:
@@ -66,6 +69,7 @@ class SizeField {
   std::unique_ptr<geometry::PointLocator> locator_;
   std::vector<double> radius_, thickness_;
   double min_size_ = 0, max_size_ = 0;
+  int layers_ = 0;
   double fluid_size(size_t v) const;
   double wall_size(size_t v) const;
 };
