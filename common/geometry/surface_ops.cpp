@@ -164,6 +164,18 @@ std::vector<double> distances_to_surface(const io::PolyData& surface,
   return d;
 }
 
+std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries) {
+  Mesh mesh = to_mesh(surface);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.accelerate_distance_queries();
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(queries.size());
+  for (const auto& q : queries) out.push_back(to_eigen(tree.closest_point(Point(q.x(), q.y(), q.z()))));
+  return out;
+}
+
 io::PolyData face_subset(const io::PolyData& surface, int id) {
   io::PolyData out;
   std::vector<int> index(surface.points.size(), -1);  // compacted: only the face's points

@@ -46,6 +46,9 @@ void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
 std::vector<double> distances_to_surface(const io::PolyData& surface,
                                          const std::vector<Eigen::Vector3d>& queries);
 
+/// The nearest point of the surface to each query point (AABB tree).
+std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries);
+
 /// The triangles of one face (cell data ModelFaceID == id) with their points only.
 io::PolyData face_subset(const io::PolyData& surface, int id);
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -115,6 +116,17 @@ Vector3d centroid_of(int dim, int tag) {
   Vector3d m = Vector3d::Zero();
   for (size_t i = 0; i < tags.size(); ++i) m += Vector3d(c[3 * i], c[3 * i + 1], c[3 * i + 2]);
   return tags.empty() ? Vector3d(NAN, NAN, NAN) : Vector3d(m / double(tags.size()));
+}
+
+// The acceptance floor of issue 4.
+constexpr double kMinDihedralDeg = 5;
+
+double smallest_dihedral(const FsiMesh& m) {
+  double worst = 180;
+  for (const auto& t : m.tets)
+    worst = std::min(worst, min_dihedral_deg(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])],
+                                             m.nodes[size_t(t[3])]));
+  return worst;
 }
 
 struct RawTet {
@@ -412,6 +424,16 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   GmshSession session;
   // A thick layer can cross itself where the wall is concave toward the lumen
   // (gmsh's 3D mesher then reports intersecting facets): retry with thinner ones.
+  // The interface by MeshAdapt first: gmsh's default Frontal-Delaunay meshes
+  // the reparametrized patches in their planes and leaves needles along the
+  // patch seams (8.6 deg on curved-tube), which the layer stretches into 4-5
+  // degree tets at its top; MeshAdapt improves in 3D (29.7 deg there). Where
+  // MeshAdapt's mesh still gives tets under kMinDihedralDeg (sheared layer
+  // prisms at a sharp flow divider: 2.8 deg on parallel-branches, where
+  // Frontal-Delaunay gives 6.3), the other mesher is tried and the better kept.
+  constexpr int kMeshAdapt = 1, kFrontalDelaunay = 6;
+  int interface_algorithm = kMeshAdapt;
+  std::optional<FsiMesh> first_try;
   FsiMesh blank = result;
   for (int attempt = 0;;) {
     result = blank;
@@ -584,31 +606,8 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       // HXT: Delaunay with its own sliver removal; the default Delaunay leaves
       // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
       gmsh::option::setNumber("Mesh.Algorithm3D", 10);
-      // The interface by MeshAdapt: the default Frontal-Delaunay works in the
-      // reparametrized patches' planes and leaves needles (8.6 deg on
-      // curved-tube), which the layer stretches into 4-5 degree tets at its top;
-      // MeshAdapt improves in 3D (smallest angle 29.7 deg there).
-      if (!std::getenv("TUNICA_NO_ADAPT"))
-      for (int s : lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, 1);
-      // EXPERIMENT
-      if (const char* opts = std::getenv("TUNICA_GMSH_OPTS")) {
-        std::istringstream ss(opts);
-        std::string kv;
-        while (std::getline(ss, kv, ';')) {
-          const auto eq = kv.find('=');
-          if (eq != std::string::npos) gmsh::option::setNumber(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
-        }
-      }
+      for (int s : lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, interface_algorithm);
       gmsh::model::mesh::generate(3);
-      if (const char* opt = std::getenv("TUNICA_OPTIMIZE")) {
-        std::string m = opt;
-        const auto colon = m.find(':');
-        const int niter = colon == std::string::npos ? 1 : std::stoi(m.substr(colon + 1));
-        m = m.substr(0, colon);
-        gmsh::vectorpair vols;
-        if (std::getenv("TUNICA_OPT_CORE")) vols.push_back({3, core});
-        gmsh::model::mesh::optimize(m == "default" ? "" : m, true, niter, vols);
-      }
       gmsh::model::mesh::removeSizeCallback();
 
       // 5. Collect the elements; number the nodes used by volume elements.
@@ -744,6 +743,14 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         result.faces.push_back({index.at(size_t(f[0])), index.at(size_t(f[1])), index.at(size_t(f[2]))});
         result.face_tag.push_back(it->second);
       }
+      const double worst = smallest_dihedral(result);
+      if (worst < kMinDihedralDeg && !first_try) {
+        log_info("smallest dihedral angle " + std::to_string(worst) + " deg with MeshAdapt on the lumen; meshing it again by Frontal-Delaunay");
+        first_try = result;
+        interface_algorithm = kFrontalDelaunay;
+        continue;
+      }
+      if (first_try && smallest_dihedral(*first_try) > worst) result = *first_try;
       break;
     } catch (const std::string& e) {
       if (attempt < 2 && e.find("HXT") != std::string::npos) {

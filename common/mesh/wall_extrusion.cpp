@@ -114,9 +114,15 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   };
   for (size_t v = 0; v < nv; ++v) turn_to_caps(v);
 
-  // Column lengths: to the exterior along each direction; a column that meets
-  // the lumen again first (across a junction) has none.
+  // Column lengths: to the exterior along each direction. A ray that runs
+  // off along the wall (more than kRunOff times the distance to the
+  // exterior: past a junction's crease) or meets the lumen again first takes
+  // the column to the nearest exterior point instead.
+  constexpr double kRunOff = 2.0;
+  constexpr int kStall = 8;
   const io::PolyData& lumen = *in.lumen;
+  const auto nearest = geometry::closest_points(*in.exterior, X);
+  long reentries = 0;
   auto cast = [&](const std::vector<int>& which) {
     std::vector<Vector3d> o, d;
     std::vector<int> free_nodes;
@@ -131,18 +137,34 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
     if (free_nodes.empty()) return;
     const auto hit = geometry::ray_hit_distances(*in.exterior, o, d, 0);
     const auto back = geometry::ray_hit_distances(lumen, o, d, 0.05 * thickness);
-    for (size_t i = 0; i < free_nodes.size(); ++i)
-      length[size_t(free_nodes[i])] = back[i] < hit[i] ? INFINITY : hit[i];
+    for (size_t i = 0; i < free_nodes.size(); ++i) {
+      const auto v = size_t(free_nodes[i]);
+      const double closest = (nearest[v] - X[v]).norm();
+      reentries += back[i] < hit[i];
+      if (back[i] < hit[i] || !(hit[i] <= kRunOff * closest)) {
+        dir[v] = (nearest[v] - X[v]) / closest;
+        length[v] = closest;
+      } else {
+        length[v] = hit[i];
+      }
+    }
   };
   std::vector<int> all(nv);
   for (size_t v = 0; v < nv; ++v) all[v] = int(v);
   cast(all);
+  // A column meeting the lumen again crosses a wall bridge between two lumens
+  // (the divider of a bifurcation): columns from both sides would meet in it.
+  if (reentries > 0) {
+    out.failure = std::to_string(reentries) + " of " + std::to_string(nv) +
+                  " wall columns meet the lumen again (a wall bridge between two lumens)";
+    return out;
+  }
 
   auto tag = [&](int v, int k) { return k == 0 ? in.node_tags[size_t(v)] : in.first_tag + long(v) * n + (k - 1); };
   auto position = [&](int v, int k) -> Vector3d { return X[size_t(v)] + (double(k) / n) * length[size_t(v)] * dir[size_t(v)]; };
 
   // Builds (or only checks) the split prisms; returns the nodes of bad ones.
-  auto build = [&](bool keep, std::string* first_bad) {
+  auto build = [&](bool keep, std::string* first_bad, double threshold) {
     std::vector<char> bad(nv, 0);
     double worst = 180;
     for (size_t v = 0; v < nv; ++v)
@@ -173,7 +195,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
           const double vol = sign * tet_volume(actual[a], actual[b], actual[c], actual[d]);
           const double angle = vol > 0 ? min_dihedral_deg(actual[a], actual[b], actual[c], actual[d]) : 0;
           worst = std::min(worst, angle);
-          if (angle < in.min_dihedral_deg) {
+          if (angle < threshold) {
             ok = false;
             if (first_bad && first_bad->empty()) {
               std::ostringstream m;
@@ -197,19 +219,32 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
     return bad;
   };
 
-  // Where columns cross, miss or re-enter: average their directions with
-  // their neighbours' (widening by one ring each round), then cast again.
+  // Where columns cross or flatten: first average their directions with
+  // their neighbours' and cast again; then (converging columns in a concave
+  // crease of the exterior, which averaging does not separate) relax their
+  // ends over the exterior: each end moves to the exterior point nearest the
+  // mean of its neighbours' ends. The region widens by one ring each round.
+  // Gives up early when the columns below min_dihedral_deg stop decreasing
+  // (a wall bridge between two lumens at a bifurcation: columns from both
+  // sides meet inside it, which no smoothing undoes).
   std::vector<char> smoothed(nv, 0);
+  long fewest = long(nv) + 1;
+  int stalled = 0;
   for (int round = 0;; ++round) {
-    const auto bad = build(false, nullptr);
+    const auto bad = build(false, nullptr, in.target_dihedral_deg);
     std::vector<int> region;
     for (size_t v = 0; v < nv; ++v)
       if (bad[v]) region.push_back(int(v));
     if (region.empty()) break;
-    if (round == in.smoothing_rounds) {
+    const auto below = build(false, nullptr, in.min_dihedral_deg);
+    const long failing = long(std::count(below.begin(), below.end(), 1));
+    if (failing < fewest) fewest = failing, stalled = 0;
+    else if (failing > 0) ++stalled;
+    if (round == in.smoothing_rounds || stalled == kStall) {
       std::string where;
-      build(false, &where);
-      out.failure = std::to_string(region.size()) + " of " + std::to_string(nv) + " wall columns stay invalid after " +
+      const auto failed = build(false, &where, in.min_dihedral_deg);
+      if (std::count(failed.begin(), failed.end(), 1) == 0) break;
+      out.failure = std::to_string(std::count(failed.begin(), failed.end(), 1)) + " of " + std::to_string(nv) + " wall columns stay invalid after " +
                     std::to_string(round) + " rounds of smoothing" + (where.empty() ? "" : ", e.g. " + where);
       return out;
     }
@@ -219,22 +254,45 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
       for (int w : ring[size_t(v)]) grow[size_t(w)] = 1;
     }
     std::vector<int> moved;
-    std::vector<Vector3d> next = dir;
-    for (size_t v = 0; v < nv; ++v) {
-      if (!grow[v]) continue;
-      Vector3d sum = dir[v];
-      for (int w : ring[v]) sum += dir[size_t(w)];
-      next[v] = sum.normalized();
-      moved.push_back(int(v));
-      smoothed[v] = 1;
+    for (size_t v = 0; v < nv; ++v)
+      if (grow[v]) moved.push_back(int(v)), smoothed[v] = 1;
+    if (round < in.smoothing_rounds / 2) {
+      std::vector<Vector3d> next = dir;
+      for (int v : moved) {
+        Vector3d sum = dir[size_t(v)];
+        for (int w : ring[size_t(v)]) sum += dir[size_t(w)];
+        next[size_t(v)] = sum.normalized();
+      }
+      dir = next;
+      for (int v : moved) turn_to_caps(size_t(v));
+      cast(moved);
+    } else {
+      std::vector<Vector3d> mean;
+      std::vector<int> free_nodes;
+      for (int v : moved) {
+        if (rim_cap[size_t(v)] >= 0) continue;  // rim ends stay on the exterior rim
+        Vector3d sum = Vector3d::Zero();
+        int count = 0;
+        for (int w : ring[size_t(v)])
+          if (std::isfinite(length[size_t(w)])) sum += position(w, n), ++count;
+        if (std::isfinite(length[size_t(v)])) sum += position(v, n), ++count;
+        if (count == 0) continue;
+        mean.push_back(sum / double(count));
+        free_nodes.push_back(v);
+      }
+      const auto ends = geometry::closest_points(*in.exterior, mean);
+      for (size_t i = 0; i < free_nodes.size(); ++i) {
+        const auto v = size_t(free_nodes[i]);
+        const double l = (ends[i] - X[v]).norm();
+        if (!(l > 0)) continue;
+        length[v] = l;
+        dir[v] = (ends[i] - X[v]) / l;
+      }
     }
-    dir = next;
-    for (int v : moved) turn_to_caps(size_t(v));
-    cast(moved);
   }
   out.smoothed_columns = int(std::count(smoothed.begin(), smoothed.end(), 1));
 
-  build(true, nullptr);
+  build(true, nullptr, in.min_dihedral_deg);
   for (size_t v = 0; v < nv; ++v)
     for (int k = 1; k <= n; ++k) out.new_tags.push_back(tag(int(v), k)), out.new_xyz.push_back(position(int(v), k));
   for (const auto& t : T) out.exterior.push_back({tag(t[0], n), tag(t[1], n), tag(t[2], n)});

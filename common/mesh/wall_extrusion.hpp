@@ -34,8 +34,9 @@ struct WallExtrusionInput {
   std::vector<SurfaceFace> caps;               ///< the exterior caps (planes), in cap order
   int layers = 1;
   long first_tag = 0;                          ///< ids of new nodes start here
-  double min_dihedral_deg = 5;                 ///< flatter tets count as failures
-  int smoothing_rounds = 30;
+  double target_dihedral_deg = 10;             ///< columns of flatter tets are smoothed, up to smoothing_rounds times
+  double min_dihedral_deg = 5;                 ///< then flatter (or inverted) tets count as failures
+  int smoothing_rounds = 40;
 };
 
 struct WallExtrusion {
