@@ -21,7 +21,8 @@ lumen:
 wall:
   delta: 0.4
 mesh:
-  # Element size in local radii; elements across the wall thickness (the
-  # paper's finest level has at least 6 and about 5e5 tetrahedra).
+  # Element size in local radii; elements across the wall thickness: the wall
+  # is extruded in that many layers (the paper's finest level has at least 6
+  # and about 5e5 tetrahedra).
   size: {coarse: {relative: 0.25}, medium: {relative: 0.2}, fine: {relative: 0.15}}
-  wall_elements: {coarse: 0, medium: 3, fine: 5}
+  wall_elements: {coarse: 2, medium: 3, fine: 6}

@@ -97,11 +97,19 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   for (const auto& [region, q] : quality["regions"].items()) {
     std::cout << kind << " " << region << ": " << q["tetrahedra"] << " tets, min dihedral " << q["min_dihedral_deg"]
               << " deg, min scaled Jacobian " << q["min_scaled_jacobian"] << "\n";
-    // Issue 4 asks >= 5 degrees; measured at coarse 4.4-10 degrees, and HXT's
-    // meshes differ from run to run, so this guards 3 degrees (docs/mesh.md
-    // lists the figures; the 5-degree line is still open).
-    EXPECT_GE(q["min_dihedral_deg"].get<double>(), 3.0) << region;
+    // Issue 4: at least 5 degrees on every generated case at every level.
+    EXPECT_GE(q["min_dihedral_deg"].get<double>(), 5.0) << region << "\n" << quality["worst_tetrahedra"].dump(1);
     EXPECT_GT(q["min_scaled_jacobian"].get<double>(), 0.0) << region;
+  }
+  // Issue 4, wall resolution: the requested elements across the wall, along
+  // the normal from every interface node (rays leaving through a wall cap are
+  // rejected: the rim nodes).
+  if (quality.contains("wall_elements_across")) {
+    const auto& w = quality["wall_elements_across"];
+    std::cout << kind << " wall (" << quality.value("wall_mesh", "") << "): elements across min " << w["min"] << " mean "
+              << w["mean"] << ", " << w["samples"] << " rays, " << w["rejected"] << " rejected\n";
+    if (w.contains("requested")) EXPECT_GE(w["min"].get<double>(), w["requested"].get<double>());
+    EXPECT_GT(w["samples"].get<long>(), 9 * w["rejected"].get<long>());
   }
   EXPECT_TRUE(fs::exists(run_dir + "/.sections/lumen.stamp")) << "section stamps deleted:\n" << r.output;
   const auto before = stamps(run_dir);

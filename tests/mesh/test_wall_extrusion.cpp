@@ -1,0 +1,181 @@
+// The extruded wall (common/mesh/wall_extrusion.hpp) on hand-built planar
+// surfaces with known answers: a flat interface under a flat or tilted
+// exterior (every column ends on the exterior, n equal steps, 3n tets per
+// triangle filling the slab's volume exactly, planar side faces), and a
+// second lumen sheet between them (a wall bridge: refused). Then the
+// straight tube through build_fsi_mesh with wall_elements 3: the count
+// across at every sampled node, the analytic wall volume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "mesh/quality.hpp"
+#include "mesh/wall_extrusion.hpp"
+#include "tube_mesh.hpp"
+
+using namespace tunica;
+using namespace tunica::testing;
+using Eigen::Vector3d;
+
+namespace {
+
+// A grid of n x n squares on [0, L]^2 at height z(x, y), each cut along a
+// diagonal, triangles turned so their normals point to +z (or -z when `down`).
+io::PolyData grid(int n, double L, const std::function<double(double, double)>& z, bool down = false, double margin = 0) {
+  io::PolyData s;
+  const double h = (L + 2 * margin) / n;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const double x = -margin + i * h, y = -margin + j * h;
+      s.points.push_back(Vector3d(x, y, z(x, y)));
+    }
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      std::array<int, 3> a = {id(i, j), id(i + 1, j), id(i + 1, j + 1)}, b = {id(i, j), id(i + 1, j + 1), id(i, j + 1)};
+      if (down) std::swap(a[1], a[2]), std::swap(b[1], b[2]);
+      s.triangles.push_back(a), s.triangles.push_back(b);
+    }
+  return s;
+}
+
+// The four side planes of the unit square as caps.
+std::vector<mesh::SurfaceFace> square_caps(double L) {
+  std::vector<mesh::SurfaceFace> caps;
+  const std::vector<std::pair<Vector3d, Vector3d>> planes = {{{0, L / 2, 0}, {-1, 0, 0}}, {{L, L / 2, 0}, {1, 0, 0}},
+                                                              {{L / 2, 0, 0}, {0, -1, 0}}, {{L / 2, L, 0}, {0, 1, 0}}};
+  for (const auto& [c, n] : planes) {
+    mesh::SurfaceFace f;
+    f.cap = true, f.center = c, f.normal = n, f.radius = L / 2, f.name = "side";
+    caps.push_back(f);
+  }
+  return caps;
+}
+
+mesh::WallExtrusionInput slab_input(const io::PolyData& interface, const io::PolyData* exterior,
+                                    const io::PolyData* lumen, int layers) {
+  mesh::WallExtrusionInput in;
+  for (size_t v = 0; v < interface.points.size(); ++v) in.node_tags.push_back(long(v) + 1), in.node_xyz.push_back(interface.points[v]);
+  for (const auto& t : interface.triangles) in.triangles.push_back({long(t[0]) + 1, long(t[1]) + 1, long(t[2]) + 1});
+  in.exterior = exterior;
+  in.lumen = lumen;
+  in.caps = square_caps(1.0);
+  in.layers = layers;
+  in.first_tag = long(interface.points.size()) + 1;
+  return in;
+}
+
+}  // namespace
+
+TEST(WallExtrusion, FlatSlabUnderATiltedExterior) {
+  const int n = 6, layers = 3;
+  const auto lumen = grid(n, 1.0, [](double, double) { return 0.0; });
+  auto top = [](double x, double y) { return 0.3 + 0.1 * x + 0.05 * y; };
+  // The exterior overhangs the interface a little so that every normal ray meets it.
+  const auto exterior = grid(10, 1.0, top, true, 0.0);
+  const auto r = mesh::extrude_wall(slab_input(lumen, &exterior, &lumen, layers));
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_EQ(r.tets.size(), lumen.triangles.size() * 3 * layers);
+  EXPECT_EQ(r.new_tags.size(), lumen.points.size() * layers);
+  std::map<long, Vector3d> x;
+  for (size_t v = 0; v < lumen.points.size(); ++v) x[long(v) + 1] = lumen.points[v];
+  for (size_t i = 0; i < r.new_tags.size(); ++i) x[r.new_tags[i]] = r.new_xyz[i];
+  // Columns go straight up (the normal, in the side planes at the rim) in
+  // equal steps, and end on the exterior.
+  for (size_t v = 0; v < lumen.points.size(); ++v) {
+    const Vector3d& p = lumen.points[v];
+    for (int k = 1; k <= layers; ++k) {
+      const Vector3d& q = x.at(long(lumen.points.size()) + 1 + long(v) * layers + (k - 1));
+      EXPECT_NEAR((q - (p + Vector3d(0, 0, top(p.x(), p.y()) * k / layers))).norm(), 0, 1e-12) << v << " " << k;
+    }
+  }
+  // Positive tets filling the slab: volume = integral of the top height.
+  double volume = 0;
+  for (const auto& t : r.tets) {
+    const double v = mesh::tet_volume(x[t[0]], x[t[1]], x[t[2]], x[t[3]]);
+    EXPECT_GT(v, 0);
+    volume += v;
+  }
+  EXPECT_NEAR(volume, 0.3 + 0.05 + 0.025, 1e-12);  // exterior planar over each cell
+  EXPECT_GT(r.min_dihedral_deg, 10);
+  EXPECT_EQ(r.smoothed_columns, 0);
+  // Top triangles and side faces: 2 per rim edge and layer, all in the side planes.
+  EXPECT_EQ(r.exterior.size(), lumen.triangles.size());
+  ASSERT_EQ(r.cap_faces.size(), 4u);
+  for (size_t c = 0; c < 4; ++c) {
+    EXPECT_EQ(r.cap_faces[c].size(), size_t(2 * n * layers)) << c;
+    const auto cap = square_caps(1.0)[c];
+    for (const auto& t : r.cap_faces[c])
+      for (long v : t) EXPECT_NEAR((x[v] - cap.center).dot(cap.normal), 0, 1e-12);
+  }
+  // Through the quality walk: every interface node sees `layers` elements.
+  mesh::FsiMesh m;
+  std::map<long, int> index;
+  for (const auto& [tag, p] : x) index[tag] = int(m.nodes.size()), m.nodes.push_back(p);
+  for (const auto& t : r.tets) m.tets.push_back({index[t[0]], index[t[1]], index[t[2]], index[t[3]]}), m.region.push_back(2);
+  m.face_names = {"interface", "exterior"};
+  for (const auto& t : lumen.triangles)
+    m.faces.push_back({index[t[0] + 1], index[t[1] + 1], index[t[2] + 1]}), m.face_tag.push_back(1);
+  for (const auto& t : r.exterior) m.faces.push_back({index[t[0]], index[t[1]], index[t[2]]}), m.face_tag.push_back(2);
+  const auto across = mesh::wall_elements_across(m);
+  EXPECT_EQ(across.samples, long(lumen.points.size()));
+  EXPECT_EQ(across.min, layers);
+  EXPECT_EQ(across.max, layers);
+}
+
+TEST(WallExtrusion, RefusesAWallBridgeBetweenTwoLumens) {
+  // A second lumen sheet at z = 0.2 (facing down) under the exterior at z = 0.5:
+  // the columns from the first would have to cross it.
+  const auto interface = grid(4, 1.0, [](double, double) { return 0.0; });
+  auto lumen = interface;
+  const auto other = grid(4, 1.0, [](double, double) { return 0.2; }, true, 0.5);
+  for (const auto& t : other.triangles)
+    lumen.triangles.push_back({t[0] + int(interface.points.size()), t[1] + int(interface.points.size()),
+                               t[2] + int(interface.points.size())});
+  lumen.points.insert(lumen.points.end(), other.points.begin(), other.points.end());
+  const auto exterior = grid(4, 1.0, [](double, double) { return 0.5; }, true, 0.5);
+  const auto r = mesh::extrude_wall(slab_input(interface, &exterior, &lumen, 2));
+  EXPECT_NE(r.failure.find("wall bridge"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.tets.empty());
+}
+
+// Issue 4, wall resolution: at least the requested count across the wall at
+// every sampled interface node, on the straight tube with 3 asked (the wall,
+// 0.03 cm, is half the element size: a Delaunay wall gets 1).
+TEST(WallExtrusion, StraightTubeWithThreeElementsAcross) {
+  const auto& tube = straight_tube();
+  ASSERT_TRUE(tube.error.empty()) << tube.error;
+  const std::string lumen = *tube.dir / "out/lumen.vtp", exterior = *tube.dir / "out/exterior.vtp";
+  mesh::MeshOptions o;
+  o.size = kTubeSize;
+  o.bl_thickness = kTubeThickness;
+  o.wall_elements = 3;
+  const auto m = mesh::build_fsi_mesh(io::read_vtp(lumen), mesh::read_faces(*tube.dir / "out/lumen.faces.json"), lumen,
+                                      io::read_vtp(exterior), mesh::read_faces(*tube.dir / "out/exterior.faces.json"),
+                                      exterior, o);
+  EXPECT_EQ(m.wall_mesh, "layers");
+  EXPECT_EQ(m.wall_layers, 3);
+  const auto across = mesh::wall_elements_across(m);
+  std::cout << "across: " << across.samples << " samples, " << across.rejected << " rejected, min " << across.min
+            << " mean " << across.mean << " max " << across.max << "\n";
+  EXPECT_GE(across.min, 3);
+  EXPECT_GT(across.samples, 0.9 * (across.samples + across.rejected));
+  double wall = 0, worst = 180;
+  long prisms = 0, wall_tets = 0;
+  for (size_t e = 0; e < m.tets.size(); ++e) {
+    if (m.region[e] != 2) continue;
+    const auto& t = m.tets[e];
+    const auto& N = m.nodes;
+    wall += mesh::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
+    worst = std::min(worst, mesh::min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]));
+    ++wall_tets, prisms += m.from_prism[e];
+  }
+  EXPECT_EQ(prisms, wall_tets);
+  const double exact = M_PI * ((1 + kTubeDelta) * (1 + kTubeDelta) - 1) * kTubeRadius * kTubeRadius * kTubeLength;
+  std::cout << "wall volume " << wall << " (exact " << exact << ", " << 100 * (wall / exact - 1) << " %), min dihedral "
+            << worst << " deg\n";
+  EXPECT_NEAR(wall / exact, 1.0, 0.01);
+  EXPECT_GE(worst, 5.0);
+}
