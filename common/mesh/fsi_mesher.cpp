@@ -379,6 +379,25 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   };
   auto sizes_ptr = size_field();
   const SizeField* sizes = sizes_ptr.get();
+  if (extrude) {
+    // A wall bridge between two lumens (a bifurcation's divider) is seen on
+    // the input already: a normal ray meets the lumen before the exterior.
+    // The columns could not mesh it (wall_extrusion.hpp): Delaunay from the start.
+    const auto& t = sizes->thicknesses();
+    std::vector<double> sorted_t(t.begin(), t.end());
+    std::nth_element(sorted_t.begin(), sorted_t.begin() + long(sorted_t.size() / 2), sorted_t.end());
+    const auto back = geometry::ray_hit_distances(lumen_wall_faces, lumen_wall_faces.points,
+                                                  vertex_normals(lumen_wall_faces), 0.05 * sorted_t[sorted_t.size() / 2]);
+    long bridge = 0;
+    for (size_t v = 0; v < back.size(); ++v) bridge += back[v] < t[v];
+    if (bridge > 0) {
+      log_info("wall: " + std::to_string(bridge) + " lumen normals meet the lumen again inside the wall (a wall bridge "
+               "between two lumens); meshing the wall by Delaunay");
+      extrude = false;
+      sizes_ptr = size_field();
+      sizes = sizes_ptr.get();
+    }
+  }
   result.size = sizes->max_size(), result.min_size = sizes->min_size();
   // The layer next to the wall is split into tets whose smallest dihedral
   // angle falls with h_1 / s (s the triangle size): below about 0.15 it drops
