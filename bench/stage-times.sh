@@ -52,7 +52,7 @@ if [ "${1:-}" = mesh ]; then
     echo
     echo "Measured by \`bench/stage-times.sh mesh\` on $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(date -u +%Y-%m-%d);"
     echo "the machine is shared with other jobs (equal work can differ in time by up to 2x). Levels: the"
-    echo "\`mesh\` section of cases/curved-tube/case.yaml (size 0.25 / 0.2 / 0.15 local radii, 2 / 3 / 6"
+    echo "\`mesh\` section of cases/curved-tube/case.yaml (size 0.25 / 0.2 / 0.18 local radii, 2 / 3 / 7"
     echo "extruded wall layers); tets/s counts both regions over the whole stage (checks, gmsh, the"
     echo "extruded wall, the quality report, the writers)."
     echo
@@ -105,7 +105,7 @@ done
   echo "\`spline\` is tunica-spline (sections, loft, union, tessellation, smoothing, checks);"
   echo "\`wall\` is tunica-wall (exterior contours, then the same chain on them);"
   echo "\`mesh\` is tunica-mesh (fluid with 3 boundary layers + wall, linear tets; the levels'"
-  echo "\`mesh\` sections of case.yaml: curved-tube size 0.25 / 0.2 / 0.15 local radii, 2 / 3 / 6"
+  echo "\`mesh\` sections of case.yaml: curved-tube size 0.25 / 0.2 / 0.18 local radii, 2 / 3 / 7"
   echo "extruded wall layers); tets/s counts both regions over the whole stage."
   echo "\`centerline\` is tunica-centerline on the exterior surface (triangles: of that surface):"
   echo "Delaunay, internal Voronoi diagram, Eikonal by Dijkstra, backtracking, smoothing."

@@ -22,7 +22,8 @@ wall:
   delta: 0.4
 mesh:
   # Element size in local radii; elements across the wall thickness: the wall
-  # is extruded in that many layers (the paper's finest level has at least 6
-  # and about 5e5 tetrahedra).
-  size: {coarse: {relative: 0.25}, medium: {relative: 0.2}, fine: {relative: 0.15}}
-  wall_elements: {coarse: 2, medium: 3, fine: 6}
+  # is extruded in that many layers. The paper's finest mesh of this case has
+  # 5.18e5 tetrahedra, 3.36e5 of them in the wall (at least 6 across): fine
+  # gives 5.0e5, 3.15e5 in the wall (docs/mesh.md).
+  size: {coarse: {relative: 0.25}, medium: {relative: 0.2}, fine: {relative: 0.18}}
+  wall_elements: {coarse: 2, medium: 3, fine: 7}

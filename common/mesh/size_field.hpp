@@ -35,8 +35,9 @@ constexpr double kAcross = 1.5;
 /// An extruded wall layer (t / n thick) is at least this times the interface
 /// size: split prisms lose dihedral angle as they flatten (a right prism over
 /// an equilateral triangle, split in 3: 6.6 deg at height / side 0.1, 16 deg at
-/// 0.25, 24 deg at 0.4), and the columns shear where the wall curves.
-constexpr double kWallLayerShare = 0.4;
+/// 0.25, 18.8 deg at 0.3), and the columns shear where the wall curves
+/// (curved-tube fine, 7 layers at 0.32: 10.6 deg).
+constexpr double kWallLayerShare = 0.3;
 
 /// Largest slope of the local radius along the wall (dimensionless): where a
 /// small branch meets a large vessel the radius, hence the size and the layer
