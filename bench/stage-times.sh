@@ -56,9 +56,11 @@ if [ "${1:-}" = mesh ]; then
     echo "extruded wall layers); tets/s counts both regions over the whole stage (checks, gmsh, the"
     echo "extruded wall, the quality report, the writers)."
     echo
-    echo "| case | level | wall time (s) | peak memory (MB) | tetrahedra | tets/s | min dihedral (deg) |"
-    echo "|---|---|---|---|---|---|---|"
-    tail -n +2 "$CSV" | awk -F, '{printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $4, $5, $7, $8, $9}'
+    echo "| case | level | wall time (s) | peak memory (MB) | tetrahedra (fluid + wall) | tets/s | min dihedral (deg) | elements across min / mean |"
+    echo "|---|---|---|---|---|---|---|---|"
+    tail -n +2 "$CSV" | while IFS=, read -r c l s wall rss tris tets rate angle; do
+      python3 -c "import json,sys; j=json.load(open(sys.argv[1])); r=j['regions']; w=j['wall_elements_across']; print('| %s | %s | %s | %s | %s (%d + %d) | %s | %s | %d / %.2f |' % (sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6], r['fluid']['tetrahedra'], r['wall']['tetrahedra'], sys.argv[7], sys.argv[8], w['min'], w['mean']))" "$OUT/$c/$l/mesh-quality.json" "$c" "$l" "$wall" "$rss" "$tets" "$rate" "$angle"
+    done
     echo "<!-- mesh-times:end -->"
   } > "$block"
   python3 - "$block" docs/benchmarks.md <<'PY'

@@ -8,11 +8,15 @@
 // getting too flat (SizeField, kWallLayerShare).
 //
 // Columns near a cap are turned into the cap plane (rim columns lie in it,
-// so the annular caps stay planar). Where columns converge (a concave
-// junction) or a ray misses the exterior or re-enters the lumen, the
-// directions of the offending columns are averaged with their neighbours',
-// a few times; if tets stay inverted or flatter than min_dihedral_deg, the
-// extrusion reports failure and the caller meshes the wall by Delaunay.
+// so the annular caps stay planar). A ray that runs off along the wall
+// (past a junction's crease) goes to the nearest exterior point instead.
+// Where tets come out flatter than target_dihedral_deg, the offending columns
+// are repaired: directions averaged with their neighbours', then (columns
+// converging in a concave crease of the exterior) their ends relaxed over the
+// exterior. The extrusion reports failure, and the caller meshes the wall by
+// Delaunay, when a column meets the lumen again (a wall bridge between two
+// lumens: the divider of a bifurcation, where columns from both sides would
+// meet), or when tets stay inverted or under min_dihedral_deg.
 #pragma once
 #include <Eigen/Core>
 
