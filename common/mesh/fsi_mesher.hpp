@@ -34,7 +34,7 @@ std::vector<SurfaceFace> read_faces(const std::string& faces_json);
 struct MeshOptions {
   double size = 0;            ///< element size, cm; <= 0: relative_size x the local radius
   double relative_size = 0.2; ///< fluid element size / local radius (when size <= 0)
-  double wall_elements = 0;   ///< > 0: at least this many elements across the wall thickness
+  double wall_elements = 0;   ///< > 0: elements across the wall thickness (extruded wall layers; 0: automatic)
   int layers = 3;           ///< boundary layers
   double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
   double bl_thickness = 0;  ///< total boundary-layer thickness, cm (uniform); <= 0: bl_relative x the local radius

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
         bl_opt = app.add_option("--bl-thickness", cli.bl_thickness,
                                 "total boundary-layer thickness, cm, uniform (default: a fraction of the local radius, see docs/mesh.md)");
         wall_opt = app.add_option("--wall-elements", cli.wall_elements,
-                                  "at least this many elements across the wall thickness (0: size rule only)")
+                                  "elements across the wall thickness: the wall is extruded in this many layers (0: layers about one element size thick)")
                        ->capture_default_str();
         app.add_option("--export-simvascular", simvascular_dir,
                        "also write SimVascular mesh-complete folders DIR/fluid, DIR/solid (svMultiPhysics)");
