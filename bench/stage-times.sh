@@ -52,13 +52,15 @@ if [ "${1:-}" = mesh ]; then
     echo
     echo "Measured by \`bench/stage-times.sh mesh\` on $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(date -u +%Y-%m-%d);"
     echo "the machine is shared with other jobs (equal work can differ in time by up to 2x). Levels: the"
-    echo "\`mesh\` section of cases/curved-tube/case.yaml (size 0.25 / 0.2 / 0.15 local radii, 2 / 3 / 6"
+    echo "\`mesh\` section of cases/curved-tube/case.yaml (size 0.25 / 0.2 / 0.18 local radii, 2 / 3 / 7"
     echo "extruded wall layers); tets/s counts both regions over the whole stage (checks, gmsh, the"
     echo "extruded wall, the quality report, the writers)."
     echo
-    echo "| case | level | wall time (s) | peak memory (MB) | tetrahedra | tets/s | min dihedral (deg) |"
-    echo "|---|---|---|---|---|---|---|"
-    tail -n +2 "$CSV" | awk -F, '{printf "| %s | %s | %s | %s | %s | %s | %s |\n", $1, $2, $4, $5, $7, $8, $9}'
+    echo "| case | level | wall time (s) | peak memory (MB) | tetrahedra (fluid + wall) | tets/s | min dihedral (deg) | elements across min / mean |"
+    echo "|---|---|---|---|---|---|---|---|"
+    tail -n +2 "$CSV" | while IFS=, read -r c l s wall rss tris tets rate angle; do
+      python3 -c "import json,sys; j=json.load(open(sys.argv[1])); r=j['regions']; w=j['wall_elements_across']; print('| %s | %s | %s | %s | %s (%d + %d) | %s | %s | %d / %.2f |' % (sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5], sys.argv[6], r['fluid']['tetrahedra'], r['wall']['tetrahedra'], sys.argv[7], sys.argv[8], w['min'], w['mean']))" "$OUT/$c/$l/mesh-quality.json" "$c" "$l" "$wall" "$rss" "$tets" "$rate" "$angle"
+    done
     echo "<!-- mesh-times:end -->"
   } > "$block"
   python3 - "$block" docs/benchmarks.md <<'PY'
@@ -105,7 +107,7 @@ done
   echo "\`spline\` is tunica-spline (sections, loft, union, tessellation, smoothing, checks);"
   echo "\`wall\` is tunica-wall (exterior contours, then the same chain on them);"
   echo "\`mesh\` is tunica-mesh (fluid with 3 boundary layers + wall, linear tets; the levels'"
-  echo "\`mesh\` sections of case.yaml: curved-tube size 0.25 / 0.2 / 0.15 local radii, 2 / 3 / 6"
+  echo "\`mesh\` sections of case.yaml: curved-tube size 0.25 / 0.2 / 0.18 local radii, 2 / 3 / 7"
   echo "extruded wall layers); tets/s counts both regions over the whole stage."
   echo "\`centerline\` is tunica-centerline on the exterior surface (triangles: of that surface):"
   echo "Delaunay, internal Voronoi diagram, Eikonal by Dijkstra, backtracking, smoothing."
