@@ -627,6 +627,17 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       gmsh::option::setNumber("Mesh.Algorithm3D", 10);
       for (int s : lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, interface_algorithm);
       gmsh::model::mesh::generate(3);
+      // Gmsh's own optimizer (node relocation and swaps on tets under quality
+      // 0.3) over the Delaunay volumes: HXT's output differs with the CPU's libm
+      // (glibc picks FMA variants at run time), and at parallel-branches' wall
+      // crotch its worst tet ranged 5.06-5.69 deg over CPU feature sets here
+      // (under 2.8 on CI's machine); after this, 5.56-5.65, for a second or two.
+      {
+        gmsh::vectorpair volumes = {{3, core}};
+        if (gmsh_wall) volumes.push_back({3, wall_volume});
+        gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.3);
+        gmsh::model::mesh::optimize("", false, 3, volumes);
+      }
       gmsh::model::mesh::removeSizeCallback();
 
       // 5. Collect the elements; number the nodes used by volume elements.
