@@ -74,7 +74,12 @@ foreach(dir ${TEST_DIRS})
     target_compile_definitions(test_${module} PRIVATE
       TUNICA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
       TUNICA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    # Label: the module; the stability suite is `hard` (ctest -L hard).
+    set(label ${module})
+    if(module STREQUAL "stability")
+      set(label hard)
+    endif()
     gtest_discover_tests(test_${module} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
-                         PROPERTIES TIMEOUT 900 DISCOVERY_TIMEOUT 60)
+                         PROPERTIES TIMEOUT 900 LABELS ${label} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()

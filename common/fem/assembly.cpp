@@ -1,6 +1,7 @@
 #include "fem/assembly.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "fem/face_kernels.hpp"
 #include "fem/quadrature.hpp"
@@ -23,6 +24,9 @@ Assembler::Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel
     Coupled c{cf.coupling, mesh_.local_faces(cf.face), {}, {}, {}};
     const auto& faces = mesh_.faces(cf.face);
     for (const BoundaryFace& f : faces) c.nodes.insert(c.nodes.end(), f.nodes.begin(), f.nodes.end());
+    for (int node : c.nodes)
+      if (mesh_.velocity_node(node) != node)  // a fluid face: the split keeps fluid-side nodes
+        throw std::logic_error("flux-coupled face " + cf.face + " has an interface twin");
     std::sort(c.nodes.begin(), c.nodes.end());
     c.nodes.erase(std::unique(c.nodes.begin(), c.nodes.end()), c.nodes.end());
     c.b.assign(4 * c.nodes.size(), 0.0);
@@ -88,13 +92,14 @@ ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar*
   const auto& t = mesh_.mesh().tets[size_t(tet)];
   for (int a = 0; a < 4; ++a) {
     const int node = t[size_t(a)];
-    const int l = kDofsPerNode * mesh_.local_index(node);
+    const int l = kDofsPerNode * mesh_.local_index(node);                       // pressure: the node's own
+    const int lv = kDofsPerNode * mesh_.local_index(mesh_.velocity_node(node));  // kinematics: its velocity node's
     s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
     for (int i = 0; i < 3; ++i) {
-      s.u(i, a) = u[l + i];
-      s.v(i, a) = y[l + i];
-      s.vdot(i, a) = ydot[l + i];
-      if (vhat) s.vhat(i, a) = vhat[l + i];
+      s.u(i, a) = u[lv + i];
+      s.v(i, a) = y[lv + i];
+      s.vdot(i, a) = ydot[lv + i];
+      if (vhat) s.vhat(i, a) = vhat[lv + i];
     }
     s.p[a] = y[l + 3];
     s.pdot[a] = ydot[l + 3];
@@ -110,7 +115,7 @@ template <int N>
 void Assembler::constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
                           Eigen::Matrix<double, 4 * N, 4 * N>* K) const {
   for (int a = 0; a < N; ++a) {
-    const NodeBasis* b = constraints_.basis(nodes[size_t(a)]);
+    const NodeBasis* b = constraints_.basis(mesh_.velocity_node(nodes[size_t(a)]));
     if (!b) continue;
     R.template segment<3>(4 * a) = b->Q.transpose() * R.template segment<3>(4 * a);
     if (K) {
@@ -119,12 +124,45 @@ void Assembler::constrain(const std::array<int, N>& nodes, Eigen::Matrix<double,
     }
   }
   for (int a = 0; a < N; ++a) {
-    const NodeBasis* b = constraints_.basis(nodes[size_t(a)]);
+    const NodeBasis* b = constraints_.basis(mesh_.velocity_node(nodes[size_t(a)]));
     if (!b) continue;
     for (int c = 0; c < b->n_constrained; ++c) {
       R[4 * a + c] = 0;
       if (K) K->row(4 * a + c).setZero(), K->col(4 * a + c).setZero();
     }
+  }
+}
+
+// Adds an element's (or face's) R and K. Untied nodes: whole 4-blocks. With
+// an interface twin among the nodes (fem/interface_split.hpp) the velocity
+// rows and columns go to the twin's velocity node, the pressure ones to
+// the twin itself: scalar indices.
+template <int N>
+void Assembler::scatter(const std::array<int, N>& nodes, const Eigen::Matrix<double, 4 * N, 1>& Re,
+                        const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K) const {
+  bool tied = false;
+  for (int n : nodes) tied = tied || mesh_.velocity_node(n) != n;
+  if (!tied) {
+    PetscInt rows[N];
+    for (int a = 0; a < N; ++a) rows[a] = mesh_.solver_id(nodes[size_t(a)]);
+    TUNICA_PETSC(VecSetValuesBlocked(R, N, rows, Re.data(), ADD_VALUES));
+    if (Ke) {
+      const RowMajor<4 * N, 4 * N> Kr = *Ke;
+      TUNICA_PETSC(MatSetValuesBlocked(K, N, rows, N, rows, Kr.data(), ADD_VALUES));
+    }
+    return;
+  }
+  PetscInt idx[4 * N];
+  for (int a = 0; a < N; ++a) {
+    const int node = nodes[size_t(a)];
+    const PetscInt pv = kDofsPerNode * mesh_.solver_id(mesh_.velocity_node(node));
+    for (int c = 0; c < 3; ++c) idx[4 * a + c] = pv + c;
+    idx[4 * a + 3] = kDofsPerNode * mesh_.solver_id(node) + 3;
+  }
+  TUNICA_PETSC(VecSetValues(R, 4 * N, idx, Re.data(), ADD_VALUES));
+  if (Ke) {
+    const RowMajor<4 * N, 4 * N> Kr = *Ke;
+    TUNICA_PETSC(MatSetValues(K, 4 * N, idx, 4 * N, idx, Kr.data(), ADD_VALUES));
   }
 }
 
@@ -140,7 +178,6 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
 
   ElementVector Re;
   ElementMatrix Ke;
-  RowMajor<16, 16> Kr;
   for (int tet : mesh_.local_tets()) {
     const VolumeKernel* kernel = kernels_[size_t(mesh_.mesh().tet_region[size_t(tet)])];
     if (!kernel) continue;
@@ -149,13 +186,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     ++evaluated;
     const auto& nodes = mesh_.mesh().tets[size_t(tet)];
     constrain<4>(nodes, Re, K ? &Ke : nullptr);
-    PetscInt rows[4];
-    for (int a = 0; a < 4; ++a) rows[a] = mesh_.solver_id(nodes[size_t(a)]);
-    TUNICA_PETSC(VecSetValuesBlocked(R, 4, rows, Re.data(), ADD_VALUES));
-    if (K) {
-      Kr = Ke;
-      TUNICA_PETSC(MatSetValuesBlocked(K, 4, rows, 4, rows, Kr.data(), ADD_VALUES));
-    }
+    scatter<4>(nodes, Re, K ? &Ke : nullptr, R, K);
   }
 
   for (const auto& [kernel, faces] : loads_) assemble_faces(*kernel, faces, U.data(), Y.data(), c, time, R, K);
@@ -179,6 +210,13 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     }
   }
 
+  if (K && mesh_.has_ties())  // a twin's velocity slots are never used: unit rows
+    for (int node : mesh_.owned_nodes())
+      if (mesh_.velocity_node(node) != node)
+        for (int comp = 0; comp < 3; ++comp) {
+          const PetscInt row = kDofsPerNode * mesh_.solver_id(node) + comp;
+          TUNICA_PETSC(MatSetValue(K, row, row, 1.0, ADD_VALUES));
+        }
   if (K)
     for (int node : mesh_.owned_nodes())
       if (const NodeBasis* b = constraints_.basis(node))
@@ -206,27 +244,20 @@ void Assembler::assemble_faces(const FaceKernel& kernel, const std::vector<Bound
                                Vec R, Mat K) const {
   FaceVector Rf;
   FaceMatrix Kf;
-  RowMajor<12, 12> Kfr;
   for (const BoundaryFace& f : faces) {
     FaceState s;
     s.time = time;
     for (int a = 0; a < 3; ++a) {
       const int node = f.nodes[size_t(a)];
-      const int l = kDofsPerNode * mesh_.local_index(node);
+      const int lv = kDofsPerNode * mesh_.local_index(mesh_.velocity_node(node));
       s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
-      for (int i = 0; i < 3; ++i) s.u(i, a) = u[l + i], s.v(i, a) = y[l + i];
+      for (int i = 0; i < 3; ++i) s.u(i, a) = u[lv + i], s.v(i, a) = y[lv + i];
     }
     Rf.setZero();
     if (K) Kf.setZero();
     kernel.evaluate(s, c, Rf, K ? &Kf : nullptr);
     constrain<3>(f.nodes, Rf, K ? &Kf : nullptr);
-    PetscInt rows[3];
-    for (int a = 0; a < 3; ++a) rows[a] = mesh_.solver_id(f.nodes[size_t(a)]);
-    TUNICA_PETSC(VecSetValuesBlocked(R, 3, rows, Rf.data(), ADD_VALUES));
-    if (K) {
-      Kfr = Kf;
-      TUNICA_PETSC(MatSetValuesBlocked(K, 3, rows, 3, rows, Kfr.data(), ADD_VALUES));
-    }
+    scatter<3>(f.nodes, Rf, K ? &Kf : nullptr, R, K);
   }
 }
 
@@ -238,7 +269,7 @@ double Assembler::face_flux(const std::vector<BoundaryFace>& local_faces, const 
     Vec3 v_sum = Vec3::Zero();
     for (int a = 0; a < 3; ++a) {
       const int node = f.nodes[size_t(a)];
-      const int l = kDofsPerNode * mesh_.local_index(node);
+      const int l = kDofsPerNode * mesh_.local_index(mesh_.velocity_node(node));
       x.col(a) = mesh_.mesh().nodes[size_t(node)] + Vec3(u[l], u[l + 1], u[l + 2]);
       v_sum += Vec3(y[l], y[l + 1], y[l + 2]);
     }

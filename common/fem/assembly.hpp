@@ -4,6 +4,13 @@
 // (v_x, v_y, v_z, p per node, solver numbering of PartitionedMesh). Nodal
 // constraints are applied in each constrained node's basis (nodal_constraints.hpp).
 //
+// Interface twins (PartitionedMesh::velocity_node, fem/interface_split.hpp):
+// a node's u, v, vdot (and vhat) are read from its velocity node and its
+// pressure from itself; its element rows and columns go to the same places
+// (velocity to the velocity node's block, pressure to its own), and the
+// unused velocity slots of a twin get unit rows. Constraints are looked up
+// at the velocity node.
+//
 // Inputs are the stage fields as ghosted vectors (ghosts up to date):
 // u = u_{n+af} in slots 0-2 of each block, y = (v, p)_{n+af},
 // ydot = (vdot, pdot)_{n+am}. Collective over the mesh's communicator.
@@ -104,6 +111,9 @@ class Assembler {
                       const PetscScalar* vhat) const;
   void assemble_faces(const FaceKernel& kernel, const std::vector<BoundaryFace>& faces, const PetscScalar* u,
                       const PetscScalar* y, const StageCoefficients& c, double time, Vec R, Mat K) const;
+  template <int N>
+  void scatter(const std::array<int, N>& nodes, const Eigen::Matrix<double, 4 * N, 1>& Re,
+               const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K) const;
   template <int N>
   void constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
                  Eigen::Matrix<double, 4 * N, 4 * N>* K) const;

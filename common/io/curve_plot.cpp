@@ -183,33 +183,80 @@ void write_png_plot(const std::string& file, const std::vector<PlotPanel>& panel
   canvas.write(file);
 }
 
-void plot_outlets_csv(const std::string& csv_file, const std::string& png_file) {
-  std::ifstream in(csv_file);
-  if (!in) throw InputError(csv_file, "", "missing");
+CsvTable read_csv_table(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file, "", "missing");
+  CsvTable t;
+  t.file = file;
   std::string header;
   std::getline(in, header);
-  std::vector<std::string> names;
   {
     std::stringstream h(header);
-    for (std::string n; std::getline(h, n, ',');) names.push_back(n);
+    for (std::string n; std::getline(h, n, ',');) t.names.push_back(n);
   }
-  if (names.empty() || names[0] != "time") throw InputError(csv_file, "line 1", "the first column must be 'time'");
-  std::vector<std::vector<double>> columns(names.size());
+  if (t.names.empty()) throw InputError(file, "line 1", "no header");
+  t.columns.resize(t.names.size());
   int line_no = 1;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
     if (line.empty()) continue;
     std::stringstream l(line);
     size_t k = 0;
-    for (std::string v; std::getline(l, v, ',') && k < names.size(); ++k) {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (end == v.c_str()) throw InputError(csv_file, "line " + std::to_string(line_no), "not a number: '" + v + "'");
-      columns[k].push_back(x);
-    }
-    if (k != names.size())
-      throw InputError(csv_file, "line " + std::to_string(line_no), "expected " + std::to_string(names.size()) + " values");
+    for (std::string v; std::getline(l, v, ',') && k < t.names.size(); ++k) t.columns[k].push_back(v);
+    if (k != t.names.size())
+      throw InputError(file, "line " + std::to_string(line_no), "expected " + std::to_string(t.names.size()) + " values");
   }
+  return t;
+}
+
+const std::vector<std::string>& CsvTable::text(const std::string& name) const {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw InputError(file, "line 1", "no column '" + name + "'");
+  return columns[size_t(it - names.begin())];
+}
+
+std::vector<double> CsvTable::numbers(const std::string& name) const {
+  std::vector<double> x;
+  int row = 1;
+  for (const std::string& v : text(name)) {
+    ++row;
+    char* end = nullptr;
+    x.push_back(std::strtod(v.c_str(), &end));
+    if (end == v.c_str()) throw InputError(file, "line " + std::to_string(row), "column " + name + ": not a number: '" + v + "'");
+  }
+  return x;
+}
+
+void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std::string>& ys,
+              const std::string& group, bool log, const std::string& title, const std::string& png_file) {
+  auto axis = [&](const std::string& name) { return log ? "log10 " + name : name; };
+  auto value = [&](double v) { return log ? std::log10(v) : v; };
+  PlotPanel panel{title, axis(x), axis(ys.size() == 1 ? ys[0] : "value"), {}};
+  const std::vector<double> xs = table.numbers(x);
+  for (const std::string& y : ys) {
+    const std::vector<double> v = table.numbers(y);
+    std::vector<std::string> groups(xs.size(), y);
+    if (!group.empty()) groups = table.text(group);
+    std::vector<std::string> order;
+    for (const auto& g : groups)
+      if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
+    for (const auto& g : order) {
+      Curve c{group.empty() ? y : g, {}, {}};
+      for (size_t i = 0; i < xs.size(); ++i)
+        if (groups[i] == g && (!log || (xs[i] > 0 && v[i] > 0))) c.x.push_back(value(xs[i])), c.y.push_back(value(v[i]));
+      if (!c.x.empty()) panel.curves.push_back(c);
+    }
+  }
+  if (panel.curves.empty()) throw InputError(table.file, "", "nothing to plot (no positive values on log axes?)");
+  write_png_plot(png_file, {panel});
+}
+
+void plot_outlets_csv(const std::string& csv_file, const std::string& png_file) {
+  const CsvTable table = read_csv_table(csv_file);
+  const auto& names = table.names;
+  if (names[0] != "time") throw InputError(csv_file, "line 1", "the first column must be 'time'");
+  std::vector<std::vector<double>> columns;
+  for (const auto& n : names) columns.push_back(table.numbers(n));
   PlotPanel flow{"Flow rate through each face, int v.n dA (n outward: < 0 where it flows in)", "time (s)",
                  "flow rate (cm^3/s)", {}};
   PlotPanel pressure{"Mean pressure on each face", "time (s)", "mean pressure (dyn/cm^2)", {}};

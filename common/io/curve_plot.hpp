@@ -27,6 +27,25 @@ struct PlotPanel {
 void write_png_plot(const std::string& file, const std::vector<PlotPanel>& panels, int width = 960,
                     int panel_height = 380);
 
+/// A CSV with a header line: its columns as text, any of them read as numbers.
+struct CsvTable {
+  std::string file;
+  std::vector<std::string> names;
+  std::vector<std::vector<std::string>> columns;  ///< per name, one cell per row
+  size_t rows() const { return columns.empty() ? 0 : columns[0].size(); }
+  /// The column `name`; InputError naming the file (and the line for a cell
+  /// that is not a number).
+  std::vector<double> numbers(const std::string& name) const;
+  const std::vector<std::string>& text(const std::string& name) const;
+};
+/// InputError naming the file and line for a missing file or a row of the wrong width.
+CsvTable read_csv_table(const std::string& file);
+
+/// `ys` against `x` from a CSV, one curve per y column, or per distinct
+/// value of `group` (then `ys` has one column); `log`: both axes as log10.
+void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std::string>& ys,
+              const std::string& group, bool log, const std::string& title, const std::string& png_file);
+
 /// outlets.csv of the fluid scene (time, then per face <f>_flow,
 /// <f>_pressure, <f>_area) as two panels: flow rate and mean pressure
 /// against time, one curve per face. InputError naming the file if it is

@@ -16,6 +16,7 @@
 #include "core/progress.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/fluid_kernel.hpp"
+#include "solver/face_history.hpp"
 #include "io/curve_plot.hpp"
 #include "material/material_config.hpp"
 #include "solver/checkpoint.hpp"
@@ -95,36 +96,6 @@ std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<st
   return profile;
 }
 
-namespace {
-
-struct FaceMeasure {
-  double flow = 0, mean_pressure = 0, area = 0;
-};
-
-// Flow int v . n_out, mean pressure and area of a face at the state y (ghosted).
-FaceMeasure measure(const fem::PartitionedMesh& pm, const std::string& face, Vec y) {
-  const fem::GhostedRead Y(y);
-  double local[3] = {0, 0, 0}, all[3];
-  for (const auto& f : pm.local_faces(face)) {
-    Vector3d x[3], v[3];
-    double p[3];
-    for (int a = 0; a < 3; ++a) {
-      const int node = f.nodes[size_t(a)];
-      const int l = fem::kDofsPerNode * pm.local_index(node);
-      x[a] = pm.mesh().nodes[size_t(node)];
-      v[a] = Vector3d(Y.data()[l], Y.data()[l + 1], Y.data()[l + 2]);
-      p[a] = Y.data()[l + 3];
-    }
-    const Vector3d an = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);  // area times outward normal
-    local[0] += (v[0] + v[1] + v[2]).dot(an) / 3;
-    local[1] += (p[0] + p[1] + p[2]) / 3 * an.norm();
-    local[2] += an.norm();
-  }
-  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, pm.comm());
-  return {all[0], all[2] > 0 ? all[1] / all[2] : 0.0, all[2]};
-}
-
-}  // namespace
 
 FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
@@ -235,39 +206,30 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   summary.outlets_file = in.out_dir + "/outlets.csv";
   std::vector<std::string> measured{inlet};
   for (const auto& o : bc.outlets) measured.push_back(o.face);
-  std::string csv = "time";
-  for (const auto& f : measured) csv += "," + f + "_flow," + f + "_pressure," + f + "_area";
-  csv += "\n";
-  if (in.restart) csv = csv_rows_up_to(summary.outlets_file, start.time);
-  auto record = [&](double t) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.10g", t);
-    csv += buf;
-    for (const auto& f : measured) {
-      const FaceMeasure m = measure(pm, f, state.y());
-      std::snprintf(buf, sizeof buf, ",%.15g,%.15g,%.15g", m.flow, m.mean_pressure, m.area);
-      csv += buf;
-    }
-    csv += "\n";
-    if (rank == 0) {
-      OutputSet out;
-      std::ofstream(out.add(summary.outlets_file)) << csv;
-      out.commit();
-    }
-  };
+  FaceHistory history(summary.outlets_file, measured, in.restart ? start.time : -1);
   auto write_outputs = [&](double t) {
     results.write(t, state);
     wss.write(t);
-    record(t);
+    history.record(pm, t, state.u(), state.y());
   };
   if (!in.restart) {
     wss.sample(0.0, state.y());
     write_outputs(0.0);
   }
+  // What this scene assembles (DESIGN 3: only the physics present).
+  nlohmann::json physics = {{"regions", {{"fluid", "Newtonian, VMS"}}}, {"mesh_motion", false}, {"fibres", false},
+                            {"inertia", !time.quasi_static}};
+  for (const auto& o : faces) {
+    const char* type = o.type == OutletSpec::Type::kPressure     ? "pressure"
+                       : o.type == OutletSpec::Type::kResistance ? "resistance"
+                                                                 : "rcr";
+    physics["outlets"][o.face] = {{"type", type}, {"backflow", o.backflow}};
+  }
   RunLog log(summary.log_file,
              {{"scene", "fluid"}, {"case", config.file()}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
               {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks}, {"dt", time.dt},
-              {"steady", time.quasi_static}, {"linear_solver", settings.linear == LinearSolverKind::kDirect ? "direct" : "fieldsplit"}},
+              {"steady", time.quasi_static}, {"linear_solver", settings.linear == LinearSolverKind::kDirect ? "direct" : "fieldsplit"},
+              {"physics", physics}},
              comm);
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);

@@ -8,6 +8,7 @@
 #include "core/progress.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/solid_kernel.hpp"
+#include "solver/face_history.hpp"
 #include "io/fiber_file.hpp"
 #include "io/msh_reader.hpp"
 #include "material/material_config.hpp"
@@ -78,7 +79,15 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   SolidResults results(in.out_dir + "/results", assembler, !fibers.empty(), {in.restart, start.time});
   summary.results_file = results.writer().xdmf_file();
   summary.log_file = in.out_dir + "/solver-log.json";
-  if (!in.restart) results.write(0.0, state);
+  // Every named face's area (and flow, mean pressure) on the deformed wall.
+  std::vector<std::string> face_names;
+  for (const auto& [name, triangles] : mesh.faces) face_names.push_back(name);
+  FaceHistory faces(in.out_dir + "/faces.csv", face_names, in.restart ? start.time : -1);
+  auto write_outputs = [&](double t) {
+    results.write(t, state);
+    faces.record(pm, t, state.u(), state.y());
+  };
+  if (!in.restart) write_outputs(0.0);
 
   RunLog log(summary.log_file,
              {{"scene", "solid"},
@@ -89,7 +98,12 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
               {"ranks", summary.n_ranks},
               {"tetrahedra_per_rank", tets_per_rank},
               {"quasi_static", time.quasi_static},
-              {"dt", time.dt}},
+              {"dt", time.dt},
+              {"physics",
+               {{"regions", {{"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
+                {"mesh_motion", false},
+                {"fibres", !fibers.empty()},
+                {"inertia", !time.quasi_static}}}},
              comm);
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
@@ -98,7 +112,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
         [&](const StepRecord& r) {
           summary.steps.push_back(r);
           log.add(r);
-          if (r.step % time.output_every == 0 || r.step == time.steps) results.write(r.time, state);
+          if (r.step % time.output_every == 0 || r.step == time.steps) write_outputs(r.time);
           if (checkpoint.due(r.step)) checkpoint.write({r.step, r.time, r.level}, state);
         },
         start);

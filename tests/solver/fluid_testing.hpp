@@ -101,20 +101,6 @@ inline std::string fluid_case(const std::string& extra = "") {
   return s.str();
 }
 
-// The last row of outlets.csv: name -> value.
-inline std::map<std::string, double> last_row(const std::string& csv) {
-  std::ifstream in(csv);
-  std::string header, line, last;
-  std::getline(in, header);
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  std::map<std::string, double> row;
-  std::stringstream h(header), l(last);
-  for (std::string name, value; std::getline(h, name, ',') && std::getline(l, value, ',');)
-    row[name] = std::stod(value);
-  return row;
-}
-
 /// `text` with its first `from` replaced by `to` (from must occur).
 inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);

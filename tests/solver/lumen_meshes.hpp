@@ -4,11 +4,15 @@
 #include <gmsh.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "../pipeline/make_testing.hpp"
+#include "../support/testing.hpp"
 
 namespace tunica::testing::lumen {
 
@@ -94,6 +98,16 @@ inline std::map<std::string, std::vector<double>> read_columns(const std::string
     for (std::string v; std::getline(l, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::stod(v));
   }
   return cols;
+}
+
+/// The straight-tube case of cases/ (r = 0.3 cm, L = 3 cm) meshed by the
+/// pipeline at `level` (boundary layer included): runs/straight-tube/<level>/mesh.msh
+/// under `runs`; its faces are inlet, outlet_tube, interface.
+inline std::string straight_tube_case_mesh(const std::string& runs, const std::string& level) {
+  const std::string cmd = make(runs, "CASE=straight-tube LEVEL=" + level + " mesh");
+  const RunResult r = run(cmd);
+  EXPECT_EQ(r.code, 0) << r.output;
+  return runs + "/straight-tube/" + level + "/mesh.msh";
 }
 
 }  // namespace tunica::testing::lumen

@@ -35,20 +35,6 @@ std::string fluid_case(const std::string& extra = "") {
   return s.str();
 }
 
-// The last row of outlets.csv: name -> value.
-std::map<std::string, double> last_row(const std::string& csv) {
-  std::ifstream in(csv);
-  std::string header, line, last;
-  std::getline(in, header);
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  std::map<std::string, double> row;
-  std::stringstream h(header), l(last);
-  for (std::string name, value; std::getline(h, name, ',') && std::getline(l, value, ',');)
-    row[name] = std::stod(value);
-  return row;
-}
-
 struct PoiseuilleRun {
   double inlet_flow = 0, outlet_flow = 0, drop = 0, area = 0;
 };
@@ -70,22 +56,11 @@ PoiseuilleRun poiseuille(const TempDir& dir, double h, double ry = kR) {
   return solve_poiseuille(dir / (tag + ".msh"), dir / tag, "outlet");
 }
 
-// The straight-tube case of cases/ (r = 0.3 cm, L = 3 cm) meshed by the
-// pipeline at `level`; the fluid region of its FSI mesh.
-std::string straight_tube_mesh(const TempDir& runs, const std::string& level) {
-  const std::string cmd = "make --no-print-directory -C " TUNICA_SOURCE_DIR " -f Makefile.cases NO_BUILD=1 BUILD=" +
-                          std::filesystem::path(TUNICA_BIN_DIR).parent_path().string() + " RUNS=" + runs.str() +
-                          " CASE=straight-tube LEVEL=" + level + " mesh";
-  const RunResult r = run(cmd);
-  EXPECT_EQ(r.code, 0) << r.output;
-  return runs / ("straight-tube/" + level + "/mesh.msh");
-}
-
 TEST(FluidScene, PoiseuillePressureDropOnStraightTubeLevels) {
   const TempDir dir("fluid-poiseuille");
   const double exact = 8 * kMu * kL * kQ / (M_PI * std::pow(kR, 4));
   for (const std::string level : {"coarse", "medium"}) {
-    const PoiseuilleRun p = solve_poiseuille(straight_tube_mesh(dir, level), dir / level, "outlet_tube");
+    const PoiseuilleRun p = solve_poiseuille(lumen::straight_tube_case_mesh(dir.str(), level), dir / level, "outlet_tube");
     const double err = (p.drop - exact) / exact;
     // The polygonal section is smaller than pi r^2: with the mesh's own area
     // the Hagen-Poiseuille drop is exact * (pi r^2 / A)^2 (the geometric part

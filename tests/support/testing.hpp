@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -53,6 +54,20 @@ inline RunResult run(const std::string& command) {
   r.output = s.str();
   std::filesystem::remove(log);
   return r;
+}
+
+/// The last row of a CSV with a header (outlets.csv): column name -> value.
+inline std::map<std::string, double> last_row(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::map<std::string, double> row;
+  std::stringstream h(header), l(last);
+  for (std::string name, value; std::getline(h, name, ',') && std::getline(l, value, ',');)
+    row[name] = std::stod(value);
+  return row;
 }
 
 /// Test-name suffix of a parameterized case ("t-junction" -> "t_junction").

@@ -1,0 +1,125 @@
+// Scene minimality (issue 9, DESIGN 3): `make ... all` runs exactly the
+// stages a scene needs, and the solver assembles only the physics present.
+// straight-tube with scene.wall set to each value; the tools that ran are
+// read from make's output (each stage echoes its command line).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "../solver/solver_testing.hpp"
+#include "../support/testing.hpp"
+#include "make_testing.hpp"
+
+namespace tunica::testing {
+namespace {
+
+const std::vector<std::string> kTools = {"tunica-case",       "tunica-spline", "tunica-wall", "tunica-mesh",
+                                         "tunica-centerline", "tunica-fiber",  "tunica-solve"};
+
+std::string straight_tube_with(const std::string& wall, const std::string& extra) {
+  std::ifstream in(std::string(TUNICA_SOURCE_DIR) + "/cases/straight-tube/case.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const size_t at = text.find("wall: neo-hookean");
+  EXPECT_NE(at, std::string::npos) << "cases/straight-tube/case.yaml changed";
+  text.replace(at, 17, "wall: " + wall);
+  return text + extra;
+}
+
+std::set<std::string> tools_run(const std::string& make_output) {
+  std::set<std::string> ran;
+  std::istringstream lines(make_output);
+  for (std::string line; std::getline(lines, line);)
+    for (const auto& tool : kTools)
+      if (line.rfind("build/bin/" + tool + " ", 0) == 0 || line.find("/bin/" + tool + " ") != std::string::npos)
+        ran.insert(tool);
+  return ran;
+}
+
+struct Scene {
+  std::string wall;
+  std::set<std::string> stages;  // the tools `all` must run, and no other
+  std::string extra;             // case.yaml sections the scene needs
+};
+
+class SceneStages : public ::testing::TestWithParam<Scene> {};
+
+TEST_P(SceneStages, AllRunsExactlyTheScenesStages) {
+  const Scene& scene = GetParam();
+  TempDir root("scene-" + scene.wall);
+  const std::string case_dir = root / "tube";
+  write_file(case_dir + "/case.yaml", straight_tube_with(scene.wall, scene.extra));
+  const RunResult r = run(make(root / "runs", "CASE=" + case_dir + " LEVEL=coarse all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(tools_run(r.output), scene.stages) << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, SceneStages,
+    ::testing::Values(
+        Scene{"rigid",
+              {"tunica-case", "tunica-spline", "tunica-mesh", "tunica-solve"},
+              "material:\n  fluid: {density: 1.06, viscosity: 0.04}\n"
+              "fluid:\n  inlet: {face: inlet, flow: 0.3 mL/s}\n"
+              "  outlets:\n    outlet_tube: {type: resistance, R: 1000}\n"
+              "time: {dt: 1, steps: 1, quasi_static: true}\n"},
+        Scene{"neo-hookean", {"tunica-case", "tunica-spline", "tunica-wall", "tunica-mesh"}, ""},
+        Scene{"goh",
+              {"tunica-case", "tunica-spline", "tunica-wall", "tunica-mesh", "tunica-centerline", "tunica-fiber"},
+              ""}),
+    [](const ::testing::TestParamInfo<Scene>& info) {
+      std::string n = info.param.wall;
+      std::replace(n.begin(), n.end(), '-', '_');
+      return n;
+    });
+
+// The solver's log lists the physics it assembled: the rigid-wall flow has
+// no mesh motion and no fibres; a neo-Hookean wall no fibre terms, a GOH
+// wall fibre terms.
+TEST(ScenePhysics, SolverLogListsWhatWasAssembled) {
+  TempDir dir("scene-physics");
+  const std::string mesh = dir / "quarter.msh";
+  write_quarter_tube(mesh, TubeWall{}, 0.06);
+  auto physics = [&](const std::string& name, const std::string& material, const std::string& args) {
+    write_file(dir / (name + ".yaml"), inflation_case(material, 1000, 1));
+    const RunResult r = solve(dir / (name + ".yaml"), mesh, dir / name, args);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return nlohmann::json::parse(std::ifstream(dir / (name + "/solver-log.json")))["physics"];
+  };
+  const auto nh = physics("nh", "{model: neo-hookean, mu: 100 kPa, bulk_modulus: 5000 kPa}", "");
+  EXPECT_FALSE(nh["fibres"].get<bool>()) << nh.dump();
+  EXPECT_FALSE(nh["mesh_motion"].get<bool>());
+  EXPECT_EQ(nh["regions"].size(), 1u);
+  write_tube_fibers(dir / "fibers.h5", mesh, 0.8);
+  const auto goh = physics("goh", "{model: goh, mu: 21.4 kPa, k1: 1018.8 kPa, k2: 20, kappa: 0, theta: 47 deg, "
+                                  "bulk_modulus: 207.1 kPa}",
+                           "--fibers " + (dir / "fibers.h5"));
+  EXPECT_TRUE(goh["fibres"].get<bool>()) << goh.dump();
+
+  // The rigid-wall flow on the lumen of straight-tube's coarse mesh.
+  const std::string runs = dir / "runs";
+  ASSERT_EQ(run(make(runs, "CASE=straight-tube LEVEL=coarse mesh")).code, 0);
+  write_file(dir / "flow.yaml",
+             "material:\n  fluid: {density: 1.06, viscosity: 0.04}\n"
+             "fluid:\n  inlet: {face: inlet, flow: 0.3 mL/s}\n"
+             "  outlets:\n    outlet_tube: {type: rcr, R_p: 100, C: 1e-4, R_d: 1000}\n"
+             "time: {dt: 0.01, steps: 1}\n");
+  const RunResult r = run(bin("tunica-solve") + " --scene fluid --case " + (dir / "flow.yaml") + " --mesh " +
+                          runs + "/straight-tube/coarse/mesh.msh --out " + (dir / "flow"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto flow = nlohmann::json::parse(std::ifstream(dir / "flow/solver-log.json"))["physics"];
+  EXPECT_FALSE(flow["mesh_motion"].get<bool>()) << flow.dump();
+  EXPECT_FALSE(flow["fibres"].get<bool>());
+  EXPECT_TRUE(flow["regions"].contains("fluid"));
+  EXPECT_FALSE(flow["regions"].contains("wall")) << "the rigid-wall flow assembled the wall";
+  EXPECT_EQ(flow["outlets"]["outlet_tube"]["type"], "rcr");
+}
+
+}  // namespace
+}  // namespace tunica::testing
