@@ -206,7 +206,59 @@ time: {{dt: 0.025, steps: 40, quasi_static: true}}
         return dict(value=r, error=abs(r - exact) / (exact - self.Ri), **solver_log(out))
 
 
-STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean())}
+class FibersStraightTube:
+    """The fibre generator's local basis on straight-tube (r 0.3 along +z,
+    wall delta 0.1), the pipeline's wall meshes at element sizes relative to
+    the radius (the centerlines computed once): per wall tetrahedron the
+    angle of e_a to the axis and of e_r to the radial direction through the
+    tetrahedron's centroid (the exact basis of a straight tube); error = the
+    rms over the tetrahedra of the larger of the two angles, in radians
+    (value: the largest angle, degrees)."""
+    name, ladder, parameter = "fibers-straight-tube", "mesh", "relative size h/r"
+    reference = "analytic: e_a = e_z, e_r radial"
+
+    def rungs(self):
+        return [0.5, 0.35, 0.25, 0.18, 0.12]
+
+    def run(self, h, folder, runner):
+        shared = os.path.join(os.path.dirname(folder), "shared")
+        run = os.path.join(shared, "straight-tube", "coarse")
+        if not os.path.exists(os.path.join(run, "centerlines.vtp")):
+            Runner(runner.bin, os.path.join(folder, "shared-log.txt")).make(
+                shared, "CASE=straight-tube", "LEVEL=coarse", "lumen", "wall", "centerlines")
+        runner.tool("tunica-mesh", "--lumen", os.path.join(run, "lumen.vtp"), "--exterior",
+                    os.path.join(run, "exterior.vtp"), "--relative-size", h, "--out", folder)
+        runner.tool("tunica-fiber", "--mesh", os.path.join(folder, "mesh.msh"), "--centerlines",
+                    os.path.join(run, "centerlines.vtp"), "--out", folder)
+        worst, sum2, n = 0.0, 0.0, 0
+        for c, ea, er in cell_vectors(os.path.join(folder, "fibers.vtu"), ["e_a", "e_r"]):
+            radial = (c[0], c[1], 0.0)
+            rn = math.sqrt(radial[0] ** 2 + radial[1] ** 2)
+            a_axis = math.acos(min(1.0, abs(ea[2])))
+            a_rad = math.acos(min(1.0, abs(er[0] * radial[0] + er[1] * radial[1]) / rn))
+            a = max(a_axis, a_rad)
+            worst, sum2, n = max(worst, a), sum2 + a * a, n + 1
+        wall_tets = json.load(open(os.path.join(folder, "mesh-quality.json")))["regions"]["wall"]["tetrahedra"]
+        return dict(value=math.degrees(worst), error=math.sqrt(sum2 / n), unknowns=5 * wall_tets, newton=0, linear=0)
+
+
+def cell_vectors(vtu, names):
+    """(centroid, vectors...) per cell of a VTU (VTK's python module)."""
+    import vtk
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(vtu)
+    reader.Update()
+    grid = reader.GetOutput()
+    arrays = [grid.GetCellData().GetArray(n) for n in names]
+    points = grid.GetPoints()
+    for i in range(grid.GetNumberOfCells()):
+        ids = grid.GetCell(i).GetPointIds()
+        m = ids.GetNumberOfIds()
+        c = [sum(points.GetPoint(ids.GetId(k))[d] for k in range(m)) / m for d in range(3)]
+        yield (c, *[a.GetTuple3(i) for a in arrays])
+
+
+STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube())}
 
 
 # ---- the harness ------------------------------------------------------------------

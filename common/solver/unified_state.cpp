@@ -1,5 +1,8 @@
 #include "solver/unified_state.hpp"
 
+#include <stdexcept>
+#include <tuple>
+
 namespace tunica::solver {
 
 using fem::update_ghosts;
@@ -14,6 +17,40 @@ UnifiedState::UnifiedState(const fem::Assembler& assembler, bool lagrangian) : l
   u_af_ = assembler.create_vector();
   y_af_ = assembler.create_vector();
   ydot_am_ = assembler.create_vector();
+  udot_am_ = assembler.create_vector();
+}
+
+UnifiedState::UnifiedState(const fem::Assembler& assembler, Vec lagrangian_mask) : UnifiedState(assembler, true) {
+  TUNICA_PETSC(VecDuplicate(lagrangian_mask, lagrangian_mask_.out()));
+  TUNICA_PETSC(VecCopy(lagrangian_mask, lagrangian_mask_));
+  TUNICA_PETSC(VecStrideSet(lagrangian_mask_, 3, 0.0));
+  PetscReal any = 0;
+  TUNICA_PETSC(VecMax(lagrangian_mask_, nullptr, &any));
+  lagrangian_ = any > 0;
+}
+
+void UnifiedState::mask_displacement() {
+  if (!lagrangian_mask_) {
+    if (!lagrangian_) {
+      TUNICA_PETSC(VecZeroEntries(u_[1]));
+      TUNICA_PETSC(VecZeroEntries(udot_[1]));
+    }
+    return;
+  }
+  // ALE entries: u_{n+1} = u_n and the same-y rate until the mesh motion
+  // sets them: next <- mask next + (1 - mask) rate now.
+  fem::PetscVec w, t;
+  TUNICA_PETSC(VecDuplicate(u_[1], w.out()));
+  TUNICA_PETSC(VecDuplicate(u_[1], t.out()));
+  for (auto [next, now, rate] : {std::tuple{u_[1].get(), u_[0].get(), 1.0},
+                                 std::tuple{udot_[1].get(), udot_[0].get(), g_.predictor_rate()}}) {
+    TUNICA_PETSC(VecCopy(now, w));
+    TUNICA_PETSC(VecScale(w, rate));
+    TUNICA_PETSC(VecAXPY(w, -1.0, next));  // rate now - next
+    TUNICA_PETSC(VecPointwiseMult(t, lagrangian_mask_, w));
+    TUNICA_PETSC(VecAXPY(w, -1.0, t));     // (1 - mask)(rate now - next)
+    TUNICA_PETSC(VecAXPY(next, 1.0, w));
+  }
 }
 
 void UnifiedState::prescribe(Vec base, Vec mask, std::function<double(double)> flow) {
@@ -43,10 +80,7 @@ void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
   TUNICA_PETSC(VecStrideSet(d, 3, 0.0));                                              // not a displacement
   TUNICA_PETSC(VecAXPY(udot_[1], 1.0 / g.alpha_m, d));
   TUNICA_PETSC(VecAXPY(u_[1], g.gamma * dt / g.alpha_m, d));
-  if (!lagrangian_) {
-    TUNICA_PETSC(VecZeroEntries(u_[1]));
-    TUNICA_PETSC(VecZeroEntries(udot_[1]));
-  }
+  mask_displacement();
   if (flow_) {
     // y_{n+1} <- (1 - mask) y_{n+1} + f base
     fem::PetscVec m;
@@ -74,16 +108,49 @@ void UnifiedState::correct(Vec x, double scale) {
   TUNICA_PETSC(VecAXPY(ydot_[1], scale, x));
   TUNICA_PETSC(VecAXPY(y_[1], scale * gdt, x));
   if (lagrangian_) {
-    TUNICA_PETSC(VecAXPY(udot_[1], scale * kin, x));
-    TUNICA_PETSC(VecAXPY(u_[1], scale * gdt * kin, x));
+    fem::PetscVec xm;  // the increment at the Lagrangian nodes
+    TUNICA_PETSC(VecDuplicate(x, xm.out()));
+    if (lagrangian_mask_)
+      TUNICA_PETSC(VecPointwiseMult(xm, lagrangian_mask_, x));
+    else
+      TUNICA_PETSC(VecCopy(x, xm));
+    TUNICA_PETSC(VecAXPY(udot_[1], scale * kin, xm));
+    TUNICA_PETSC(VecAXPY(u_[1], scale * gdt * kin, xm));
   }
   TUNICA_PETSC(VecStrideSet(udot_[1], 3, 0.0));
   TUNICA_PETSC(VecStrideSet(u_[1], 3, 0.0));
   update_stage();
 }
 
+void UnifiedState::set_mesh_displacement(Vec uhat) {
+  if (!lagrangian_mask_) throw std::logic_error("set_mesh_displacement: the state has no per-node kinematics");
+  // u_{n+1} <- mask u_{n+1} + (1 - mask) uhat
+  fem::PetscVec w, t;
+  TUNICA_PETSC(VecDuplicate(u_[1], w.out()));
+  TUNICA_PETSC(VecDuplicate(u_[1], t.out()));
+  TUNICA_PETSC(VecWAXPY(w, -1.0, u_[1], uhat));
+  TUNICA_PETSC(VecPointwiseMult(t, lagrangian_mask_, w));
+  TUNICA_PETSC(VecAXPY(w, -1.0, t));
+  TUNICA_PETSC(VecStrideSet(w, 3, 0.0));
+  TUNICA_PETSC(VecAXPY(u_[1], 1.0, w));
+  // udot_{n+1} <- mask udot_{n+1} + (1 - mask) [(u_{n+1} - u_n - dt udot_n)/(gamma dt) + udot_n]
+  const double gdt = g_.gamma * dt_;
+  TUNICA_PETSC(VecWAXPY(w, -1.0, u_[0], u_[1]));
+  TUNICA_PETSC(VecAXPY(w, -dt_, udot_[0]));
+  TUNICA_PETSC(VecScale(w, 1.0 / gdt));
+  TUNICA_PETSC(VecAXPY(w, 1.0, udot_[0]));
+  TUNICA_PETSC(VecAXPY(w, -1.0, udot_[1]));
+  TUNICA_PETSC(VecPointwiseMult(t, lagrangian_mask_, w));
+  TUNICA_PETSC(VecAXPY(w, -1.0, t));
+  TUNICA_PETSC(VecStrideSet(w, 3, 0.0));
+  TUNICA_PETSC(VecAXPY(udot_[1], 1.0, w));
+  update_stage();
+}
+
 void UnifiedState::update_stage() {
   const double af = g_.alpha_f, am = g_.alpha_m;
+  TUNICA_PETSC(VecAXPBYPCZ(udot_am_, 1.0 - am, am, 0.0, udot_[0], udot_[1]));
+  update_ghosts(udot_am_);
   TUNICA_PETSC(VecAXPBYPCZ(u_af_, 1.0 - af, af, 0.0, u_[0], u_[1]));
   TUNICA_PETSC(VecAXPBYPCZ(y_af_, 1.0 - af, af, 0.0, y_[0], y_[1]));
   TUNICA_PETSC(VecAXPBYPCZ(ydot_am_, 1.0 - am, am, 0.0, ydot_[0], ydot_[1]));

@@ -9,7 +9,14 @@
 // correction (Delta u_{n+1} = gamma dt (alpha_f gamma dt/alpha_m) Delta vdot_{n+1}),
 // so that d(u_{n+af})/d(vdot_{n+1}) = delta_u. With `lagrangian` (the solid
 // scene) every node moves so; without (the rigid-wall fluid scene) u stays
-// zero (the FSI scene will restrict the motion to the solid's nodes).
+// zero. The FSI scene gives a per-node mask: its Lagrangian nodes (the
+// wall's, the interface included) move with the material; the others (the
+// fluid's, ALE) carry the mesh displacement u^ of the harmonic extension
+// (solver/mesh_motion.hpp), set by set_mesh_displacement() each Newton
+// iteration, with the generalized-alpha rate udot_{n+1} = (u_{n+1} - u_n -
+// dt udot_n)/(gamma dt) + udot_n, so that the mesh velocity the ALE kernels
+// convect against is vhat_{n+am} = udot_{n+am} (udot_stage()); at the
+// Lagrangian nodes that is the material velocity.
 //
 // Prescribed (non-homogeneous Dirichlet) velocities, e.g. the inflow: the
 // predictor writes v_{n+1} = f(t_{n+1}) base at the masked entries and the
@@ -46,7 +53,17 @@ class LumpedState {
 class UnifiedState {
  public:
   explicit UnifiedState(const fem::Assembler& assembler, bool lagrangian = true);
+  /// Per-node kinematics: `lagrangian_mask` (the assembler's layout) is 1 at
+  /// the displacement components of Lagrangian nodes, 0 elsewhere. Copied.
+  UnifiedState(const fem::Assembler& assembler, Vec lagrangian_mask);
+  /// True if any node moves with the material (the tangent's delta_u terms).
   bool lagrangian() const { return lagrangian_; }
+
+  /// The ALE nodes' displacement at t_{n+1}: u_{n+1} = uhat there (the
+  /// Lagrangian entries of uhat are ignored), its rate, the stage values.
+  void set_mesh_displacement(Vec uhat);
+  /// udot_{n+am} (ghosts up to date): the mesh velocity vhat of the ALE kernels.
+  Vec udot_stage() const { return udot_am_; }
 
   /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
   /// base zero elsewhere). Copied.
@@ -80,14 +97,17 @@ class UnifiedState {
  private:
   void update_stage();
 
+  void mask_displacement();  // u, udot at t_{n+1}: the Lagrangian entries only
+
   bool lagrangian_ = true;
+  fem::PetscVec lagrangian_mask_;  // null: every node (lagrangian_) or none
   fem::PetscVec base_, mask_;
   std::function<double(double)> flow_;
   std::vector<LumpedState*> lumped_;
   GenAlpha g_;
   double dt_ = 0;
   fem::PetscVec u_[2], udot_[2], y_[2], ydot_[2];  // [0]: t_n, [1]: t_{n+1}
-  fem::PetscVec u_af_, y_af_, ydot_am_;
+  fem::PetscVec u_af_, y_af_, ydot_am_, udot_am_;
 };
 
 }  // namespace tunica::solver

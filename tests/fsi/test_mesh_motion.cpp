@@ -12,6 +12,7 @@
 
 #include "../support/testing.hpp"
 #include "fem/partitioned_mesh.hpp"
+#include "fsi_testing.hpp"
 #include "io/msh_reader.hpp"
 #include "solver/mesh_motion.hpp"
 
@@ -19,13 +20,6 @@ namespace tunica::testing {
 namespace {
 
 using Eigen::Vector3d;
-
-class PetscEnvironment : public ::testing::Environment {
- public:
-  void SetUp() override { PetscInitializeNoArguments(); }
-  void TearDown() override { PetscFinalize(); }
-};
-const auto* const kPetsc = ::testing::AddGlobalTestEnvironment(new PetscEnvironment);
 
 constexpr double kR = 0.3, kL = 1.0;
 
