@@ -13,18 +13,7 @@ BIN=${BIN:-build/bin}
 OUT=${OUT:-/tmp/tunica-bench-poiseuille}
 LEVELS=${LEVELS:-"coarse medium fine"}
 mkdir -p "$OUT" bench/results
-cat > "$OUT/case.yaml" <<'YAML'
-material:
-  fluid: {density: 1.06, viscosity: 0.04}
-fluid:
-  inlet: {face: inlet, flow: 0.3}
-  walls: [interface]
-  outlets:
-    outlet_tube: {type: pressure, value: 0}
-time: {dt: 1, steps: 1, quasi_static: true}
-solver:
-  newton: {rtol: 1e-10, atol: 1e-12}
-YAML
+cp bench/poiseuille-case.yaml "$OUT/case.yaml"
 CSV=bench/results/poiseuille-levels.csv
 echo "level,fluid_tets,dP,rel_error,rel_error_meshed_area,solve_seconds" > "$CSV"
 for level in $LEVELS; do

@@ -26,15 +26,24 @@ import math
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DOC = os.path.join(ROOT, "docs", "accuracy-vs-cost.md")
-FIG = os.path.join(ROOT, "docs", "accuracy-vs-cost")
-RESULTS = os.path.join(ROOT, "bench", "results")
+
+
+def output_paths(base):
+    """docs/accuracy-vs-cost.md, its figure folder and bench/results under `base`."""
+    global DOC, FIG, RESULTS
+    DOC = os.path.join(base, "docs", "accuracy-vs-cost.md")
+    FIG = os.path.join(base, "docs", "accuracy-vs-cost")
+    RESULTS = os.path.join(base, "bench", "results")
+
+
+output_paths(ROOT)
 
 
 def write_atomic(path, text):
@@ -52,13 +61,16 @@ class Runner:
         self.bin, self.log = bin_dir, log
         self.seconds, self.peak_mb = 0.0, 0.0
 
-    def __call__(self, args, cwd=ROOT):
+    def __call__(self, args, cwd=ROOT, env=None, capture=None):
         stats = tempfile.mktemp(prefix="tunica-study-time-")
         cmd = ["/usr/bin/time", "-o", stats, "-f", "%e %M"] + args
         with open(self.log, "a") as log:
             log.write("$ " + " ".join(args) + "\n")
             log.flush()
-            code = subprocess.call(cmd, cwd=cwd, stdout=log, stderr=subprocess.STDOUT)
+            out = open(capture, "w") if capture else log
+            code = subprocess.call(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, env=env)
+            if capture:
+                out.close()
         with open(stats) as f:
             last = f.read().strip().splitlines()[-1].split()
         os.remove(stats)
@@ -94,36 +106,33 @@ def last_row(path):
 class Poiseuille:
     """Steady Poiseuille flow in straight-tube (r 0.3, L 3, Q 0.3 mL/s, mu 0.04 P),
     the pipeline's lumen meshes at element sizes relative to the radius; the
-    pressure drop against 8 mu L Q / (pi r^4)."""
+    pressure drop against 8 mu L Q / (pi r^4) with the meshed area."""
     name, ladder, parameter = "poiseuille", "mesh", "relative size h/r"
-    reference = "analytic: Hagen-Poiseuille 8 mu L Q/(pi r^4)"
-    case_yaml = """material:
-  fluid: {density: 1.06, viscosity: 0.04}
-fluid:
-  inlet: {face: inlet, flow: 0.3}
-  walls: [interface]
-  outlets:
-    outlet_tube: {type: pressure, value: 0}
-time: {dt: 1, steps: 1, quasi_static: true}
-solver:
-  newton: {rtol: 1e-10, atol: 1e-12}
-"""
+    note = """Against the plain formula (area pi r^2) the same runs are within
+    0.4-1.9 %: the polygonal section's smaller area raises the drop, the
+    discretization lowers it, and the two partly cancel. The discretization
+    error falls slowly (observed order about 0.6): the mean pressure on the
+    caps carries the P1 pressure's O(h) layer at the cap faces
+    (docs/verification.md)."""
+    reference = "analytic: Hagen-Poiseuille 8 mu L Q/(pi r^4) at the meshed section area A (r^4 -> A^2/pi^2)"
 
     def rungs(self):
-        return [0.5, 0.35, 0.25, 0.18, 0.12]
+        return [0.35, 0.28, 0.22, 0.18, 0.14]
 
     def run(self, h, folder, runner):
         lumen_dir = os.path.join(folder, "lumen")
         runner.make(lumen_dir, "CASE=straight-tube", "LEVEL=coarse", "lumen")
         lumen = os.path.join(lumen_dir, "straight-tube", "coarse", "lumen.vtp")
         runner.tool("tunica-mesh", "--lumen", lumen, "--lumen-only", "--relative-size", h, "--out", folder)
-        with open(os.path.join(folder, "case.yaml"), "w") as f:
-            f.write(self.case_yaml)
-        runner.tool("tunica-solve", "--scene", "fluid", "--case", os.path.join(folder, "case.yaml"),
+        runner.tool("tunica-solve", "--scene", "fluid", "--case", os.path.join(ROOT, "bench", "poiseuille-case.yaml"),
                     "--mesh", os.path.join(folder, "mesh.msh"), "--out", os.path.join(folder, "solve"))
         row = last_row(os.path.join(folder, "solve", "outlets.csv"))
         dp = row["inlet_pressure"] - row["outlet_tube_pressure"]
-        exact = 8 * 0.04 * 3 * 0.3 / (math.pi * 0.3 ** 4)
+        # The meshed section is a polygon of area A < pi r^2: against the
+        # formula at that area (exact * (pi r^2/A)^2) the error is the
+        # discretization's alone (at the pipeline's levels the geometric
+        # +1.5 % and the discretization's -3.4 % partly cancel).
+        exact = 8 * 0.04 * 3 * 0.3 / (math.pi * 0.3 ** 4) * (math.pi * 0.3 ** 2 / row["inlet_area"]) ** 2
         return dict(value=dp, error=abs(dp - exact) / exact, **solver_log(os.path.join(folder, "solve")))
 
 
@@ -216,9 +225,14 @@ class FibersStraightTube:
     (value: the largest angle, degrees)."""
     name, ladder, parameter = "fibers-straight-tube", "mesh", "relative size h/r"
     reference = "analytic: e_a = e_z, e_r radial"
+    size_label = "quadrature points"
+    note = """The ladder varies the volume mesh only: e_a follows the centerline
+    tangent and e_r the lumen's normals, both fixed by the lumen surface and
+    its centerline (computed once), so the error need not fall with h; what
+    limits it is the surface (see the centerline study)."""
 
     def rungs(self):
-        return [0.5, 0.35, 0.25, 0.18, 0.12]
+        return [0.35, 0.25, 0.18, 0.12]
 
     def run(self, h, folder, runner):
         shared = os.path.join(os.path.dirname(folder), "shared")
@@ -242,6 +256,95 @@ class FibersStraightTube:
         return dict(value=math.degrees(worst), error=math.sqrt(sum2 / n), unknowns=5 * wall_tets, newton=0, linear=0)
 
 
+class CenterlineCurvedTube:
+    """tunica-centerline on curved-tube (lumen r 0.15, wall delta 0.4: the
+    centerlines run in the exterior surface, radius R = 0.21; straight 1 cm
+    along +x, a quarter arc of bend radius 1.5 cm, straight 1 cm along +y),
+    the surfaces tessellated at edge lengths h (elements_per_circle = 2 pi /
+    (h/r)): per centerline point farther than 2 R from either cap, the
+    distance to the exact path and the error of the maximum-inscribed-sphere
+    radius; error = the larger of the two largest, relative to R (value: the
+    largest distance, cm)."""
+    name, ladder, parameter = "centerline-curved-tube", "surface", "edge length h/r"
+    size_label = "centerline points"
+    reference = "analytic: the generator's path and radius"
+    note = """The error does not fall with the surface's edge length: it is set
+    by the input, 64-point contours (their B-spline loft lies inside the
+    circle by up to 1 - cos(pi/64) = 0.12 % of the radius), which every rung
+    shares; tessellating that loft finer does not bring it closer to the
+    circle."""
+    r, R = 0.15, 0.15 * 1.4
+
+    def rungs(self):
+        return [0.4, 0.26, 0.2, 0.13, 0.1]
+
+    def distance_to_path(self, p):
+        x, y = p[0], p[1]
+        d1 = math.hypot(y, p[2]) if 0 <= x <= 1 else math.hypot(math.hypot(x - min(max(x, 0), 1), y), p[2])
+        ang = math.atan2(y - 1.5, x - 1.0)
+        if -math.pi / 2 <= ang <= 0:
+            d2 = math.hypot(math.hypot(x - 1.0, y - 1.5) - 1.5, p[2])
+        else:
+            d2 = min(math.dist(p, (1.0, 0.0, 0.0)), math.dist(p, (2.5, 1.5, 0.0)))
+        yc = min(max(y, 1.5), 2.5)
+        d3 = math.dist(p, (2.5, yc, 0.0))
+        return min(d1, d2, d3)
+
+    def run(self, h, folder, runner):
+        n = max(8, round(2 * math.pi / h))
+        case_dir = os.path.join(folder, "case")
+        os.makedirs(case_dir)
+        text = open(os.path.join(ROOT, "cases", "curved-tube", "case.yaml")).read()
+        text = re.sub(r"elements_per_circle: \{[^}]*\}", f"elements_per_circle: {{coarse: {n}}}", text)
+        open(os.path.join(case_dir, "case.yaml"), "w").write(text)
+        runs = os.path.join(folder, "runs")
+        runner.make(runs, "CASE=" + case_dir, "LEVEL=coarse", "centerlines")
+        import vtk
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(runs, "case", "coarse", "centerlines.vtp"))
+        reader.Update()
+        lines = reader.GetOutput()
+        radius = lines.GetPointData().GetArray("MaximumInscribedSphereRadius")
+        worst_d, worst_r = 0.0, 0.0
+        for i in range(lines.GetNumberOfPoints()):
+            p = lines.GetPoint(i)
+            if math.dist(p, (0, 0, 0)) < 2 * self.R or math.dist(p, (2.5, 2.5, 0)) < 2 * self.R:
+                continue
+            worst_d = max(worst_d, self.distance_to_path(p))
+            worst_r = max(worst_r, abs(radius.GetValue(i) - self.R))
+        return dict(value=worst_d, error=max(worst_d, worst_r) / self.R, unknowns=lines.GetNumberOfPoints(),
+                    newton=0, linear=0)
+
+
+class WomersleySteps:
+    """Womersley flow in the rigid straight-tube (r 0.3, L 3, alpha 3.87,
+    Q = Q1 (sin wt - sin 2wt/2), zero-pressure outlet) on the pipeline's
+    medium mesh, time steps T/16 to T/80: the largest nodal velocity error
+    in the middle third at t = T/8, T/4, 3T/8, T/2 as a fraction of the peak
+    velocity, against the analytic Bessel-function solution with its start-up
+    transient (tests/solver/test_womersley.cpp, whose DISABLED_StudyRung runs
+    each rung)."""
+    name, ladder, parameter = "womersley-dt", "time step", "dt / T"
+    reference = "analytic: Womersley's solution plus the exact start-up transient"
+    note = """The error grows as dt shrinks: the C_T/dt^2 term of tau_M makes
+    tau_M ~ dt/2 and weakens the PSPG pressure stabilization, and the spatial
+    error of the medium mesh dominates the temporal one at every rung."""
+
+    def rungs(self):
+        return [1 / 16, 1 / 24, 1 / 40, 1 / 80]
+
+    def run(self, dt, folder, runner):
+        steps = round(1 / dt)
+        log = os.path.join(folder, "rung.txt")
+        env = dict(os.environ, TUNICA_STUDY_LEVEL="medium", TUNICA_STUDY_STEPS=str(steps), TMPDIR=folder)
+        runner([os.path.join(runner.bin, "test_solver"), "--gtest_also_run_disabled_tests",
+                "--gtest_filter=Womersley.DISABLED_StudyRung"], env=env, capture=log)
+        line = [l for l in open(log) if l.startswith("study:")][-1].split()
+        values = dict(zip(line[1::2], line[2::2]))
+        return dict(value=steps, error=float(values["error"]), unknowns=int(values["unknowns"]),
+                    newton=int(values["newton"]), linear=int(values["linear"]))
+
+
 def cell_vectors(vtu, names):
     """(centroid, vectors...) per cell of a VTU (VTK's python module)."""
     import vtk
@@ -258,7 +361,7 @@ def cell_vectors(vtu, names):
         yield (c, *[a.GetTuple3(i) for a in arrays])
 
 
-STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube())}
+STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps())}
 
 
 # ---- the harness ------------------------------------------------------------------
@@ -285,7 +388,8 @@ def section(study, rows, png_rel):
              f"Reference: {study.reference}. Ladder: {study.ladder} ({study.parameter}). "
              f"Generated by `make -f Makefile.cases study STUDY={study.name}` on {time.strftime('%Y-%m-%d')} "
              f"({os.cpu_count()} cores; wall time of the rung's commands, meshing included).", "",
-             f"| {study.parameter} | value | error | observed order | wall time (s) | peak memory (MB) | unknowns | Newton | linear |",
+             f"| {study.parameter} | value | error | observed order | wall time (s) | peak memory (MB) | "
+             f"{getattr(study, 'size_label', 'unknowns')} | Newton | linear |",
              "|---|---|---|---|---|---|---|---|---|"]
     for r, p in zip(rows, orders):
         lines.append(f"| {r['rung']:g} | {r['value']:.6g} | {100 * r['error']:.3f} % | {p} | {r['wall_seconds']:.1f} | "
@@ -297,6 +401,8 @@ def section(study, rows, png_rel):
             f"{study.parameter} = {c['rung']:g} is the cheapest rung that reaches it ({100 * c['error']:.2f} %), "
             f"{c['wall_seconds']:.1f} s wall time, {c['peak_mb']:.0f} MB." if c else
             "no rung of this ladder reaches it."))
+    if getattr(study, "note", ""):
+        lines += ["", " ".join(study.note.split())]
     lines += ["", f"![{study.name}: error against wall time]({png_rel})", "", f"<!-- /study:{study.name} -->"]
     return "\n".join(lines)
 
@@ -317,7 +423,9 @@ def main():
     ap.add_argument("--bin", default=os.path.join(ROOT, "build", "bin"))
     ap.add_argument("--work", default=os.path.join(tempfile.gettempdir(), "tunica-study"))
     ap.add_argument("--rungs", type=int, default=0, help="run only the first N rungs (coarsest first)")
+    ap.add_argument("--output", default=ROOT, help="where docs/ and bench/results/ are written (default: the source tree)")
     a = ap.parse_args()
+    output_paths(os.path.abspath(a.output))
     if a.list or not a.study:
         for s in STUDIES.values():
             print(f"{s.name:16s} {s.ladder} ladder; {s.reference}")
@@ -355,5 +463,14 @@ def main():
     return 0
 
 
+def _terminate(signum, frame):
+    raise KeyboardInterrupt
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    signal.signal(signal.SIGTERM, _terminate)  # kill: as Ctrl-C
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:
+        print("[tunica] study interrupted: the previous outputs are kept as they were", file=sys.stderr)
+        sys.exit(130)

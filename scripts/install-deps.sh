@@ -8,7 +8,7 @@ PACKAGES=(
   g++ cmake pkg-config make git libgtest-dev
   libgmsh-dev gmsh petsc-dev libcgal-dev libvtk9-dev libyaml-cpp-dev
   libeigen3-dev libhdf5-openmpi-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-numpy python3-vtk9
 )
 
 missing=()

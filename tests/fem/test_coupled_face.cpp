@@ -9,12 +9,17 @@
 #include <cmath>
 #include <random>
 
+#include "../support/box_mesh.hpp"
+#include "../support/petsc_testing.hpp"
 #include "fem/assembly.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/partitioned_mesh.hpp"
 
 namespace tunica::fem {
 namespace {
+
+using testing::dense;
+using testing::values;
 
 // PETSc for the assembly tests of this binary, finalized after all tests.
 class PetscEnvironment : public ::testing::Environment {
@@ -97,55 +102,15 @@ class CubicCoupling : public FluxCoupling {
 
 // The cube [0, L]^3 of 2x2x2 cells, 6 Kuhn tetrahedra each; face `outlet` at z = L.
 io::MshMesh cube_mesh(double L) {
-  io::MshMesh m;
+  const testing::KuhnBox b{2, 2, 2};
+  io::MshMesh m = testing::kuhn_box(b, 0.5 * L, {"fluid"}, [](int) { return 0; });
   m.file = "cube";
-  auto id = [](int i, int j, int k) { return i + 3 * j + 9 * k; };
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i) m.nodes.emplace_back(0.5 * L * i, 0.5 * L * j, 0.5 * L * k);
-  const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i)
-        for (const auto& p : perms) {
-          int c[3] = {i, j, k};
-          std::array<int, 4> t;
-          t[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s) {
-            ++c[p[s]];
-            t[size_t(s + 1)] = id(c[0], c[1], c[2]);
-          }
-          m.tets.push_back(t);
-          m.tet_region.push_back(0);
-        }
-  m.region_names = {"fluid"};
-  m.region_tags = {1};
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i) {
-      m.faces["outlet"].push_back({id(i, j, 2), id(i + 1, j, 2), id(i + 1, j + 1, 2)});
-      m.faces["outlet"].push_back({id(i, j, 2), id(i, j + 1, 2), id(i + 1, j + 1, 2)});
+      m.faces["outlet"].push_back({b.id(i, j, 2), b.id(i + 1, j, 2), b.id(i + 1, j + 1, 2)});
+      m.faces["outlet"].push_back({b.id(i, j, 2), b.id(i, j + 1, 2), b.id(i + 1, j + 1, 2)});
     }
-  for (size_t v = 0; v < m.nodes.size(); ++v) m.original_node.push_back(int(v)), m.node_tags.push_back(v + 1);
-  m.n_original_nodes = m.nodes.size();
   return m;
-}
-
-Eigen::MatrixXd dense(Mat K, int n) {
-  std::vector<PetscInt> idx(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) idx[size_t(i)] = i;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> D(n, n);
-  EXPECT_EQ(MatGetValues(K, n, idx.data(), n, idx.data(), D.data()), 0);
-  return D;
-}
-
-Eigen::VectorXd values(Vec R) {
-  PetscInt n;
-  VecGetLocalSize(R, &n);
-  const PetscScalar* r;
-  VecGetArrayRead(R, &r);
-  Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(r, n);
-  VecRestoreArrayRead(R, &r);
-  return out;
 }
 
 void set_velocity(Vec y, const std::vector<Vec3>& v) {

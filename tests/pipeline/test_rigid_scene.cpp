@@ -24,13 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string rigid_tube_case(double resistance) {
-  std::ifstream in(std::string(TUNICA_SOURCE_DIR) + "/cases/straight-tube/case.yaml");
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  const size_t at = text.find("wall: neo-hookean");
-  EXPECT_NE(at, std::string::npos) << "cases/straight-tube/case.yaml changed";
-  text.replace(at, 17, "wall: rigid");
+  std::string text = straight_tube_case_with_wall("rigid");
   text.replace(text.find("name: straight-tube"), 19, "name: rigid-tube");
   return text +
          "material:\n  fluid: {density: 1.06, viscosity: 0.04}\n"

@@ -21,17 +21,6 @@ namespace {
 const std::vector<std::string> kTools = {"tunica-case",       "tunica-spline", "tunica-wall", "tunica-mesh",
                                          "tunica-centerline", "tunica-fiber",  "tunica-solve"};
 
-std::string straight_tube_with(const std::string& wall, const std::string& extra) {
-  std::ifstream in(std::string(TUNICA_SOURCE_DIR) + "/cases/straight-tube/case.yaml");
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  const size_t at = text.find("wall: neo-hookean");
-  EXPECT_NE(at, std::string::npos) << "cases/straight-tube/case.yaml changed";
-  text.replace(at, 17, "wall: " + wall);
-  return text + extra;
-}
-
 std::set<std::string> tools_run(const std::string& make_output) {
   std::set<std::string> ran;
   std::istringstream lines(make_output);
@@ -54,7 +43,7 @@ TEST_P(SceneStages, AllRunsExactlyTheScenesStages) {
   const Scene& scene = GetParam();
   TempDir root("scene-" + scene.wall);
   const std::string case_dir = root / "tube";
-  write_file(case_dir + "/case.yaml", straight_tube_with(scene.wall, scene.extra));
+  write_file(case_dir + "/case.yaml", straight_tube_case_with_wall(scene.wall) + scene.extra);
   const RunResult r = run(make(root / "runs", "CASE=" + case_dir + " LEVEL=coarse all"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(tools_run(r.output), scene.stages) << r.output;

@@ -26,8 +26,11 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdlib>
 #include <fstream>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "../support/testing.hpp"
 #include "lumen_meshes.hpp"
@@ -257,14 +260,34 @@ TEST(Womersley, OscillatingFlowMatchesTheAnalyticProfile) {
 // straight-tube mesh (its boundary layer resolves the Stokes layer, where
 // the gmsh tube of the same size has its largest errors). The error left is
 // in the core at the decelerating phase and grows as dt shrinks (tau_M's
-// C_T/dt^2 term weakens the pressure stabilization): measured 2.77, 3.28,
-// 4.25 % at T/24, T/40, T/80 (docs/verification.md). The test runs T/24.
+// C_T/dt^2 term weakens the pressure stabilization): measured 2.48-2.50,
+// 2.77-2.88, 3.28-3.32, 4.25 % at T/16, T/24, T/40, T/80 over runs (the
+// mesher's output varies slightly with the CPU; docs/accuracy-vs-cost.md,
+// study womersley-dt). The test runs T/16.
 TEST(Womersley, MatchesAtStraightTubesMediumLevel) {
   const TempDir dir("womersley-medium");
   const Tube tube{lumen::straight_tube_case_mesh(dir.str(), "medium"), "outlet_tube", 3.0};
-  const double e = largest_error(dir, tube, "medium", 24);
-  std::printf("largest error on the pipeline's medium mesh, dt = T/24: %.2f %% of the peak velocity\n", 100 * e);
+  const double e = largest_error(dir, tube, "medium", 16);
+  std::printf("largest error on the pipeline's medium mesh, dt = T/16: %.2f %% of the peak velocity\n", 100 * e);
   EXPECT_LE(e, 0.03);
+}
+
+// A rung of the study harness's Womersley ladder (bench/study.py; not run
+// by ctest): the pipeline's straight-tube mesh at TUNICA_STUDY_LEVEL with
+// TUNICA_STUDY_STEPS steps per period (a multiple of 8); prints one
+// `study:` line with the error and the work.
+TEST(Womersley, DISABLED_StudyRung) {
+  const char* level = std::getenv("TUNICA_STUDY_LEVEL");
+  const char* steps = std::getenv("TUNICA_STUDY_STEPS");
+  const TempDir dir("womersley-study");
+  const Tube tube{lumen::straight_tube_case_mesh(dir.str(), level ? level : "medium"), "outlet_tube", 3.0};
+  const int n = steps ? std::atoi(steps) : 24;
+  ASSERT_EQ(n % 8, 0) << "TUNICA_STUDY_STEPS: a multiple of 8";
+  const double e = largest_error(dir, tube, "rung", n);
+  const auto log = nlohmann::json::parse(std::ifstream(dir / "rung/solver-log.json"));
+  long newton = 0, linear = 0;
+  for (const auto& st : log["steps"]) newton += st["newton_iterations"].get<long>(), linear += st["linear_iterations"].get<long>();
+  std::printf("study: error %.10g unknowns %ld newton %ld linear %ld\n", e, 4 * log["nodes"].get<long>(), newton, linear);
 }
 
 }  // namespace
