@@ -316,7 +316,46 @@ class CenterlineCurvedTube:
                     newton=0, linear=0)
 
 
-class WomersleySteps:
+class GtestRung:
+    """A rung measured by a DISABLED_ test of a test binary (the analytic
+    references live with the tests): it prints `study: error E unknowns N
+    newton K linear L`."""
+    binary, test = "", ""
+
+    def env(self, rung):
+        return {}
+
+    def run(self, rung, folder, runner):
+        log = os.path.join(folder, "rung.txt")
+        env = dict(os.environ, TMPDIR=folder, **self.env(rung))
+        runner([os.path.join(runner.bin, self.binary), "--gtest_also_run_disabled_tests", "--gtest_filter=" + self.test],
+               env=env, capture=log)
+        line = [l for l in open(log) if l.startswith("study:")][-1].split()
+        values = dict(zip(line[1::2], line[2::2]))
+        return dict(value=rung, error=float(values["error"]), unknowns=int(values["unknowns"]),
+                    newton=int(values["newton"]), linear=int(values["linear"]))
+
+
+class InflationGoh(GtestRung):
+    """Plane-strain inflation of a thick incompressible GOH tube (quarter
+    section, R_i 0.3, R_o 0.45; the paper's abdominal-aorta constants mu
+    41.4 kPa, k1 2018.8 kPa, k2 20, kappa 0, fibres at +-47 deg; 120 mmHg in
+    40 quasi-static steps), tetrahedra of size h: the largest error of the
+    inner radial displacement over the load steps, relative to it, against
+    the semi-analytic solution (tests/solver/test_inflation.cpp, whose
+    DISABLED_GohStudyRung runs each rung)."""
+    name, ladder, parameter = "inflation-goh", "mesh", "element size h (cm)"
+    reference = "semi-analytic: radial equilibrium of the GOH tube integrated (Gauss-Legendre)"
+    binary, test = "test_solver", "solver_inflation.DISABLED_GohStudyRung"
+
+    def rungs(self):
+        return [0.06, 0.045, 0.035, 0.025, 0.018]
+
+    def env(self, h):
+        return {"TUNICA_STUDY_H": str(h)}
+
+
+class WomersleySteps(GtestRung):
     """Womersley flow in the rigid straight-tube (r 0.3, L 3, alpha 3.87,
     Q = Q1 (sin wt - sin 2wt/2), zero-pressure outlet) on the pipeline's
     medium mesh, time steps T/16 to T/80: the largest nodal velocity error
@@ -333,16 +372,10 @@ class WomersleySteps:
     def rungs(self):
         return [1 / 16, 1 / 24, 1 / 40, 1 / 80]
 
-    def run(self, dt, folder, runner):
-        steps = round(1 / dt)
-        log = os.path.join(folder, "rung.txt")
-        env = dict(os.environ, TUNICA_STUDY_LEVEL="medium", TUNICA_STUDY_STEPS=str(steps), TMPDIR=folder)
-        runner([os.path.join(runner.bin, "test_solver"), "--gtest_also_run_disabled_tests",
-                "--gtest_filter=Womersley.DISABLED_StudyRung"], env=env, capture=log)
-        line = [l for l in open(log) if l.startswith("study:")][-1].split()
-        values = dict(zip(line[1::2], line[2::2]))
-        return dict(value=steps, error=float(values["error"]), unknowns=int(values["unknowns"]),
-                    newton=int(values["newton"]), linear=int(values["linear"]))
+    binary, test = "test_solver", "Womersley.DISABLED_StudyRung"
+
+    def env(self, dt):
+        return {"TUNICA_STUDY_LEVEL": "medium", "TUNICA_STUDY_STEPS": str(round(1 / dt))}
 
 
 def cell_vectors(vtu, names):
@@ -361,7 +394,7 @@ def cell_vectors(vtu, names):
         yield (c, *[a.GetTuple3(i) for a in arrays])
 
 
-STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps())}
+STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), InflationGoh())}
 
 
 # ---- the harness ------------------------------------------------------------------

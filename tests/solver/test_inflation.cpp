@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 
@@ -178,6 +179,23 @@ TEST_P(solver_inflation_goh, against_semi_analytic) {
 }
 
 INSTANTIATE_TEST_SUITE_P(kappa, solver_inflation_goh, ::testing::Values(0.0, 0.226));
+
+// A rung of the study harness's GOH inflation ladder (bench/study.py, study
+// inflation-goh; not run by ctest): the kappa = 0 case above at element size
+// TUNICA_STUDY_H with 40 load steps; one `study:` line with the error and
+// the work.
+TEST(solver_inflation, DISABLED_GohStudyRung) {
+  const char* h = std::getenv("TUNICA_STUDY_H");
+  const double theta = 47 * M_PI / 180;
+  TempDir dir("inflate-goh-study");
+  const std::string material = "{model: goh, mu: 41.4 kPa, k1: 2018.8 kPa, k2: 20, kappa: 0, theta: 47 deg, incompressible: true}";
+  const InflationRun run = inflate(dir, "goh", h ? std::atof(h) : 0.025, material, kGohPressure, 40,
+                                   goh_difference(4.14e5, 2.0188e7, 20, 0, theta), "", std::to_string(theta));
+  long newton = 0, linear = 0;
+  for (const auto& st : run.log["steps"]) newton += st["newton_iterations"].get<long>(), linear += st["linear_iterations"].get<long>();
+  std::printf("study: error %.10g unknowns %ld newton %ld linear %ld\n", run.max_error, 4 * run.log["nodes"].get<long>(),
+              newton, linear);
+}
 
 // kappa = 1/3 makes H_f = I/3 for every fibre direction: the GOH wall is
 // isotropic and theta = 40 and 50 deg inflate it identically (to solver
