@@ -378,6 +378,73 @@ class WomersleySteps(GtestRung):
         return {"TUNICA_STUDY_LEVEL": "medium", "TUNICA_STUDY_STEPS": str(round(1 / dt))}
 
 
+class WomersleyMesh(GtestRung):
+    """Womersley flow as in womersley-dt, on gmsh's Delaunay tube (r 0.3,
+    L 1.5, no boundary layer) of element size h, dt = T/40: the largest nodal
+    velocity error in the middle third at the four phases, relative to the
+    peak velocity (tests/solver/test_womersley.cpp, DISABLED_StudyRung)."""
+    name, ladder, parameter = "womersley-mesh", "mesh", "element size h (cm)"
+    reference = "analytic: Womersley's solution plus the exact start-up transient"
+    binary, test = "test_solver", "Womersley.DISABLED_StudyRung"
+    note = """The largest errors sit next to the wall at the peak phases, where
+    the Stokes layer (thickness sqrt(2 nu/omega) = 0.11 cm) is resolved by a
+    few elements only: the pipeline's boundary-layer mesh of the medium size
+    does better than any rung here (study womersley-dt)."""
+
+    def rungs(self):
+        return [0.08, 0.065, 0.054, 0.045, 0.035]
+
+    def env(self, h):
+        return {"TUNICA_STUDY_H": str(h), "TUNICA_STUDY_STEPS": "40"}
+
+
+class FibersTJunction:
+    """The fibre generator (Algorithms 1 + 2) on t-junction, the pipeline's
+    wall meshes at element sizes relative to the local radius (surfaces and
+    centerlines computed once): per wall quadrature point the angle of e_a to
+    the analytic axis of its branch (tests/fiber/fiber_testing.hpp, through
+    fiber_bench.DISABLED_evaluation); error = the mean angle in radians over
+    all points (value: the mean in the junction region, degrees). Wall time:
+    meshing and fibres, not the evaluation."""
+    name, ladder, parameter = "fibers-t-junction", "mesh", "relative size h/r"
+    reference = "analytic: the branches' axes of the t-junction generator"
+    size_label = "quadrature points"
+    note = """Near the junction the local basis follows the centerline, which
+    bends through the junction where the analytic axes meet at a corner: the
+    junction-region error stays at a few degrees whatever h (docs/fiber-evaluation.md)."""
+
+    def rungs(self):
+        return [0.35, 0.3, 0.25, 0.2]
+
+    def run(self, h, folder, runner):
+        shared = os.path.join(os.path.dirname(folder), "shared")
+        run = os.path.join(shared, "t-junction", "coarse")
+        if not os.path.exists(os.path.join(run, "centerlines.vtp")):
+            Runner(runner.bin, os.path.join(folder, "shared-log.txt")).make(
+                shared, "CASE=t-junction", "LEVEL=coarse", "lumen", "wall", "centerlines")
+        shutil.copy(os.path.join(run, "centerlines.vtp"), folder)
+        runner.tool("tunica-mesh", "--lumen", os.path.join(run, "lumen.vtp"), "--exterior",
+                    os.path.join(run, "exterior.vtp"), "--relative-size", h, "--out", folder)
+        runner.tool("tunica-fiber", "--mesh", os.path.join(folder, "mesh.msh"), "--centerlines",
+                    os.path.join(folder, "centerlines.vtp"), "--out", folder)
+        env = dict(os.environ, TUNICA_BENCH_RUN=folder, TUNICA_BENCH_CASE="t-junction", TUNICA_BENCH_DIR=folder,
+                   TUNICA_BENCH_FIBERS="morphology=" + os.path.join(folder, "fibers.h5"),
+                   TUNICA_BENCH_CASE_FILE=os.path.join(ROOT, "cases", "t-junction", "case.yaml"))
+        Runner(runner.bin, os.path.join(folder, "evaluation-log.txt"))(
+            [os.path.join(runner.bin, "test_fiber"), "--gtest_also_run_disabled_tests",
+             "--gtest_filter=fiber_bench.DISABLED_evaluation"], env=env)
+        total, n, junction, nj = 0.0, 0, 0.0, 0
+        with open(os.path.join(folder, "t-junction-morphology.csv")) as f:
+            for row in csv.DictReader(f):
+                a = float(row["axis_angle_deg"])
+                if math.isnan(a):
+                    continue
+                total, n = total + math.radians(a), n + 1
+                if row["junction"] not in ("0", "-1"):
+                    junction, nj = junction + a, nj + 1
+        return dict(value=junction / max(nj, 1), error=total / n, unknowns=n, newton=0, linear=0)
+
+
 def cell_vectors(vtu, names):
     """(centroid, vectors...) per cell of a VTU (VTK's python module)."""
     import vtk
@@ -394,7 +461,7 @@ def cell_vectors(vtu, names):
         yield (c, *[a.GetTuple3(i) for a in arrays])
 
 
-STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), InflationGoh())}
+STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), WomersleyMesh(), InflationGoh(), FibersTJunction())}
 
 
 # ---- the harness ------------------------------------------------------------------

@@ -272,15 +272,18 @@ TEST(Womersley, MatchesAtStraightTubesMediumLevel) {
   EXPECT_LE(e, 0.03);
 }
 
-// A rung of the study harness's Womersley ladder (bench/study.py; not run
-// by ctest): the pipeline's straight-tube mesh at TUNICA_STUDY_LEVEL with
-// TUNICA_STUDY_STEPS steps per period (a multiple of 8); prints one
-// `study:` line with the error and the work.
+// A rung of the study harness's Womersley ladders (bench/study.py; not run
+// by ctest): the pipeline's straight-tube mesh at TUNICA_STUDY_LEVEL, or
+// with TUNICA_STUDY_H the gmsh tube of that size, with TUNICA_STUDY_STEPS
+// steps per period (a multiple of 8); prints one `study:` line with the
+// error and the work.
 TEST(Womersley, DISABLED_StudyRung) {
   const char* level = std::getenv("TUNICA_STUDY_LEVEL");
   const char* steps = std::getenv("TUNICA_STUDY_STEPS");
+  const char* h = std::getenv("TUNICA_STUDY_H");
   const TempDir dir("womersley-study");
-  const Tube tube{lumen::straight_tube_case_mesh(dir.str(), level ? level : "medium"), "outlet_tube", 3.0};
+  const Tube tube = h ? gmsh_tube(dir, std::atof(h))
+                      : Tube{lumen::straight_tube_case_mesh(dir.str(), level ? level : "medium"), "outlet_tube", 3.0};
   const int n = steps ? std::atoi(steps) : 24;
   ASSERT_EQ(n % 8, 0) << "TUNICA_STUDY_STEPS: a multiple of 8";
   const double e = largest_error(dir, tube, "rung", n);
