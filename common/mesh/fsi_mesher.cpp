@@ -452,7 +452,9 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   // Frontal-Delaunay gives 6.3), the other mesher is tried and the better kept.
   constexpr int kMeshAdapt = 1, kFrontalDelaunay = 6;
   int interface_algorithm = kMeshAdapt;
-  std::optional<FsiMesh> first_try;
+  std::optional<FsiMesh> best;
+  constexpr int kQualityTries = 4;
+  int quality_tries = 0;
   FsiMesh blank = result;
   for (int attempt = 0;;) {
     result = blank;
@@ -773,14 +775,20 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         result.faces.push_back({index.at(size_t(f[0])), index.at(size_t(f[1])), index.at(size_t(f[2]))});
         result.face_tag.push_back(it->second);
       }
+      // Under kMinDihedralDeg: mesh again, by Frontal-Delaunay, and keep the
+      // best. Again after that too (up to kQualityTries in all): gmsh's
+      // Delaunay volumes differ from run to run (pointer-ordered sets), and
+      // parallel-branches' wall crotch measured 4.59-6.07 deg over runs.
       const double worst = smallest_dihedral(result);
-      if (worst < kMinDihedralDeg && !first_try) {
-        log_info("smallest dihedral angle " + std::to_string(worst) + " deg with MeshAdapt on the lumen; meshing it again by Frontal-Delaunay");
-        first_try = result;
+      if (!best || worst > smallest_dihedral(*best)) best = result;
+      if (worst < kMinDihedralDeg && ++quality_tries < kQualityTries) {
+        log_info("smallest dihedral angle " + std::to_string(worst) + " deg with " +
+                 (interface_algorithm == kMeshAdapt ? "MeshAdapt" : "Frontal-Delaunay") +
+                 " on the lumen; meshing it again by Frontal-Delaunay");
         interface_algorithm = kFrontalDelaunay;
         continue;
       }
-      if (first_try && smallest_dihedral(*first_try) > worst) result = *first_try;
+      result = *best;
       break;
     } catch (const std::string& e) {
       if (attempt < 2 && e.find("HXT") != std::string::npos) {
