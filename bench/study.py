@@ -215,6 +215,22 @@ time: {{dt: 0.025, steps: 40, quasi_static: true}}
         return dict(value=r, error=abs(r - exact) / (exact - self.Ri), **solver_log(out))
 
 
+def fibers_on_mesh(case, h, folder, runner):
+    """A case's surfaces and centerlines made once (beside the rungs), then
+    its FSI mesh at relative size h and the fibres into `folder` (centerlines.vtp
+    copied there, as a run folder holds it)."""
+    shared = os.path.join(os.path.dirname(folder), "shared")
+    run = os.path.join(shared, case, "coarse")
+    if not os.path.exists(os.path.join(run, "centerlines.vtp")):
+        Runner(runner.bin, os.path.join(folder, "shared-log.txt")).make(
+            shared, "CASE=" + case, "LEVEL=coarse", "lumen", "wall", "centerlines")
+    shutil.copy(os.path.join(run, "centerlines.vtp"), folder)
+    runner.tool("tunica-mesh", "--lumen", os.path.join(run, "lumen.vtp"), "--exterior",
+                os.path.join(run, "exterior.vtp"), "--relative-size", h, "--out", folder)
+    runner.tool("tunica-fiber", "--mesh", os.path.join(folder, "mesh.msh"), "--centerlines",
+                os.path.join(folder, "centerlines.vtp"), "--out", folder)
+
+
 class FibersStraightTube:
     """The fibre generator's local basis on straight-tube (r 0.3 along +z,
     wall delta 0.1), the pipeline's wall meshes at element sizes relative to
@@ -235,15 +251,7 @@ class FibersStraightTube:
         return [0.35, 0.25, 0.18, 0.12]
 
     def run(self, h, folder, runner):
-        shared = os.path.join(os.path.dirname(folder), "shared")
-        run = os.path.join(shared, "straight-tube", "coarse")
-        if not os.path.exists(os.path.join(run, "centerlines.vtp")):
-            Runner(runner.bin, os.path.join(folder, "shared-log.txt")).make(
-                shared, "CASE=straight-tube", "LEVEL=coarse", "lumen", "wall", "centerlines")
-        runner.tool("tunica-mesh", "--lumen", os.path.join(run, "lumen.vtp"), "--exterior",
-                    os.path.join(run, "exterior.vtp"), "--relative-size", h, "--out", folder)
-        runner.tool("tunica-fiber", "--mesh", os.path.join(folder, "mesh.msh"), "--centerlines",
-                    os.path.join(run, "centerlines.vtp"), "--out", folder)
+        fibers_on_mesh("straight-tube", h, folder, runner)
         worst, sum2, n = 0.0, 0.0, 0
         for c, ea, er in cell_vectors(os.path.join(folder, "fibers.vtu"), ["e_a", "e_r"]):
             radial = (c[0], c[1], 0.0)
@@ -417,16 +425,7 @@ class FibersTJunction:
         return [0.35, 0.3, 0.25, 0.2]
 
     def run(self, h, folder, runner):
-        shared = os.path.join(os.path.dirname(folder), "shared")
-        run = os.path.join(shared, "t-junction", "coarse")
-        if not os.path.exists(os.path.join(run, "centerlines.vtp")):
-            Runner(runner.bin, os.path.join(folder, "shared-log.txt")).make(
-                shared, "CASE=t-junction", "LEVEL=coarse", "lumen", "wall", "centerlines")
-        shutil.copy(os.path.join(run, "centerlines.vtp"), folder)
-        runner.tool("tunica-mesh", "--lumen", os.path.join(run, "lumen.vtp"), "--exterior",
-                    os.path.join(run, "exterior.vtp"), "--relative-size", h, "--out", folder)
-        runner.tool("tunica-fiber", "--mesh", os.path.join(folder, "mesh.msh"), "--centerlines",
-                    os.path.join(folder, "centerlines.vtp"), "--out", folder)
+        fibers_on_mesh("t-junction", h, folder, runner)
         env = dict(os.environ, TUNICA_BENCH_RUN=folder, TUNICA_BENCH_CASE="t-junction", TUNICA_BENCH_DIR=folder,
                    TUNICA_BENCH_FIBERS="morphology=" + os.path.join(folder, "fibers.h5"),
                    TUNICA_BENCH_CASE_FILE=os.path.join(ROOT, "cases", "t-junction", "case.yaml"))
