@@ -97,6 +97,69 @@ std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<st
 }
 
 
+fem::FluidStabilization read_stabilization(const ConfigNode& fluid) {
+  fem::FluidStabilization stab;
+  if (!fluid.has("stabilization")) return stab;
+  const ConfigNode s = fluid.child("stabilization");
+  s.allow_only({"c_t", "c_i", "c_tauc"});
+  stab.c_t = s.number("c_t", 4), stab.c_i = s.number("c_i", 36), stab.c_tauc = s.number("c_tauc", 1);
+  if (!(stab.c_t >= 0 && stab.c_i >= 0 && stab.c_tauc >= 0))
+    throw InputError(s.file(), "key " + s.path(), "constants must be >= 0");
+  return stab;
+}
+
+std::vector<OutletSpec> outlet_faces(const FluidBoundary& bc) {
+  std::vector<OutletSpec> faces = bc.outlets;
+  if (bc.inlet_pressure) {  // a traction inlet: a pressure face, no backflow term
+    faces.emplace_back();
+    faces.back().face = bc.inlet;
+    faces.back().pressure = bc.inlet_value;
+    faces.back().backflow = 0;
+  }
+  return faces;
+}
+
+nlohmann::json outlet_physics(const std::vector<OutletSpec>& faces) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& o : faces) {
+    const char* type = o.type == OutletSpec::Type::kPressure     ? "pressure"
+                       : o.type == OutletSpec::Type::kResistance ? "resistance"
+                                                                 : "rcr";
+    j[o.face] = {{"type", type}, {"backflow", o.backflow}};
+  }
+  return j;
+}
+
+void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
+                      const std::set<int>& nodes) {
+  const fem::PartitionedMesh& pm = assembler.mesh();
+  const io::MshMesh& mesh = pm.mesh();
+  const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(bc.inlet));
+  Vector3d n_out = Vector3d::Zero();  // from the oriented faces
+  for (const auto& f : pm.faces(bc.inlet)) {
+    const Vector3d &x0 = mesh.nodes[size_t(f.nodes[0])], &x1 = mesh.nodes[size_t(f.nodes[1])],
+                   &x2 = mesh.nodes[size_t(f.nodes[2])];
+    n_out += (x1 - x0).cross(x2 - x0);
+  }
+  n_out.normalize();
+  fem::PetscVec base = assembler.create_vector(), mask = assembler.create_vector();
+  PetscScalar *b, *m;
+  TUNICA_PETSC(VecGetArray(base, &b));
+  TUNICA_PETSC(VecGetArray(mask, &m));
+  for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
+    const int node = pm.owned_nodes()[i];
+    if (!nodes.count(node)) continue;
+    for (int c = 0; c < 3; ++c) {
+      b[4 * i + c] = -profile[size_t(node)] * n_out[c];  // unit flux along n_out (inflow_profile)
+      m[4 * i + c] = 1;
+    }
+  }
+  TUNICA_PETSC(VecRestoreArray(base, &b));
+  TUNICA_PETSC(VecRestoreArray(mask, &m));
+  const Waveform Q = bc.inlet_value;
+  state.prescribe(base, mask, [Q](double t) { return Q(t); });
+}
+
 FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
   const CaseConfig config = CaseConfig::load(in.case_file, in.level);
@@ -107,14 +170,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   fl.allow_only({"inlet", "walls", "outlets", "stabilization"});
   const FluidBoundary bc = read_fluid_boundary(fl, mesh);
   const std::string& inlet = bc.inlet;
-  fem::FluidStabilization stab;
-  if (fl.has("stabilization")) {
-    const ConfigNode s = fl.child("stabilization");
-    s.allow_only({"c_t", "c_i", "c_tauc"});
-    stab.c_t = s.number("c_t", 4), stab.c_i = s.number("c_i", 36), stab.c_tauc = s.number("c_tauc", 1);
-    if (!(stab.c_t >= 0 && stab.c_i >= 0 && stab.c_tauc >= 0))
-      throw InputError(s.file(), "key " + s.path(), "constants must be >= 0");
-  }
+  const fem::FluidStabilization stab = read_stabilization(fl);
   const TimeSettings time = read_time_settings(config.section("time"));
   const SolverSettings settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
@@ -128,25 +184,11 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   for (const auto& w : bc.walls)
     for (const auto& t : mesh.faces.at(w))
       for (int v : t) constraints.fix(v);
+  std::set<int> inlet_nodes;  // the flow inlet's Dirichlet nodes
   if (!bc.inlet_pressure)
-    for (const auto& t : mesh.faces.at(inlet))
-      for (int v : t) constraints.fix(v);
-  const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(inlet));
-  Vector3d n_out = Vector3d::Zero();  // from the oriented faces
-  for (const auto& f : pm.faces(inlet)) {
-    const Vector3d &x0 = mesh.nodes[size_t(f.nodes[0])], &x1 = mesh.nodes[size_t(f.nodes[1])],
-                   &x2 = mesh.nodes[size_t(f.nodes[2])];
-    n_out += (x1 - x0).cross(x2 - x0);
-  }
-  n_out.normalize();
-
-  std::vector<OutletSpec> faces = bc.outlets;
-  if (bc.inlet_pressure) {  // a traction inlet: a pressure face, no backflow term
-    faces.emplace_back();
-    faces.back().face = inlet;
-    faces.back().pressure = bc.inlet_value;
-    faces.back().backflow = 0;
-  }
+    for (const auto& t : mesh.faces.at(inlet)) inlet_nodes.insert(t.begin(), t.end());
+  for (int v : inlet_nodes) constraints.fix(v);
+  const std::vector<OutletSpec> faces = outlet_faces(bc);
   const OutletConditions outlets(faces, materials.fluid.density(), time.quasi_static);
   const fem::FluidKernel kernel(materials.fluid, stab);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
@@ -154,26 +196,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   const fem::Assembler assembler(pm, kernels, outlets.loads(), constraints, nullptr, outlets.coupled());
   UnifiedState state(assembler, /*lagrangian=*/false);
   for (LumpedState* l : outlets.lumped()) state.attach(l);
-  if (!bc.inlet_pressure) {
-    fem::PetscVec base = assembler.create_vector(), mask = assembler.create_vector();
-    PetscScalar *b, *m;
-    TUNICA_PETSC(VecGetArray(base, &b));
-    TUNICA_PETSC(VecGetArray(mask, &m));
-    std::set<int> inlet_nodes;
-    for (const auto& t : mesh.faces.at(inlet)) inlet_nodes.insert(t.begin(), t.end());
-    for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
-      const int node = pm.owned_nodes()[i];
-      if (!inlet_nodes.count(node)) continue;
-      for (int c = 0; c < 3; ++c) {
-        b[4 * i + c] = -profile[size_t(node)] * n_out[c];  // unit flux along n_out (inflow_profile)
-        m[4 * i + c] = 1;
-      }
-    }
-    TUNICA_PETSC(VecRestoreArray(base, &b));
-    TUNICA_PETSC(VecRestoreArray(mask, &m));
-    const Waveform Q = bc.inlet_value;
-    state.prescribe(base, mask, [Q](double t) { return Q(t); });
-  }
+  if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
   fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
   WallShearOutput wss(pm, bc.walls, materials.fluid.viscosity(),
                       wss_window_start(time.steps * time.dt, time.period > 0 ? time.period : bc.inlet_value.period(),
@@ -219,16 +242,11 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   // What this scene assembles (DESIGN 3: only the physics present).
   nlohmann::json physics = {{"regions", {{"fluid", "Newtonian, VMS"}}}, {"mesh_motion", false}, {"fibres", false},
                             {"inertia", !time.quasi_static}};
-  for (const auto& o : faces) {
-    const char* type = o.type == OutletSpec::Type::kPressure     ? "pressure"
-                       : o.type == OutletSpec::Type::kResistance ? "resistance"
-                                                                 : "rcr";
-    physics["outlets"][o.face] = {{"type", type}, {"backflow", o.backflow}};
-  }
+  physics["outlets"] = outlet_physics(faces);
   RunLog log(summary.log_file,
              {{"scene", "fluid"}, {"case", config.file()}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
               {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks}, {"dt", time.dt},
-              {"steady", time.quasi_static}, {"linear_solver", settings.linear == LinearSolverKind::kDirect ? "direct" : "fieldsplit"},
+              {"steady", time.quasi_static}, {"linear_solver", linear_solver_name(settings.linear)},
               {"physics", physics}},
              comm);
   if (in.restart) log.resume(start.step);

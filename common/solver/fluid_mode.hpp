@@ -22,10 +22,16 @@
 #pragma once
 #include <mpi.h>
 
+#include <nlohmann/json.hpp>
+
+#include <set>
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
+#include "fem/fluid_kernel.hpp"
 #include "io/msh_reader.hpp"
+#include "solver/fluid_boundary.hpp"
 #include "solver/time_stepper.hpp"
 
 namespace tunica::solver {
@@ -51,5 +57,19 @@ FluidRunSummary run_fluid(const FluidRunInputs& inputs, MPI_Comm comm);
 /// n the face's mean normal, n_t a triangle's), so that the velocity
 /// profile * n passes a unit flux exactly (P1), planar face or not.
 std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& faces);
+
+// Pieces of the fluid scene that the FSI scene shares.
+
+/// `fluid.stabilization: {c_t, c_i, c_tauc}` (fem::FluidStabilization's defaults).
+fem::FluidStabilization read_stabilization(const ConfigNode& fluid);
+/// The faces with an outlet model: the outlets, and a traction inlet as a
+/// pressure face without backflow term.
+std::vector<OutletSpec> outlet_faces(const FluidBoundary& bc);
+/// solver-log.json's physics.outlets: per face its type and backflow beta.
+nlohmann::json outlet_physics(const std::vector<OutletSpec>& faces);
+/// A flow inlet: v = Q(t) w (-n_out) prescribed at `nodes` (mesh ids; they
+/// must be constrained), w the unit-flux inflow_profile of the inlet face.
+void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
+                      const std::set<int>& nodes);
 
 }  // namespace tunica::solver

@@ -27,7 +27,9 @@ const char* kFieldSplitDefaults =
 }  // namespace
 
 LinearSolverKind linear_solver_kind(const std::string& name) {
-  return name == "fieldsplit" ? LinearSolverKind::kFieldSplit : LinearSolverKind::kDirect;
+  return name == "fieldsplit"  ? LinearSolverKind::kFieldSplit
+         : name == "reused-lu" ? LinearSolverKind::kReusedLu
+                               : LinearSolverKind::kDirect;
 }
 
 void add_default_petsc_options(const std::string& options, const std::string& file, const std::string& key) {
@@ -46,6 +48,10 @@ void add_default_petsc_options(const std::string& options, const std::string& fi
   }
 }
 
+const char* linear_solver_name(LinearSolverKind kind) {
+  return kind == LinearSolverKind::kFieldSplit ? "fieldsplit" : kind == LinearSolverKind::kReusedLu ? "reused-lu" : "direct";
+}
+
 fem::PetscKsp make_linear_solver(MPI_Comm comm, LinearSolverKind kind) {
   fem::PetscKsp ksp;
   TUNICA_PETSC(KSPCreate(comm, ksp.out()));
@@ -53,6 +59,12 @@ fem::PetscKsp make_linear_solver(MPI_Comm comm, LinearSolverKind kind) {
   TUNICA_PETSC(KSPGetPC(ksp, &pc));
   if (kind == LinearSolverKind::kDirect) {
     TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
+    TUNICA_PETSC(PCSetType(pc, PCLU));
+    TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  } else if (kind == LinearSolverKind::kReusedLu) {
+    TUNICA_PETSC(KSPSetType(ksp, KSPGMRES));
+    TUNICA_PETSC(KSPGMRESSetRestart(ksp, 60));
+    TUNICA_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-50, PETSC_DEFAULT, 60));
     TUNICA_PETSC(PCSetType(pc, PCLU));
     TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   } else {

@@ -3,6 +3,14 @@
 //
 //   direct      preonly + LU (MUMPS): robust, for the small meshes of the
 //               tests and benchmarks (the default).
+//   reused-lu   GMRES preconditioned by the LU (MUMPS) of an earlier
+//               tangent: Newton refactors only when GMRES needed more than
+//               solver.newton.refactor_after iterations (default 10) or
+//               failed (then it solves again with a fresh factor). The
+//               Newton iterates stay those of the exact tangent (rtol 1e-10);
+//               the factorization, most of a direct solve's time, is done
+//               once per several steps (the FSI scene: PERIGEE renews its
+//               tangent every few iterations for the same reason).
 //   fieldsplit  FGMRES on the (v | p) block system with a Schur-complement
 //               field split (PCFIELDSPLIT over the interlaced block size 4:
 //               split "v" = components 0-2, "p" = 3), full factorization,
@@ -24,10 +32,11 @@
 
 namespace tunica::solver {
 
-enum class LinearSolverKind { kDirect, kFieldSplit };
+enum class LinearSolverKind { kDirect, kFieldSplit, kReusedLu };
 
-/// "direct" | "fieldsplit" (the case.yaml names).
+/// "direct" | "fieldsplit" | "reused-lu" (the case.yaml names).
 LinearSolverKind linear_solver_kind(const std::string& name);
+const char* linear_solver_name(LinearSolverKind kind);
 
 /// A KSP configured for `kind`, then from the PETSc options database.
 fem::PetscKsp make_linear_solver(MPI_Comm comm, LinearSolverKind kind);

@@ -53,6 +53,8 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
   for (PetscInt i = 0; i < n; ++i)
     if (a[i] == 0) a[i] = 1;
   TUNICA_PETSC(VecRestoreArray(d, &a));
+  // (rows of nodes outside the region hold no entry after assembly: allowed to grow once)
+  TUNICA_PETSC(MatSetOption(K_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
   TUNICA_PETSC(MatDiagonalSet(K_, d, INSERT_VALUES));
 
   TUNICA_PETSC(KSPCreate(pm.comm(), ksp_.out()));

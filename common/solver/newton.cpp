@@ -61,12 +61,23 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     TUNICA_PETSC(VecScale(R_, -1.0));
     TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
     const double start = MPI_Wtime();
+    const bool reuse = s_.refactor_after > 0;
+    if (reuse) TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, factor_current_ ? PETSC_TRUE : PETSC_FALSE));
     TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
-    report.linear_seconds += MPI_Wtime() - start;
     KSPConvergedReason reason;
     PetscInt its;
     TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));
     TUNICA_PETSC(KSPGetIterationNumber(ksp_, &its));
+    if (reuse && reason < 0 && factor_current_) {  // a stale factor: again with a fresh one
+      PetscInt first = its;
+      TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, PETSC_FALSE));
+      TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
+      TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));
+      TUNICA_PETSC(KSPGetIterationNumber(ksp_, &its));
+      its += first;
+    }
+    if (reuse) factor_current_ = reason > 0 && its <= s_.refactor_after;
+    report.linear_seconds += MPI_Wtime() - start;
     if (reason < 0) {
       std::ostringstream w;
       w << "the linear solver failed (" << KSPConvergedReasons[reason] << ", " << its << " iterations)";

@@ -23,6 +23,10 @@ struct NewtonSettings {
   int max_iterations = 20;
   bool line_search = true;
   int max_halvings = 6;
+  /// > 0: the preconditioner (an LU) is kept while the linear solve needs at
+  /// most this many iterations (linear_solver.hpp, reused-lu); 0: renewed
+  /// with every tangent.
+  int refactor_after = 0;
 };
 
 /// One Newton iteration's residual (before its correction) and linear solve.
@@ -67,6 +71,7 @@ class NewtonSolver {
   KSP ksp_;
   Vec R_, x_;
   Mat K_;
+  bool factor_current_ = false;  // refactor_after > 0: the last factor may serve the next solve
 };
 
 }  // namespace tunica::solver

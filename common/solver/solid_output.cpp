@@ -67,9 +67,13 @@ void SolidResults::write(double time, const UnifiedState& state) {
   {
     const fem::GhostedRead U(state.u()), Y(state.y());
     for (std::size_t i = 0; i < pm.owned_nodes().size(); ++i) {
-      const PetscInt row = pm.owned_nodes()[i];
-      u.set(row, U.data() + 4 * i);
-      v.set(row, Y.data() + 4 * i);
+      const int node = pm.owned_nodes()[i];
+      // An interface twin (FSI) shows its original's motion and its own pressure.
+      const int vn = pm.velocity_node(node);
+      const std::size_t iv = vn == node ? i : std::size_t(pm.local_index(vn));
+      const PetscInt row = node;
+      u.set(row, U.data() + 4 * iv);
+      v.set(row, Y.data() + 4 * iv);
       p.set(row, Y.data() + 4 * i + 3);
     }
   }

@@ -59,7 +59,7 @@ SolverSettings read_solver_settings(const ConfigNode& solver) {
   if (!solver.defined()) return s;
   solver.allow_only({"newton", "max_cutbacks", "linear", "petsc_options", "stabilization"});
   const ConfigNode newton = solver.child("newton");
-  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings"});
+  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after"});
   NewtonSettings& n = s.newton;
   n.rtol = positive(newton, "rtol", newton.number("rtol", n.rtol));
   n.atol = positive(newton, "atol", newton.number("atol", n.atol));
@@ -67,7 +67,11 @@ SolverSettings read_solver_settings(const ConfigNode& solver) {
   n.line_search = newton.flag("line_search", n.line_search);
   n.max_halvings = int(at_least(newton, "max_halvings", newton.integer("max_halvings", n.max_halvings), 0));
   s.max_cutbacks = int(at_least(solver, "max_cutbacks", solver.integer("max_cutbacks", s.max_cutbacks), 0));
-  s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit"}, "direct"));
+  s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit", "reused-lu"}, "direct"));
+  if (s.linear == LinearSolverKind::kReusedLu)
+    n.refactor_after = int(at_least(newton, "refactor_after", newton.integer("refactor_after", 10), 1));
+  else if (newton.has("refactor_after"))
+    throw InputError(newton.file(), "key " + newton.key_path("refactor_after"), "only with solver.linear: reused-lu");
   s.petsc_options = solver.text("petsc_options", "");
   const ConfigNode stab = solver.child("stabilization");
   stab.allow_only({"c_m", "c_u"});

@@ -15,6 +15,12 @@ void UnifiedProblem::begin_step(const GenAlpha& g, double t, double dt) {
   c_ = {g.alpha_m, g.delta(dt), state_.lagrangian() ? g.delta_u(dt) : 0.0, inertia_, dt};
   stage_time_ = t + g.alpha_f * dt;  // t_{n+af}
   state_.predict(g, dt, t + dt);
+  if (after_update_) after_update_();
+}
+
+void UnifiedProblem::update(Vec x, double scale) {
+  state_.correct(x, scale);
+  if (after_update_) after_update_();
 }
 
 bool UnifiedProblem::assemble(Vec R, Mat K) {
@@ -45,6 +51,7 @@ TimeStepper::TimeStepper(const fem::Assembler& assembler, UnifiedState& state, T
 
 void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, const ResumePoint& from) {
   UnifiedProblem problem(assembler_, state_, !time_.quasi_static);
+  problem.set_after_update(after_update_);
   NewtonSolver newton(newton_, ksp_, R_, K_, x_);
   const bool root = assembler_.mesh().rank() == 0;  // logs once, not per rank
   auto log = [root](const std::string& m) {

@@ -53,7 +53,11 @@ class UnifiedProblem : public NonlinearSystem {
   void begin_step(const GenAlpha& g, double t, double dt);
   bool assemble(Vec R, Mat K) override;
   void prepare_increment(Vec x) override { assembler_.to_cartesian(x); }
-  void update(Vec x, double scale) override { state_.correct(x, scale); }
+  void update(Vec x, double scale) override;
+  /// Called after the predictor and after every correction (the FSI mesh
+  /// motion: the fluid mesh follows the wall within each Newton iteration,
+  /// so that the line search judges the moved mesh).
+  void set_after_update(std::function<void()> f) { after_update_ = std::move(f); }
 
  private:
   const fem::Assembler& assembler_;
@@ -61,6 +65,7 @@ class UnifiedProblem : public NonlinearSystem {
   bool inertia_;
   fem::StageCoefficients c_;
   double stage_time_ = 0;
+  std::function<void()> after_update_;
 };
 
 class TimeStepper {
@@ -72,6 +77,8 @@ class TimeStepper {
   /// called after each nominal step with the state at its end (accepted).
   /// Throws NumericalError past the cut-back limit.
   void run(const std::function<void(const StepRecord&)>& on_step, const ResumePoint& from = {});
+  /// UnifiedProblem::set_after_update for the steps of run().
+  void set_after_update(std::function<void()> f) { after_update_ = std::move(f); }
 
  private:
   const fem::Assembler& assembler_;
@@ -82,6 +89,7 @@ class TimeStepper {
   KSP ksp_;
   fem::PetscVec R_, x_;
   fem::PetscMat K_;
+  std::function<void()> after_update_;
 };
 
 /// One line per Newton report: iterations, residuals and linear iterations.

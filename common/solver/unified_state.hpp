@@ -64,6 +64,9 @@ class UnifiedState {
   void set_mesh_displacement(Vec uhat);
   /// udot_{n+am} (ghosts up to date): the mesh velocity vhat of the ALE kernels.
   Vec udot_stage() const { return udot_am_; }
+  /// u_{n+1} of the current iterate (not ghost-updated): the wall's
+  /// displacement the mesh motion extends.
+  Vec u_next() const { return u_[1]; }
 
   /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
   /// base zero elsewhere). Copied.

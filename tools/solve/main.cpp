@@ -1,17 +1,19 @@
 // tunica-solve (unified-continuum solver, paper Sec. 3; Liu & Marsden 2018):
 // scene `solid` = the wall region of mesh.msh alone, quasi-static load
 // stepping or generalized-alpha dynamics; scene `fluid` = the fluid region
-// with rigid walls (docs/solver.md). The FSI scene comes with a later issue.
+// with rigid walls (docs/solver.md); scene `fsi` = both regions, the fluid
+// on a moving mesh coupled to the wall (docs/fsi.md).
 //
 // Sample runs:
 //   tunica-solve --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/solid
 //   mpirun -np 2 tunica-solve --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out out -ksp_type gmres -pc_type asm
 //   tunica-solve --scene fluid --case case.yaml --mesh lumen/mesh.msh --out runs/flow --restart
+//   tunica-solve --scene fsi --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out runs/fsi
 //
 // Single-dash arguments (-ksp_type gmres, -options_file f) go to PETSc and
 // win over solver.petsc_options of case.yaml. Writes <out>/results.xdmf +
 // results.h5 (each step once complete), <out>/solver-log.json, the fluid's
-// outlets.csv (+ .png), wall_shear.xdmf and wall_shear_cycle.vtp, and
+// outlets.csv (+ .png), the FSI scene's fsi.csv, wall_shear.xdmf and wall_shear_cycle.vtp, and
 // checkpoint.h5 when asked (time.checkpoint_every); exit 1 for
 // bad input (nothing written), 2 for a numerical failure (step, residual
 // history, hint).
@@ -24,6 +26,7 @@
 #include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "solver/fluid_mode.hpp"
+#include "solver/fsi_mode.hpp"
 #include "solver/solid_mode.hpp"
 
 namespace {
@@ -58,18 +61,19 @@ int main(int argc, char** argv) {
   std::string scene = "solid";
   const int code = tunica::run_tool(
       "tunica-solve",
-      "Unified-continuum solver (Liu & Marsden 2018). Scene solid: the wall region alone.\n"
+      "Unified-continuum solver (Liu & Marsden 2018). Scenes: solid (the wall region alone), fluid\n"
+      "(the lumen, rigid walls), fsi (both regions, the fluid on a moving mesh).\n"
       "Single-dash options (-ksp_type, -pc_type, -options_file, ...) are passed to PETSc.",
       int(args.size()), args.data(),
       [&](CLI::App& app) {
         app.add_option("--case", in.case_file, "case.yaml (sections material, boundary_conditions, time, solver)")
             ->required();
         app.add_option("--level", in.level, "resolution level for level maps: coarse|medium|fine")->capture_default_str();
-        app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (the wall region is used)")->required();
+        app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (the regions the scene needs)")->required();
         app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
         app.add_option("--out", in.out_dir, "output folder: results.xdmf, results.h5, solver-log.json")->required();
-        app.add_option("--scene", scene, "what to solve: solid, or fluid (rigid walls; fsi: a later issue)")
-            ->check(CLI::IsMember({"solid", "fluid"}))
+        app.add_option("--scene", scene, "what to solve: solid, fluid (rigid walls) or fsi")
+            ->check(CLI::IsMember({"solid", "fluid", "fsi"}))
             ->capture_default_str();
         app.add_flag("--restart", in.restart,
                      "continue from <out>/checkpoint.h5 (time.checkpoint_every), appending to the outputs there");
@@ -83,6 +87,15 @@ int main(int argc, char** argv) {
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
                              std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + " and " + f.log_file);
+          return;
+        }
+        if (scene == "fsi") {
+          const auto f = tunica::solver::run_fsi(
+              {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart}, PETSC_COMM_WORLD);
+          if (rank == 0)
+            tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
+                             std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + ", " + f.fsi_file +
+                             " and " + f.log_file);
           return;
         }
         const auto summary = tunica::solver::run_solid(in, PETSC_COMM_WORLD);

@@ -1,0 +1,333 @@
+#include "solver/fsi_mode.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <set>
+
+#include "core/atomic_output.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "fem/fluid_kernel.hpp"
+#include "fem/interface_split.hpp"
+#include "fem/quadrature.hpp"
+#include "fem/solid_kernel.hpp"
+#include "io/curve_plot.hpp"
+#include "io/fiber_file.hpp"
+#include "material/material_config.hpp"
+#include "solver/boundary_conditions.hpp"
+#include "solver/checkpoint.hpp"
+#include "solver/face_history.hpp"
+#include "solver/fluid_boundary.hpp"
+#include "solver/fluid_mode.hpp"
+#include "solver/linear_solver.hpp"
+#include "solver/mesh_motion.hpp"
+#include "solver/run_log.hpp"
+#include "solver/solid_output.hpp"
+#include "solver/solver_settings.hpp"
+
+namespace tunica::solver {
+
+namespace fs = std::filesystem;
+using Eigen::Vector3d;
+
+namespace {
+
+// The wall's constraints of the split mesh (some on twins) moved to the
+// velocity nodes, where the assembler looks them up, merged into `into`.
+void add_at_velocity_nodes(const fem::NodalConstraints& wall, const fem::InterfaceSplit& split,
+                           fem::NodalConstraints& into) {
+  for (int v = 0; v < wall.n_nodes(); ++v)
+    if (const fem::NodeBasis* b = wall.basis(v))
+      for (int k = 0; k < b->n_constrained; ++k) into.constrain(split.velocity_node[size_t(v)], b->Q.col(k));
+}
+
+Vector3d mean_normal(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& tris) {
+  Vector3d n = Vector3d::Zero();
+  for (const auto& t : tris) {
+    const Vector3d a = (mesh.nodes[size_t(t[1])] - mesh.nodes[size_t(t[0])])
+                           .cross(mesh.nodes[size_t(t[2])] - mesh.nodes[size_t(t[0])]);
+    n += n.dot(a) < 0 ? Vector3d(-a) : a;
+  }
+  return n.normalized();
+}
+
+// The per-step measures of fsi.csv that come from the volume mesh: the
+// deformed lumen volume, the smallest J per region, the interface slip.
+FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState& state, int fluid,
+                             const std::vector<int>& interface_nodes) {
+  const io::MshMesh& mesh = pm.mesh();
+  FsiStepMeasure m;
+  double local[4] = {0, std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
+  {
+    const fem::GhostedRead U(state.u());
+    for (int t : pm.local_tets()) {
+      Eigen::Matrix3d X, x;
+      const auto& nodes = mesh.tets[size_t(t)];
+      Vector3d X0, x0;
+      for (int a = 0; a < 4; ++a) {
+        const int n = nodes[size_t(a)];
+        const PetscScalar* u = U.data() + 4 * pm.local_index(pm.velocity_node(n));
+        const Vector3d Xa = mesh.nodes[size_t(n)], xa = Xa + Vector3d(u[0], u[1], u[2]);
+        if (a == 0) {
+          X0 = Xa, x0 = xa;
+          continue;
+        }
+        X.col(a - 1) = Xa - X0;
+        x.col(a - 1) = xa - x0;
+      }
+      const double J = x.determinant() / X.determinant();
+      if (mesh.tet_region[size_t(t)] == fluid) {
+        local[0] += std::abs(X.determinant()) / 6 * J;
+        local[1] = std::min(local[1], J);
+      } else {
+        local[2] = std::min(local[2], J);
+      }
+    }
+  }
+  {
+    const fem::GhostedRead V(state.udot_stage()), Y(state.y_stage());
+    for (int n : interface_nodes) {
+      const int i = pm.local_index(n);
+      if (i < 0 || !pm.owns(n)) continue;
+      for (int c = 0; c < 3; ++c) local[3] = std::max(local[3], std::abs(V.data()[4 * i + c] - Y.data()[4 * i + c]));
+    }
+  }
+  MPI_Allreduce(&local[0], &m.lumen_volume, 1, MPI_DOUBLE, MPI_SUM, pm.comm());
+  MPI_Allreduce(&local[1], &m.min_J_fluid, 1, MPI_DOUBLE, MPI_MIN, pm.comm());
+  MPI_Allreduce(&local[2], &m.min_J_wall, 1, MPI_DOUBLE, MPI_MIN, pm.comm());
+  MPI_Allreduce(&local[3], &m.interface_slip, 1, MPI_DOUBLE, MPI_MAX, pm.comm());
+  return m;
+}
+
+void write_fsi_csv(const std::string& file, const std::vector<FsiStepMeasure>& rows) {
+  OutputSet out;
+  const std::string tmp = out.add(file);
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw InputError(file, "", "cannot write");
+  std::fprintf(f, "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip\n");
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const FsiStepMeasure& r = rows[k];
+    const double rate =
+        k == 0 ? 0.0 : (r.lumen_volume - rows[k - 1].lumen_volume) / (r.time - rows[k - 1].time);
+    std::fprintf(f, "%.10g,%.12g,%.8g,%.8g,%.8g,%.8g,%.3g\n", r.time, r.lumen_volume, rate, r.net_inflow,
+                 r.min_J_fluid, r.min_J_wall, r.interface_slip);
+  }
+  std::fclose(f);
+  out.commit();
+}
+
+}  // namespace
+
+FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
+  // 1. Read and check every input; nothing is written before this is done.
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level);
+  const material::Materials materials = material::read_materials(config.section("material"));
+  if (!materials.wall)
+    throw InputError(config.file(), "key material.wall", "missing: the FSI scene needs the wall's material");
+  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
+  if (!mesh.faces.count("interface"))
+    throw InputError(in.mesh_file, "physical surface interface", "missing: the FSI scene couples across it");
+  std::vector<material::FiberPair> wall_fibers;
+  if (materials.wall->uses_fibers()) {
+    if (in.fibers_file.empty())
+      throw InputError(config.file(), "key material.wall.model",
+                       "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
+    wall_fibers = io::read_fiber_file(in.fibers_file, mesh);
+  }
+  const ConfigNode fl = config.section("fluid");
+  if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
+  fl.allow_only({"inlet", "outlets", "stabilization"});
+  const FluidBoundary bc = read_fluid_boundary(fl, mesh);
+  const fem::FluidStabilization stab = read_stabilization(fl);
+  const ConfigNode bcs_node = config.section("boundary_conditions");
+  if (bcs_node.defined() && bcs_node.has("interface"))
+    throw InputError(config.file(), "key boundary_conditions.interface",
+                     "the FSI scene loads the interface with the fluid: give the wall's other faces only");
+  const std::vector<BoundaryCondition> bcs = read_boundary_conditions(bcs_node, mesh);
+  const TimeSettings time = read_time_settings(config.section("time"));
+  const SolverSettings settings = read_solver_settings(config.section("solver"));
+  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
+  if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
+
+  // 2. The split mesh (pressure twins), its partition, constraints and kernels.
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fem::InterfaceSplit split = fem::split_interface_pressure(mesh, "wall");
+  const io::MshMesh& sm = split.mesh;
+  const fem::PartitionedMesh pm(sm, comm, split.velocity_node);
+  const int fluid = sm.region_index("fluid"), wall = sm.region_index("wall");
+  std::set<int> interface;
+  for (const auto& t : sm.faces.at("interface")) interface.insert(t.begin(), t.end());
+
+  fem::NodalConstraints constraints(int(sm.nodes.size()));
+  add_at_velocity_nodes(build_constraints(bcs, sm), split, constraints);
+  std::set<int> inlet_nodes;  // a flow inlet's Dirichlet nodes: off the interface (its rim moves with the wall)
+  if (!bc.inlet_pressure)
+    for (const auto& t : sm.faces.at(bc.inlet))
+      for (int v : t)
+        if (!interface.count(v)) inlet_nodes.insert(v);
+  for (int v : inlet_nodes) constraints.fix(v);
+
+  std::vector<material::FiberPair> fibers;  // per tetrahedron of the mesh; the wall's from fibers.h5
+  if (!wall_fibers.empty()) {
+    fibers.assign(sm.tets.size() * size_t(fem::kWallQuadraturePoints), material::FiberPair{});
+    size_t k = 0;
+    for (size_t t = 0; t < sm.tets.size(); ++t)
+      if (sm.tet_region[t] == wall)
+        for (int q = 0; q < fem::kWallQuadraturePoints; ++q) fibers[t * fem::kWallQuadraturePoints + size_t(q)] = wall_fibers[k++];
+  }
+  const OutletConditions outlets(outlet_faces(bc), materials.fluid.density(), time.quasi_static);
+  const FaceLoads wall_loads = build_face_loads(bcs);
+  std::vector<fem::FaceLoad> loads = outlets.loads();
+  loads.insert(loads.end(), wall_loads.loads.begin(), wall_loads.loads.end());
+  const fem::FluidKernel fluid_kernel(materials.fluid, stab);
+  const fem::SolidKernel wall_kernel(*materials.wall, settings.stabilization);
+  std::vector<const fem::VolumeKernel*> kernels(sm.region_names.size(), nullptr);
+  kernels[size_t(fluid)] = &fluid_kernel;
+  kernels[size_t(wall)] = &wall_kernel;
+  fem::Assembler assembler(pm, kernels, loads, constraints, fibers.empty() ? nullptr : fibers.data(),
+                           outlets.coupled());
+
+  // 3. Kinematics: Lagrangian velocity nodes of the wall, ALE elsewhere.
+  std::vector<char> lagrangian(sm.nodes.size(), 0);
+  for (size_t t = 0; t < sm.tets.size(); ++t)
+    if (sm.tet_region[t] == wall)
+      for (int v : sm.tets[t]) lagrangian[size_t(split.velocity_node[size_t(v)])] = 1;
+  fem::PetscVec mask = assembler.create_vector();
+  {
+    PetscScalar* m;
+    TUNICA_PETSC(VecGetArray(mask, &m));
+    for (size_t i = 0; i < pm.owned_nodes().size(); ++i)
+      if (lagrangian[size_t(pm.owned_nodes()[i])])
+        for (int c = 0; c < 3; ++c) m[4 * i + c] = 1;
+    TUNICA_PETSC(VecRestoreArray(mask, &m));
+  }
+  UnifiedState state(assembler, mask);
+  for (LumpedState* l : outlets.lumped()) state.attach(l);
+  if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
+  assembler.set_mesh_velocity(state.udot_stage());
+
+  // Mesh motion: the interface given, the caps sliding in their planes.
+  MeshBoundary motion_boundary;
+  motion_boundary.prescribed.assign(interface.begin(), interface.end());
+  std::vector<std::string> caps{bc.inlet};
+  for (const auto& o : bc.outlets) caps.push_back(o.face);
+  for (const auto& cap : caps) {
+    const Vector3d n = mean_normal(sm, sm.faces.at(cap));
+    std::set<int> nodes;
+    for (const auto& t : sm.faces.at(cap)) nodes.insert(t.begin(), t.end());
+    for (int v : nodes)
+      if (!interface.count(v)) motion_boundary.sliding.emplace_back(v, n);
+  }
+  MeshMotion motion(pm, fluid, motion_boundary);
+  fem::PetscVec uhat = motion.create_vector();
+  long mesh_solves = 0, mesh_iterations = 0;
+  auto move_mesh = [&] {
+    TUNICA_PETSC(VecCopy(state.u_next(), uhat));
+    fem::update_ghosts(uhat);
+    mesh_iterations += motion.extend(uhat);
+    ++mesh_solves;
+    state.set_mesh_displacement(uhat);
+  };
+
+  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
+  for (size_t k = 0; k < outlets.lumped().size(); ++k) {
+    LumpedState* l = outlets.lumped()[k];
+    checkpoint.add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
+                          [l](const std::vector<double>& v) { l->load(v); });
+  }
+  const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
+  if (rank == 0)
+    log_info("fsi: " + std::to_string(mesh.nodes.size()) + " nodes (+" + std::to_string(split.n_twins) +
+             " interface pressure twins), " + std::to_string(mesh.tets.size()) + " tetrahedra on " +
+             std::to_string(pm.n_ranks()) + " rank(s); wall " + materials.wall->isochoric().name() + " + " +
+             materials.wall->volumetric().name() + "; inlet '" + bc.inlet + "' " +
+             (bc.inlet_pressure ? "pressure " : "flow ") + bc.inlet_value.describe() + ", " +
+             std::to_string(bc.outlets.size()) + " outlet(s)");
+
+  // 4. Run.
+  FsiRunSummary summary;
+  summary.n_nodes = long(mesh.nodes.size());
+  summary.n_tets = long(mesh.tets.size());
+  summary.n_twins = split.n_twins;
+  summary.n_ranks = pm.n_ranks();
+  if (rank == 0) fs::create_directories(in.out_dir);
+  MPI_Barrier(comm);
+  SolidResults results(in.out_dir + "/results", assembler, !fibers.empty(), {in.restart, start.time});
+  summary.results_file = results.writer().xdmf_file();
+  summary.log_file = in.out_dir + "/solver-log.json";
+  summary.outlets_file = in.out_dir + "/outlets.csv";
+  summary.fsi_file = in.out_dir + "/fsi.csv";
+  FaceHistory history(summary.outlets_file, caps, in.restart ? start.time : -1);
+  const std::vector<int> interface_nodes(interface.begin(), interface.end());
+  auto measure = [&](double t) {
+    FsiStepMeasure m = measure_state(pm, state, fluid, interface_nodes);
+    m.time = t;
+    for (const auto& cap : caps) m.net_inflow -= measure_face(pm, cap, state.u(), state.y()).flow;
+    summary.measures.push_back(m);
+    if (rank == 0) write_fsi_csv(summary.fsi_file, summary.measures);
+  };
+  if (!in.restart) {
+    results.write(0.0, state);
+    history.record(pm, 0.0, state.u(), state.y());
+  }
+  measure(start.time);
+
+  nlohmann::json physics = {
+      {"regions",
+       {{"fluid", "Newtonian, VMS, ALE"},
+        {"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
+      {"mesh_motion", true},
+      {"fibres", !fibers.empty()},
+      {"inertia", !time.quasi_static},
+      {"outlets", outlet_physics(outlet_faces(bc))}};
+  RunLog log(summary.log_file,
+             {{"scene", "fsi"}, {"case", config.file()}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
+              {"interface_twins", summary.n_twins}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
+              {"dt", time.dt}, {"steady", time.quasi_static},
+              {"linear_solver", linear_solver_name(settings.linear)},
+              {"physics", physics}},
+             comm);
+  if (in.restart) log.resume(start.step);
+  TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
+  stepper.set_after_update(move_mesh);
+  try {
+    stepper.run(
+        [&](const StepRecord& r) {
+          summary.steps.push_back(r);
+          log.add(r);
+          measure(r.time);
+          const FsiStepMeasure& m = summary.measures.back();
+          if (!(m.min_J_fluid > 0) || !(m.min_J_wall > 0)) {
+            char what[160];
+            std::snprintf(what, sizeof what, "an element inverted: smallest J %.3g (fluid mesh), %.3g (wall)",
+                          m.min_J_fluid, m.min_J_wall);
+            throw NumericalError("step " + std::to_string(r.step), std::min(m.min_J_fluid, m.min_J_wall), what,
+                                 "a smaller time step (time.dt), a slower ramp, or a finer mesh near the moving wall");
+          }
+          if (r.step % time.output_every == 0 || r.step == time.steps) {
+            results.write(r.time, state);
+            history.record(pm, r.time, state.u(), state.y());
+          }
+          if (checkpoint.due(r.step)) checkpoint.write({r.step, r.time, r.level}, state);
+        },
+        start);
+  } catch (const NumericalError& e) {
+    log.write("failed", e.what(), assembler);
+    if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
+    throw;
+  }
+  if (rank == 0)
+    log_info("fsi: mesh motion " + std::to_string(mesh_solves) + " extensions, " +
+             std::to_string(mesh_iterations) + " CG iterations");
+  log.write("completed", "", assembler);
+  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
+  return summary;
+}
+
+}  // namespace tunica::solver

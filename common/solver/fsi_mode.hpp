@@ -1,0 +1,62 @@
+// The `fsi` scene of tunica-solve (issue 10; paper Sec. 3, FORMULATION 1-3,
+// 6): both regions of mesh.msh in one (v, p) Newton system of the unified
+// continuum, the fluid's ALE kernel on `fluid`, the wall's law on `wall`.
+//
+// - Interface: velocity and displacement continuous (one node), pressure
+//   discontinuous (interface twins, fem/interface_split.hpp, tied in the
+//   partition and the assembly).
+// - Kinematics: the wall's nodes (the interface included) are Lagrangian,
+//   u from v by the time scheme; the fluid's are ALE, u = u^ the harmonic
+//   extension of the interface displacement (solver/mesh_motion.hpp; the
+//   inlet and outlet caps slide in their planes), solved after the
+//   predictor and after every Newton correction (UnifiedProblem's
+//   after-update hook), the mesh velocity vhat its generalized-alpha rate.
+// - Boundary data: case.yaml `fluid` (inlet Q(t) or P(t), outlets; no rigid
+//   walls: the lumen is the interface; a flow inlet's velocity is imposed
+//   off the interface, whose rim moves with the wall) and
+//   `boundary_conditions` (the wall's faces: wall_inlet, wall_outlet_*,
+//   exterior; not `interface`, which the fluid loads).
+//
+// Outputs in <out>: results.xdmf/.h5 on the split mesh (the wall's
+// tetrahedra use the twins, so ParaView shows the pressure jump; a twin's
+// displacement and velocity are its original's), outlets.csv/.png (inlet
+// and outlets: flow, mean pressure, area on the moving geometry), fsi.csv
+// (per step: lumen volume, its rate, net inflow, smallest J in each region,
+// largest |vhat - v| at the interface), solver-log.json, checkpoint.h5.
+#pragma once
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "solver/time_stepper.hpp"
+
+namespace tunica::solver {
+
+struct FsiRunInputs {
+  std::string case_file, level = "coarse";
+  std::string mesh_file, fibers_file, out_dir;
+  bool restart = false;
+};
+
+/// One row of fsi.csv (at the end of a step).
+struct FsiStepMeasure {
+  double time = 0;
+  double lumen_volume = 0;        ///< deformed fluid region
+  double net_inflow = 0;          ///< -sum of int v.n da over inlet and outlets (into the lumen)
+  double min_J_fluid = 0, min_J_wall = 0;  ///< det of the deformation gradient (fluid: the mesh map)
+  double interface_slip = 0;      ///< max |vhat_{n+am} - v_{n+af}| over interface nodes
+};
+
+struct FsiRunSummary {
+  long n_nodes = 0, n_tets = 0, n_twins = 0;
+  int n_ranks = 1;
+  std::vector<StepRecord> steps;
+  std::vector<FsiStepMeasure> measures;  ///< step 0 (the start) first
+  std::string results_file, log_file, outlets_file, fsi_file;
+};
+
+/// PETSc must be initialized. Collective over `comm`.
+FsiRunSummary run_fsi(const FsiRunInputs& inputs, MPI_Comm comm);
+
+}  // namespace tunica::solver
