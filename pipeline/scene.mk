@@ -1,6 +1,9 @@
 # The scene decides the stages (DESIGN.md section 3), from the stages that
 # exist so far. Centerlines serve the fibres: only a GOH (fibre) wall needs them,
 # and its fibres (fibers.h5: t-junction's fibres-only comparison too). SCENE_WALL comes from case.yaml's scene.wall (runs/.../scene.mk).
+# A wall scene ends with the FSI solve when case.yaml has the sections fluid
+# and time (SCENE_SOLVE); without them it stops at its mesh (and fibres).
+FSI_SOLVE          := $(if $(filter true,$(SCENE_SOLVE)),solve-scene)
 STAGES_rigid       := lumen mesh-scene solve-scene
-STAGES_neo-hookean := lumen wall mesh-scene
-STAGES_goh         := lumen wall mesh-scene centerlines fibers-scene
+STAGES_neo-hookean := lumen wall mesh-scene $(FSI_SOLVE)
+STAGES_goh         := lumen wall mesh-scene centerlines fibers-scene $(FSI_SOLVE)

@@ -27,7 +27,7 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # Named explicitly, the stamps are not intermediate files (make would delete
 # them after each run, and then extract the sections again every time).
-SECTION_NAMES := geometry lumen wall mesh centerline fiber material fluid time solver
+SECTION_NAMES := geometry lumen wall mesh centerline fiber material fluid boundary_conditions time solver
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
@@ -85,18 +85,23 @@ mesh-scene: $(MESH)
 
 # ---- stage 7: the solver. A rigid wall: the flow in the lumen (scene fluid,
 # docs/solver.md "Fluid"), from the sections material, fluid, time, solver.
+# A wall: the FSI scene on both regions (docs/fsi.md), with the wall's
+# boundary_conditions and, for a GOH wall, the fibres.
 # A failed run removes the outputs (.DELETE_ON_ERROR), so the target exists
 # only when the run completed.
 SOLVE := $(RUN)/solve/outlets.csv $(RUN)/solve/results.xdmf $(RUN)/solve/results.h5 $(RUN)/solve/solver-log.json
+SOLVE_SECTIONS := $(SECTIONS)/material.yaml $(SECTIONS)/fluid.yaml $(SECTIONS)/time.yaml $(SECTIONS)/solver.yaml
 ifneq ($(RIGID),)
-$(SOLVE) &: $(RUN)/mesh.msh $(SECTIONS)/material.yaml $(SECTIONS)/fluid.yaml $(SECTIONS)/time.yaml \
-            $(SECTIONS)/solver.yaml $(BIN)/tunica-solve
+$(SOLVE) &: $(RUN)/mesh.msh $(SOLVE_SECTIONS) $(BIN)/tunica-solve
 	$(BIN)/tunica-solve --scene fluid --case $(CASE_YAML) --level $(LEVEL) --mesh $(RUN)/mesh.msh --out $(RUN)/solve
-solve-scene: $(SOLVE)
 else
-solve-scene:
-	@echo "error: $(CASE_NAME): scene wall=$(SCENE_WALL): the solve stage runs rigid-wall scenes only so far (FSI: a later issue)" >&2; exit 1
+GOH := $(filter goh,$(SCENE_WALL))
+$(SOLVE) $(RUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(RUN)/fibers.h5) $(SOLVE_SECTIONS) \
+            $(SECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
+	$(BIN)/tunica-solve --scene fsi --case $(CASE_YAML) --level $(LEVEL) --mesh $(RUN)/mesh.msh \
+	  $(if $(GOH),--fibers $(RUN)/fibers.h5) --out $(RUN)/solve
 endif
+solve-scene: $(SOLVE)
 endif
 
 # ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---

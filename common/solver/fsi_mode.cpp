@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "core/atomic_output.hpp"
@@ -103,22 +105,34 @@ FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState&
   return m;
 }
 
-void write_fsi_csv(const std::string& file, const std::vector<FsiStepMeasure>& rows) {
-  OutputSet out;
-  const std::string tmp = out.add(file);
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw InputError(file, "", "cannot write");
-  std::fprintf(f, "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip\n");
-  for (size_t k = 0; k < rows.size(); ++k) {
-    const FsiStepMeasure& r = rows[k];
-    const double rate =
-        k == 0 ? 0.0 : (r.lumen_volume - rows[k - 1].lumen_volume) / (r.time - rows[k - 1].time);
-    std::fprintf(f, "%.10g,%.12g,%.8g,%.8g,%.8g,%.8g,%.3g\n", r.time, r.lumen_volume, rate, r.net_inflow,
-                 r.min_J_fluid, r.min_J_wall, r.interface_slip);
+// fsi.csv, rewritten atomically at each row (rank 0); after a restart the
+// rows up to the checkpoint are kept.
+class FsiHistory {
+ public:
+  FsiHistory(std::string file, double resume_time) : file_(std::move(file)) {
+    csv_ = resume_time >= 0 ? csv_rows_up_to(file_, resume_time)
+                            : "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip\n";
   }
-  std::fclose(f);
-  out.commit();
-}
+  /// The row at m.time (the volume rate: the backward difference from the
+  /// previous measure); `write` false: only remembered (the start of a restart).
+  void record(const FsiStepMeasure& m, bool write, int rank) {
+    const double rate = previous_ ? (m.lumen_volume - previous_->lumen_volume) / (m.time - previous_->time) : 0.0;
+    previous_ = m;
+    if (!write) return;
+    char row[256];
+    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g\n", m.time, m.lumen_volume, rate,
+                  m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip);
+    csv_ += row;
+    if (rank != 0) return;
+    OutputSet out;
+    std::ofstream(out.add(file_)) << csv_;
+    out.commit();
+  }
+
+ private:
+  std::string file_, csv_;
+  std::optional<FsiStepMeasure> previous_;
+};
 
 }  // namespace
 
@@ -264,19 +278,20 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   summary.outlets_file = in.out_dir + "/outlets.csv";
   summary.fsi_file = in.out_dir + "/fsi.csv";
   FaceHistory history(summary.outlets_file, caps, in.restart ? start.time : -1);
+  FsiHistory fsi_history(summary.fsi_file, in.restart ? start.time : -1);
   const std::vector<int> interface_nodes(interface.begin(), interface.end());
-  auto measure = [&](double t) {
+  auto measure = [&](double t, bool write) {
     FsiStepMeasure m = measure_state(pm, state, fluid, interface_nodes);
     m.time = t;
     for (const auto& cap : caps) m.net_inflow -= measure_face(pm, cap, state.u(), state.y()).flow;
     summary.measures.push_back(m);
-    if (rank == 0) write_fsi_csv(summary.fsi_file, summary.measures);
+    fsi_history.record(m, write, rank);
   };
   if (!in.restart) {
     results.write(0.0, state);
     history.record(pm, 0.0, state.u(), state.y());
   }
-  measure(start.time);
+  measure(start.time, !in.restart);
 
   nlohmann::json physics = {
       {"regions",
@@ -301,7 +316,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
         [&](const StepRecord& r) {
           summary.steps.push_back(r);
           log.add(r);
-          measure(r.time);
+          measure(r.time, true);
           const FsiStepMeasure& m = summary.measures.back();
           if (!(m.min_J_fluid > 0) || !(m.min_J_wall > 0)) {
             char what[160];

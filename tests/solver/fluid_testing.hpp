@@ -109,11 +109,6 @@ inline std::string replaced(std::string text, const std::string& from, const std
   return text;
 }
 
-inline bool have_mpirun() { return run("command -v mpirun").code == 0; }
-inline std::string mpirun(int n) {
-  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(n) + " ";
-}
-
 /// tunica-solve --scene fluid on `ranks` ranks (1: without mpirun).
 inline RunResult solve_fluid(const std::string& case_file, const std::string& mesh, const std::string& out,
                              const std::string& extra = "", int ranks = 1) {

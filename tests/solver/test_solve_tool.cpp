@@ -22,10 +22,6 @@ const TubeWall kTube;
 const char* kNeoHookean = "{model: neo-hookean, mu: 1e6, incompressible: true}";
 const char* kGoh = "{model: goh, mu: 41.4 kPa, k1: 2018.8 kPa, k2: 20, kappa: 0.226, theta: 47 deg, incompressible: true}";
 
-bool have_mpirun() { return run("command -v mpirun").code == 0; }
-std::string mpirun(int n) {
-  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(n) + " ";
-}
 
 double max_abs(const std::vector<double>& v) {
   double m = 0;

@@ -15,6 +15,8 @@
 #include <map>
 #include <set>
 
+#include "../fsi_scene/wave_case.hpp"
+#include "../pipeline/make_testing.hpp"
 #include "../solver/lumen_meshes.hpp"
 #include "../solver/solver_testing.hpp"
 #include "mesh/fsi_mesher.hpp"
@@ -279,6 +281,55 @@ TEST_F(StabilityFlow, LargeStepWithRhoInfZero) {
   const Outcome o = flow("large-step", "{type: fourier, a0: 0, b: [1.0, -0.5], period: 1 s}",
                          "{type: pressure, value: 0}", "{dt: 0.25, steps: 8, rho_inf: 0, output_every: 1}");
   expect_solved(o, 50.0);
+}
+
+// ---- FSI: the pressure-wave tube (tests/fsi_scene/wave_case.hpp) -------------
+
+class StabilityFsi : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("stability-fsi");
+    write_file(*dir_ / "wave/case.yaml", wave_case({}));
+    write_file(*dir_ / "wave/pulse.csv", pulse_table());
+    write_file(*dir_ / "pulse.csv", pulse_table());
+    const RunResult m = run(make(*dir_ / "runs", "CASE=" + (*dir_ / "wave") + " LEVEL=coarse mesh"));
+    ASSERT_EQ(m.code, 0) << m.output;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static Outcome fsi(const std::string& name, const WaveTube& w) {
+    write_file(*dir_ / (name + ".yaml"), wave_case(w));
+    const Outcome o = solve_and_read(*dir_ / (name + ".yaml"), *dir_ / "runs/wave/coarse/mesh.msh", *dir_ / name,
+                                     "velocity", "--scene fsi");
+    report(name, o);
+    return o;
+  }
+  static TempDir* dir_;
+};
+TempDir* StabilityFsi::dir_ = nullptr;
+
+// The wall as dense as the blood (rho_w = rho): the added-mass ratio that
+// makes partitioned (Dirichlet-Neumann) coupling diverge; monolithic here.
+TEST_F(StabilityFsi, WallAsDenseAsBlood) {
+  WaveTube w;
+  w.steps = 20, w.wall_density = 1.0;
+  expect_solved(fsi("fsi-added-mass", w), 500.0);  // cm/s
+}
+
+// A wall thirty times softer (E = 1e5 dyn/cm^2): the pulse's 1.3e4 dyn/cm^2
+// widens the lumen by tens of percent within 2 ms.
+TEST_F(StabilityFsi, SoftNeoHookeanWall) {
+  WaveTube w;
+  w.steps = 20, w.E = 1e5;
+  expect_solved(fsi("fsi-soft-wall", w), 500.0);
+}
+
+// Ten times the wave test's step (dt = 1 ms, a third of the pulse) with
+// rho_inf = 0 (the default): the step is cut back twice on the pulse's rise.
+TEST_F(StabilityFsi, LargeStepWithRhoInfZero) {
+  WaveTube w;
+  w.steps = 6, w.dt = 1e-3;
+  const Outcome o = fsi("fsi-large-step", w);
+  expect_solved(o, 500.0);
 }
 
 }  // namespace

@@ -57,6 +57,12 @@ inline RunResult run(const std::string& command) {
 }
 
 /// The last row of a CSV with a header (outlets.csv): column name -> value.
+/// mpirun for `n` ranks (as root in CI containers too), and whether it exists.
+inline bool have_mpirun() { return run("command -v mpirun").code == 0; }
+inline std::string mpirun(int n) {
+  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(n) + " ";
+}
+
 inline std::map<std::string, double> last_row(const std::string& csv) {
   std::ifstream in(csv);
   std::string header, line, last;

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
         app.add_option("--section", section, "top-level section to extract");
         app.add_option("--out", out, "file the section is written to (only if changed)");
         app.add_option("--scene-make", scene_make,
-                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS)");
+                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS, SCENE_SOLVE)");
       },
       [&] {
         const auto config = tunica::CaseConfig::load(case_file, level);
@@ -64,7 +64,10 @@ int main(int argc, char** argv) {
           std::ostringstream s;
           s << "# scene of " << config.file() << "\n"
             << "SCENE_WALL := " << config.scene_wall() << "\n"
-            << "SCENE_PRESTRESS := " << (config.scene_prestress() ? "true" : "false") << "\n";
+            << "SCENE_PRESTRESS := " << (config.scene_prestress() ? "true" : "false") << "\n"
+            // a wall scene is solved (FSI) when the case says what flows: sections fluid and time
+            << "SCENE_SOLVE := "
+            << (config.section("fluid").defined() && config.section("time").defined() ? "true" : "false") << "\n";
           write_if_changed(scene_make, s.str());
         }
       });

@@ -1,0 +1,291 @@
+// The FSI scene end to end (issue 10; a binary of its own: it runs mpirun,
+// which a process that has initialized MPI cannot): a compliant straight tube through
+// the pipeline (tunica-case, -spline, -wall, -mesh) and `tunica-solve
+// --scene fsi`.
+//
+// Pressure-wave propagation (the acceptance case): R = 0.5 cm, L = 5 cm,
+// wall h = 0.1 cm, E = 3e6 dyn/cm^2, nu = 0.3 (neo-Hookean mu = E/(2(1+nu)),
+// K = E/(3(1-2nu))), wall density 1.2, blood 1.0 g/cm^3 and 0.03 P; an
+// inlet pressure pulse of 1.3332e4 dyn/cm^2 (sin^2, 3 ms). The speed of the
+// pressure peak between two stations is compared with Moens-Korteweg,
+// c = sqrt(E h / (2 rho R (1 - nu^2))) = 574 cm/s (docs/verification.md
+// discusses the thick-wall difference). The same run checks the interface
+// kinematics (vhat = v at every interface node), that no element inverts,
+// and the volume balance of the lumen.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "../pipeline/make_testing.hpp"
+#include "../support/series_testing.hpp"
+#include "../support/testing.hpp"
+#include "wave_case.hpp"
+#include "io/msh_reader.hpp"
+#include "io/xdmf.hpp"
+
+namespace tunica::testing {
+namespace {
+
+constexpr double kE = kWaveE, kNu = kWaveNu, kRho = kWaveRho, kR = kWaveR, kH = kWaveH;
+
+
+// Time of the largest value, refined by the parabola through it and its neighbours.
+double peak_time(const std::vector<double>& t, const std::vector<double>& p) {
+  size_t k = 0;
+  for (size_t i = 1; i < p.size(); ++i)
+    if (p[i] > p[k]) k = i;
+  if (k == 0 || k + 1 >= p.size()) return t[k];
+  const double a = p[k - 1], b = p[k], c = p[k + 1], d = 0.5 * (a - c) / (a - 2 * b + c);
+  return t[k] + d * (t[k + 1] - t[k]);
+}
+
+// Per output step: its time, and the cross-section mean of the fluid
+// pressure over the slab |z - z_s| < 0.15 cm at each station z_s.
+struct StationSeries {
+  std::vector<double> times;
+  std::vector<std::vector<double>> p;  // per station
+};
+StationSeries station_pressures(const std::string& mesh_file, const std::string& out, const std::vector<double>& z) {
+  const io::MshMesh mesh = io::read_msh(mesh_file);
+  const int fluid = mesh.region_index("fluid");
+  std::vector<char> in_fluid(mesh.nodes.size(), 0);
+  for (size_t t = 0; t < mesh.tets.size(); ++t)
+    if (mesh.tet_region[t] == fluid)
+      for (int v : mesh.tets[t]) in_fluid[size_t(v)] = 1;
+  StationSeries s;
+  s.p.resize(z.size());
+  const auto steps = io::read_xdmf_steps(out + "/results.xdmf");
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const auto p = io::read_h5_dataset(out + "/results.h5", "/pressure/" + std::to_string(k));
+    s.times.push_back(steps[k].time);
+    for (size_t i = 0; i < z.size(); ++i) {
+      double sum = 0;
+      int n = 0;
+      for (size_t v = 0; v < mesh.nodes.size(); ++v)  // the originals; twins (wall pressure) come after
+        if (in_fluid[v] && std::abs(mesh.nodes[v].z() - z[i]) < 0.15) sum += p[v], ++n;
+      EXPECT_GT(n, 10) << "station z = " << z[i];
+      s.p[i].push_back(n ? sum / n : 0.0);
+    }
+  }
+  return s;
+}
+
+// The reference: linear inviscid theory of the pulse in a long elastic tube
+// (Korteweg-Lamb with the wall's inertia): a wall of stiffness K_w per unit
+// area (p = K_w eta for a static pressure; Lame's thick cylinder in plane
+// strain, inner radius a, outer b) and mass m = rho_w h per unit area, the
+// fluid's potential flow, give for a mode exp(i(omega t - k z))
+//   omega^2 = K_w k / (rho I0(kR)/I1(kR) + m k),
+// whose long-wave limit is the Moens-Korteweg speed with K_w; shorter waves
+// are slower (the fluid's and the wall's inertia). The inlet pulse is
+// synthesized from its Fourier components (period 40 ms), each carried
+// with its k(omega); components above the cut-off sqrt(K_w/m) do not
+// propagate in this model and are left out. Returns the speed of the peak
+// between z1 and z2, computed like the simulation's.
+double korteweg_lamb_peak_speed(double z1, double z2, double rho_wall) {
+  const double a = kR, b = kR + kH;
+  const double K_w = kE * (b * b - a * a) / (a * (1 + kNu) * ((1 - 2 * kNu) * a * a + b * b));
+  const double m = rho_wall * kH, omega_c = std::sqrt(K_w / m);
+  const int N = 4000;
+  const double T = 0.04, dt = T / N;
+  std::vector<double> pulse(N, 0.0);
+  for (int n = 0; n < N; ++n)
+    if (n * dt < 0.003) pulse[size_t(n)] = 1.3332e4 * std::pow(std::sin(M_PI * n * dt / 0.003), 2);
+  std::vector<std::complex<double>> P(N / 2 + 1);
+  std::vector<double> k(N / 2 + 1, -1.0);
+  for (int j = 1; j <= N / 2; ++j) {
+    const double omega = 2 * M_PI * j / T;
+    if (omega >= omega_c) break;
+    for (int n = 0; n < N; ++n) P[size_t(j)] += pulse[size_t(n)] * std::polar(1.0, -omega * n * dt);
+    auto g = [&](double kk) {
+      return K_w * kk / (kRho * std::cyl_bessel_i(0, kk * kR) / std::cyl_bessel_i(1, kk * kR) + m * kk);
+    };
+    double lo = 1e-9, hi = 1;
+    while (g(hi) < omega * omega) hi *= 2;
+    for (int it = 0; it < 100; ++it) (g(0.5 * (lo + hi)) < omega * omega ? lo : hi) = 0.5 * (lo + hi);
+    k[size_t(j)] = 0.5 * (lo + hi);
+  }
+  auto peak_at = [&](double z) {
+    std::vector<double> t, p;
+    for (int n = 0; n < N / 2; ++n) {
+      double v = 0;
+      for (int j = 1; j <= N / 2 && k[size_t(j)] > 0; ++j)
+        v += 2.0 / N * std::real(P[size_t(j)] * std::polar(1.0, 2 * M_PI * j / T * n * dt - k[size_t(j)] * z));
+      t.push_back(n * dt), p.push_back(v);
+    }
+    return peak_time(t, p);
+  };
+  return (z2 - z1) / (peak_at(z2) - peak_at(z1));
+}
+
+// The tube meshed once (coarse: 0.25 cm, two layers across the wall) for
+// every test of the suite; each test writes its case.yaml next to it.
+class FsiScene : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = new TempDir("fsi-scene");
+    write_file(*root_ / "wave/case.yaml", wave_case({}));
+    write_file(*root_ / "wave/pulse.csv", pulse_table());
+    write_file(*root_ / "pulse.csv", pulse_table());
+    const RunResult m = run(make(*root_ / "runs", "CASE=" + (*root_ / "wave") + " LEVEL=coarse mesh"));
+    ASSERT_EQ(m.code, 0) << m.output;
+  }
+  static void TearDownTestSuite() { delete root_; }
+  static std::string mesh_file() { return *root_ / "runs/wave/coarse/mesh.msh"; }
+  // tunica-solve --scene fsi with case.yaml `text` (written as <name>.yaml).
+  static RunResult solve(const std::string& name, const std::string& text, const std::string& out,
+                         const std::string& extra = "", int ranks = 1) {
+    write_file(*root_ / (name + ".yaml"), text);
+    return run((ranks > 1 ? mpirun(ranks) : std::string()) + bin("tunica-solve") + " --scene fsi --case " +
+               (*root_ / (name + ".yaml")) + " --mesh " + mesh_file() + " --out " + out + " " + extra);
+  }
+  static TempDir* root_;
+};
+TempDir* FsiScene::root_ = nullptr;
+
+TEST_F(FsiScene, PressureWaveTravelsAtTheMoensKortewegSpeed) {
+  const std::string out = *root_ / "wave-run", mesh_file = FsiScene::mesh_file();
+  const RunResult r = solve("wave", wave_case({110}), out);
+  ASSERT_EQ(r.code, 0) << r.output;
+
+  const double z_station[2] = {1.5, 3.5};
+  const StationSeries series = station_pressures(mesh_file, out, {z_station[0], z_station[1]});
+  const auto& times = series.times;
+  const auto& p_station = series.p;
+  ASSERT_GE(times.size(), 80u);
+  const double t1 = peak_time(times, p_station[0]), t2 = peak_time(times, p_station[1]);
+  const double c = (z_station[1] - z_station[0]) / (t2 - t1);
+  const double c_mk = std::sqrt(kE * kH / (2 * kRho * kR * (1 - kNu * kNu)));
+  std::printf("wave: peaks at %.5f s (z = %.1f, %.0f dyn/cm^2) and %.5f s (z = %.1f, %.0f dyn/cm^2): c = %.1f cm/s, "
+              "Moens-Korteweg %.1f cm/s (%+.1f %%)\n",
+              t1, z_station[0], *std::max_element(p_station[0].begin(), p_station[0].end()), t2, z_station[1],
+              *std::max_element(p_station[1].begin(), p_station[1].end()), c, c_mk, 100 * (c / c_mk - 1));
+  const double c_kl = korteweg_lamb_peak_speed(z_station[0], z_station[1], 1.2);
+  std::printf("wave: Korteweg-Lamb (thick wall, wall and fluid inertia) peak speed %.1f cm/s (%+.1f %%)\n", c_kl,
+              100 * (c / c_kl - 1));
+  EXPECT_NEAR(c, c_kl, 0.10 * c_kl);
+
+  // Every step: vhat = v at the interface (one node carries both), no
+  // inverted element, and the lumen's volume follows the net inflow.
+  const auto rows = read_csv(out + "/fsi.csv");
+  ASSERT_EQ(rows.at("time").size(), times.size());
+  double peak_flow = 0, worst_balance = 0;
+  for (double q : rows.at("net_inflow")) peak_flow = std::max(peak_flow, std::abs(q));
+  for (size_t k = 1; k < rows.at("time").size(); ++k) {
+    EXPECT_LT(rows.at("interface_slip")[k], 1e-12) << "step " << k;
+    EXPECT_GT(rows.at("min_J_fluid")[k], 0.5) << "step " << k;
+    EXPECT_GT(rows.at("min_J_wall")[k], 0.5) << "step " << k;
+    // over a step: (V_{n+1} - V_n)/dt against the step's mean net inflow (trapezoidal)
+    const double mean_inflow = 0.5 * (rows.at("net_inflow")[k - 1] + rows.at("net_inflow")[k]);
+    worst_balance = std::max(worst_balance, std::abs(rows.at("volume_rate")[k] - mean_inflow));
+  }
+  std::printf("wave: volume balance |dV/dt - (Q_in - Q_out)| <= %.3g cm^3/s, peak net inflow %.3g cm^3/s (%.2f %%)\n",
+              worst_balance, peak_flow, 100 * worst_balance / peak_flow);
+  EXPECT_LT(worst_balance, 0.01 * peak_flow);
+}
+
+// `make ... all` of a wall scene with sections fluid and time ends with the
+// FSI solve (the mesh is up to date: only tunica-solve runs); the solver's
+// log lists both regions and the mesh motion.
+TEST_F(FsiScene, MakeAllEndsWithTheFsiSolve) {
+  const RunResult r = run(make(*root_ / "runs", "CASE=" + (*root_ / "wave") + " LEVEL=coarse all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("tunica-solve --scene fsi"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("tunica-mesh"), std::string::npos) << "the mesh was up to date:\n" << r.output;
+  const std::string solve = *root_ / "runs/wave/coarse/solve";
+  for (const char* f : {"results.xdmf", "outlets.csv", "fsi.csv", "solver-log.json"})
+    EXPECT_TRUE(std::filesystem::exists(solve + "/" + f)) << f;
+  const auto physics = nlohmann::json::parse(std::ifstream(solve + "/solver-log.json"))["physics"];
+  EXPECT_TRUE(physics["mesh_motion"].get<bool>()) << physics.dump();
+  EXPECT_TRUE(physics["regions"].contains("wall"));
+  EXPECT_TRUE(physics["regions"].contains("fluid"));
+  EXPECT_FALSE(physics["fibres"].get<bool>()) << "a neo-Hookean wall assembled fibre terms";
+}
+
+// Diagnostic: the station curves of an existing run (WAVE_DIR: the output
+// folder, WAVE_MESH: its mesh.msh) as CSV on stdout.
+TEST(FsiSceneTools, DISABLED_PrintStationCurves) {
+  const char *dir = std::getenv("WAVE_DIR"), *mesh = std::getenv("WAVE_MESH");
+  if (!dir || !mesh) GTEST_SKIP() << "set WAVE_DIR and WAVE_MESH";
+  const std::vector<double> z{0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5};
+  const StationSeries s = station_pressures(mesh, dir, z);
+  for (size_t k = 0; k < s.times.size(); ++k) {
+    std::printf("%.5f", s.times[k]);
+    for (const auto& p : s.p) std::printf(",%.1f", p[k]);
+    std::printf("\n");
+  }
+  std::printf("Korteweg-Lamb peak speed 1.5 -> 3.5 cm: %.1f cm/s; 0.5 -> 1.5: %.1f cm/s\n",
+              korteweg_lamb_peak_speed(1.5, 3.5, 1.2), korteweg_lamb_peak_speed(0.5, 1.5, 1.2));
+  // Distensibility at each station's peak: mean radial displacement of the
+  // interface nodes in the slab over the station pressure.
+  const io::MshMesh m = io::read_msh(mesh);
+  std::set<int> iface;
+  for (const auto& t : m.faces.at("interface")) iface.insert(t.begin(), t.end());
+  const auto steps = io::read_xdmf_steps(std::string(dir) + "/results.xdmf");
+  for (size_t i = 0; i < z.size(); ++i) {
+    size_t k = 0;
+    for (size_t j = 0; j < s.p[i].size(); ++j)
+      if (s.p[i][j] > s.p[i][k]) k = j;
+    const auto u = io::read_h5_dataset(std::string(dir) + "/results.h5", "/displacement/" + std::to_string(k));
+    double ur = 0, r0 = 0;
+    int n = 0;
+    for (int v : iface) {
+      const auto& X = m.nodes[size_t(v)];
+      if (std::abs(X.z() - z[i]) > 0.15) continue;
+      const double r = std::hypot(X.x(), X.y());
+      ur += (u[3 * v] * X.x() + u[3 * v + 1] * X.y()) / r, r0 += r, ++n;
+    }
+    ur /= n, r0 /= n;
+    const double D = 2 * ur / r0 / s.p[i][k];  // dA/(A dp)
+    std::printf("peak z = %.1f: t = %.5f, p = %.0f, u_r = %.3e, D = %.3e, c(D) = %.1f cm/s\n", z[i],
+                peak_time(s.times, s.p[i]), s.p[i][k], ur, D, 1 / std::sqrt(kRho * D));
+  }
+}
+
+// One rank against two (PT-Scotch cuts through the interface twins' ties),
+// and a run interrupted at its step-2 checkpoint and restarted.
+TEST_F(FsiScene, TwoRanksMatchOneAndARestartReproducesTheRun) {
+  const std::string one = *root_ / "one", two = *root_ / "two", restarted = *root_ / "restarted";
+  WaveTube four;
+  four.steps = 4, four.time_extra = ", checkpoint_every: 2";
+  RunResult r = solve("steps4", wave_case(four), one);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = solve("steps4", wave_case(four), two, "", 2);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const double ranks = series_difference(one, two, "results", 5);
+  std::printf("fsi: 2 ranks against 1: %.2e relative\n", ranks);
+  EXPECT_LT(ranks, 1e-6);  // Newton's tolerance 1e-8 of the largest residual
+
+  // The restart with the direct solver: reused-lu's GMRES iterates depend
+  // on which factor it holds, and a restart starts with a fresh one (they
+  // agree to ~1e-12, its tolerance).
+  const std::string direct = *root_ / "direct";
+  WaveTube lu4 = four, lu2 = four;
+  lu4.solver = lu2.solver = "{linear: direct}";
+  lu2.steps = 2;
+  r = solve("direct4", wave_case(lu4), direct);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = solve("direct2", wave_case(lu2), restarted);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = solve("direct4", wave_case(lu4), restarted, "--restart");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const double restart = series_difference(direct, restarted, "results", 5);
+  std::printf("fsi: restarted at step 2 against uninterrupted: %.2e relative\n", restart);
+  EXPECT_LT(restart, 1e-12);
+  const auto a = read_csv(direct + "/fsi.csv"), b = read_csv(restarted + "/fsi.csv");
+  ASSERT_EQ(a.at("time").size(), b.at("time").size());
+  for (size_t k = 0; k < a.at("time").size(); ++k)
+    EXPECT_NEAR(a.at("lumen_volume")[k], b.at("lumen_volume")[k], 1e-12 * a.at("lumen_volume")[k]) << k;
+}
+
+}  // namespace
+}  // namespace tunica::testing
