@@ -163,6 +163,9 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
                      "the FSI scene loads the interface with the fluid: give the wall's other faces only");
   const std::vector<BoundaryCondition> bcs = read_boundary_conditions(bcs_node, mesh);
   const TimeSettings time = read_time_settings(config.section("time"));
+  if (time.quasi_static)
+    throw InputError(config.file(), "key time.quasi_static",
+                     "the FSI scene is dynamic (the wall's and the mesh's velocities follow from time steps)");
   const SolverSettings settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
