@@ -194,7 +194,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   std::vector<PetscScalar> row;
   for (const Coupled& cp : coupled_) {
     double P = 0, dP_dQ = 0;
-    cp.coupling->pressure(face_flux(cp.local_faces, U.data(), Y.data()), P, dP_dQ);
+    cp.coupling->pressure(face_flux(cp.local_faces, U.data(), Y.data()), time, P, dP_dQ);
     const FollowerPressure load(P, [](double) { return 1.0; });
     assemble_faces(load, cp.local_faces, U.data(), Y.data(), c, time, R, K);
     if (!K) continue;

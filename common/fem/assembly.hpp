@@ -48,10 +48,10 @@ struct FaceLoad {
 class FluxCoupling {
  public:
   virtual ~FluxCoupling() = default;
-  /// The face pressure P and dP/dQ at the stage flux Q (the same value on
-  /// every rank; called once per assembly, the last call being at the
-  /// current Newton iterate).
-  virtual void pressure(double Q, double& P, double& dP_dQ) const = 0;
+  /// The face pressure P and dP/dQ at the stage flux Q and the stage time
+  /// t_{n+af} (the same values on every rank; called once per assembly, the
+  /// last call being at the current Newton iterate).
+  virtual void pressure(double Q, double time, double& P, double& dP_dQ) const = 0;
 };
 
 struct CoupledFace {

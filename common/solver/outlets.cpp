@@ -32,10 +32,18 @@ std::vector<OutletSpec> read_outlets(const ConfigNode& outlets) {
       s.type = OutletSpec::Type::kPressure;
       s.pressure = o.has("value") ? read_waveform(o, "value", Dimension::kPressure, "ramp") : Waveform(0.0);
     } else if (type == "resistance") {
-      o.allow_only({"type", "R", "P_d", "backflow"});
+      o.allow_only({"type", "R", "P_d", "backflow", "before"});
       s.type = OutletSpec::Type::kResistance;
       s.R = read_at_least(o, "R", Dimension::kResistance, 0, false, 0, true);
       s.P_d = o.quantity("P_d", Dimension::kPressure, 0.0);
+      if (o.has("before")) {
+        const ConfigNode b = o.child("before");
+        b.allow_only({"time", "R", "P_d"});
+        if (!b.has("time")) throw InputError(b.file(), "key " + b.key_path("time"), "missing (until when)");
+        s.before_time = read_at_least(b, "time", Dimension::kTime, 0, true, 0, true);
+        s.R_before = read_at_least(b, "R", Dimension::kResistance, 0, false, s.R, false);
+        s.P_d_before = b.quantity("P_d", Dimension::kPressure, s.P_d);
+      }
     } else {
       o.allow_only({"type", "R_p", "C", "R_d", "P_d", "initial_pressure", "backflow"});
       s.type = OutletSpec::Type::kRcr;
@@ -51,9 +59,11 @@ std::vector<OutletSpec> read_outlets(const ConfigNode& outlets) {
   return out;
 }
 
-void ResistanceOutlet::pressure(double Q, double& P, double& dP_dQ) const {
-  P = R_ * Q + P_d_;
-  dP_dQ = R_;
+void ResistanceOutlet::pressure(double Q, double time, double& P, double& dP_dQ) const {
+  const bool before = time < before_time_ * (1 - 1e-9);  // a step ending on before_time takes the new values
+  const double R = before ? R_before_ : R_, P_d = before ? P_d_before_ : P_d_;
+  P = R * Q + P_d;
+  dP_dQ = R;
 }
 
 RcrOutlet::RcrOutlet(double R_p, double C, double R_d, double P_d, double initial_pressure, bool steady)
@@ -71,7 +81,7 @@ double RcrOutlet::rate_next(double Q) const {
   return rhs / (C_ * am + af * gm * dt / R_d_);
 }
 
-void RcrOutlet::pressure(double Q, double& P, double& dP_dQ) const {
+void RcrOutlet::pressure(double Q, double, double& P, double& dP_dQ) const {
   last_Q_ = Q;
   if (steady_) {
     P = (R_p_ + R_d_) * Q + P_d_;
@@ -107,7 +117,7 @@ OutletConditions::OutletConditions(const std::vector<OutletSpec>& specs, double 
         break;
       }
       case OutletSpec::Type::kResistance:
-        couplings_.push_back(std::make_unique<ResistanceOutlet>(s.R, s.P_d));
+        couplings_.push_back(std::make_unique<ResistanceOutlet>(s.R, s.P_d, s.before_time, s.R_before, s.P_d_before));
         coupled_.push_back({s.face, couplings_.back().get()});
         break;
       case OutletSpec::Type::kRcr: {

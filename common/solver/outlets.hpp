@@ -5,6 +5,9 @@
 // case.yaml, one entry per outlet face under `fluid.outlets`:
 //   outlet_a: {type: pressure, value: 0}                   # a waveform (waveform.hpp)
 //   outlet_b: {type: resistance, R: 7720.86, P_d: 83472.39}
+//   outlet_b: {type: resistance, R: 7720.86, P_d: 83472.39,
+//              before: {time: 0.2 s, R: 35553.33, P_d: 0}}  # other values until t = 0.2 s
+//              (the curved-tube benchmark's prestretch, paper Sec. 3.2)
 //   outlet_c: {type: rcr, R_p: 330.69, C: 0.000452, R_d: 7708.28, P_d: 0,
 //              initial_pressure: 0, backflow: 0.2}
 // Units: R in dyn s/cm^5 ("mmHg s/mL" accepted), C in cm^5/dyn
@@ -48,6 +51,7 @@ struct OutletSpec {
   Type type = Type::kPressure;
   Waveform pressure;                   ///< kPressure: P(t)
   double R = 0, P_d = 0;               ///< kResistance (P_d also kRcr)
+  double before_time = -1, R_before = 0, P_d_before = 0;  ///< kResistance: R_before, P_d_before while t < before_time
   double R_p = 0, C = 0, R_d = 0;      ///< kRcr
   double initial_pressure = 0;         ///< kRcr: P_c(0)
   double backflow = 0.2;               ///< beta, 0: no backflow stabilization
@@ -58,21 +62,22 @@ struct OutletSpec {
 /// Face names are not checked here (the caller knows the mesh).
 std::vector<OutletSpec> read_outlets(const ConfigNode& outlets);
 
-/// resistance: P = R Q + P_d.
+/// resistance: P = R Q + P_d (R_before, P_d_before at stage times before `before_time`).
 class ResistanceOutlet : public fem::FluxCoupling {
  public:
-  ResistanceOutlet(double R, double P_d) : R_(R), P_d_(P_d) {}
-  void pressure(double Q, double& P, double& dP_dQ) const override;
+  ResistanceOutlet(double R, double P_d, double before_time = -1, double R_before = 0, double P_d_before = 0)
+      : R_(R), P_d_(P_d), before_time_(before_time), R_before_(R_before), P_d_before_(P_d_before) {}
+  void pressure(double Q, double time, double& P, double& dP_dQ) const override;
 
  private:
-  double R_, P_d_;
+  double R_, P_d_, before_time_, R_before_, P_d_before_;
 };
 
 /// rcr: the three-element Windkessel, integrated as described above.
 class RcrOutlet : public fem::FluxCoupling, public LumpedState {
  public:
   RcrOutlet(double R_p, double C, double R_d, double P_d, double initial_pressure, bool steady);
-  void pressure(double Q, double& P, double& dP_dQ) const override;
+  void pressure(double Q, double time, double& P, double& dP_dQ) const override;
   void begin_step(const GenAlpha& g, double dt) override;
   /// Advances P_c with the flux of the last pressure() call (Newton's last
   /// assembly is at the converged iterate).

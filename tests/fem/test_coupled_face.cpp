@@ -92,7 +92,7 @@ TEST(fem_face_kernels, backflow_stabilization) {
 // P(Q) = P0 + R1 Q + R3 Q^3: nonlinear, so dP/dQ must be taken at the iterate.
 class CubicCoupling : public FluxCoupling {
  public:
-  void pressure(double Q, double& P, double& dP_dQ) const override {
+  void pressure(double Q, double, double& P, double& dP_dQ) const override {
     P = 50 + 3000 * Q + 2e6 * Q * Q * Q;
     dP_dQ = 3000 + 6e6 * Q * Q;
     last_Q = Q;

@@ -110,6 +110,23 @@ TEST_F(Outlets, ResistancePressureIsRQPlusPd) {
   std::printf("resistance: mean outlet pressure vs R Q + P_d, worst relative error %.3e\n", worst);
 }
 
+// Other values until a time (the curved-tube prestretch, paper Sec. 3.2):
+// R = 3000, P_d = 0 while the stage time t_{n+af} (= t_{n+1} at rho_inf = 0)
+// is before 0.08 s, then R = 1500, P_d = 200.
+TEST_F(Outlets, ResistanceTakesItsEarlierValuesUntilTheirTime) {
+  const TempDir dir("outlets-resistance-before");
+  const FluidRun r = solve(dir, mesh(), "{type: resistance, R: 1500, P_d: 200, before: {time: 0.08 s, R: 3000, P_d: 0}}");
+  const auto& t = r.csv.at("time");
+  int before = 0;
+  for (size_t k = 1; k < t.size(); ++k) {
+    const bool early = t[k] < 0.08 - 1e-12;
+    before += early;
+    const double expected = (early ? 3000 : 1500) * r.csv.at("outlet_flow")[k] + (early ? 0 : 200);
+    EXPECT_NEAR(r.csv.at("outlet_pressure")[k], expected, 5e-3 * std::abs(expected)) << "t = " << t[k];
+  }
+  EXPECT_EQ(before, 7);  // t = 0.01 ... 0.07
+}
+
 // RK4 of the RCR ODE over [t_k, t_k+1] with Q linear between the samples.
 std::vector<double> rcr_reference(const std::vector<double>& t, const std::vector<double>& Q, double Rp, double C,
                                   double Rd, double Pd, double Pc0) {
