@@ -27,3 +27,26 @@ mesh:
   # gives 5.0e5, 3.15e5 in the wall (docs/mesh.md).
   size: {coarse: {relative: 0.25}, medium: {relative: 0.2}, fine: {relative: 0.18}}
   wall_elements: {coarse: 2, medium: 3, fine: 7}
+# The FSI benchmark of paper Sec. 3.2 (docs/fsi.md "Curved tube"): case 3's
+# GOH wall (the scene's), the prestretch (a cosine ramp to 3.0 mL/s in 0.1 s,
+# held 0.1 s, against R = 35553.33 with zero distal pressure), then the
+# pulsatile inflow of pulse-flow.csv (ours: the paper gives it as a figure)
+# against R = 7720.86, P_d = 83472.39. Coarse runs the first 5 ms only (the
+# CI's short FSI run: 25.6k nodes, 139k tetrahedra, ~7 s per step here);
+# medium and fine the whole benchmark (1.2 s). The wall's density is ours.
+material:
+  wall: {model: goh, mu: 21.4 kPa, k1: 1018.8 kPa, k2: 20, kappa: 0, theta: 47 deg, bulk_modulus: 207.1 kPa,
+         density: 1.2}
+  fluid: {density: 1.0, viscosity: 0.04}
+fluid:
+  inlet:
+    face: inlet
+    flow: {type: table, file: pulse-flow.csv, interpolation: spline, unit: mL/s}
+    ramp: {duration: 0.1 s, hold: 0.1 s, shape: cosine, to: 3.0 mL/s}
+  outlets:
+    outlet_vessel: {type: resistance, R: 7720.86, P_d: 83472.39, before: {time: 0.2 s, R: 35553.33, P_d: 0}}
+boundary_conditions:
+  wall_inlet: {type: fixed_axial}
+  wall_outlet_vessel: {type: fixed_axial}
+time: {dt: 1e-3 s, end_time: {coarse: 0.005 s, medium: 1.2 s, fine: 1.2 s}, output_every: {coarse: 1, medium: 10, fine: 10}}
+solver: {linear: reused-lu, newton: {rtol: 1e-6}}

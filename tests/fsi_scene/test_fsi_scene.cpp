@@ -141,7 +141,7 @@ TEST_F(FsiScene, PressureWaveTravelsAtTheMoensKortewegSpeed) {
 
   // Every step: vhat = v at the interface (one node carries both), no
   // inverted element, and the lumen's volume follows the net inflow.
-  const auto rows = read_csv(out + "/fsi.csv");
+  const auto rows = read_columns(out + "/fsi.csv");
   ASSERT_EQ(rows.at("time").size(), times.size());
   double peak_flow = 0, worst_balance = 0;
   for (double q : rows.at("net_inflow")) peak_flow = std::max(peak_flow, std::abs(q));
@@ -206,7 +206,7 @@ TEST_F(FsiScene, TwoRanksMatchOneAndARestartReproducesTheRun) {
   const double restart = series_difference(direct, restarted, "results", 5);
   std::printf("fsi: restarted at step 2 against uninterrupted: %.2e relative\n", restart);
   EXPECT_LT(restart, 1e-12);
-  const auto a = read_csv(direct + "/fsi.csv"), b = read_csv(restarted + "/fsi.csv");
+  const auto a = read_columns(direct + "/fsi.csv"), b = read_columns(restarted + "/fsi.csv");
   ASSERT_EQ(a.at("time").size(), b.at("time").size());
   for (size_t k = 0; k < a.at("time").size(); ++k)
     EXPECT_NEAR(a.at("lumen_volume")[k], b.at("lumen_volume")[k], 1e-12 * a.at("lumen_volume")[k]) << k;

@@ -7,8 +7,6 @@
 // axially. Meshed at 0.25 cm with two layers across the wall.
 #pragma once
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -48,23 +46,6 @@ inline std::string pulse_table() {
   for (int k = 0; k <= 12; ++k) s << 0.003 * k / 12 << ", " << 1.3332e4 * std::pow(std::sin(M_PI * k / 12), 2) << "\n";
   s << "0.5, 0\n";
   return s.str();
-}
-
-// The columns of a CSV file with a header line.
-inline std::map<std::string, std::vector<double>> read_csv(const std::string& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream h(line);
-  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream r(line);
-    std::string v;
-    for (size_t k = 0; k < names.size() && std::getline(r, v, ','); ++k) cols[names[k]].push_back(std::stod(v));
-  }
-  return cols;
 }
 
 }  // namespace tunica::testing

@@ -122,7 +122,22 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   EXPECT_EQ(r.output.find("tunica-centerline"), std::string::npos) << "re-ran the centerlines:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-mesh"), std::string::npos) << "re-ran the mesher:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-fiber"), std::string::npos) << "re-ran the fibre generator:\n" << r.output;
+  EXPECT_EQ(r.output.find("tunica-solve"), std::string::npos) << "re-ran the solver:\n" << r.output;
   EXPECT_EQ(stamps(run_dir), before) << "a second run changed files";
+  // curved-tube has the FSI sections (the paper's benchmark; 5 ms at coarse):
+  // its `all` ends with the FSI solve, GOH wall and fibres included.
+  if (kind == "curved-tube") {
+    const auto fsi = read_columns(run_dir + "/solve/fsi.csv");
+    ASSERT_EQ(fsi.at("time").size(), 6u);
+    for (size_t k = 1; k < 6; ++k) {
+      EXPECT_LT(fsi.at("interface_slip")[k], 1e-12);
+      EXPECT_GT(fsi.at("min_J_wall")[k], 0.99);
+      EXPECT_GT(fsi.at("net_inflow")[k], fsi.at("net_inflow")[k - 1]) << "the ramp's inflow fills the widening lumen";
+    }
+    const auto physics = nlohmann::json::parse(std::ifstream(run_dir + "/solve/solver-log.json"))["physics"];
+    EXPECT_TRUE(physics["fibres"].get<bool>()) << physics.dump();
+    EXPECT_TRUE(physics["mesh_motion"].get<bool>());
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, MakeCase,

@@ -82,24 +82,6 @@ inline void write_bent_tube(const std::string& file, double h, double r, double 
   });
 }
 
-/// The columns of outlets.csv by name (every row).
-inline std::map<std::string, std::vector<double>> read_columns(const std::string& csv) {
-  std::ifstream in(csv);
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream h(header);
-  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::stringstream l(line);
-    size_t k = 0;
-    for (std::string v; std::getline(l, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::stod(v));
-  }
-  return cols;
-}
-
 /// The straight-tube case of cases/ (r = 0.3 cm, L = 3 cm) meshed by the
 /// pipeline at `level` (boundary layer included): runs/straight-tube/<level>/mesh.msh
 /// under `runs`; its faces are inlet, outlet_tube, interface.

@@ -63,6 +63,24 @@ inline std::string mpirun(int n) {
   return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " + std::to_string(n) + " ";
 }
 
+/// The columns of a CSV file with a header line (outlets.csv, fsi.csv) by name, every row.
+inline std::map<std::string, std::vector<double>> read_columns(const std::string& csv) {
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream h(header);
+  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::stringstream l(line);
+    size_t k = 0;
+    for (std::string v; std::getline(l, v, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::stod(v));
+  }
+  return cols;
+}
+
 inline std::map<std::string, double> last_row(const std::string& csv) {
   std::ifstream in(csv);
   std::string header, line, last;
