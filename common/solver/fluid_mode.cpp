@@ -217,11 +217,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
 
   // 3. Run.
   FluidRunSummary summary;
-  summary.n_nodes = long(mesh.nodes.size());
-  summary.n_tets = long(mesh.tets.size());
-  summary.n_ranks = pm.n_ranks();
-  if (rank == 0) fs::create_directories(in.out_dir);
-  MPI_Barrier(comm);
+  static_cast<RunSummary&>(summary) = begin_run(mesh, pm, in.out_dir);
   SolidResults results(in.out_dir + "/results", assembler, false, {in.restart, start.time});
   wss.open(in.out_dir + "/wall_shear", {in.restart, start.time});
   summary.results_file = results.writer().xdmf_file();

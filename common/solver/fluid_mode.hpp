@@ -42,11 +42,8 @@ struct FluidRunInputs {
   bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
 };
 
-struct FluidRunSummary {
-  long n_nodes = 0, n_tets = 0;
-  int n_ranks = 1;
-  std::vector<StepRecord> steps;
-  std::string results_file, log_file, outlets_file;
+struct FluidRunSummary : RunSummary {
+  std::string outlets_file;
 };
 
 /// PETSc must be initialized. Collective over `comm`.

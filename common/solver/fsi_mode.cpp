@@ -28,6 +28,7 @@
 #include "solver/linear_solver.hpp"
 #include "solver/mesh_motion.hpp"
 #include "solver/run_log.hpp"
+#include "solver/solid_mode.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
 
@@ -145,13 +146,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the FSI scene couples across it");
-  std::vector<material::FiberPair> wall_fibers;
-  if (materials.wall->uses_fibers()) {
-    if (in.fibers_file.empty())
-      throw InputError(config.file(), "key material.wall.model",
-                       "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
-    wall_fibers = io::read_fiber_file(in.fibers_file, mesh);
-  }
+  const std::vector<material::FiberPair> wall_fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
   fl.allow_only({"inlet", "outlets", "stabilization"});
@@ -269,12 +264,8 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
 
   // 4. Run.
   FsiRunSummary summary;
-  summary.n_nodes = long(mesh.nodes.size());
-  summary.n_tets = long(mesh.tets.size());
+  static_cast<RunSummary&>(summary) = begin_run(mesh, pm, in.out_dir);  // the unsplit mesh's sizes
   summary.n_twins = split.n_twins;
-  summary.n_ranks = pm.n_ranks();
-  if (rank == 0) fs::create_directories(in.out_dir);
-  MPI_Barrier(comm);
   SolidResults results(in.out_dir + "/results", assembler, !fibers.empty(), {in.restart, start.time});
   summary.results_file = results.writer().xdmf_file();
   summary.log_file = in.out_dir + "/solver-log.json";

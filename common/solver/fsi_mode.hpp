@@ -48,12 +48,10 @@ struct FsiStepMeasure {
   double interface_slip = 0;      ///< max |vhat_{n+am} - v_{n+af}| over interface nodes
 };
 
-struct FsiRunSummary {
-  long n_nodes = 0, n_tets = 0, n_twins = 0;
-  int n_ranks = 1;
-  std::vector<StepRecord> steps;
-  std::vector<FsiStepMeasure> measures;  ///< step 0 (the start) first
-  std::string results_file, log_file, outlets_file, fsi_file;
+struct FsiRunSummary : RunSummary {
+  long n_twins = 0;                      ///< interface pressure twins (nodes of the split mesh beyond n_nodes)
+  std::vector<FsiStepMeasure> measures;  ///< the start first
+  std::string outlets_file, fsi_file;
 };
 
 /// PETSc must be initialized. Collective over `comm`.

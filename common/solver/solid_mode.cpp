@@ -22,6 +22,15 @@ namespace tunica::solver {
 
 namespace fs = std::filesystem;
 
+std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
+                                                  const io::MshMesh& mesh, const std::string& case_file) {
+  if (!materials.wall || !materials.wall->uses_fibers()) return {};
+  if (fibers_file.empty())
+    throw InputError(case_file, "key material.wall.model",
+                     "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
+  return io::read_fiber_file(fibers_file, mesh);
+}
+
 SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input; nothing is written before this is done.
   const CaseConfig config = CaseConfig::load(in.case_file, in.level);
@@ -29,13 +38,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the solid scene needs the wall's material");
   const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
-  std::vector<material::FiberPair> fibers;
-  if (materials.wall->uses_fibers()) {
-    if (in.fibers_file.empty())
-      throw InputError(config.file(), "key material.wall.model",
-                       "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
-    fibers = io::read_fiber_file(in.fibers_file, mesh);
-  }
+  const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
   const std::vector<BoundaryCondition> bcs = read_boundary_conditions(config.section("boundary_conditions"), mesh);
   const TimeSettings time = read_time_settings(config.section("time"));
   const SolverSettings settings = read_solver_settings(config.section("solver"));
@@ -70,12 +73,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
 
   // 3. Run, writing each output step as it completes (after a restart:
   // continuing the outputs of the run up to the checkpoint).
-  SolidRunSummary summary;
-  summary.n_nodes = long(mesh.nodes.size());
-  summary.n_tets = long(mesh.tets.size());
-  summary.n_ranks = pm.n_ranks();
-  if (rank == 0) fs::create_directories(in.out_dir);
-  MPI_Barrier(comm);
+  SolidRunSummary summary = begin_run(mesh, pm, in.out_dir);
   SolidResults results(in.out_dir + "/results", assembler, !fibers.empty(), {in.restart, start.time});
   summary.results_file = results.writer().xdmf_file();
   summary.log_file = in.out_dir + "/solver-log.json";

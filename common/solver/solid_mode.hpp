@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "io/msh_reader.hpp"
+#include "material/material_config.hpp"
 #include "solver/linear_solver.hpp"  // add_default_petsc_options
 #include "solver/time_stepper.hpp"
 
@@ -23,12 +25,13 @@ struct SolidRunInputs {
   bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
 };
 
-struct SolidRunSummary {
-  long n_nodes = 0, n_tets = 0;
-  int n_ranks = 1;
-  std::vector<StepRecord> steps;
-  std::string results_file, log_file;
-};
+using SolidRunSummary = RunSummary;
+
+/// The wall's fibres (kWallQuadraturePoints per wall tetrahedron of `mesh`)
+/// from `fibers_file` if its law needs them, else none; InputError if the
+/// file is needed and not given, or written for another mesh.
+std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
+                                                  const io::MshMesh& mesh, const std::string& case_file);
 
 /// PETSc must be initialized. Collective over `comm`.
 SolidRunSummary run_solid(const SolidRunInputs& inputs, MPI_Comm comm);

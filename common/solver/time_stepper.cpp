@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 
@@ -10,6 +11,16 @@
 #include "core/progress.hpp"
 
 namespace tunica::solver {
+
+RunSummary begin_run(const io::MshMesh& mesh, const fem::PartitionedMesh& pm, const std::string& out_dir) {
+  RunSummary s;
+  s.n_nodes = long(mesh.nodes.size());
+  s.n_tets = long(mesh.tets.size());
+  s.n_ranks = pm.n_ranks();
+  if (pm.rank() == 0) std::filesystem::create_directories(out_dir);
+  MPI_Barrier(pm.comm());
+  return s;
+}
 
 void UnifiedProblem::begin_step(const GenAlpha& g, double t, double dt) {
   c_ = {g.alpha_m, g.delta(dt), state_.lagrangian() ? g.delta_u(dt) : 0.0, inertia_, dt};

@@ -37,6 +37,18 @@ struct StepRecord {
   double seconds = 0;     ///< wall time of the step (predictors, assemblies, solves)
 };
 
+/// What every scene's run reports (a scene adds its own files).
+struct RunSummary {
+  long n_nodes = 0, n_tets = 0;
+  int n_ranks = 1;
+  std::vector<StepRecord> steps;
+  std::string results_file, log_file;
+};
+
+/// The sizes of a run on `mesh` over `pm`'s ranks; creates `out_dir` (rank
+/// 0) and waits until every rank sees it. Collective.
+RunSummary begin_run(const io::MshMesh& mesh, const fem::PartitionedMesh& pm, const std::string& out_dir);
+
 /// Where a run starts: step 0 at t = 0, or the end of a checkpointed step.
 struct ResumePoint {
   int step = 0;      ///< nominal steps done

@@ -91,11 +91,7 @@ class FsiScene : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     root_ = new TempDir("fsi-scene");
-    write_file(*root_ / "wave/case.yaml", wave_case({}));
-    write_file(*root_ / "wave/pulse.csv", pulse_table());
-    write_file(*root_ / "pulse.csv", pulse_table());
-    const RunResult m = run(make(*root_ / "runs", "CASE=" + (*root_ / "wave") + " LEVEL=coarse mesh"));
-    ASSERT_EQ(m.code, 0) << m.output;
+    ASSERT_FALSE(make_wave_mesh(root_->str()).empty());
   }
   static void TearDownTestSuite() { delete root_; }
   static std::string mesh_file() { return *root_ / "runs/wave/coarse/mesh.msh"; }

@@ -7,9 +7,13 @@
 // axially. Meshed at 0.25 cm with two layers across the wall.
 #pragma once
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "../pipeline/make_testing.hpp"
+#include "../support/testing.hpp"
 
 namespace tunica::testing {
 
@@ -46,6 +50,18 @@ inline std::string pulse_table() {
   for (int k = 0; k <= 12; ++k) s << 0.003 * k / 12 << ", " << 1.3332e4 * std::pow(std::sin(M_PI * k / 12), 2) << "\n";
   s << "0.5, 0\n";
   return s.str();
+}
+
+/// Writes the case (wave/case.yaml, its pulse.csv, and a pulse.csv in `dir`
+/// for the case files tests write there) and meshes it by the pipeline at
+/// coarse; returns mesh.msh (an empty string if meshing failed, reported).
+inline std::string make_wave_mesh(const std::string& dir) {
+  write_file(dir + "/wave/case.yaml", wave_case({}));
+  write_file(dir + "/wave/pulse.csv", pulse_table());
+  write_file(dir + "/pulse.csv", pulse_table());
+  const RunResult m = run(make(dir + "/runs", "CASE=" + dir + "/wave LEVEL=coarse mesh"));
+  EXPECT_EQ(m.code, 0) << m.output;
+  return m.code == 0 ? dir + "/runs/wave/coarse/mesh.msh" : "";
 }
 
 }  // namespace tunica::testing

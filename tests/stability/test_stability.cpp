@@ -16,7 +16,6 @@
 #include <set>
 
 #include "../fsi_scene/wave_case.hpp"
-#include "../pipeline/make_testing.hpp"
 #include "../solver/lumen_meshes.hpp"
 #include "../solver/solver_testing.hpp"
 #include "mesh/fsi_mesher.hpp"
@@ -289,11 +288,7 @@ class StabilityFsi : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir("stability-fsi");
-    write_file(*dir_ / "wave/case.yaml", wave_case({}));
-    write_file(*dir_ / "wave/pulse.csv", pulse_table());
-    write_file(*dir_ / "pulse.csv", pulse_table());
-    const RunResult m = run(make(*dir_ / "runs", "CASE=" + (*dir_ / "wave") + " LEVEL=coarse mesh"));
-    ASSERT_EQ(m.code, 0) << m.output;
+    ASSERT_FALSE(make_wave_mesh(dir_->str()).empty());
   }
   static void TearDownTestSuite() { delete dir_; }
   static Outcome fsi(const std::string& name, const WaveTube& w) {
