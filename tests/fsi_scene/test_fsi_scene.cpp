@@ -106,7 +106,7 @@ class FsiScene : public ::testing::Test {
 };
 TempDir* FsiScene::root_ = nullptr;
 
-TEST_F(FsiScene, PressureWaveTravelsAtTheMoensKortewegSpeed) {
+TEST_F(FsiScene, PressureWaveThroughACompliantTube) {
   const std::string out = *root_ / "wave-run", mesh_file = FsiScene::mesh_file();
   const RunResult r = solve("wave", wave_case({110}), out);
   ASSERT_EQ(r.code, 0) << r.output;
