@@ -10,6 +10,13 @@ CASE_YAML := $(CASE_DIR)/case.yaml
 CASE_NAME := $(notdir $(abspath $(CASE_DIR)))
 RUN       := $(RUNS)/$(CASE_NAME)/$(LEVEL)
 SECTIONS  := $(RUN)/.sections
+# A named variant (VARIANT=<name>: an entry of case.yaml's variants,
+# docs/case-format.md "Variants") shares the case's geometry, mesh and
+# centerlines; its own stages (fibres, the solve) run from its own sections
+# in runs/<case>/<level>/variants/<name>/.
+VRUN        := $(if $(VARIANT),$(RUN)/variants/$(VARIANT),$(RUN))
+VSECTIONS   := $(VRUN)/.sections
+VARIANT_ARG := $(if $(VARIANT),--variant $(VARIANT))
 # Real data: the case's own SimVascular files (when present) are inputs too.
 CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctgr)
 
@@ -29,6 +36,19 @@ $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # them after each run, and then extract the sections again every time).
 SECTION_NAMES := geometry lumen wall mesh centerline fiber material fluid boundary_conditions time solver
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
+ifneq ($(VARIANT),)
+# The variant's sections (those a variant may set: the stages after the mesh).
+VSECTION_NAMES := fiber material fluid boundary_conditions time solver
+$(VSECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
+	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --section $* --out $(VSECTIONS)/$*.yaml
+	@touch $@
+$(VSECTIONS)/%.yaml: $(VSECTIONS)/%.stamp ;
+$(foreach s,$(VSECTION_NAMES),$(VSECTIONS)/$(s).stamp $(VSECTIONS)/$(s).yaml): | check-case
+$(VRUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
+	@mkdir -p $(VRUN)
+	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --scene-make $@.new
+	@cmp -s $@.new $@ && rm -f $@.new || mv $@.new $@
+endif
 
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@mkdir -p $(RUN)
@@ -36,24 +56,24 @@ $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@cmp -s $@.new $@ && rm -f $@.new || mv $@.new $@
 
 # ---- the scene decides the stages (pipeline/scene.mk) -------------------------
-all: check-case $(RUN)/scene.mk
+all: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
-	  SCENE_FILE=$(RUN)/scene.mk run-scene
+	  SCENE_FILE=$(VRUN)/scene.mk run-scene
 
 ifdef SCENE_FILE
 include $(SCENE_FILE)
 run-scene: $(STAGES_$(SCENE_WALL))
-	@echo "[tunica] $(CASE_NAME)/$(LEVEL): scene wall=$(SCENE_WALL): $(subst -scene,,$(STAGES_$(SCENE_WALL))) up to date in $(RUN)"
+	@echo "[tunica] $(CASE_NAME)/$(LEVEL)$(if $(VARIANT), variant $(VARIANT)): scene wall=$(SCENE_WALL): $(subst -scene,,$(STAGES_$(SCENE_WALL))) up to date in $(VRUN)"
 endif
 mesh: check-case $(RUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(RUN)/scene.mk mesh-scene
-fibers: check-case $(RUN)/scene.mk
+fibers: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
-	  SCENE_FILE=$(RUN)/scene.mk fibers-scene
-solve: check-case $(RUN)/scene.mk
+	  SCENE_FILE=$(VRUN)/scene.mk fibers-scene
+solve: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
-	  SCENE_FILE=$(RUN)/scene.mk solve-scene
+	  SCENE_FILE=$(VRUN)/scene.mk solve-scene
 
 # ---- stage 0: the SimVascular inputs (generated, or checked and copied) -------
 $(RUN)/input.stamp: $(SECTIONS)/geometry.yaml $(CASE_FILES) $(BIN)/tunica-case
@@ -78,7 +98,7 @@ ifdef SCENE_FILE
 # ---- stage 3: FSI mesher (needs the scene: a rigid wall meshes the lumen only) --
 RIGID := $(filter rigid,$(SCENE_WALL))
 MESH := $(RUN)/mesh.msh $(RUN)/mesh.vtu $(RUN)/mesh-faces.vtp $(RUN)/mesh-quality.json
-$(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL)) $(SECTIONS)/mesh.yaml $(SCENE_FILE) $(BIN)/tunica-mesh
+$(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL)) $(SECTIONS)/mesh.yaml $(RUN)/scene.mk $(BIN)/tunica-mesh
 	$(BIN)/tunica-mesh --case $(CASE_YAML) --level $(LEVEL) --lumen $(RUN)/lumen.vtp \
 	  $(if $(RIGID),--lumen-only,--exterior $(RUN)/exterior.vtp) --out $(RUN)
 mesh-scene: $(MESH)
@@ -89,19 +109,39 @@ mesh-scene: $(MESH)
 # boundary_conditions and, for a GOH wall, the fibres.
 # A failed run removes the outputs (.DELETE_ON_ERROR), so the target exists
 # only when the run completed.
-SOLVE := $(RUN)/solve/outlets.csv $(RUN)/solve/results.xdmf $(RUN)/solve/results.h5 $(RUN)/solve/solver-log.json
-SOLVE_SECTIONS := $(SECTIONS)/material.yaml $(SECTIONS)/fluid.yaml $(SECTIONS)/time.yaml $(SECTIONS)/solver.yaml
+SOLVE := $(VRUN)/solve/outlets.csv $(VRUN)/solve/results.xdmf $(VRUN)/solve/results.h5 $(VRUN)/solve/solver-log.json
+SOLVE_SECTIONS := $(VSECTIONS)/material.yaml $(VSECTIONS)/fluid.yaml $(VSECTIONS)/time.yaml $(VSECTIONS)/solver.yaml
 ifneq ($(RIGID),)
 $(SOLVE) &: $(RUN)/mesh.msh $(SOLVE_SECTIONS) $(BIN)/tunica-solve
-	$(BIN)/tunica-solve --scene fluid --case $(CASE_YAML) --level $(LEVEL) --mesh $(RUN)/mesh.msh --out $(RUN)/solve
+	$(BIN)/tunica-solve --scene fluid --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
+	  --out $(VRUN)/solve
 else
 GOH := $(filter goh,$(SCENE_WALL))
-$(SOLVE) $(RUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(RUN)/fibers.h5) $(SOLVE_SECTIONS) \
-            $(SECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
-	$(BIN)/tunica-solve --scene fsi --case $(CASE_YAML) --level $(LEVEL) --mesh $(RUN)/mesh.msh \
-	  $(if $(GOH),--fibers $(RUN)/fibers.h5) --out $(RUN)/solve
+$(SOLVE) $(VRUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(SOLVE_SECTIONS) \
+            $(VSECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
+	$(BIN)/tunica-solve --scene fsi --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
+	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) --out $(VRUN)/solve
 endif
 solve-scene: $(SOLVE)
+endif
+
+# ---- the variants of a case on one plot (the paper's Figs. 8, 9) --------------
+# compare: each of VARIANTS through `all`, then the flow, area and mean
+# pressure of every outlet against time, one curve per variant, in
+# runs/<case>/<level>/compare.png.
+COMPARE_PNG := $(RUN)/compare.png
+.PHONY: compare compare-plot
+compare: check-case $(RUN)/scene.mk
+	@test -n "$(VARIANTS)" || { echo "error: give VARIANTS=\"<variant> ...\" (case.yaml variants)" >&2; exit 1; }
+	@for v in $(VARIANTS); do \
+	  $(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) VARIANT=$$v all || exit 1; done
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) VARIANT= \
+	  SCENE_FILE=$(RUN)/scene.mk compare-plot
+ifdef SCENE_FILE
+compare-plot: $(BIN)/tunica-plot
+	$(BIN)/tunica-plot $(foreach v,$(VARIANTS),--csv $(RUN)/variants/$(v)/solve/outlets.csv --label $(v)) --x time \
+	  $(foreach o,$(SCENE_OUTLETS),--y $(o)_flow --y $(o)_area --y $(o)_pressure) \
+	  --title "$(CASE_NAME)/$(LEVEL): outlet flow (cm^3/s), area (cm^2), mean pressure (dyn/cm^2)" --out $(COMPARE_PNG)
 endif
 
 # ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
@@ -113,9 +153,11 @@ centerlines: $(CENTERLINES)
 ifdef SCENE_FILE
 # ---- stage 5: fibre generator (paper Sec. 2.2, 2.3; docs/fiber.md) --------------
 # Reads the fiber section and, for theta/gamma, material.wall.
-FIBERS := $(RUN)/fibers.h5 $(RUN)/fibers.vtu
-$(FIBERS) &: $(MESH) $(CENTERLINES) $(SECTIONS)/fiber.yaml $(SECTIONS)/material.yaml $(BIN)/tunica-fiber
-	$(BIN)/tunica-fiber --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
+FIBERS := $(VRUN)/fibers.h5 $(VRUN)/fibers.vtu
+$(FIBERS) &: $(MESH) $(CENTERLINES) $(VSECTIONS)/fiber.yaml $(VSECTIONS)/material.yaml $(BIN)/tunica-fiber
+	@mkdir -p $(VRUN)
+	$(BIN)/tunica-fiber --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
+	  --centerlines $(CENTERLINES) --out $(VRUN)
 fibers-scene: $(FIBERS)
 endif
 

@@ -50,3 +50,38 @@ boundary_conditions:
   wall_outlet_vessel: {type: fixed_axial}
 time: {dt: 1e-3 s, end_time: {coarse: 0.005 s, medium: 1.2 s, fine: 1.2 s}, output_every: {coarse: 1, medium: 10, fine: 10}}
 solver: {linear: reused-lu, newton: {rtol: 1e-6}}
+# The paper's material cases (Sec. 3.2.1) and its GOH sweep (Sec. 3.2.2) as
+# named variants: one mesh, one solve each (docs/case-format.md "Variants";
+# make -f Makefile.cases VARIANT=nh-case1 all). goh-case3 is the case itself;
+# goh-t<theta>-k<kappa> sets the fibre angle and dispersion of case 3's wall
+# (kappa = 0.333: isotropic fibres, theta has no effect).
+variants:
+  nh-case1: {scene.wall: neo-hookean,
+             material.wall: {model: neo-hookean, mu: 127.52 kPa, bulk_modulus: 6333.3 kPa, density: 1.2}}
+  nh-case2: {scene.wall: neo-hookean,
+             material.wall: {model: neo-hookean, mu: 147.65 kPa, bulk_modulus: 7333.3 kPa, density: 1.2}}
+  goh-case3: {}
+  goh-t40-k0: {material.wall.theta: 40 deg, material.wall.kappa: 0}
+  goh-t42-k0: {material.wall.theta: 42 deg, material.wall.kappa: 0}
+  goh-t44-k0: {material.wall.theta: 44 deg, material.wall.kappa: 0}
+  goh-t46-k0: {material.wall.theta: 46 deg, material.wall.kappa: 0}
+  goh-t48-k0: {material.wall.theta: 48 deg, material.wall.kappa: 0}
+  goh-t50-k0: {material.wall.theta: 50 deg, material.wall.kappa: 0}
+  goh-t40-k0.111: {material.wall.theta: 40 deg, material.wall.kappa: 0.111}
+  goh-t42-k0.111: {material.wall.theta: 42 deg, material.wall.kappa: 0.111}
+  goh-t44-k0.111: {material.wall.theta: 44 deg, material.wall.kappa: 0.111}
+  goh-t46-k0.111: {material.wall.theta: 46 deg, material.wall.kappa: 0.111}
+  goh-t48-k0.111: {material.wall.theta: 48 deg, material.wall.kappa: 0.111}
+  goh-t50-k0.111: {material.wall.theta: 50 deg, material.wall.kappa: 0.111}
+  goh-t40-k0.222: {material.wall.theta: 40 deg, material.wall.kappa: 0.222}
+  goh-t42-k0.222: {material.wall.theta: 42 deg, material.wall.kappa: 0.222}
+  goh-t44-k0.222: {material.wall.theta: 44 deg, material.wall.kappa: 0.222}
+  goh-t46-k0.222: {material.wall.theta: 46 deg, material.wall.kappa: 0.222}
+  goh-t48-k0.222: {material.wall.theta: 48 deg, material.wall.kappa: 0.222}
+  goh-t50-k0.222: {material.wall.theta: 50 deg, material.wall.kappa: 0.222}
+  goh-t40-k0.333: {material.wall.theta: 40 deg, material.wall.kappa: 0.333}
+  goh-t42-k0.333: {material.wall.theta: 42 deg, material.wall.kappa: 0.333}
+  goh-t44-k0.333: {material.wall.theta: 44 deg, material.wall.kappa: 0.333}
+  goh-t46-k0.333: {material.wall.theta: 46 deg, material.wall.kappa: 0.333}
+  goh-t48-k0.333: {material.wall.theta: 48 deg, material.wall.kappa: 0.333}
+  goh-t50-k0.333: {material.wall.theta: 50 deg, material.wall.kappa: 0.333}

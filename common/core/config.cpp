@@ -247,11 +247,76 @@ const std::vector<std::string>& case_sections() {
   static const std::vector<std::string> sections = {
       "name",     "description", "scene", "geometry", "lumen",
       "wall",     "mesh",        "centerline", "fiber", "material",
-      "boundary_conditions", "fluid", "time",  "solver",   "prestress", "study"};
+      "boundary_conditions", "fluid", "time",  "solver",   "prestress", "study", "variants"};
   return sections;
 }
 
-CaseConfig CaseConfig::load(const std::string& file, const std::string& level) {
+const std::vector<std::string>& variant_sections() {
+  static const std::vector<std::string> sections = {"description", "scene",  "fiber",  "material",
+                                                    "boundary_conditions", "fluid", "time", "solver"};
+  return sections;
+}
+
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1)
+    parts.push_back(path.substr(start, dot - start));
+  parts.push_back(path.substr(start));
+  return parts;
+}
+
+std::string scene_wall_of(const YAML::Node& doc) {
+  const YAML::Node scene = doc["scene"];
+  return scene && scene.IsMap() && scene["wall"] && scene["wall"].IsScalar() ? scene["wall"].Scalar() : "rigid";
+}
+
+// Applies `variants.<name>` to `doc`: every dotted key replaces the node at
+// its path (maps on the way are created where absent).
+void apply_variant(YAML::Node doc, const std::string& file, const std::string& name) {
+  const YAML::Node all = static_cast<const YAML::Node&>(doc)["variants"];
+  if (!all || !all.IsMap() || !all[name]) {
+    std::vector<std::string> known;
+    if (all && all.IsMap())
+      for (const auto& kv : all) known.push_back(kv.first.as<std::string>());
+    const std::string near = closest_key(name, known);
+    throw InputError(file, "key variants", "no variant '" + name + "'" +
+                                               (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                                               (known.empty() ? ": the case has none" : ": it has " + join(known)));
+  }
+  const YAML::Node entries = all[name];
+  if (!entries.IsMap())
+    throw InputError(file, "key variants." + name, "expected a map of dotted keys (material.wall.theta: 40 deg)");
+  const std::string wall_before = scene_wall_of(doc);
+  for (const auto& kv : entries) {
+    const std::string path = kv.first.as<std::string>();
+    const std::vector<std::string> parts = split_path(path);
+    const std::string where = "key variants." + name + "." + path;
+    for (const std::string& p : parts)
+      if (p.empty()) throw InputError(file, where, "an empty part in the dotted key");
+    if (!contains(variant_sections(), parts[0]))
+      throw InputError(file, where,
+                       "a variant shares its case's geometry and mesh: it may set only " + join(variant_sections()));
+    YAML::Node node = doc;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node next = node[parts[i]];
+      if (next && !next.IsMap() && !next.IsNull())
+        throw InputError(file, where, "'" + parts[i] + "' of the case is not a map");
+      if (!next || next.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[parts[i]]);
+    }
+    node[parts.back()] = YAML::Clone(kv.second);
+  }
+  if ((wall_before == "rigid") != (scene_wall_of(doc) == "rigid"))
+    throw InputError(file, "key variants." + name,
+                     "a variant keeps its case's mesh: it cannot change a rigid scene to a wall scene or back");
+}
+
+}  // namespace
+
+CaseConfig CaseConfig::load(const std::string& file, const std::string& level, const std::string& variant) {
   CaseConfig c;
   // A case folder stands for its case.yaml.
   c.file_ = fs::is_directory(file) ? (fs::path(file) / "case.yaml").string() : file;
@@ -277,7 +342,15 @@ CaseConfig CaseConfig::load(const std::string& file, const std::string& level) {
   if (!c.doc_.IsMap())
     throw InputError(c.file_, "", "expected a map of sections (name, scene, geometry, ...)");
   c.root().allow_only(case_sections());
+  if (!variant.empty()) {
+    apply_variant(c.doc_, c.file_, variant);
+    c.variant_ = variant;
+  }
   return c;
+}
+
+std::vector<std::string> CaseConfig::variants() const {
+  return root().child("variants").keys();
 }
 
 ConfigNode CaseConfig::root() const { return ConfigNode(doc_, file_, "", level_); }

@@ -89,13 +89,23 @@ class CaseConfig {
  public:
   /// Loads and checks the top-level keys; `level` must be one of
   /// resolution_levels(). Malformed YAML gives an InputError with the line.
-  static CaseConfig load(const std::string& file, const std::string& level = "coarse");
+  /// A non-empty `variant` applies that entry of the section `variants`
+  /// (docs/case-format.md "Variants"): each of its keys is a dotted path
+  /// (`material.wall.theta`) whose value replaces the case's there. A
+  /// variant shares its case's geometry and mesh, so only the sections of
+  /// variant_sections() may be set; it may not turn a wall scene rigid or
+  /// back.
+  static CaseConfig load(const std::string& file, const std::string& level = "coarse",
+                         const std::string& variant = "");
 
   ConfigNode root() const;
   ConfigNode section(const std::string& name) const { return root().child(name); }
   const std::string& file() const { return file_; }
   const std::string& folder() const { return folder_; }
   const std::string& level() const { return level_; }
+  const std::string& variant() const { return variant_; }  ///< "" for the case itself
+  /// The names under `variants`, in file order.
+  std::vector<std::string> variants() const;
   std::string name() const;
   /// Resolves a path from the file relative to the case folder.
   std::string resolve(const std::string& relative) const;
@@ -106,7 +116,10 @@ class CaseConfig {
 
  private:
   YAML::Node doc_;
-  std::string file_, folder_, level_;
+  std::string file_, folder_, level_, variant_;
 };
+
+/// The sections a variant may set (those read after the mesh is built).
+const std::vector<std::string>& variant_sections();
 
 }  // namespace tunica

@@ -195,7 +195,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   for (const Coupled& cp : coupled_) {
     double P = 0, dP_dQ = 0;
     cp.coupling->pressure(face_flux(cp.local_faces, U.data(), Y.data()), time, P, dP_dQ);
-    const FollowerPressure load(P, [](double) { return 1.0; });
+    const FollowerPressure load(P, [](double) { return 1.0; }, false);  // a fluid face: no geometric tangent
     assemble_faces(load, cp.local_faces, U.data(), Y.data(), c, time, R, K);
     if (!K) continue;
     // delta dP/dQ b b^T: the rows this rank owns, each against every node of the face.

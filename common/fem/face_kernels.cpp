@@ -21,7 +21,7 @@ void FollowerPressure::evaluate(const FaceState& s, const StageCoefficients& c, 
   const TriNodes x = s.X + s.u;
   const Vec3 a = tri_area_normal(x);
   for (int A = 0; A < 3; ++A) R.segment<3>(4 * A) += P / 3.0 * a;
-  if (!K) return;
+  if (!K || !geometric_tangent_) return;
   for (int B = 0; B < 3; ++B) {
     const Vec3 d = x.col((B + 1) % 3) - x.col((B + 2) % 3);
     const Mat3 da_dxB = -0.5 * cross_matrix(d);

@@ -17,11 +17,15 @@ using LoadHistory = std::function<double(double t)>;
 /// a = (x1 - x0) x (x2 - x0)/2 the current area vector (exact on a flat P1
 /// face). The tangent through x = X + u_{n+af}:
 ///   da/dx_B = -[d_B]_x / 2,  d_0 = x1 - x2, d_1 = x2 - x0, d_2 = x0 - x1,
-/// times delta_u; it is not symmetric (a follower load).
+/// times delta_u; it is not symmetric (a follower load). A fluid face (an
+/// outlet) takes `geometric_tangent` false: its nodes move with the mesh
+/// motion, not with the velocity unknowns (FORMULATION 6: no shape
+/// derivatives in the tangent), so the term would be spurious there, and
+/// it grows with P dt^2 (the FSI Newton stalled under outlet pressure).
 class FollowerPressure : public FaceKernel {
  public:
-  FollowerPressure(double pressure, LoadHistory history)
-      : pressure_(pressure), history_(std::move(history)) {}
+  FollowerPressure(double pressure, LoadHistory history, bool geometric_tangent = true)
+      : pressure_(pressure), history_(std::move(history)), geometric_tangent_(geometric_tangent) {}
   void evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
                 FaceMatrix* K) const override;
   double pressure(double t) const { return pressure_ * history_(t); }
@@ -29,6 +33,7 @@ class FollowerPressure : public FaceKernel {
  private:
   double pressure_;
   LoadHistory history_;
+  bool geometric_tangent_;
 };
 
 /// Robin (spring-dashpot) support per unit reference area, h = -(k u + c v):

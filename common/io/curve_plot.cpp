@@ -132,8 +132,12 @@ std::vector<double> ticks(double& lo, double& hi) {
 
 std::string tick_label(double v, double span) {
   if (std::abs(v) < 1e-12 * span) v = 0;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
+  // Enough digits that neighbouring ticks differ (a small change of a large
+  // value, such as an outlet area over a pulse).
+  int digits = 6;
+  if (v != 0 && span > 0) digits = std::clamp(int(std::ceil(std::log10(std::abs(v) / span * 10))) + 1, 6, 15);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -249,6 +253,18 @@ void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std
   }
   if (panel.curves.empty()) throw InputError(table.file, "", "nothing to plot (no positive values on log axes?)");
   write_png_plot(png_file, {panel});
+}
+
+void plot_runs(const std::vector<CsvTable>& tables, const std::vector<std::string>& labels, const std::string& x,
+               const std::vector<std::string>& ys, const std::string& title, const std::string& png_file) {
+  if (tables.size() != labels.size()) throw std::logic_error("plot_runs: one label per table");
+  std::vector<PlotPanel> panels;
+  for (const std::string& y : ys) {
+    PlotPanel panel{panels.empty() ? title : "", x, y, {}};
+    for (size_t r = 0; r < tables.size(); ++r) panel.curves.push_back({labels[r], tables[r].numbers(x), tables[r].numbers(y)});
+    panels.push_back(panel);
+  }
+  write_png_plot(png_file, panels);
 }
 
 void plot_outlets_csv(const std::string& csv_file, const std::string& png_file) {

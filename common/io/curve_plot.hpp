@@ -46,6 +46,13 @@ CsvTable read_csv_table(const std::string& file);
 void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std::string>& ys,
               const std::string& group, bool log, const std::string& title, const std::string& png_file);
 
+/// The same columns of several runs (one CSV each, say the outlets.csv of
+/// a case's variants): one panel per y column against `x`, one curve per
+/// run, labelled by `labels` (one per table). InputError naming the file
+/// that lacks a column.
+void plot_runs(const std::vector<CsvTable>& tables, const std::vector<std::string>& labels, const std::string& x,
+               const std::vector<std::string>& ys, const std::string& title, const std::string& png_file);
+
 /// outlets.csv of the fluid scene (time, then per face <f>_flow,
 /// <f>_pressure, <f>_area) as two panels: flow rate and mean pressure
 /// against time, one curve per face. InputError naming the file if it is

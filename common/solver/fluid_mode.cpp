@@ -162,7 +162,7 @@ void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, cons
 
 FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level);
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   const material::Materials materials = material::read_materials(config.section("material"));
   const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
   const ConfigNode fl = config.section("fluid");
@@ -239,12 +239,12 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   nlohmann::json physics = {{"regions", {{"fluid", "Newtonian, VMS"}}}, {"mesh_motion", false}, {"fibres", false},
                             {"inertia", !time.quasi_static}};
   physics["outlets"] = outlet_physics(faces);
-  RunLog log(summary.log_file,
-             {{"scene", "fluid"}, {"case", config.file()}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
+  nlohmann::json header = {{"scene", "fluid"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
               {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks}, {"dt", time.dt},
               {"steady", time.quasi_static}, {"linear_solver", linear_solver_name(settings.linear)},
-              {"physics", physics}},
-             comm);
+              {"physics", physics}};
+  header.update(case_json(config));
+  RunLog log(summary.log_file, header, comm);
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
   try {

@@ -40,6 +40,7 @@ struct FluidRunInputs {
   std::string case_file, level = "coarse";
   std::string mesh_file, out_dir;
   bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
+  std::string variant;   ///< an entry of case.yaml's variants ("" for none)
 };
 
 struct FluidRunSummary : RunSummary {

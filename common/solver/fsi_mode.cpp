@@ -139,7 +139,7 @@ class FsiHistory {
 
 FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input; nothing is written before this is done.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level);
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   const material::Materials materials = material::read_materials(config.section("material"));
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the FSI scene needs the wall's material");
@@ -295,13 +295,13 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
       {"fibres", !fibers.empty()},
       {"inertia", !time.quasi_static},
       {"outlets", outlet_physics(outlet_faces(bc))}};
-  RunLog log(summary.log_file,
-             {{"scene", "fsi"}, {"case", config.file()}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
+  nlohmann::json header = {{"scene", "fsi"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
               {"interface_twins", summary.n_twins}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
               {"dt", time.dt}, {"steady", time.quasi_static},
               {"linear_solver", linear_solver_name(settings.linear)},
-              {"physics", physics}},
-             comm);
+              {"physics", physics}};
+  header.update(case_json(config));
+  RunLog log(summary.log_file, header, comm);
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
   stepper.set_after_update(move_mesh);

@@ -37,6 +37,7 @@ struct FsiRunInputs {
   std::string case_file, level = "coarse";
   std::string mesh_file, fibers_file, out_dir;
   bool restart = false;
+  std::string variant;   ///< an entry of case.yaml's variants ("" for none)
 };
 
 /// One row of fsi.csv (at the end of a step).

@@ -112,7 +112,7 @@ OutletConditions::OutletConditions(const std::vector<OutletSpec>& specs, double 
     switch (s.type) {
       case OutletSpec::Type::kPressure: {
         const Waveform w = s.pressure;
-        kernels_.push_back(std::make_unique<fem::FollowerPressure>(1.0, [w](double t) { return w(t); }));
+        kernels_.push_back(std::make_unique<fem::FollowerPressure>(1.0, [w](double t) { return w(t); }, false));
         loads_.push_back({s.face, kernels_.back().get()});
         break;
       }

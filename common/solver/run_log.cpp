@@ -8,6 +8,30 @@
 
 namespace tunica::solver {
 
+namespace {
+
+nlohmann::json yaml_json(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : n) j[kv.first.Scalar()] = yaml_json(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& e : n) j.push_back(yaml_json(e));
+    return j;
+  }
+  return n.IsScalar() ? nlohmann::json(n.Scalar()) : nlohmann::json();
+}
+
+}  // namespace
+
+nlohmann::json case_json(const CaseConfig& config) {
+  nlohmann::json j = {{"case", config.file()}, {"material", yaml_json(config.section("material").yaml())}};
+  if (!config.variant().empty()) j["variant"] = config.variant();
+  return j;
+}
+
 nlohmann::json step_json(const StepRecord& r) {
   nlohmann::json s = {{"step", r.step},         {"time", r.time},         {"substeps", r.substeps},
                       {"cutbacks", r.cutbacks}, {"seconds", r.seconds}};

@@ -11,6 +11,7 @@
 
 #include <string>
 
+#include "core/config.hpp"
 #include "fem/assembly.hpp"
 #include "solver/time_stepper.hpp"
 
@@ -20,6 +21,10 @@ namespace tunica::solver {
 /// linear_iterations (sums), newton: [{iterations, residual[], residual_v[],
 /// residual_p[], linear_iterations[], step_length[], linear_seconds}]}.
 nlohmann::json step_json(const StepRecord& r);
+
+/// What the log says of the case: {case, variant (if any), material: the
+/// section as read, after the variant, values as written in case.yaml}.
+nlohmann::json case_json(const CaseConfig& config);
 
 class RunLog {
  public:

@@ -33,7 +33,7 @@ std::vector<material::FiberPair> read_wall_fibers(const material::Materials& mat
 
 SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input; nothing is written before this is done.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level);
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   const material::Materials materials = material::read_materials(config.section("material"));
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the solid scene needs the wall's material");
@@ -87,9 +87,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   };
   if (!in.restart) write_outputs(0.0);
 
-  RunLog log(summary.log_file,
-             {{"scene", "solid"},
-              {"case", config.file()},
+  nlohmann::json header = {{"scene", "solid"},
               {"mesh", in.mesh_file},
               {"nodes", summary.n_nodes},
               {"tetrahedra", summary.n_tets},
@@ -101,8 +99,9 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
                {{"regions", {{"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
                 {"mesh_motion", false},
                 {"fibres", !fibers.empty()},
-                {"inertia", !time.quasi_static}}}},
-             comm);
+                {"inertia", !time.quasi_static}}}};
+  header.update(case_json(config));
+  RunLog log(summary.log_file, header, comm);
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
   try {

@@ -23,6 +23,7 @@ struct SolidRunInputs {
   std::string case_file, level = "coarse";
   std::string mesh_file, fibers_file, out_dir;
   bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
+  std::string variant;   ///< an entry of case.yaml's variants ("" for none)
 };
 
 using SolidRunSummary = RunSummary;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -100,6 +101,58 @@ TEST_F(Config, LevelMapsResolveToTheCurrentLevel) {
   const InputError e = refusal([&] { medium.section("mesh").integer("layers", 1); });
   EXPECT_EQ(e.record(), "key mesh.layers");
   EXPECT_TRUE(has(e.what(), "medium")) << e.what();
+}
+
+TEST_F(Config, AVariantReplacesTheValuesAtItsDottedKeys) {
+  const std::string f = write(
+      "scene: {wall: goh}\n"
+      "material:\n  wall: {model: goh, mu: 21.4 kPa, k1: 1018.8 kPa, k2: 20, kappa: 0, theta: 47 deg}\n"
+      "time: {dt: {coarse: 1e-3 s, fine: 1e-4 s}}\n"
+      "variants:\n"
+      "  nh: {scene.wall: neo-hookean, material.wall: {model: neo-hookean, mu: 127.52 kPa}}\n"
+      "  sweep: {material.wall.theta: 40 deg, material.wall.kappa: 0.111, time.dt: 2e-3 s, fiber.theta: 40 deg}\n");
+  const CaseConfig base = CaseConfig::load(f, "fine");
+  EXPECT_EQ(base.variant(), "");
+  EXPECT_EQ(base.variants(), (std::vector<std::string>{"nh", "sweep"}));
+  EXPECT_DOUBLE_EQ(base.section("material").child("wall").quantity("theta", Dimension::kAngle), 47 * M_PI / 180);
+
+  const CaseConfig nh = CaseConfig::load(f, "fine", "nh");
+  EXPECT_EQ(nh.variant(), "nh");
+  EXPECT_EQ(nh.scene_wall(), "neo-hookean");
+  // The whole map is replaced: no GOH keys are left behind.
+  EXPECT_EQ(nh.section("material").child("wall").keys(), (std::vector<std::string>{"model", "mu"}));
+
+  const CaseConfig sweep = CaseConfig::load(f, "fine", "sweep");
+  const auto wall = sweep.section("material").child("wall");
+  EXPECT_DOUBLE_EQ(wall.quantity("theta", Dimension::kAngle), 40 * M_PI / 180);
+  EXPECT_DOUBLE_EQ(wall.number("kappa", -1), 0.111);
+  EXPECT_DOUBLE_EQ(wall.quantity("k1", Dimension::kPressure), 1018.8e4);  // kept
+  EXPECT_DOUBLE_EQ(sweep.section("time").quantity("dt", Dimension::kTime), 2e-3);
+  EXPECT_DOUBLE_EQ(sweep.section("fiber").quantity("theta", Dimension::kAngle), 40 * M_PI / 180);  // created
+  // Loading a variant leaves the case's own values alone.
+  EXPECT_DOUBLE_EQ(CaseConfig::load(f, "fine").section("time").quantity("dt", Dimension::kTime), 1e-4);
+}
+
+TEST_F(Config, VariantsThatCannotShareTheMeshAreRefused) {
+  const std::string f = write(
+      "scene: {wall: goh}\nmaterial: {wall: {model: goh}}\n"
+      "variants:\n"
+      "  finer: {mesh.size: 0.1}\n"
+      "  rigid: {scene.wall: rigid}\n"
+      "  odd: {material..wall: 1}\n"
+      "  deep: {material.wall.model.name: x}\n");
+  InputError e = refusal([&] { CaseConfig::load(f, "coarse", "finer"); });
+  EXPECT_EQ(e.record(), "key variants.finer.mesh.size");
+  EXPECT_TRUE(has(e.what(), "geometry and mesh")) << e.what();
+  e = refusal([&] { CaseConfig::load(f, "coarse", "rigid"); });
+  EXPECT_EQ(e.record(), "key variants.rigid");
+  EXPECT_TRUE(has(e.what(), "rigid")) << e.what();
+  EXPECT_TRUE(has(refusal([&] { CaseConfig::load(f, "coarse", "odd"); }).what(), "empty part"));
+  EXPECT_TRUE(has(refusal([&] { CaseConfig::load(f, "coarse", "deep"); }).what(), "not a map"));
+  e = refusal([&] { CaseConfig::load(f, "coarse", "rigd"); });
+  EXPECT_EQ(e.record(), "key variants");
+  EXPECT_TRUE(has(e.what(), "did you mean 'rigid'")) << e.what();
+  EXPECT_TRUE(has(refusal([&] { CaseConfig::load(write("name: x\n"), "coarse", "a"); }).what(), "has none"));
 }
 
 TEST_F(Config, UnknownLevelIsRefused) {

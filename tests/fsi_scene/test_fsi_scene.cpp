@@ -172,6 +172,38 @@ TEST_F(FsiScene, MakeAllEndsWithTheFsiSolve) {
   EXPECT_FALSE(physics["fibres"].get<bool>()) << "a neo-Hookean wall assembled fibre terms";
 }
 
+// An outlet pressure switched on at once: the outlet's traction acts on a
+// fluid face, whose nodes follow the mesh motion, not the velocity
+// unknowns, so its tangent has no geometric term (FollowerPressure without
+// geometric_tangent). With that term (its delta_u times P grows with P dt^2)
+// this step stalled at 357 -> 279 over 8 iterations; without it Newton
+// converges. A heavy wall keeps the interface nearly still, so the other
+// coupling the tangent leaves out (the mesh velocity's, FORMULATION 6) is
+// small and the convergence is that of the fluid's own tangent.
+TEST_F(FsiScene, AnOutletPressureStepConvergesInAFewNewtonIterations) {
+  WaveTube w;
+  w.dt = 1e-3;
+  w.wall_density = 1000;
+  w.solver = "{linear: direct, newton: {max_iterations: 8}, max_cutbacks: 0}";
+  std::string text = wave_case(w);
+  const std::string inlet = "inlet: {face: inlet, pressure: {type: table, file: pulse.csv, period: 1 s}}";
+  const std::string outlet = "outlet_tube: {type: resistance, R: 731}";
+  ASSERT_NE(text.find(inlet), std::string::npos);
+  ASSERT_NE(text.find(outlet), std::string::npos);
+  text.replace(text.find(inlet), inlet.size(), "inlet: {face: inlet, flow: 3 mL/s, ramp: 0.01 s}");
+  text.replace(text.find(outlet), outlet.size(), "outlet_tube: {type: pressure, value: 10 mmHg}");
+  const std::string out = *root_ / "outlet-step";
+  const RunResult r = solve("outlet-step", text, out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto step = nlohmann::json::parse(std::ifstream(out + "/solver-log.json"))["steps"][0];
+  const auto residual = step["newton"][0]["residual"];
+  std::cout << "outlet pressure step: " << step["newton_iterations"] << " Newton iterations, residual "
+            << residual.dump() << "\n";
+  EXPECT_EQ(step["cutbacks"].get<int>(), 0);
+  EXPECT_LE(step["newton_iterations"].get<int>(), 5);
+  EXPECT_LT(residual[1].get<double>(), 1e-2 * residual[0].get<double>()) << "the first correction gains two digits";
+}
+
 // One rank against two (PT-Scotch cuts through the interface twins' ties),
 // and a run interrupted at its step-2 checkpoint and restarted.
 TEST_F(FsiScene, TwoRanksMatchOneAndARestartReproducesTheRun) {

@@ -110,5 +110,92 @@ TEST(ScenePhysics, SolverLogListsWhatWasAssembled) {
   EXPECT_EQ(flow["outlets"]["outlet_tube"]["type"], "rcr");
 }
 
+
+// Named variants (case.yaml variants, docs/case-format.md): a variant runs
+// only its own stages, in runs/<case>/<level>/variants/<name>/, on the case's
+// mesh and centerlines; it solves with its own material (a stiffer wall
+// stores less of the same inflow); `make compare` plots the
+// variants' outlets together; an unknown variant is refused.
+TEST(Variants, RunOnlyTheirOwnStagesOnTheCasesMesh) {
+  TempDir root("scene-variants");
+  const std::string case_dir = root / "tube";
+  std::filesystem::create_directories(case_dir);
+  // straight-tube, meshed coarser (the runs are what costs here).
+  std::string tube = straight_tube_case_with_wall("neo-hookean");
+  const std::string size = "size: {coarse: {relative: 0.25}";
+  ASSERT_NE(tube.find(size), std::string::npos) << "cases/straight-tube/case.yaml changed";
+  tube.replace(tube.find(size), size.size(), "layers: 1\n  size: {coarse: {relative: 0.4}");
+  write_file(case_dir + "/case.yaml",
+             tube +
+                 "material:\n"
+                 "  wall: {model: neo-hookean, mu: 100 kPa, bulk_modulus: 1000 kPa, density: 1.2}\n"
+                 "  fluid: {density: 1.0, viscosity: 0.04}\n"
+                 "fluid:\n  inlet: {face: inlet, flow: 3 mL/s, ramp: 0.005 s}\n"
+                 "  outlets:\n    outlet_tube: {type: resistance, R: 4000}\n"
+                 "boundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet_tube: {type: fixed_axial}\n"
+                 "time: {dt: 2e-3 s, steps: 5}\n"
+                 "solver: {linear: reused-lu}\n"
+                 "variants:\n"
+                 "  stiff: {material.wall.mu: 400 kPa}\n"
+                 "  goh: {scene.wall: goh, material.wall: {model: goh, mu: 21.4 kPa, k1: 1018.8 kPa, k2: 20,\n"
+                 "                                        kappa: 0, theta: 47 deg, bulk_modulus: 207.1 kPa}}\n");
+  const std::string runs = root / "runs", run_dir = runs + "/tube/coarse";
+  RunResult r = run(make(runs, "CASE=" + case_dir + " all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(tools_run(r.output), (std::set<std::string>{"tunica-case", "tunica-spline", "tunica-wall", "tunica-mesh",
+                                                        "tunica-solve"}))
+      << r.output;
+  const auto mesh_time = std::filesystem::last_write_time(run_dir + "/mesh.msh");
+  const auto base_time = std::filesystem::last_write_time(run_dir + "/solve/outlets.csv");
+
+  r = run(make(runs, "CASE=" + case_dir + " VARIANT=stiff all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(tools_run(r.output), (std::set<std::string>{"tunica-solve"})) << r.output;
+  EXPECT_NE(r.output.find("--variant stiff"), std::string::npos) << r.output;
+  // The same mesh (mesh.msh untouched), the case's own solve left alone.
+  EXPECT_EQ(std::filesystem::last_write_time(run_dir + "/mesh.msh"), mesh_time);
+  EXPECT_EQ(std::filesystem::last_write_time(run_dir + "/solve/outlets.csv"), base_time);
+  // Its material, as the solver read it, and its effect: with 4 times mu
+  // the lumen stores less of the inflow (statically 4 times less; 10 ms
+  // after the start the wall still rings, and part of the inflow goes out:
+  // measured 1.43 times less).
+  const auto log = nlohmann::json::parse(std::ifstream(run_dir + "/variants/stiff/solve/solver-log.json"));
+  EXPECT_EQ(log["variant"], "stiff");
+  EXPECT_EQ(log["material"]["wall"]["mu"], "400 kPa") << log["material"].dump();
+  EXPECT_EQ(log["material"]["wall"]["bulk_modulus"], "1000 kPa");
+  EXPECT_FALSE(nlohmann::json::parse(std::ifstream(run_dir + "/solve/solver-log.json")).contains("variant"));
+  const auto soft = read_columns(run_dir + "/solve/fsi.csv");
+  const auto stiff = read_columns(run_dir + "/variants/stiff/solve/fsi.csv");
+  const double soft_change = soft.at("lumen_volume").back() - soft.at("lumen_volume").front();
+  const double stiff_change = stiff.at("lumen_volume").back() - stiff.at("lumen_volume").front();
+  std::cout << "lumen volume change 10 ms after a 5 ms ramp to 3 mL/s against R = 4000: mu 100 kPa " << soft_change
+            << " cm^3, mu 400 kPa " << stiff_change << " cm^3\n";
+  EXPECT_GT(stiff_change, 0);
+  EXPECT_GT(soft_change, 1.2 * stiff_change);
+
+  // A GOH variant of a neo-Hookean case: centerlines (the case's) and its own fibres.
+  r = run(make(runs, "CASE=" + case_dir + " VARIANT=goh all"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(tools_run(r.output), (std::set<std::string>{"tunica-centerline", "tunica-fiber", "tunica-solve"}))
+      << r.output;
+  EXPECT_TRUE(std::filesystem::exists(run_dir + "/centerlines.vtp"));
+  EXPECT_TRUE(std::filesystem::exists(run_dir + "/variants/goh/fibers.h5"));
+  EXPECT_FALSE(std::filesystem::exists(run_dir + "/fibers.h5"));
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(run_dir + "/variants/goh/solve/solver-log.json"))["physics"]["fibres"]
+                  .get<bool>());
+
+  // compare: nothing re-runs, one plot.
+  r = run(make(runs, "CASE=" + case_dir + " VARIANTS=\"stiff goh\" compare"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(tools_run(r.output).empty()) << r.output;
+  EXPECT_NE(r.output.find("--y outlet_tube_area"), std::string::npos) << r.output;
+  EXPECT_GT(std::filesystem::file_size(run_dir + "/compare.png"), 10000u);
+
+  r = run(make(runs, "CASE=" + case_dir + " VARIANT=stif all"));
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("no variant 'stif' (did you mean 'stiff'?)"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(run_dir + "/variants/stif/solve"));
+}
+
 }  // namespace
 }  // namespace tunica::testing

@@ -32,16 +32,23 @@ void write_if_changed(const std::string& file, const std::string& text) {
   out.commit();
 }
 
+std::string join_words(const std::vector<std::string>& words) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : " ") + w;
+  return s;
+}
+
 std::string section_text(const tunica::CaseConfig& config, const std::string& name) {
   YAML::Emitter e;
   e << config.section(name).yaml();
-  return std::string("# ") + name + " of " + config.file() + "\n" + e.c_str() + "\n";
+  return std::string("# ") + name + " of " + config.file() +
+         (config.variant().empty() ? "" : " (variant " + config.variant() + ")") + "\n" + e.c_str() + "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_file, level = "coarse", section, out, scene_make;
+  std::string case_file, level = "coarse", variant, section, out, scene_make;
   return tunica::run_tool(
       "tunica-config", "Reads case.yaml for the make pipeline: section stamps and the scene.",
       argc, argv,
@@ -49,13 +56,14 @@ int main(int argc, char** argv) {
         app.add_option("--case", case_file, "case.yaml")->required();
         app.add_option("--level", level, "resolution level: coarse|medium|fine")
             ->capture_default_str();
+        app.add_option("--variant", variant, "apply this entry of the section variants first");
         app.add_option("--section", section, "top-level section to extract");
         app.add_option("--out", out, "file the section is written to (only if changed)");
         app.add_option("--scene-make", scene_make,
-                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS, SCENE_SOLVE)");
+                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS, SCENE_SOLVE, SCENE_OUTLETS)");
       },
       [&] {
-        const auto config = tunica::CaseConfig::load(case_file, level);
+        const auto config = tunica::CaseConfig::load(case_file, level, variant);
         if (!section.empty()) {
           if (out.empty()) throw tunica::InputError(case_file, "", "--section needs --out");
           write_if_changed(out, section_text(config, section));
@@ -67,7 +75,9 @@ int main(int argc, char** argv) {
             << "SCENE_PRESTRESS := " << (config.scene_prestress() ? "true" : "false") << "\n"
             // a wall scene is solved (FSI) when the case says what flows: sections fluid and time
             << "SCENE_SOLVE := "
-            << (config.section("fluid").defined() && config.section("time").defined() ? "true" : "false") << "\n";
+            << (config.section("fluid").defined() && config.section("time").defined() ? "true" : "false") << "\n"
+            // the outlet faces (fluid.outlets), for the plots of `make compare`
+            << "SCENE_OUTLETS := " << join_words(config.section("fluid").child("outlets").keys()) << "\n";
           write_if_changed(scene_make, s.str());
         }
       });

@@ -39,7 +39,7 @@ double median_radius(const std::vector<tunica::centerline::Centerline>& lines) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string case_file, level = "coarse", out_dir = ".", mesh_file, centerlines_file, method;
+  std::string case_file, level = "coarse", variant, out_dir = ".", mesh_file, centerlines_file, method;
   double theta_deg = 47, gamma_deg = 0;
   int threads = 0;
   CLI::Option *theta_opt = nullptr, *gamma_opt = nullptr;
@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
       [&](CLI::App& app) {
         app.add_option("--case", case_file, "case.yaml (section fiber: method, theta, gamma, branches, phi, radial, stress)");
         app.add_option("--level", level, "resolution level: coarse|medium|fine")->capture_default_str();
+        app.add_option("--variant", variant, "a named variant of case.yaml (section variants: its theta, say)");
         app.add_option("--out", out_dir, "folder with mesh.msh and centerlines.vtp; fibers.h5, fibers.vtu are written there")
             ->capture_default_str();
         app.add_option("--mesh", mesh_file, "mesh.msh instead of <out>/mesh.msh (region wall, faces interface, exterior)");
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
       [&] {
         // 1. Settings: the case's fiber section, then explicit options.
         tunica::fiber::FiberSettings settings;
-        if (!case_file.empty()) settings = tunica::fiber::read_fiber_settings(tunica::CaseConfig::load(case_file, level));
+        if (!case_file.empty()) settings = tunica::fiber::read_fiber_settings(tunica::CaseConfig::load(case_file, level, variant));
         if (!method.empty()) settings.method = tunica::fiber::method_from_name(method);
         if (theta_opt->count()) settings.angles.theta = theta_deg * kDeg;
         if (gamma_opt->count()) settings.angles.gamma = gamma_deg * kDeg;

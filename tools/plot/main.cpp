@@ -4,18 +4,22 @@
 // Sample runs:
 //   tunica-plot --csv study.csv --x wall_seconds --y error --group ladder --log --out front.png
 //   tunica-plot --csv outlets.csv --outlets --out outlets.png
+//   tunica-plot --csv a/outlets.csv --csv b/outlets.csv --label a --label b --x time \
+//               --y outlet_vessel_area --y outlet_vessel_pressure --out compare.png
 #include "core/error.hpp"
 #include "core/tool.hpp"
 #include "io/curve_plot.hpp"
 
 int main(int argc, char** argv) {
-  std::string csv, x, group, title, out;
-  std::vector<std::string> ys;
+  std::string x, group, title, out;
+  std::vector<std::string> csvs, ys, labels;
   bool log = false, outlets = false;
   return tunica::run_tool(
       "tunica-plot", "Plots CSV columns into a PNG (one curve per y column, or per value of --group).", argc, argv,
       [&](CLI::App& app) {
-        app.add_option("--csv", csv, "CSV file with a header line")->required();
+        app.add_option("--csv", csvs, "CSV file with a header line (several: one run each, with --label)")
+            ->required();
+        app.add_option("--label", labels, "the name of each --csv's run in the legend (one per --csv)");
         app.add_option("--x", x, "column on the horizontal axis");
         app.add_option("--y", ys, "column(s) on the vertical axis");
         app.add_option("--group", group, "column whose values split the rows into curves");
@@ -25,6 +29,17 @@ int main(int argc, char** argv) {
         app.add_option("--out", out, "PNG file")->required();
       },
       [&] {
+        const std::string& csv = csvs[0];
+        if (csvs.size() > 1 || !labels.empty()) {
+          if (labels.size() != csvs.size())
+            throw tunica::InputError("--label", "", "give one --label per --csv (" + std::to_string(csvs.size()) +
+                                                        " files, " + std::to_string(labels.size()) + " labels)");
+          if (x.empty() || ys.empty()) throw tunica::InputError(csv, "", "--x and --y are needed");
+          std::vector<tunica::io::CsvTable> tables;
+          for (const auto& f : csvs) tables.push_back(tunica::io::read_csv_table(f));
+          tunica::io::plot_runs(tables, labels, x, ys, title, out);
+          return;
+        }
         if (outlets) {
           tunica::io::plot_outlets_csv(csv, out);
         } else {

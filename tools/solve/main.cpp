@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
         app.add_option("--case", in.case_file, "case.yaml (sections material, boundary_conditions, time, solver)")
             ->required();
         app.add_option("--level", in.level, "resolution level for level maps: coarse|medium|fine")->capture_default_str();
+        app.add_option("--variant", in.variant, "a named variant of case.yaml (section variants)");
         app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (the regions the scene needs)")->required();
         app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
         app.add_option("--out", in.out_dir, "output folder: results.xdmf, results.h5, solver-log.json")->required();
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
         int rank = 0;
         MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
         if (scene == "fluid") {
-          const auto f = tunica::solver::run_fluid({in.case_file, in.level, in.mesh_file, in.out_dir, in.restart},
+          const auto f = tunica::solver::run_fluid({in.case_file, in.level, in.mesh_file, in.out_dir, in.restart, in.variant},
                                                    PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
@@ -91,7 +92,8 @@ int main(int argc, char** argv) {
         }
         if (scene == "fsi") {
           const auto f = tunica::solver::run_fsi(
-              {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart}, PETSC_COMM_WORLD);
+              {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart, in.variant},
+              PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
                              std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + ", " + f.fsi_file +
