@@ -255,6 +255,25 @@ TEST(fem_face_kernels, follower_pressure) {
   }
 }
 
+// On a fluid face (an outlet) the nodes follow the mesh motion, not the
+// unknowns: the same traction, no geometric tangent.
+TEST(fem_face_kernels, follower_pressure_on_a_fluid_face_has_no_geometric_tangent) {
+  FollowerPressure solid(1.6e4, ramp(0.1, true)), fluid(1.6e4, ramp(0.1, true), false);
+  FaceState s;
+  s.X << 0, 0.1, 0.02, 0, 0.01, 0.09, 0.01, 0.02, 0.03;
+  s.u << 0.003, -0.002, 0.001, 0.002, 0.004, -0.001, -0.003, 0.001, 0.002;
+  s.v.setZero();
+  s.time = 0.05;
+  StageCoefficients c{1.5, 1e-3, 1e-6 / 1.5, true};
+  FaceVector Rs = FaceVector::Zero(), Rf = FaceVector::Zero();
+  FaceMatrix Ks = FaceMatrix::Zero(), Kf = FaceMatrix::Zero();
+  solid.evaluate(s, c, Rs, &Ks);
+  fluid.evaluate(s, c, Rf, &Kf);
+  EXPECT_EQ((Rs - Rf).norm(), 0.0);
+  EXPECT_GT(Ks.norm(), 0.0);
+  EXPECT_EQ(Kf.norm(), 0.0);
+}
+
 TEST(fem_face_kernels, robin_support) {
   RobinSupport robin(2e5, 30);
   FaceState s;
