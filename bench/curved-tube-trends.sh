@@ -6,9 +6,11 @@
 # from t = 0 to END (default 0.1 s: the prestretch's cosine ramp to
 # 3.0 mL/s against R = 35553.33, i.e. toward 80 mmHg; END = 1.2 s runs the
 # hold and the pulse as well). Through `make compare`, so the variants share one
-# mesh. Writes bench/results/curved-tube-trends.csv (per variant: the outlet
-# area at t = 0 and at END, its relative change, the outlet mean pressure at
-# END, Newton iterations per step, wall time) and
+# mesh (JOBS of them at a time, default 2). Writes
+# bench/results/curved-tube-trends.csv (per variant: the outlet area at t = 0
+# and at END, its relative change, the outlet mean pressure at END, Newton
+# iterations per step, the largest volume-balance error of a step in % of
+# the largest inflow, wall time) and
 # docs/fsi-trends/compare.png (outlet flow, area, mean pressure against time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,11 +27,17 @@ sed -e 's/elements_per_circle: {coarse: 48/elements_per_circle: {coarse: 24/' \
     -e "s/^time:.*/time: {dt: $DT s, end_time: $END s, output_every: 1}/" \
     cases/curved-tube/case.yaml > "$OUT/case/case.yaml"
 grep -q "elements_per_circle: {coarse: 24" "$OUT/case/case.yaml" || { echo "cases/curved-tube/case.yaml changed" >&2; exit 1; }
-make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs" \
-  CASE="$OUT/case" LEVEL=coarse VARIANTS="$VARIANTS" compare > "$OUT/compare.log" 2>&1 || {
-  tail -20 "$OUT/compare.log" >&2; exit 1; }
+MAKE_CASE=(make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs"
+           CASE="$OUT/case" LEVEL=coarse)
+# The shared stages first, then JOBS variants at a time (each a solve of
+# its own), then `compare`, which finds them all done and plots.
+"${MAKE_CASE[@]}" mesh centerlines > "$OUT/shared.log" 2>&1 || { tail -20 "$OUT/shared.log" >&2; exit 1; }
+printf '%s\n' $VARIANTS | xargs -P "${JOBS:-2}" -I{} sh -c \
+  '"$@" VARIANT={} all > "'"$OUT"'/{}.log" 2>&1 || { echo "variant {} failed: '"$OUT"'/{}.log" >&2; exit 1; }' \
+  sh "${MAKE_CASE[@]}"
+"${MAKE_CASE[@]}" VARIANTS="$VARIANTS" compare > "$OUT/compare.log" 2>&1 || { tail -20 "$OUT/compare.log" >&2; exit 1; }
 cp "$OUT/runs/case/coarse/compare.png" docs/fsi-trends/compare.png
-echo "variant,area_0,area_end,area_change,pressure_end_mmHg,newton_per_step,wall_s" > "$CSV"
+echo "variant,area_0,area_end,area_change,pressure_end_mmHg,newton_per_step,volume_balance_pct,wall_s" > "$CSV"
 for v in $VARIANTS; do
   /usr/bin/python3 - "$OUT/runs/case/coarse/variants/$v/solve" "$v" >> "$CSV" <<'PY'
 import csv, json, sys
@@ -39,7 +47,15 @@ a0, a1 = float(rows[0]["outlet_vessel_area"]), float(rows[-1]["outlet_vessel_are
 p1 = float(rows[-1]["outlet_vessel_pressure"]) / 1333.22
 log = json.load(open(d + "/solver-log.json"))
 n = sum(s["newton_iterations"] for s in log["steps"]) / len(log["steps"])
-print("%s,%.8g,%.8g,%.6g,%.4g,%.3g,%.1f" % (v, a0, a1, (a1 - a0) / a0, p1, n, log["wall_seconds"]))
+# (V_{n+1} - V_n)/dt against the step's mean net inflow (trapezoidal), in %
+# of the largest inflow of the run (issue 10's compliance check).
+f = list(csv.DictReader(open(d + "/fsi.csv")))
+t = [float(r["time"]) for r in f]
+V = [float(r["lumen_volume"]) for r in f]
+q = [float(r["net_inflow"]) for r in f]
+q_in = max(-float(r["inlet_flow"]) for r in rows)
+bal = max(abs((V[k + 1] - V[k]) / (t[k + 1] - t[k]) - 0.5 * (q[k] + q[k + 1])) for k in range(len(t) - 1))
+print("%s,%.8g,%.8g,%.6g,%.4g,%.3g,%.3g,%.1f" % (v, a0, a1, (a1 - a0) / a0, p1, n, 100 * bal / q_in, log["wall_seconds"]))
 PY
 done
 cat "$CSV"
