@@ -244,6 +244,10 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     mesh_iterations += motion.extend(uhat);
     ++mesh_solves;
     state.set_mesh_displacement(uhat);
+    // The inlet profile lives on the reference cap, which slides outward with
+    // the wall: rescale it so that its flux through the moved cap stays Q(t).
+    if (!bc.inlet_pressure)
+      state.scale_prescribed(-1.0 / measure_face(pm, bc.inlet, uhat, state.prescribed_base()).flow);
   };
 
   fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);

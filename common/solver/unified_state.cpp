@@ -59,6 +59,7 @@ void UnifiedState::prescribe(Vec base, Vec mask, std::function<double(double)> f
   TUNICA_PETSC(VecDuplicate(mask, mask_.out()));
   TUNICA_PETSC(VecCopy(mask, mask_));
   flow_ = std::move(flow);
+  update_ghosts(base_);  // read on faces (the FSI inlet's flux)
 }
 
 void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
@@ -81,25 +82,36 @@ void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
   TUNICA_PETSC(VecAXPY(udot_[1], 1.0 / g.alpha_m, d));
   TUNICA_PETSC(VecAXPY(u_[1], g.gamma * dt / g.alpha_m, d));
   mask_displacement();
-  if (flow_) {
-    // y_{n+1} <- (1 - mask) y_{n+1} + f base
-    fem::PetscVec m;
-    TUNICA_PETSC(VecDuplicate(y_[1], m.out()));
-    TUNICA_PETSC(VecPointwiseMult(m, mask_, y_[1]));
-    TUNICA_PETSC(VecAXPY(y_[1], -1.0, m));
-    TUNICA_PETSC(VecAXPY(y_[1], flow_(t_next), base_));
-    // consistent rate: r = ydot_n + (y_{n+1} - y_n - dt ydot_n)/(gamma dt) at the mask
-    fem::PetscVec r;
-    TUNICA_PETSC(VecDuplicate(y_[1], r.out()));
-    TUNICA_PETSC(VecWAXPY(r, -1.0, y_[0], y_[1]));
-    TUNICA_PETSC(VecAXPY(r, -dt, ydot_[0]));
-    TUNICA_PETSC(VecScale(r, 1.0 / (g.gamma * dt)));
-    TUNICA_PETSC(VecAXPY(r, 1.0, ydot_[0]));
-    TUNICA_PETSC(VecAXPY(r, -1.0, ydot_[1]));
-    TUNICA_PETSC(VecPointwiseMult(r, mask_, r));
-    TUNICA_PETSC(VecAXPY(ydot_[1], 1.0, r));
-  }
+  t_next_ = t_next;
+  if (flow_) apply_prescribed();
   update_stage();
+}
+
+void UnifiedState::apply_prescribed() {
+  // y_{n+1} <- (1 - mask) y_{n+1} + f base
+  fem::PetscVec m;
+  TUNICA_PETSC(VecDuplicate(y_[1], m.out()));
+  TUNICA_PETSC(VecPointwiseMult(m, mask_, y_[1]));
+  TUNICA_PETSC(VecAXPY(y_[1], -1.0, m));
+  TUNICA_PETSC(VecAXPY(y_[1], scale_ * flow_(t_next_), base_));
+  // consistent rate: r = ydot_n + (y_{n+1} - y_n - dt ydot_n)/(gamma dt) at the mask
+  fem::PetscVec r;
+  TUNICA_PETSC(VecDuplicate(y_[1], r.out()));
+  TUNICA_PETSC(VecWAXPY(r, -1.0, y_[0], y_[1]));
+  TUNICA_PETSC(VecAXPY(r, -dt_, ydot_[0]));
+  TUNICA_PETSC(VecScale(r, 1.0 / (g_.gamma * dt_)));
+  TUNICA_PETSC(VecAXPY(r, 1.0, ydot_[0]));
+  TUNICA_PETSC(VecAXPY(r, -1.0, ydot_[1]));
+  TUNICA_PETSC(VecPointwiseMult(r, mask_, r));
+  TUNICA_PETSC(VecAXPY(ydot_[1], 1.0, r));
+}
+
+void UnifiedState::scale_prescribed(double s) {
+  scale_ = s;
+  if (flow_) {
+    apply_prescribed();
+    update_stage();
+  }
 }
 
 void UnifiedState::correct(Vec x, double scale) {

@@ -71,6 +71,11 @@ class UnifiedState {
   /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
   /// base zero elsewhere). Copied.
   void prescribe(Vec base, Vec mask, std::function<double(double)> flow);
+  /// From now on v_{n+1} = s flow(t_{n+1}) base, this step's iterate included
+  /// (the FSI inlet keeps its profile's flux through the moving cap at flow).
+  void scale_prescribed(double s);
+  /// The prescribed profile `base` (ghosts up to date); null if none.
+  Vec prescribed_base() const { return base_; }
   /// Advances `lumped` (lent) with this state.
   void attach(LumpedState* lumped) { lumped_.push_back(lumped); }
 
@@ -101,11 +106,13 @@ class UnifiedState {
   void update_stage();
 
   void mask_displacement();  // u, udot at t_{n+1}: the Lagrangian entries only
+  void apply_prescribed();   // y, ydot at t_{n+1} and the mask from scale_ flow_(t_next_) base_
 
   bool lagrangian_ = true;
   fem::PetscVec lagrangian_mask_;  // null: every node (lagrangian_) or none
   fem::PetscVec base_, mask_;
   std::function<double(double)> flow_;
+  double scale_ = 1, t_next_ = 0;
   std::vector<LumpedState*> lumped_;
   GenAlpha g_;
   double dt_ = 0;

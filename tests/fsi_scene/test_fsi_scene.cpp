@@ -204,6 +204,40 @@ TEST_F(FsiScene, AnOutletPressureStepConvergesInAFewNewtonIterations) {
   EXPECT_LT(residual[1].get<double>(), 1e-2 * residual[0].get<double>()) << "the first correction gains two digits";
 }
 
+// A flow inlet on a widening tube: the Dirichlet profile is given on the
+// reference inlet cap, whose nodes slide outward with the wall; kept as it
+// is, the same velocities on a larger cap pass more than Q(t) (measured:
+// 3.110 mL/s for 3.0 with the cap 3.5 % larger). The profile is rescaled
+// to the moved cap each Newton iteration, so the flux through the cap is
+// Q(t) up to the rim's own motion on the slightly non-planar cap (the
+// mesher's cap leans by ~2e-3 cm over its radius).
+TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
+  WaveTube w;
+  w.dt = 2.5e-3, w.steps = 4;
+  w.solver = "{linear: direct}";
+  std::string text = wave_case(w);
+  const std::string inlet = "inlet: {face: inlet, pressure: {type: table, file: pulse.csv, period: 1 s}}";
+  const std::string outlet = "outlet_tube: {type: resistance, R: 731}";
+  ASSERT_NE(text.find(inlet), std::string::npos);
+  ASSERT_NE(text.find(outlet), std::string::npos);
+  text.replace(text.find(inlet), inlet.size(), "inlet: {face: inlet, flow: 3 mL/s, ramp: 0.01 s}");
+  text.replace(text.find(outlet), outlet.size(), "outlet_tube: {type: pressure, value: 10 mmHg}");
+  const std::string out = *root_ / "inlet-flux";
+  const RunResult r = solve("inlet-flux", text, out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto c = read_columns(out + "/outlets.csv");
+  const auto &t = c.at("time"), &flow = c.at("inlet_flow"), &area = c.at("inlet_area");
+  ASSERT_EQ(t.size(), 5u);
+  const double growth = area.back() / area.front() - 1;
+  std::printf("flow inlet: cap area +%.2f %%, inflow at t = %g s %.5f mL/s for 3\n", 100 * growth, t.back(),
+              -flow.back());
+  EXPECT_GT(growth, 0.03) << "the cap should widen for the test to mean something";
+  for (size_t k = 1; k < t.size(); ++k) {
+    const double Q = 3 * 0.5 * (1 - std::cos(M_PI * t[k] / 0.01));  // the cosine ramp
+    EXPECT_NEAR(-flow[k], Q, 5e-3 * 3) << "t = " << t[k];
+  }
+}
+
 // One rank against two (PT-Scotch cuts through the interface twins' ties),
 // and a run interrupted at its step-2 checkpoint and restarted.
 TEST_F(FsiScene, TwoRanksMatchOneAndARestartReproducesTheRun) {
