@@ -45,8 +45,11 @@ fluid:
     ramp: {duration: 0.1 s, hold: 0.1 s, shape: cosine, to: 3.0 mL/s}
   outlets:
     outlet_vessel: {type: resistance, R: 7720.86, P_d: 83472.39, before: {time: 0.2 s, R: 35553.33, P_d: 0}}
+# The wall's annuli slide in their planes; the inlet annulus's nodes on the
+# ray toward +y (the bend's side) move radially only: no rigid motion normal
+# to the bend plane (paper Sec. 3.2's marked line).
 boundary_conditions:
-  wall_inlet: {type: fixed_axial}
+  wall_inlet: {type: fixed_axial, radial_line: [0, 1, 0]}
   wall_outlet_vessel: {type: fixed_axial}
 time: {dt: 1e-3 s, end_time: {coarse: 0.005 s, medium: 1.2 s, fine: 1.2 s}, output_every: {coarse: 1, medium: 10, fine: 10}}
 solver: {linear: reused-lu, newton: {rtol: 1e-6}}

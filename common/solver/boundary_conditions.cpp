@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/error.hpp"
 
@@ -71,6 +72,36 @@ void face_plane(const ConfigNode& n, const io::MshMesh& mesh, const std::string&
   normal = eig.eigenvectors().col(0).normalized();
 }
 
+// The face's nodes on the ray from `centroid` along radial_line (made
+// normal to the axis): those within half the face's mean edge length of
+// the half-plane the axis and the ray span, one or two per layer of nodes.
+std::vector<int> radial_line_nodes(const ConfigNode& n, const io::MshMesh& mesh, const std::string& face,
+                                   const Vector3d& centroid, const Vector3d& axis) {
+  const Vector3d given = read_vector(n, "radial_line");
+  const Vector3d s = given - given.dot(axis) * axis;
+  if (!(s.norm() > 1e-6 * given.norm()))
+    throw InputError(n.file(), "key " + n.key_path("radial_line"), "must not be parallel to the axis");
+  const Vector3d e_s = s.normalized(), e_t = axis.cross(e_s);
+  double edges = 0;
+  std::set<int> nodes;
+  const auto& tris = mesh.faces.at(face);
+  for (const auto& t : tris)
+    for (int a = 0; a < 3; ++a) {
+      nodes.insert(t[size_t(a)]);
+      edges += (mesh.nodes[size_t(t[size_t(a)])] - mesh.nodes[size_t(t[size_t((a + 1) % 3)])]).norm();
+    }
+  const double tol = 0.5 * edges / (3.0 * double(tris.size()));
+  std::vector<int> line;
+  for (int v : nodes) {
+    const Vector3d d = mesh.nodes[size_t(v)] - centroid;
+    if (d.dot(e_s) > 0 && std::abs(d.dot(e_t)) < tol) line.push_back(v);
+  }
+  if (line.empty())
+    throw InputError(n.file(), "key " + n.key_path("radial_line"),
+                     "no node of face '" + face + "' lies on that ray from its centroid");
+  return line;
+}
+
 BoundaryCondition read_one(const ConfigNode& n, const io::MshMesh& mesh, const std::string& face) {
   BoundaryCondition bc;
   bc.face = face;
@@ -86,13 +117,18 @@ BoundaryCondition read_one(const ConfigNode& n, const io::MshMesh& mesh, const s
     n.allow_only({"type"});
     bc.type = type == "fixed" ? BoundaryType::kFixed : BoundaryType::kTractionFree;
   } else if (type == "fixed_axial") {
-    n.allow_only({"type", "axis"});
+    n.allow_only({"type", "axis", "radial_line"});
     bc.type = BoundaryType::kFixedAxial;
     if (n.has("axis")) {
       bc.axis = read_axis(n);
     } else {
       face_plane(n, mesh, face, centroid, normal);
       bc.axis = normal;
+    }
+    if (n.has("radial_line")) {
+      if (n.has("axis")) face_plane(n, mesh, face, centroid, normal);
+      bc.line_nodes = radial_line_nodes(n, mesh, face, centroid, bc.axis);
+      bc.origin = centroid;
     }
   } else if (type == "radial_only") {
     n.allow_only({"type", "axis", "origin"});
@@ -164,6 +200,10 @@ fem::NodalConstraints build_constraints(const std::vector<BoundaryCondition>& bc
         }
         default: break;
       }
+    }
+    for (int v : bc.line_nodes) {  // fixed_axial's radial line: no circumferential motion either
+      const Vector3d d = mesh.nodes[size_t(v)] - bc.origin;
+      c.constrain(v, bc.axis.cross(d - d.dot(bc.axis) * bc.axis).normalized());
     }
   }
   return c;

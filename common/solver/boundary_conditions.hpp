@@ -3,14 +3,17 @@
 //
 //   boundary_conditions:
 //     wall_inlet:  {type: fixed}
-//     wall_outlet: {type: fixed_axial}                  # axis: the face normal
+//     wall_outlet: {type: fixed_axial, radial_line: [0, 1, 0]}  # axis: the face normal
 //     sym_x:       {type: fixed_axial, axis: [1, 0, 0]}
 //     ends:        {type: radial_only, axis: [0, 0, 1], origin: [0, 0, 0]}
 //     interface:   {type: pressure, value: 120 mmHg, ramp: 0.1 s, ramp_shape: cosine}
 //     exterior:    {type: robin, stiffness: 1e5, damping: 10}   # dyn/cm^3, dyn s/cm^3
 //
 // fixed: v = 0; fixed_axial: v . a = 0 (the axis a given, or the normal of
-// the planar face); radial_only: v parallel to the radial direction from
+// the planar face), and with `radial_line` (a direction) the face's nodes on
+// that ray from its centroid move radially only (the curved-tube
+// benchmark's marked line, paper Sec. 3.2: it stops the rigid motions the
+// axial constraints leave free); radial_only: v parallel to the radial direction from
 // the axis (a line through `origin` along `axis`; default: through the
 // face's area centroid along its normal), nodes on the axis fixed (the
 // curved-tube benchmark's ring constraint, paper Sec. 3.2); pressure: a
@@ -39,7 +42,8 @@ struct BoundaryCondition {
   std::string face;
   BoundaryType type = BoundaryType::kTractionFree;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit; fixed_axial, radial_only
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero(); ///< radial_only
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero(); ///< radial_only; fixed_axial's radial line: the face centroid
+  std::vector<int> line_nodes;  ///< fixed_axial's radial line (mesh ids), empty without
   double pressure = 0;      ///< dyn/cm^2
   double ramp = 0;          ///< s; 0: applied at once
   bool cosine_ramp = false;
