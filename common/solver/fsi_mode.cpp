@@ -161,7 +161,9 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   if (time.quasi_static)
     throw InputError(config.file(), "key time.quasi_static",
                      "the FSI scene is dynamic (the wall's and the mesh's velocities follow from time steps)");
-  const SolverSettings settings = read_solver_settings(config.section("solver"));
+  SolverSettings fsi_defaults;
+  fsi_defaults.newton.anderson = 5;  // the tangent leaves the mesh motion's coupling out (newton.hpp)
+  const SolverSettings settings = read_solver_settings(config.section("solver"), fsi_defaults);
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
 

@@ -1,7 +1,11 @@
 #include "solver/newton.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <optional>
 #include <sstream>
 
 namespace tunica::solver {
@@ -11,6 +15,88 @@ int NewtonReport::linear_iterations() const {
   for (const auto& h : history) n += h.linear_iterations;
   return n;
 }
+
+// Anderson mixing (see newton.hpp). mix(f) takes the raw increment f_k at
+// z_k and returns f_k - sum_j gamma_j (dz_j + df_j), gamma minimizing the
+// weighted |f_k - sum_j gamma_j df_j|; applied(step) records z_{k+1} - z_k.
+class NewtonSolver::Anderson {
+ public:
+  explicit Anderson(int window) : m_(window) {}
+
+  /// True if f was changed.
+  bool mix(Vec f) {
+    if (!w_) {  // the weights of the step: 1/|f_v|, 1/|f_p| of its first increment
+      TUNICA_PETSC(VecDuplicate(f, w_.out()));
+      PetscReal n[4];
+      TUNICA_PETSC(VecStrideNormAll(f, NORM_2, n));
+      const double nv = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (int c = 0; c < 4; ++c) {
+        const double b = c < 3 ? nv : n[3];
+        TUNICA_PETSC(VecStrideSet(w_, c, b > 0 ? 1 / b : 0.0));
+      }
+    }
+    fem::PetscVec fw = weighted(f);
+    if (f_prev_) {  // the secant pair of the last step: (dz, df = f_k - f_{k-1})
+      TUNICA_PETSC(VecAYPX(f_prev_, -1.0, f));  // f_prev_ <- f - f_prev_
+      TUNICA_PETSC(VecAYPX(fw_prev_, -1.0, fw));
+      pairs_.push_back({std::move(dz_), std::move(f_prev_), std::move(fw_prev_)});
+      if (int(pairs_.size()) > m_) pairs_.pop_front();
+    }
+    // Mix only while Newton gains little (a linear rate): where the tangent
+    // is good enough for a fast rate the secant pairs would only slow it.
+    double now = 0;
+    TUNICA_PETSC(VecNorm(fw, NORM_2, &now));
+    const bool slow = now > kSlowRate * last_;
+    last_ = now;
+    TUNICA_PETSC(VecDuplicate(f, f_prev_.out()));
+    TUNICA_PETSC(VecCopy(f, f_prev_));
+    fw_prev_ = std::move(fw);
+    const int k = int(pairs_.size());
+    if (k == 0 || !slow) return false;
+    Eigen::MatrixXd G(k, k);
+    Eigen::VectorXd b(k);
+    for (int i = 0; i < k; ++i) {
+      TUNICA_PETSC(VecDot(pairs_[size_t(i)].dfw, fw_prev_, &b[i]));
+      for (int j = 0; j <= i; ++j) {
+        TUNICA_PETSC(VecDot(pairs_[size_t(i)].dfw, pairs_[size_t(j)].dfw, &G(i, j)));
+        G(j, i) = G(i, j);
+      }
+    }
+    G.diagonal() *= 1 + 1e-10;  // the pairs may be nearly dependent
+    const Eigen::VectorXd gamma = G.ldlt().solve(b);
+    if (!gamma.allFinite()) return false;
+    for (int i = 0; i < k; ++i)
+      TUNICA_PETSC(VecAXPBYPCZ(f, -gamma[i], -gamma[i], 1.0, pairs_[size_t(i)].dz, pairs_[size_t(i)].df));
+    return true;
+  }
+  void applied(Vec step, double scale) {
+    TUNICA_PETSC(VecDuplicate(step, dz_.out()));
+    TUNICA_PETSC(VecCopy(step, dz_));
+    TUNICA_PETSC(VecScale(dz_, scale));
+  }
+  /// The mixed increment misled (the line search cut it): f <- this
+  /// iteration's plain increment, and the pairs are forgotten.
+  void plain(Vec f) {
+    TUNICA_PETSC(VecCopy(f_prev_, f));
+    pairs_.clear();
+  }
+
+ private:
+  fem::PetscVec weighted(Vec v) const {
+    fem::PetscVec r;
+    TUNICA_PETSC(VecDuplicate(v, r.out()));
+    TUNICA_PETSC(VecPointwiseMult(r, w_, v));
+    return r;
+  }
+  struct Pair {
+    fem::PetscVec dz, df, dfw;
+  };
+  static constexpr double kSlowRate = 0.2;  // |f_k| / |f_k-1| above which the increments are mixed
+  int m_;
+  double last_ = 0;  // |f_k-1| (weighted)
+  fem::PetscVec w_, f_prev_, fw_prev_, dz_;
+  std::deque<Pair> pairs_;
+};
 
 NewtonSolver::NewtonSolver(NewtonSettings settings, KSP ksp, Vec R, Mat K, Vec x)
     : s_(settings), ksp_(ksp), R_(R), x_(x), K_(K) {}
@@ -44,6 +130,8 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     if (it.residual <= s_.atol) return true;
     return k >= 1 && it.residual_v <= s_.rtol * ref_v && it.residual_p <= s_.rtol * ref_p;
   };
+  std::optional<Anderson> anderson;
+  if (s_.anderson > 0) anderson.emplace(s_.anderson);
   for (int k = 0;; ++k) {
     if (converged(current, k)) {
       report.converged = true;
@@ -85,6 +173,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       return report;
     }
     system.prepare_increment(x_);
+    bool mixed = anderson && anderson->mix(x_);
 
     // Line search: the full step with the tangent, then halvings without it;
     // if none decreases the merit, go on from the smallest valid one.
@@ -93,15 +182,25 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     bool valid = false;
     int tried = 0;
     NewtonIteration trial;
-    for (int h = 0; h <= (s_.line_search ? s_.max_halvings : 0); ++h) {
-      alpha = std::ldexp(1.0, -h);
-      system.update(x_, alpha - applied);
-      applied = alpha;
-      tried = h;
-      valid = system.assemble(R_, h == 0 ? K_ : nullptr);
-      if (!valid) continue;
-      trial = norms(double(its), alpha);
-      if (!s_.line_search || merit(trial) <= (1 - 1e-4 * alpha) * m0 || converged(trial, k + 1)) break;
+    auto line_search = [&] {
+      applied = 0;
+      for (int h = 0; h <= (s_.line_search ? s_.max_halvings : 0); ++h) {
+        alpha = std::ldexp(1.0, -h);
+        system.update(x_, alpha - applied);
+        applied = alpha;
+        tried = h;
+        valid = system.assemble(R_, h == 0 ? K_ : nullptr);
+        if (!valid) continue;
+        trial = norms(double(its), alpha);
+        if (!s_.line_search || merit(trial) <= (1 - 1e-4 * alpha) * m0 || converged(trial, k + 1)) break;
+      }
+    };
+    line_search();
+    if (mixed && (tried > 0 || !valid)) {  // the mixed step misled: undo it, forget the pairs, the plain increment
+      system.update(x_, -applied);
+      anderson->plain(x_);
+      mixed = false;
+      line_search();
     }
     if (!valid) {
       system.update(x_, -applied);
@@ -112,6 +211,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       report.failure = "the accepted step inverts an element";
       return report;
     }
+    if (anderson) anderson->applied(x_, alpha);
     ref_v = std::max(ref_v, trial.residual_v);
     ref_p = std::max(ref_p, trial.residual_p);
     trial.step_length = alpha;

@@ -9,6 +9,15 @@
 //   m = sqrt((|R_v|/s_v)^2 + (|R_p|/s_p)^2),  s_b = that largest norm,
 // does not decrease by the Armijo fraction 1e-4 alpha, or the iterate is
 // invalid (an inverted element).
+//
+// Where the tangent leaves a coupling out (the FSI scene's: the fluid's
+// dependence on the mesh motion, FORMULATION 6) Newton converges only
+// linearly. With `anderson` = m > 0 each increment is mixed with the last m
+// (Anderson acceleration of the map z -> z + f(z), f the increment of the
+// inexact tangent; the secant pairs (applied step, change of f) make up the
+// missing part on the space they span: IQN-ILS of partitioned FSI solvers,
+// here on the monolithic iterate). The least squares weigh the momentum and
+// mass components by the step's first increment, as the merit does.
 #pragma once
 #include <string>
 #include <vector>
@@ -27,6 +36,8 @@ struct NewtonSettings {
   /// most this many iterations (linear_solver.hpp, reused-lu); 0: renewed
   /// with every tangent.
   int refactor_after = 0;
+  /// > 0: Anderson acceleration over this many previous increments (above); 0: off.
+  int anderson = 0;
 };
 
 /// One Newton iteration's residual (before its correction) and linear solve.
@@ -66,6 +77,7 @@ class NewtonSolver {
 
  private:
   NewtonIteration norms(double linear_its, double step) const;
+  class Anderson;
 
   NewtonSettings s_;
   KSP ksp_;

@@ -54,18 +54,19 @@ TimeSettings read_time_settings(const ConfigNode& time) {
   return t;
 }
 
-SolverSettings read_solver_settings(const ConfigNode& solver) {
-  SolverSettings s;
+SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings defaults) {
+  SolverSettings s = std::move(defaults);
   if (!solver.defined()) return s;
   solver.allow_only({"newton", "max_cutbacks", "linear", "petsc_options", "stabilization"});
   const ConfigNode newton = solver.child("newton");
-  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after"});
+  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after", "anderson"});
   NewtonSettings& n = s.newton;
   n.rtol = positive(newton, "rtol", newton.number("rtol", n.rtol));
   n.atol = positive(newton, "atol", newton.number("atol", n.atol));
   n.max_iterations = int(at_least(newton, "max_iterations", newton.integer("max_iterations", n.max_iterations), 1));
   n.line_search = newton.flag("line_search", n.line_search);
   n.max_halvings = int(at_least(newton, "max_halvings", newton.integer("max_halvings", n.max_halvings), 0));
+  n.anderson = int(at_least(newton, "anderson", newton.integer("anderson", n.anderson), 0));
   s.max_cutbacks = int(at_least(solver, "max_cutbacks", solver.integer("max_cutbacks", s.max_cutbacks), 0));
   s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit", "reused-lu"}, "direct"));
   if (s.linear == LinearSolverKind::kReusedLu)

@@ -10,7 +10,8 @@
 //     checkpoint_every: 0    # checkpoint.h5 every n steps and after the last (0: none)
 //     period: 1 s            # cardiac cycle: TAWSS/OSI over the last one (fluid)
 //   solver:
-//     newton: {rtol: 1e-8, atol: 1e-10, max_iterations: 20, line_search: true, max_halvings: 6}
+//     newton: {rtol: 1e-8, atol: 1e-10, max_iterations: 20, line_search: true, max_halvings: 6,
+//              anderson: 0}     # Anderson window (solver/newton.hpp); the FSI scene's default 5
 //     max_cutbacks: 5        # halvings of a step that does not converge
 //     linear: direct         # or fieldsplit (solver/linear_solver.hpp)
 //     petsc_options: "-ksp_type gmres -pc_type asm"   # override the linear preset
@@ -37,6 +38,7 @@ struct SolverSettings {
   std::string petsc_options;
   fem::SolidStabilization stabilization;
 };
-SolverSettings read_solver_settings(const ConfigNode& solver);
+/// The keys given replace those of `defaults` (a scene's own).
+SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings defaults = {});
 
 }  // namespace tunica::solver

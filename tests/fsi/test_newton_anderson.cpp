@@ -1,0 +1,113 @@
+// Newton with an inexact tangent, as the FSI scene's (its tangent leaves
+// the fluid's dependence on the mesh motion out): R(z) = (D + L) z + c z^3 - b
+// with a rank-2 coupling L that the tangent K = D + 3 c diag(z^2) omits.
+// Plain Newton then converges linearly at the rate of D^-1 L; Anderson
+// mixing over the last increments (NewtonSettings::anderson) recovers the
+// missing rank-2 part from the secant pairs and converges in a few
+// iterations more than the exact tangent needs. The root is checked with
+// the full residual, not with the solver's own report.
+#include <gtest/gtest.h>
+#include <petsc.h>
+
+#include <Eigen/Dense>
+
+#include "fsi_testing.hpp"
+#include "solver/newton.hpp"
+
+namespace tunica::testing {
+namespace {
+
+constexpr int kNodes = 10, kN = 4 * kNodes;  // block 4: (v, p) per node, as the unified state
+
+struct Problem {
+  Eigen::MatrixXd D, L;
+  Eigen::VectorXd b;
+  double c = 0.5;
+  Problem() {
+    D = Eigen::MatrixXd::Zero(kN, kN);
+    for (int i = 0; i < kN; ++i) D(i, i) = (i % 4 == 3 ? 1e3 : 1.0) * (2 + 0.1 * i);  // the p rows of another scale
+    for (int i = 0; i + 1 < kN; ++i) D(i, i + 1) = D(i + 1, i) = -0.3;
+    // L = S Q diag(0.85, -0.6) Q^T S, S = sqrt(diag D), Q two orthonormal
+    // columns: D^-1 L has eigenvalues near 0.85 and -0.6, so plain Newton
+    // takes full steps and gains ~15 % an iteration (the FSI runs' rate).
+    Eigen::MatrixXd Q(kN, 2);
+    for (int i = 0; i < kN; ++i) Q(i, 0) = std::sin(0.3 * i + 0.2), Q(i, 1) = std::cos(0.7 * i);
+    Q = Eigen::HouseholderQR<Eigen::MatrixXd>(Q).householderQ() * Eigen::MatrixXd::Identity(kN, 2);
+    const Eigen::VectorXd S = D.diagonal().cwiseSqrt();
+    L = S.asDiagonal() * Q * Eigen::Vector2d(0.85, -0.6).asDiagonal() * Q.transpose() * S.asDiagonal();
+    b = Eigen::VectorXd::LinSpaced(kN, 1, 3);
+  }
+  Eigen::VectorXd residual(const Eigen::VectorXd& z) const { return (D + L) * z + c * z.array().cube().matrix() - b; }
+};
+
+class System : public solver::NonlinearSystem {
+ public:
+  System(const Problem& p, bool exact) : p_(p), exact_(exact), z_(Eigen::VectorXd::Zero(kN)) {}
+  bool assemble(Vec R, Mat K) override {
+    fill(R, p_.residual(z_));
+    if (K) {
+      Eigen::MatrixXd J = p_.D;
+      J.diagonal() += 3 * p_.c * z_.array().square().matrix();
+      if (exact_) J += p_.L;
+      for (int i = 0; i < kN; ++i)
+        for (int j = 0; j < kN; ++j) TUNICA_PETSC(MatSetValue(K, i, j, J(i, j), INSERT_VALUES));
+      TUNICA_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
+      TUNICA_PETSC(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+    }
+    return true;
+  }
+  void update(Vec x, double scale) override { z_ += scale * values(x); }
+  const Eigen::VectorXd& z() const { return z_; }
+
+ private:
+  const Problem& p_;
+  bool exact_;
+  Eigen::VectorXd z_;
+};
+
+struct Outcome {
+  bool converged;
+  int iterations;
+  double true_residual;  // |R(z)| / |R(0)| at the end
+};
+
+Outcome run(bool exact_tangent, int anderson) {
+  const Problem p;
+  fem::PetscVec R, x;
+  fem::PetscMat K;
+  TUNICA_PETSC(VecCreateSeq(PETSC_COMM_SELF, kN, R.out()));
+  TUNICA_PETSC(VecSetBlockSize(R, 4));
+  TUNICA_PETSC(VecDuplicate(R, x.out()));
+  TUNICA_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, kN, kN, nullptr, K.out()));
+  fem::PetscKsp ksp;
+  TUNICA_PETSC(KSPCreate(PETSC_COMM_SELF, ksp.out()));
+  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  TUNICA_PETSC(KSPGetPC(ksp, &pc));
+  TUNICA_PETSC(PCSetType(pc, PCLU));
+  solver::NewtonSettings s;
+  s.max_iterations = 60;
+  s.anderson = anderson;
+  solver::NewtonSolver newton(s, ksp, R, K, x);
+  System system(p, exact_tangent);
+  const solver::NewtonReport r = newton.solve(system);
+  return {r.converged, r.iterations(), p.residual(system.z()).norm() / p.b.norm()};
+}
+
+TEST(NewtonAnderson, MixingMakesUpForATangentThatLeavesACouplingOut) {
+  const Outcome plain = run(false, 0), mixed = run(false, 5), exact = run(true, 0), exact_mixed = run(true, 5);
+  std::printf("Newton iterations to 1e-8: tangent without the coupling %d (%s), with Anderson(5) %d; "
+              "exact tangent %d, with Anderson(5) %d\n",
+              plain.iterations, plain.converged ? "converged" : "not converged", mixed.iterations, exact.iterations,
+              exact_mixed.iterations);
+  ASSERT_TRUE(mixed.converged);
+  ASSERT_TRUE(exact.converged);
+  ASSERT_TRUE(exact_mixed.converged);
+  EXPECT_GT(plain.iterations, 25) << "the omitted coupling should slow plain Newton down for the test to mean something";
+  EXPECT_LE(mixed.iterations, 15);  // measured: 12, where plain Newton has not converged after 60
+  EXPECT_LE(exact_mixed.iterations, exact.iterations + 2) << "mixing should not spoil an exact tangent";
+  for (const Outcome& o : {mixed, exact, exact_mixed}) EXPECT_LT(o.true_residual, 1e-7);
+}
+
+}  // namespace
+}  // namespace tunica::testing
