@@ -166,39 +166,6 @@ void Assembler::scatter(const std::array<int, N>& nodes, const Eigen::Matrix<dou
   }
 }
 
-// An ALE element's columns of the nodes that move with the material (the
-// interface's), by forward differences (the kernels have no shape
-// derivatives): a unit of such a node's vdot_{n+1} moves vdot_{n+am} by
-// alpha_m, v_{n+af} by delta, the node itself (u_{n+af}) by delta_u and its
-// mesh velocity vhat_{n+am} by delta. The difference replaces the kernel's
-// column (whose tau is frozen in v, which would not cancel tau's change in
-// vhat). Step: 1e-7 of the element's size in u.
-int Assembler::moving_columns(const std::array<int, 4>& nodes, const ElementState& s,
-                                     const StageCoefficients& c, const VolumeKernel& kernel, const ElementVector& Re,
-                                     ElementMatrix& Ke) const {
-  if (!(c.delta_u > 0)) return 0;
-  const TetNodes x = s.X + s.u;
-  double size = 0;
-  for (int a = 0; a < 4; ++a)
-    for (int b = a + 1; b < 4; ++b) size = std::max(size, (x.col(a) - x.col(b)).norm());
-  const double h = 1e-7 * size / c.delta_u;
-  int evaluations = 0;
-  ElementVector Rp;
-  for (int a = 0; a < 4; ++a) {
-    if (!moving_[size_t(mesh_.velocity_node(nodes[size_t(a)]))]) continue;
-    for (int i = 0; i < 3; ++i) {
-      ElementState sp = s;
-      sp.vdot(i, a) += c.alpha_m * h;
-      sp.v(i, a) += c.delta * h;
-      sp.u(i, a) += c.delta_u * h;
-      sp.vhat(i, a) += c.delta * h;
-      ++evaluations;
-      if (kernel.evaluate(sp, c, Rp, nullptr)) Ke.col(4 * a + i) = (Rp - Re) / h;
-    }
-  }
-  return evaluations;
-}
-
 bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, double time, Vec R, Mat K) const {
   const double start = MPI_Wtime();
   TUNICA_PETSC(VecZeroEntries(R));
@@ -218,7 +185,6 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     ok = kernel->evaluate(s, c, Re, K ? &Ke : nullptr) && ok;
     ++evaluated;
     const auto& nodes = mesh_.mesh().tets[size_t(tet)];
-    if (K && !kernel->lagrangian() && !moving_.empty()) evaluated += moving_columns(nodes, s, c, *kernel, Re, Ke);
     constrain<4>(nodes, Re, K ? &Ke : nullptr);
     scatter<4>(nodes, Re, K ? &Ke : nullptr, R, K);
   }

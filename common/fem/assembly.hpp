@@ -92,13 +92,6 @@ class Assembler {
   /// ghosts up to date) that ALE kernels convect against; null: the mesh
   /// is at rest (the default).
   void set_mesh_velocity(Vec vhat) { mesh_velocity_ = vhat; }
-  /// Per mesh node (by velocity node): 1 where an ALE region's nodes move
-  /// with the material (the FSI interface). The tangent of the ALE elements
-  /// on them then carries their geometric columns (moving_columns):
-  /// the fluid's pressure and stresses on the moving interface, which the
-  /// kernels' tangents (no shape derivatives) leave out. The mesh motion of
-  /// the nodes inside stays outside the tangent (FORMULATION 6).
-  void set_moving_nodes(std::vector<char> moving) { moving_ = std::move(moving); }
 
   /// int v . n da over a face on the current geometry x = X + u, from
   /// ghosted local arrays; summed over the ranks (collective), each face
@@ -118,8 +111,6 @@ class Assembler {
                       const PetscScalar* vhat) const;
   void assemble_faces(const FaceKernel& kernel, const std::vector<BoundaryFace>& faces, const PetscScalar* u,
                       const PetscScalar* y, const StageCoefficients& c, double time, Vec R, Mat K) const;
-  int moving_columns(const std::array<int, 4>& nodes, const ElementState& s, const StageCoefficients& c,
-                     const VolumeKernel& kernel, const ElementVector& Re, ElementMatrix& Ke) const;
   template <int N>
   void scatter(const std::array<int, N>& nodes, const Eigen::Matrix<double, 4 * N, 1>& Re,
                const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K) const;
@@ -133,7 +124,6 @@ class Assembler {
   const NodalConstraints& constraints_;
   const material::FiberPair* fibers_;
   Vec mesh_velocity_ = nullptr;
-  std::vector<char> moving_;
   struct Coupled {
     const FluxCoupling* coupling;
     std::vector<BoundaryFace> local_faces;  // this rank's

@@ -224,7 +224,6 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   for (LumpedState* l : outlets.lumped()) state.attach(l);
   if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
   assembler.set_mesh_velocity(state.udot_stage());
-  if (!getenv("NOGEO")) assembler.set_moving_nodes(lagrangian);
 
   // Mesh motion: the interface given, the caps sliding in their planes.
   MeshBoundary motion_boundary;
