@@ -460,7 +460,83 @@ def cell_vectors(vtu, names):
         yield (c, *[a.GetTuple3(i) for a in arrays])
 
 
-STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), WomersleyMesh(), InflationGoh(), FibersTJunction())}
+class CurvedTubePulsatile:
+    """Rigid-wall pulsatile flow in curved-tube's lumen (r 0.15 cm, a 90 deg
+    bend of radius 1.5 cm; blood 1.0 g/cm^3, 0.04 P): the inflow ramps to
+    3 mL/s in 50 ms, then Q = 3 + 2 sin(2 pi t/T) mL/s, T = 0.2 s, one period,
+    dt = 10 ms, against the benchmark's resistance outlet (R 7720.86). Lumen
+    meshes at sizes relative to the radius (3 boundary layers 0.03 cm thick
+    in all, 0.2 radii, on every rung; the case's surface made once). The measure: the pressure drop inlet - outlet over
+    the period, and the wall-averaged TAWSS of the period; the error is the
+    larger of max_t |dp - dp_ref| / max_t |dp_ref| and the TAWSS's relative
+    difference, against the finest run (h/r = 0.25, not a rung; the time
+    step is the same on every rung, so this is the spatial error alone)."""
+    name, ladder, parameter = "curved-tube-pulsatile", "mesh", "relative size h/r"
+    reference = "the finest run (h/r = 0.25): pressure drop over the period and wall-averaged TAWSS"
+    finest, bl_thickness = 0.25, 0.03
+    note = """The reference is only 1.3 times finer than the finest rung (its
+    run costs 347 s here, 93k tetrahedra): errors against it shrink faster
+    than the true ones near it, so the observed orders (3-6) overstate the
+    method's; the rungs' pressure drops (9934, 9692, 9587, 9517 dyn/cm^2)
+    still fall toward it monotonically. "value" is the peak pressure drop,
+    dyn/cm^2."""
+    case = """material:
+  fluid: {density: 1.0, viscosity: 0.04}
+fluid:
+  inlet:
+    face: inlet
+    flow: {type: fourier, a0: 3 mL/s, b: [2 mL/s], period: 0.2 s}
+    ramp: {duration: 0.05 s, shape: cosine, to: 3 mL/s}
+  walls: [interface]
+  outlets:
+    outlet_vessel: {type: resistance, R: 7720.86}
+time: {dt: 1e-2 s, end_time: 0.25 s, period: 0.2 s}
+solver: {linear: reused-lu, newton: {rtol: 1e-6}}
+"""
+
+    def rungs(self):
+        return [0.6, 0.5, 0.4, 0.33]
+
+    def measure(self, h, folder, runner):
+        lumen_dir = os.path.join(os.path.dirname(folder), "lumen")
+        if not os.path.exists(os.path.join(lumen_dir, "curved-tube", "coarse", "lumen.vtp")):
+            runner.make(lumen_dir, "CASE=curved-tube", "LEVEL=coarse", "lumen")
+        lumen = os.path.join(lumen_dir, "curved-tube", "coarse", "lumen.vtp")
+        runner.tool("tunica-mesh", "--lumen", lumen, "--lumen-only", "--relative-size", h, "--bl-thickness",
+                    self.bl_thickness, "--out", folder)
+        case = os.path.join(folder, "case.yaml")
+        with open(case, "w") as f:
+            f.write(self.case)
+        out = os.path.join(folder, "solve")
+        runner.tool("tunica-solve", "--scene", "fluid", "--case", case, "--mesh", os.path.join(folder, "mesh.msh"),
+                    "--out", out)
+        with open(os.path.join(out, "outlets.csv")) as f:
+            rows = [r for r in csv.DictReader(f) if float(r["time"]) >= 0.05 - 1e-9]  # the period after the ramp
+        dp = [float(r["inlet_pressure"]) - float(r["outlet_vessel_pressure"]) for r in rows]
+        import vtk
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(out, "wall_shear_cycle.vtp"))
+        reader.Update()
+        integrate = vtk.vtkIntegrateAttributes()
+        integrate.SetInputData(reader.GetOutput())
+        integrate.Update()
+        result = integrate.GetOutput()
+        area = result.GetCellData().GetArray("Area").GetValue(0)
+        tawss = result.GetPointData().GetArray("TAWSS").GetValue(0) / area
+        return dict(dp=dp, tawss=tawss, **solver_log(out))
+
+    def run(self, h, folder, runner):
+        m, ref = self.measure(h, folder, runner), self.reference_result
+        if len(m["dp"]) != len(ref["dp"]):
+            raise RuntimeError(f"{len(m['dp'])} pressure samples against the reference's {len(ref['dp'])}")
+        scale = max(abs(v) for v in ref["dp"])
+        e_dp = max(abs(a - b) for a, b in zip(m["dp"], ref["dp"])) / scale
+        e_wss = abs(m["tawss"] - ref["tawss"]) / ref["tawss"]
+        return dict(value=max(m["dp"]), error=max(e_dp, e_wss), unknowns=m["unknowns"], newton=m["newton"],
+                    linear=m["linear"])
+
+
+STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), WomersleyMesh(), InflationGoh(), FibersTJunction(), CurvedTubePulsatile())}
 
 
 # ---- the harness ------------------------------------------------------------------
@@ -537,6 +613,13 @@ def main():
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     rungs = study.rungs()[: a.rungs or None]
+    if getattr(study, "finest", None):  # the reference: the finest run, beside the rungs
+        folder = os.path.join(work, "reference")
+        os.makedirs(folder)
+        print(f"[tunica] study {study.name}: the reference ({study.parameter} = {study.finest:g}) ...", flush=True)
+        runner = Runner(a.bin, os.path.join(folder, "log.txt"))
+        study.reference_result = study.measure(study.finest, folder, runner)
+        print(f"[tunica]   {runner.seconds:.1f} s, {runner.peak_mb:.0f} MB", flush=True)
     rows = []
     for k, rung in enumerate(rungs):
         folder = os.path.join(work, f"rung-{k}")
