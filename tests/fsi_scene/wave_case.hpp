@@ -25,6 +25,9 @@ struct WaveTube {
   double E = kWaveE, wall_density = 1.2;
   std::string time_extra;                    ///< more keys of `time`, e.g. ", checkpoint_every: 2"
   std::string solver = "{linear: reused-lu}";
+  /// Instead of the pulse against the resistance: 3 mL/s in (cosine ramp,
+  /// 10 ms) against a 10 mmHg outlet pressure (the wall widens).
+  bool flow_inlet = false;
 };
 
 inline std::string wave_case(const WaveTube& w) {
@@ -37,8 +40,12 @@ inline std::string wave_case(const WaveTube& w) {
        "material:\n  wall: {model: neo-hookean, mu: "
     << mu << ", bulk_modulus: " << K << ", density: " << w.wall_density
     << "}\n  fluid: {density: 1.0, viscosity: 0.03}\n"
-       "fluid:\n  inlet: {face: inlet, pressure: {type: table, file: pulse.csv, period: 1 s}}\n"
-       "  outlets:\n    outlet_tube: {type: resistance, R: 731}\n"
+       "fluid:\n  inlet: "
+    << (w.flow_inlet ? "{face: inlet, flow: 3 mL/s, ramp: 0.01 s}"
+                     : "{face: inlet, pressure: {type: table, file: pulse.csv, period: 1 s}}")
+    << "\n  outlets:\n    outlet_tube: "
+    << (w.flow_inlet ? "{type: pressure, value: 10 mmHg}" : "{type: resistance, R: 731}")
+    << "\n"
        "boundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet_tube: {type: fixed_axial}\n"
        "time: {dt: "
     << w.dt << ", steps: " << w.steps << w.time_extra << "}\nsolver: " << w.solver << "\n";
