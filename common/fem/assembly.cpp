@@ -290,6 +290,19 @@ void Assembler::to_cartesian(Vec x) const {
   TUNICA_PETSC(VecRestoreArray(x, &data));
 }
 
+void Assembler::unit_rows(Vec mask) const {
+  TUNICA_PETSC(VecSet(mask, 0.0));
+  PetscScalar* data;
+  TUNICA_PETSC(VecGetArray(mask, &data));
+  for (size_t i = 0; i < mesh_.owned_nodes().size(); ++i) {
+    const int node = mesh_.owned_nodes()[i];
+    const NodeBasis* b = constraints_.basis(node);
+    const int n = mesh_.velocity_node(node) != node ? 3 : b ? b->n_constrained : 0;
+    for (int comp = 0; comp < n; ++comp) data[kDofsPerNode * i + size_t(comp)] = 1;
+  }
+  TUNICA_PETSC(VecRestoreArray(mask, &data));
+}
+
 void Assembler::visit_elements(
     Vec u, Vec y, Vec ydot,
     const std::function<void(int tet, const ElementState&, const VolumeKernel&)>& visit) const {

@@ -81,6 +81,9 @@ class Assembler {
   /// x <- Q x~ at the constrained nodes this rank owns (the increment back
   /// in Cartesian components).
   void to_cartesian(Vec x) const;
+  /// mask <- 1 at the rows K carries as unit rows (constrained components,
+  /// the twins' unused velocity slots), 0 elsewhere.
+  void unit_rows(Vec mask) const;
 
   /// Calls `visit` for each element of this rank with its stage state.
   void visit_elements(Vec u, Vec y, Vec ydot,

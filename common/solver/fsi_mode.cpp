@@ -161,9 +161,14 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   if (time.quasi_static)
     throw InputError(config.file(), "key time.quasi_static",
                      "the FSI scene is dynamic (the wall's and the mesh's velocities follow from time steps)");
+  // The tangent leaves the mesh motion's coupling out (newton.hpp): Newton
+  // over the full Jacobian where the linear solver is a Krylov one, Anderson
+  // mixing where it is a direct solve.
   SolverSettings fsi_defaults;
-  fsi_defaults.newton.anderson = 5;  // the tangent leaves the mesh motion's coupling out (newton.hpp)
-  const SolverSettings settings = read_solver_settings(config.section("solver"), fsi_defaults);
+  fsi_defaults.newton.jacobian_free = true;
+  SolverSettings settings = read_solver_settings(config.section("solver"), fsi_defaults);
+  if (!settings.newton.jacobian_free && !config.section("solver").child("newton").has("anderson"))
+    settings.newton.anderson = 5;
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
 
@@ -339,7 +344,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   }
   if (rank == 0)
     log_info("fsi: mesh motion " + std::to_string(mesh_solves) + " extensions, " +
-             std::to_string(mesh_iterations) + " CG iterations");
+             std::to_string(mesh_iterations) + " linear iterations");
   log.write("completed", "", assembler);
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
   return summary;

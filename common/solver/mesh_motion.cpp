@@ -59,11 +59,14 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
 
   TUNICA_PETSC(KSPCreate(pm.comm(), ksp_.out()));
   TUNICA_PETSC(KSPSetOptionsPrefix(ksp_, "mesh_"));
-  TUNICA_PETSC(KSPSetType(ksp_, KSPCG));
-  TUNICA_PETSC(KSPSetTolerances(ksp_, 1e-12, 1e-50, PETSC_DEFAULT, 500));
+  // The operator never changes: factored once, every extension (one per
+  // Newton correction, and one per Krylov iteration of a Jacobian-free
+  // Newton) is then two triangular solves.
+  TUNICA_PETSC(KSPSetType(ksp_, KSPPREONLY));
   PC pc;
   TUNICA_PETSC(KSPGetPC(ksp_, &pc));
-  TUNICA_PETSC(PCSetType(pc, PCGAMG));
+  TUNICA_PETSC(PCSetType(pc, PCLU));
+  TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
   TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
   TUNICA_PETSC(KSPSetFromOptions(ksp_));
   TUNICA_PETSC(KSPSetUp(ksp_));
@@ -84,7 +87,7 @@ int MeshMotion::extend(Vec u) {
     throw NumericalError("mesh motion (harmonic extension)", norm,
                          "the linear solve did not converge (KSP reason " + std::to_string(int(reason)) + " after " +
                              std::to_string(int(its)) + " iterations)",
-                         "try -mesh_pc_type hypre or -mesh_ksp_max_it");
+                         "check the -mesh_ PETSc options (e.g. -mesh_ksp_type cg -mesh_pc_type gamg -mesh_ksp_rtol 1e-12)");
   }
   assembler_.to_cartesian(x_);
   TUNICA_PETSC(VecAXPY(u, 1.0, x_));

@@ -11,8 +11,9 @@
 // the pressure slot decoupled): u^ is read from and written into the
 // state's displacement vector, and the given directions are NodalConstraints
 // in their node basis, as the velocity constraints of the solid are.
-// Linear solver: CG with algebraic multigrid (GAMG), options prefix `mesh_`
-// (e.g. -mesh_ksp_rtol, -mesh_pc_type hypre), default rtol 1e-12.
+// Linear solver: a direct LU (MUMPS) of the constant operator, factored
+// once; options prefix `mesh_` (on a mesh too large for it, e.g.
+// -mesh_ksp_type cg -mesh_pc_type gamg -mesh_ksp_rtol 1e-12).
 #pragma once
 #include <Eigen/Core>
 

@@ -98,6 +98,80 @@ class NewtonSolver::Anderson {
   std::deque<Pair> pairs_;
 };
 
+// The full Jacobian's action by a forward difference of the residual (see
+// newton.hpp), as a PETSc shell matrix over R's layout. The difference step
+// h = sqrt(eps) (|z| + |x0|) / |w|, x0 = K^-1 R the preconditioned residual:
+// the iterate's own size where it has one, the Newton step's where it has
+// not (a state at rest, a predictor at zero rate), so that h w is neither
+// lost in round-off nor large against the nonlinearity. The unit rows
+// (fixed components) act as the tangent's identity there.
+class NewtonSolver::JacobianFree {
+ public:
+  JacobianFree(NonlinearSystem& system, Vec layout) : system_(system) {
+    for (fem::PetscVec* v : {&R0_, &Rh_, &w_, &unit_}) TUNICA_PETSC(VecDuplicate(layout, v->out()));
+    system.unit_rows(unit_);
+    PetscInt m, M;
+    TUNICA_PETSC(VecGetLocalSize(layout, &m));
+    TUNICA_PETSC(VecGetSize(layout, &M));
+    MPI_Comm comm;
+    TUNICA_PETSC(PetscObjectGetComm(reinterpret_cast<PetscObject>(layout), &comm));
+    TUNICA_PETSC(MatCreateShell(comm, m, m, M, M, this, J_.out()));
+    TUNICA_PETSC(MatShellSetOperation(J_, MATOP_MULT, reinterpret_cast<void (*)(void)>(&JacobianFree::mult)));
+  }
+  Mat matrix() const { return J_; }
+  /// The base point: R(z) at the current iterate, and x0 (above).
+  void set_base(Vec R, double x0_norm) {
+    TUNICA_PETSC(VecCopy(R, R0_));
+    scale_ = system_.iterate_norm() + x0_norm;
+  }
+  int residuals() const { return residuals_; }
+
+ private:
+  static PetscErrorCode mult(Mat A, Vec w, Vec y) {
+    JacobianFree* self = nullptr;
+    PetscErrorCode ierr = MatShellGetContext(A, &self);
+    if (ierr) return ierr;
+    try {  // no C++ exception through PETSc's frames
+      self->apply(w, y);
+    } catch (const std::exception& e) {
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", e.what());
+    }
+    return 0;
+  }
+  void apply(Vec w, Vec y) {
+    PetscReal wn;
+    TUNICA_PETSC(VecNorm(w, NORM_2, &wn));
+    if (wn == 0) {
+      TUNICA_PETSC(VecSet(y, 0.0));
+      return;
+    }
+    const double h = std::sqrt(2.2e-16) * (scale_ > 0 ? scale_ : 1.0) / wn;
+    // The free components of w, as an increment (Cartesian): z + h w and back.
+    TUNICA_PETSC(VecCopy(w, w_));
+    TUNICA_PETSC(VecPointwiseMult(Rh_, unit_, w));
+    TUNICA_PETSC(VecAXPY(w_, -1.0, Rh_));
+    system_.prepare_increment(w_);
+    system_.update(w_, h);
+    const bool valid = system_.assemble(Rh_, nullptr);
+    system_.update(w_, -h);
+    ++residuals_;
+    if (!valid) {  // GMRES stops on it (KSP_DIVERGED_NANORINF): the step is cut
+      TUNICA_PETSC(VecSet(y, std::nan("")));
+      return;
+    }
+    TUNICA_PETSC(VecWAXPY(y, -1.0, R0_, Rh_));
+    TUNICA_PETSC(VecScale(y, 1 / h));
+    TUNICA_PETSC(VecPointwiseMult(w_, unit_, w));
+    TUNICA_PETSC(VecAXPY(y, 1.0, w_));
+  }
+
+  NonlinearSystem& system_;
+  fem::PetscVec R0_, Rh_, w_, unit_;
+  fem::PetscMat J_;
+  double scale_ = 0;
+  int residuals_ = 0;
+};
+
 NewtonSolver::NewtonSolver(NewtonSettings settings, KSP ksp, Vec R, Mat K, Vec x)
     : s_(settings), ksp_(ksp), R_(R), x_(x), K_(K) {}
 
@@ -115,7 +189,11 @@ NewtonIteration NewtonSolver::norms(double linear_its, double step) const {
 
 NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
   NewtonReport report;
-  if (!system.assemble(R_, K_)) {
+  // Jacobian-free with a kept factor: K serves only the preconditioner, so
+  // it is assembled only when a factorization is due.
+  const bool lazy_tangent = s_.jacobian_free && s_.refactor_after > 0;
+  bool K_current = !(lazy_tangent && factor_current_);  // K_ assembled at the iterate
+  if (!system.assemble(R_, K_current ? K_ : nullptr)) {
     report.failure = "the predictor inverts an element";
     return report;
   }
@@ -132,6 +210,33 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
   };
   std::optional<Anderson> anderson;
   if (s_.anderson > 0) anderson.emplace(s_.anderson);
+  std::optional<JacobianFree> jfnk;
+  PetscReal rtol0 = 0, abstol0 = 0, dtol0 = 0;
+  PetscInt maxit0 = 0;
+  PCSide side0 = PC_LEFT;
+  KSPNormType norm0 = KSP_NORM_DEFAULT;
+  if (s_.jacobian_free) {
+    jfnk.emplace(system, R_);
+    TUNICA_PETSC(KSPGetTolerances(ksp_, &rtol0, &abstol0, &dtol0, &maxit0));
+    TUNICA_PETSC(KSPGetPCSide(ksp_, &side0));
+    TUNICA_PETSC(KSPGetNormType(ksp_, &norm0));
+    TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0, maxit0));
+    // Right preconditioning: GMRES then judges the true residual |R + J x|
+    // (a weak mode of K would let the preconditioned one mislead).
+    TUNICA_PETSC(KSPSetPCSide(ksp_, PC_RIGHT));
+    TUNICA_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
+  }
+  struct RestoreSettings {  // the lent KSP as it came, however solve() ends
+    KSP ksp;
+    bool on;
+    PetscReal r, a, d;
+    PetscInt m;
+    PCSide side;
+    KSPNormType norm;
+    ~RestoreSettings() {
+      if (on) KSPSetTolerances(ksp, r, a, d, m), KSPSetPCSide(ksp, side), KSPSetNormType(ksp, norm);
+    }
+  } restore{ksp_, s_.jacobian_free, rtol0, abstol0, dtol0, maxit0, side0, norm0};
   for (int k = 0;; ++k) {
     if (converged(current, k)) {
       report.converged = true;
@@ -145,12 +250,31 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       report.failure = "no convergence in " + std::to_string(k) + " iterations";
       return report;
     }
-    // K x = -R.
-    TUNICA_PETSC(VecScale(R_, -1.0));
-    TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
+    // K x = -R (or J x = -R, K preconditioning).
+    TUNICA_PETSC(KSPSetOperators(ksp_, jfnk ? jfnk->matrix() : K_, K_));
     const double start = MPI_Wtime();
     const bool reuse = s_.refactor_after > 0;
+    auto fresh_tangent = [&] {  // x_ as scratch for the residual
+      if (!K_current) system.assemble(x_, K_);
+      K_current = true;
+    };
+    if (!factor_current_) fresh_tangent();
     if (reuse) TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, factor_current_ ? PETSC_TRUE : PETSC_FALSE));
+    if (jfnk) {
+      // A kept factor gets a few times the iterations that would keep it,
+      // then a fresh one (the Jacobian-free iterations cost a residual each).
+      TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0,
+                                    factor_current_ ? std::min<PetscInt>(maxit0, 3 * s_.refactor_after) : maxit0));
+      // The difference step's scale: x0 = K^-1 R (the factor is set up here, once).
+      TUNICA_PETSC(KSPSetUp(ksp_));
+      PC pc;
+      TUNICA_PETSC(KSPGetPC(ksp_, &pc));
+      TUNICA_PETSC(PCApply(pc, R_, x_));
+      PetscReal x0;
+      TUNICA_PETSC(VecNorm(x_, NORM_2, &x0));
+      jfnk->set_base(R_, x0);
+    }
+    TUNICA_PETSC(VecScale(R_, -1.0));
     TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
     KSPConvergedReason reason;
     PetscInt its;
@@ -158,6 +282,8 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     TUNICA_PETSC(KSPGetIterationNumber(ksp_, &its));
     if (reuse && reason < 0 && factor_current_) {  // a stale factor: again with a fresh one
       PetscInt first = its;
+      fresh_tangent();
+      if (jfnk) TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0, maxit0));
       TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, PETSC_FALSE));
       TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
       TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));
@@ -189,7 +315,8 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
         system.update(x_, alpha - applied);
         applied = alpha;
         tried = h;
-        valid = system.assemble(R_, h == 0 ? K_ : nullptr);
+        K_current = h == 0 && !lazy_tangent;
+        valid = system.assemble(R_, K_current ? K_ : nullptr);
         if (!valid) continue;
         trial = norms(double(its), alpha);
         if (!s_.line_search || merit(trial) <= (1 - 1e-4 * alpha) * m0 || converged(trial, k + 1)) break;
@@ -207,9 +334,12 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       report.failure = "every line-search step inverts an element";
       return report;
     }
-    if (tried > 0 && !system.assemble(R_, K_)) {
-      report.failure = "the accepted step inverts an element";
-      return report;
+    if (tried > 0 && !lazy_tangent) {  // the tangent at the accepted iterate
+      if (!system.assemble(R_, K_)) {
+        report.failure = "the accepted step inverts an element";
+        return report;
+      }
+      K_current = true;
     }
     if (anderson) anderson->applied(x_, alpha);
     ref_v = std::max(ref_v, trial.residual_v);

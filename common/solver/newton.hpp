@@ -18,6 +18,13 @@
 // missing part on the space they span: IQN-ILS of partitioned FSI solvers,
 // here on the monolithic iterate). The least squares weigh the momentum and
 // mass components by the step's first increment, as the merit does.
+//
+// With `jacobian_free` the linear solve is over the full Jacobian instead:
+// its action J w = (R(z + h w) - R(z)) / h is a residual evaluation at a
+// perturbed iterate (the system's update, mesh motion included), and the
+// assembled tangent is only GMRES's preconditioner (its LU, kept while it
+// serves). Newton then converges as Newton does (inexact Newton: the linear
+// solve to `forcing` relative), at one residual per Krylov iteration.
 #pragma once
 #include <string>
 #include <vector>
@@ -38,6 +45,11 @@ struct NewtonSettings {
   int refactor_after = 0;
   /// > 0: Anderson acceleration over this many previous increments (above); 0: off.
   int anderson = 0;
+  /// GMRES over finite differences of the residual, the tangent as its
+  /// preconditioner (above); needs a Krylov linear solver.
+  bool jacobian_free = false;
+  /// Relative tolerance of the Jacobian-free linear solve (the forcing term).
+  double forcing = 1e-3;
 };
 
 /// One Newton iteration's residual (before its correction) and linear solve.
@@ -67,6 +79,10 @@ class NonlinearSystem {
   virtual void prepare_increment(Vec x) {}
   /// iterate += scale x.
   virtual void update(Vec x, double scale) = 0;
+  /// |iterate| in the units of x (the Jacobian-free difference step's scale).
+  virtual double iterate_norm() const { return 0; }
+  /// mask <- 1 at the rows K carries as unit rows (fixed components), 0 elsewhere.
+  virtual void unit_rows(Vec mask) const { TUNICA_PETSC(VecSet(mask, 0.0)); }
 };
 
 class NewtonSolver {
@@ -78,6 +94,7 @@ class NewtonSolver {
  private:
   NewtonIteration norms(double linear_its, double step) const;
   class Anderson;
+  class JacobianFree;
 
   NewtonSettings s_;
   KSP ksp_;

@@ -59,7 +59,8 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
   if (!solver.defined()) return s;
   solver.allow_only({"newton", "max_cutbacks", "linear", "petsc_options", "stabilization"});
   const ConfigNode newton = solver.child("newton");
-  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after", "anderson"});
+  newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after", "anderson",
+                      "jacobian_free", "forcing"});
   NewtonSettings& n = s.newton;
   n.rtol = positive(newton, "rtol", newton.number("rtol", n.rtol));
   n.atol = positive(newton, "atol", newton.number("atol", n.atol));
@@ -73,6 +74,15 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
     n.refactor_after = int(at_least(newton, "refactor_after", newton.integer("refactor_after", 10), 1));
   else if (newton.has("refactor_after"))
     throw InputError(newton.file(), "key " + newton.key_path("refactor_after"), "only with solver.linear: reused-lu");
+  n.jacobian_free = newton.flag("jacobian_free", n.jacobian_free);
+  n.forcing = positive(newton, "forcing", newton.number("forcing", n.forcing));
+  if (!(n.forcing < 1)) throw InputError(newton.file(), "key " + newton.key_path("forcing"), "must be below 1");
+  if (n.jacobian_free && s.linear == LinearSolverKind::kDirect) {
+    if (newton.has("jacobian_free"))
+      throw InputError(newton.file(), "key " + newton.key_path("jacobian_free"),
+                       "needs a Krylov linear solver (solver.linear: reused-lu or fieldsplit), not direct");
+    n.jacobian_free = false;  // a scene's default, where the user chose a direct solve
+  }
   s.petsc_options = solver.text("petsc_options", "");
   const ConfigNode stab = solver.child("stabilization");
   stab.allow_only({"c_m", "c_u"});

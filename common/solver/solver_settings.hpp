@@ -11,7 +11,8 @@
 //     period: 1 s            # cardiac cycle: TAWSS/OSI over the last one (fluid)
 //   solver:
 //     newton: {rtol: 1e-8, atol: 1e-10, max_iterations: 20, line_search: true, max_halvings: 6,
-//              anderson: 0}     # Anderson window (solver/newton.hpp); the FSI scene's default 5
+//              anderson: 0,     # Anderson window (solver/newton.hpp); the FSI scene's default 5
+//              jacobian_free: false, forcing: 1e-3}   # GMRES over the full Jacobian (newton.hpp)
 //     max_cutbacks: 5        # halvings of a step that does not converge
 //     linear: direct         # or fieldsplit (solver/linear_solver.hpp)
 //     petsc_options: "-ksp_type gmres -pc_type asm"   # override the linear preset

@@ -34,6 +34,25 @@ void UnifiedProblem::update(Vec x, double scale) {
   if (after_update_) after_update_();
 }
 
+// |ydot_{n+1}|, plus, where nodes move, the rate that would move the mesh
+// by its own size: a Jacobian-free difference of the residual then moves
+// the nodes by sqrt(eps) of their coordinates, not by less than their
+// round-off (the geometric terms would be noise).
+double UnifiedProblem::iterate_norm() const {
+  PetscReal n;
+  TUNICA_PETSC(VecNorm(state_.ydot_next(), NORM_2, &n));
+  if (!state_.lagrangian() || !(c_.delta_u > 0)) return n;
+  if (coordinate_norm_ < 0) {
+    const fem::PartitionedMesh& pm = assembler_.mesh();
+    double local = 0;
+    for (int node : pm.owned_nodes()) local += pm.mesh().nodes[size_t(node)].squaredNorm();
+    double all = 0;
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, pm.comm());
+    coordinate_norm_ = std::sqrt(all);
+  }
+  return n + coordinate_norm_ / c_.delta_u;  // delta_u: d(u_{n+af}) / d(ydot_{n+1})
+}
+
 bool UnifiedProblem::assemble(Vec R, Mat K) {
   return assembler_.assemble(state_.u_stage(), state_.y_stage(), state_.ydot_stage(), c_, stage_time_, R, K);
 }

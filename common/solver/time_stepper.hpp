@@ -66,6 +66,8 @@ class UnifiedProblem : public NonlinearSystem {
   bool assemble(Vec R, Mat K) override;
   void prepare_increment(Vec x) override { assembler_.to_cartesian(x); }
   void update(Vec x, double scale) override;
+  double iterate_norm() const override;
+  void unit_rows(Vec mask) const override { assembler_.unit_rows(mask); }
   /// Called after the predictor and after every correction (the FSI mesh
   /// motion: the fluid mesh follows the wall within each Newton iteration,
   /// so that the line search judges the moved mesh).
@@ -78,6 +80,7 @@ class UnifiedProblem : public NonlinearSystem {
   fem::StageCoefficients c_;
   double stage_time_ = 0;
   std::function<void()> after_update_;
+  mutable double coordinate_norm_ = -1;  // |X| of the nodes, once
 };
 
 class TimeStepper {

@@ -67,6 +67,8 @@ class UnifiedState {
   /// u_{n+1} of the current iterate (not ghost-updated): the wall's
   /// displacement the mesh motion extends.
   Vec u_next() const { return u_[1]; }
+  /// (vdot, pdot)_{n+1} of the current iterate: what correct() increments.
+  Vec ydot_next() const { return ydot_[1]; }
 
   /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
   /// base zero elsewhere). Copied.

@@ -112,7 +112,7 @@ TEST(MeshMotion, ReproducesAnAffineDisplacementGivenOnTheWholeBoundary) {
   EXPECT_GT(max_error(pm, u, affine), 1e-3);  // interior nodes start at 0
   const int its = motion.extend(u);
   const double err = max_error(pm, u, affine);
-  std::printf("affine extension: %zu nodes, %d CG iterations, max error %.2e cm\n", mesh.nodes.size(), its, err);
+  std::printf("affine extension: %zu nodes, %d linear iterations, max error %.2e cm\n", mesh.nodes.size(), its, err);
   EXPECT_LT(err, 1e-10);
   // A second call from the converged field changes nothing.
   motion.extend(u);

@@ -4,8 +4,11 @@
 // Plain Newton then converges linearly at the rate of D^-1 L; Anderson
 // mixing over the last increments (NewtonSettings::anderson) recovers the
 // missing rank-2 part from the secant pairs and converges in a few
-// iterations more than the exact tangent needs. The root is checked with
-// the full residual, not with the solver's own report.
+// iterations more than the exact tangent needs. A Jacobian-free Newton
+// (NewtonSettings::jacobian_free: GMRES over differences of the residual,
+// the inexact tangent's LU as its preconditioner) converges as Newton with
+// the exact tangent does. The root is checked with the full residual, not
+// with the solver's own report.
 #include <gtest/gtest.h>
 #include <petsc.h>
 
@@ -40,15 +43,24 @@ struct Problem {
   Eigen::VectorXd residual(const Eigen::VectorXd& z) const { return (D + L) * z + c * z.array().cube().matrix() - b; }
 };
 
+// `fixed` > 0: the first `fixed` components are held (zero residual rows,
+// unit rows of K), as a constrained node's of the Assembler.
 class System : public solver::NonlinearSystem {
  public:
-  System(const Problem& p, bool exact) : p_(p), exact_(exact), z_(Eigen::VectorXd::Zero(kN)) {}
+  System(const Problem& p, bool exact, int fixed = 0)
+      : p_(p), exact_(exact), fixed_(fixed), z_(Eigen::VectorXd::Zero(kN)) {}
   bool assemble(Vec R, Mat K) override {
-    fill(R, p_.residual(z_));
+    ++residuals_;
+    Eigen::VectorXd r = p_.residual(z_);
+    r.head(fixed_).setZero();
+    fill(R, r);
     if (K) {
       Eigen::MatrixXd J = p_.D;
       J.diagonal() += 3 * p_.c * z_.array().square().matrix();
       if (exact_) J += p_.L;
+      J.topRows(fixed_).setZero();
+      J.leftCols(fixed_).setZero();
+      for (int i = 0; i < fixed_; ++i) J(i, i) = 1;
       for (int i = 0; i < kN; ++i)
         for (int j = 0; j < kN; ++j) TUNICA_PETSC(MatSetValue(K, i, j, J(i, j), INSERT_VALUES));
       TUNICA_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
@@ -57,12 +69,21 @@ class System : public solver::NonlinearSystem {
     return true;
   }
   void update(Vec x, double scale) override { z_ += scale * values(x); }
+  double iterate_norm() const override { return z_.norm(); }
+  void unit_rows(Vec mask) const override {
+    Eigen::VectorXd m = Eigen::VectorXd::Zero(kN);
+    m.head(fixed_).setOnes();
+    fill(mask, m);
+  }
   const Eigen::VectorXd& z() const { return z_; }
+  int residuals() const { return residuals_; }
 
  private:
   const Problem& p_;
   bool exact_;
+  int fixed_;
   Eigen::VectorXd z_;
+  int residuals_ = 0;
 };
 
 struct Outcome {
@@ -71,7 +92,13 @@ struct Outcome {
   double true_residual;  // |R(z)| / |R(0)| at the end
 };
 
-Outcome run(bool exact_tangent, int anderson) {
+struct Options {
+  bool jacobian_free = false;
+  int refactor_after = 0;  // > 0: the LU kept while GMRES needs at most this many iterations
+  int fixed = 0;
+};
+
+Outcome run(bool exact_tangent, int anderson, Options o = {}) {
   const Problem p;
   fem::PetscVec R, x;
   fem::PetscMat K;
@@ -81,17 +108,27 @@ Outcome run(bool exact_tangent, int anderson) {
   TUNICA_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, kN, kN, nullptr, K.out()));
   fem::PetscKsp ksp;
   TUNICA_PETSC(KSPCreate(PETSC_COMM_SELF, ksp.out()));
-  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
+  TUNICA_PETSC(KSPSetType(ksp, o.jacobian_free ? KSPGMRES : KSPPREONLY));
   PC pc;
   TUNICA_PETSC(KSPGetPC(ksp, &pc));
   TUNICA_PETSC(PCSetType(pc, PCLU));
   solver::NewtonSettings s;
   s.max_iterations = 60;
   s.anderson = anderson;
+  s.jacobian_free = o.jacobian_free;
+  s.refactor_after = o.refactor_after;
   solver::NewtonSolver newton(s, ksp, R, K, x);
-  System system(p, exact_tangent);
+  System system(p, exact_tangent, o.fixed);
   const solver::NewtonReport r = newton.solve(system);
-  return {r.converged, r.iterations(), p.residual(system.z()).norm() / p.b.norm()};
+  Eigen::VectorXd full = p.residual(system.z());
+  full.head(o.fixed).setZero();
+  std::printf("  %s tangent, anderson %d, jacobian_free %d, refactor_after %d, fixed %d: %d iterations, %d linear, "
+              "%d residuals; |R| %.2e, |z_fixed| %.1e\n",
+              exact_tangent ? "exact" : "inexact", anderson, int(o.jacobian_free), o.refactor_after, o.fixed,
+              r.iterations(), r.linear_iterations(), system.residuals(), full.norm() / p.b.norm(),
+              system.z().head(o.fixed).norm());
+  EXPECT_EQ(system.z().head(o.fixed).norm(), 0.0) << "a held component moved";
+  return {r.converged, r.iterations(), full.norm() / p.b.norm()};
 }
 
 TEST(NewtonAnderson, MixingMakesUpForATangentThatLeavesACouplingOut) {
@@ -107,6 +144,24 @@ TEST(NewtonAnderson, MixingMakesUpForATangentThatLeavesACouplingOut) {
   EXPECT_LE(mixed.iterations, 15);  // measured: 12, where plain Newton has not converged after 60
   EXPECT_LE(exact_mixed.iterations, exact.iterations + 2) << "mixing should not spoil an exact tangent";
   for (const Outcome& o : {mixed, exact, exact_mixed}) EXPECT_LT(o.true_residual, 1e-7);
+}
+
+}  // namespace
+}  // namespace tunica::testing
+
+namespace tunica::testing {
+namespace {
+
+TEST(NewtonJacobianFree, ConvergesAsNewtonWhereTheTangentLeavesACouplingOut) {
+  const Outcome exact = run(true, 0);
+  for (const int refactor_after : {0, 10})
+    for (const int fixed : {0, 5}) {
+      const Outcome jf = run(false, 0, {true, refactor_after, fixed});
+      ASSERT_TRUE(jf.converged) << "refactor_after " << refactor_after << ", fixed " << fixed;
+      // Measured: 4 with a fresh LU each iteration, 5 with a kept one (the exact tangent: 4).
+      EXPECT_LE(jf.iterations, exact.iterations + 2) << "refactor_after " << refactor_after << ", fixed " << fixed;
+      EXPECT_LT(jf.true_residual, 1e-7);
+    }
 }
 
 }  // namespace

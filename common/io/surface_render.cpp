@@ -1,0 +1,167 @@
+#include "io/surface_render.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace tunica::io {
+
+using Eigen::Vector3d;
+
+Color colour_map(double s) {
+  // Anchors of a perceptually ordered blue-green-yellow map, linearly between.
+  static const Color kAnchors[] = {{0.27, 0.00, 0.33}, {0.23, 0.32, 0.55}, {0.13, 0.57, 0.55},
+                                   {0.37, 0.79, 0.38}, {0.99, 0.91, 0.14}};
+  constexpr int n = sizeof kAnchors / sizeof kAnchors[0];
+  if (!std::isfinite(s)) return {0.75, 0.75, 0.75};
+  const double x = std::clamp(s, 0.0, 1.0) * (n - 1);
+  const int i = std::min(int(x), n - 2);
+  const double f = x - i;
+  Color c;
+  for (int k = 0; k < 3; ++k) c[size_t(k)] = (1 - f) * kAnchors[i][size_t(k)] + f * kAnchors[i + 1][size_t(k)];
+  return c;
+}
+
+std::vector<std::array<int, 3>> boundary_faces(const std::vector<std::array<int, 4>>& tets,
+                                               const std::vector<Vector3d>& points, std::vector<int>* tet_of) {
+  static const int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};  // opposite each vertex
+  std::map<std::array<int, 3>, std::pair<int, int>> seen;                       // sorted face -> (tet, local face), -1: shared
+  for (size_t t = 0; t < tets.size(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      std::array<int, 3> key{tets[t][size_t(kFace[f][0])], tets[t][size_t(kFace[f][1])], tets[t][size_t(kFace[f][2])]};
+      std::sort(key.begin(), key.end());
+      auto [it, fresh] = seen.emplace(key, std::make_pair(int(t), f));
+      if (!fresh) it->second.first = -1;
+    }
+  std::vector<std::array<int, 3>> faces;
+  if (tet_of) tet_of->clear();
+  for (const auto& [key, owner] : seen) {
+    if (owner.first < 0) continue;
+    const auto& tet = tets[size_t(owner.first)];
+    std::array<int, 3> tri{tet[size_t(kFace[owner.second][0])], tet[size_t(kFace[owner.second][1])],
+                           tet[size_t(kFace[owner.second][2])]};
+    // Outward: away from the opposite vertex (whatever the tet's own orientation).
+    const Vector3d& a = points[size_t(tri[0])];
+    const Vector3d n = (points[size_t(tri[1])] - a).cross(points[size_t(tri[2])] - a);
+    if (n.dot(a - points[size_t(tet[size_t(owner.second)])]) < 0) std::swap(tri[1], tri[2]);
+    faces.push_back(tri);
+    if (tet_of) tet_of->push_back(owner.first);
+  }
+  return faces;
+}
+
+void write_surface_png(const std::string& file, const SurfaceScene& scene, const SurfaceView& view) {
+  const bool per_point = scene.values.size() == scene.points.size() && scene.values.size() != scene.triangles.size();
+  if (!per_point && scene.values.size() != scene.triangles.size())
+    throw std::invalid_argument("write_surface_png: " + std::to_string(scene.values.size()) + " values for " +
+                                std::to_string(scene.triangles.size()) + " triangles and " +
+                                std::to_string(scene.points.size()) + " points");
+  const Vector3d d = view.direction.normalized();
+  Vector3d e2 = view.up - view.up.dot(d) * d;
+  if (!(d.allFinite() && e2.norm() > 1e-12)) throw std::invalid_argument("write_surface_png: degenerate view");
+  e2.normalize();
+  const Vector3d e1 = e2.cross(d);  // image right, for a right-handed (right, up, toward the viewer)
+
+  double lo = scene.lo, hi = scene.hi;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    double a = 1e300, b = -1e300;
+    for (double v : scene.values)
+      if (std::isfinite(v)) a = std::min(a, v), b = std::max(b, v);
+    if (!std::isfinite(lo)) lo = a;
+    if (!std::isfinite(hi)) hi = b;
+  }
+  if (!(hi > lo)) hi = lo + (lo == 0 ? 1 : 1e-6 * std::abs(lo));  // a constant field
+  double tick_lo = lo, tick_hi = hi;  // widened to round values; only those inside are drawn
+  const std::vector<double> tick_values = ticks(tick_lo, tick_hi);
+
+  Canvas canvas(view.width, view.height);
+  const int left = 20, top = 50, right = view.width - 170, bottom = view.height - 20;
+  // The view's extent, fitted into the plot area with equal scales.
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (const auto& p : scene.points) {
+    u0 = std::min(u0, p.dot(e1)), u1 = std::max(u1, p.dot(e1));
+    v0 = std::min(v0, p.dot(e2)), v1 = std::max(v1, p.dot(e2));
+  }
+  if (!(u1 >= u0)) u0 = v0 = 0, u1 = v1 = 1;
+  const double scale = 0.95 * std::min((right - left) / std::max(u1 - u0, 1e-300), (bottom - top) / std::max(v1 - v0, 1e-300));
+  const double cu = 0.5 * (u0 + u1), cv = 0.5 * (v0 + v1), cx = 0.5 * (left + right), cy = 0.5 * (top + bottom);
+  auto X = [&](const Vector3d& p) { return cx + scale * (p.dot(e1) - cu); };
+  auto Y = [&](const Vector3d& p) { return cy - scale * (p.dot(e2) - cv); };
+
+  // Supersampled colour and depth buffers over the plot area.
+  constexpr int kSs = 2;
+  const int W = (right - left) * kSs, H = (bottom - top) * kSs;
+  std::vector<double> depth(size_t(W) * size_t(H), 1e300);
+  std::vector<Color> colour(size_t(W) * size_t(H), Color{1, 1, 1});
+  auto level = [&](double v) { return hi > lo ? (v - lo) / (hi - lo) : 0.5; };
+  for (size_t t = 0; t < scene.triangles.size(); ++t) {
+    const auto& tri = scene.triangles[t];
+    Vector3d p[3];
+    double sx[3], sy[3], z[3], val[3];
+    for (int k = 0; k < 3; ++k) {
+      p[k] = scene.points[size_t(tri[size_t(k)])];
+      sx[k] = (X(p[k]) - left) * kSs, sy[k] = (Y(p[k]) - top) * kSs, z[k] = p[k].dot(d);
+      val[k] = per_point ? scene.values[size_t(tri[size_t(k)])] : scene.values[t];
+    }
+    const Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
+    if (!(n.norm() > 0)) continue;
+    const double shade = 0.35 + 0.65 * std::abs(n.normalized().dot(d));
+    const double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+    if (std::abs(area) < 1e-12) continue;  // edge-on
+    const int xa = std::max(0, int(std::floor(std::min({sx[0], sx[1], sx[2]})))),
+              xb = std::min(W - 1, int(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+    const int ya = std::max(0, int(std::floor(std::min({sy[0], sy[1], sy[2]})))),
+              yb = std::min(H - 1, int(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+    for (int y = ya; y <= yb; ++y)
+      for (int x = xa; x <= xb; ++x) {
+        const double px = x + 0.5, py = y + 0.5;
+        double b[3];
+        for (int k = 0; k < 3; ++k) {  // barycentric weight of vertex k: the sub-triangle opposite it
+          const int i = (k + 1) % 3, j = (k + 2) % 3;
+          b[k] = ((sx[j] - sx[i]) * (py - sy[i]) - (sy[j] - sy[i]) * (px - sx[i])) / area;
+        }
+        if (b[0] < 0 || b[1] < 0 || b[2] < 0) continue;
+        const double zz = b[0] * z[0] + b[1] * z[1] + b[2] * z[2];
+        const size_t at = size_t(y) * size_t(W) + size_t(x);
+        if (zz >= depth[at]) continue;
+        depth[at] = zz;
+        const Color c = colour_map(level(b[0] * val[0] + b[1] * val[1] + b[2] * val[2]));
+        for (int k = 0; k < 3; ++k) colour[at][size_t(k)] = shade * c[size_t(k)];
+      }
+  }
+  for (int y = 0; y < H / kSs; ++y)
+    for (int x = 0; x < W / kSs; ++x) {
+      Color c{0, 0, 0};
+      for (int j = 0; j < kSs; ++j)
+        for (int i = 0; i < kSs; ++i)
+          for (int k = 0; k < 3; ++k) c[size_t(k)] += colour[size_t(y * kSs + j) * size_t(W) + size_t(x * kSs + i)][size_t(k)];
+      for (auto& ck : c) ck /= kSs * kSs;
+      canvas.blend(left + x, top + y, c, 1);
+    }
+  for (const auto& s : scene.outline) canvas.line(X(s[0]), Y(s[0]), X(s[1]), Y(s[1]), kBlack, 1.2);
+
+  // Title and colour bar.
+  canvas.text(scene.title, 0.5 * (left + right), 14, Align::kCenter, Align::kStart, 15);
+  const int bx = right + 30, bw = 22, by0 = top + 20, by1 = bottom - 40;
+  for (int y = by0; y <= by1; ++y) {
+    const Color c = colour_map(double(by1 - y) / double(by1 - by0));
+    for (int x = bx; x < bx + bw; ++x) canvas.blend(x, y, c, 1);
+  }
+  canvas.line(bx, by0, bx + bw, by0, kBlack, 1);
+  canvas.line(bx, by1, bx + bw, by1, kBlack, 1);
+  canvas.line(bx, by0, bx, by1, kBlack, 1);
+  canvas.line(bx + bw, by0, bx + bw, by1, kBlack, 1);
+  for (double t : tick_values) {
+    if (t < lo - 1e-12 * (hi - lo) || t > hi + 1e-12 * (hi - lo)) continue;
+    const double y = by1 - level(t) * (by1 - by0);
+    canvas.line(bx + bw, y, bx + bw + 5, y, kBlack, 1);
+    canvas.text(tick_label(t, hi - lo), bx + bw + 8, y, Align::kStart, Align::kCenter, 12);
+  }
+  canvas.text(scene.label, bx + 0.5 * bw, by0 - 8, Align::kCenter, Align::kEnd, 13);
+  canvas.write(file);
+}
+
+}  // namespace tunica::io
