@@ -1,11 +1,16 @@
 #include "io/surface_render.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
+
+#include "core/error.hpp"
+#include "io/xdmf.hpp"
 
 namespace tunica::io {
 
@@ -54,6 +59,10 @@ std::vector<std::array<int, 3>> boundary_faces(const std::vector<std::array<int,
 }
 
 void write_surface_png(const std::string& file, const SurfaceScene& scene, const SurfaceView& view) {
+  render_surface(scene, view).write(file);
+}
+
+Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view) {
   const bool per_point = scene.values.size() == scene.points.size() && scene.values.size() != scene.triangles.size();
   if (!per_point && scene.values.size() != scene.triangles.size())
     throw std::invalid_argument("write_surface_png: " + std::to_string(scene.values.size()) + " values for " +
@@ -63,15 +72,17 @@ void write_surface_png(const std::string& file, const SurfaceScene& scene, const
   Vector3d e2 = view.up - view.up.dot(d) * d;
   if (!(d.allFinite() && e2.norm() > 1e-12)) throw std::invalid_argument("write_surface_png: degenerate view");
   e2.normalize();
-  const Vector3d e1 = e2.cross(d);  // image right, for a right-handed (right, up, toward the viewer)
+  const Vector3d e1 = d.cross(e2);  // image right: (right, up, toward the viewer) right-handed
 
   double lo = scene.lo, hi = scene.hi;
-  if (!std::isfinite(lo) || !std::isfinite(hi)) {
-    double a = 1e300, b = -1e300;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {  // the 1st and 99th percentiles: a few extreme cells clipped
+    std::vector<double> sorted;
     for (double v : scene.values)
-      if (std::isfinite(v)) a = std::min(a, v), b = std::max(b, v);
-    if (!std::isfinite(lo)) lo = a;
-    if (!std::isfinite(hi)) hi = b;
+      if (std::isfinite(v)) sorted.push_back(v);
+    std::sort(sorted.begin(), sorted.end());
+    auto quantile = [&](double q) { return sorted.empty() ? 0.0 : sorted[size_t(q * double(sorted.size() - 1))]; };
+    if (!std::isfinite(lo)) lo = quantile(0.01);
+    if (!std::isfinite(hi)) hi = quantile(0.99);
   }
   if (!(hi > lo)) hi = lo + (lo == 0 ? 1 : 1e-6 * std::abs(lo));  // a constant field
   double tick_lo = lo, tick_hi = hi;  // widened to round values; only those inside are drawn
@@ -161,7 +172,109 @@ void write_surface_png(const std::string& file, const SurfaceScene& scene, const
     canvas.text(tick_label(t, hi - lo), bx + bw + 8, y, Align::kStart, Align::kCenter, 12);
   }
   canvas.text(scene.label, bx + 0.5 * bw, by0 - 8, Align::kCenter, Align::kEnd, 13);
-  canvas.write(file);
+  return canvas;
+}
+
+SurfaceScene results_scene(const ResultsView& view, double* step_time) {
+  const std::vector<XdmfStep> steps = read_xdmf_steps(view.xdmf);
+  if (steps.empty()) throw InputError(view.xdmf, "", "no complete step");
+  size_t k = 0;
+  for (size_t i = 1; i < steps.size(); ++i)
+    if (std::abs(steps[i].time - view.time) < std::abs(steps[k].time - view.time)) k = i;
+  const XdmfStep& step = steps[k];
+  if (step_time) *step_time = step.time;
+  const std::string h5 = (std::filesystem::path(view.xdmf).parent_path() /
+                          std::filesystem::path(view.xdmf).filename().replace_extension(".h5"))
+                             .string();
+  std::vector<size_t> gd, td;
+  const std::vector<double> xyz = read_h5_dataset(h5, "/mesh/geometry", &gd);
+  const std::vector<double> topo = read_h5_dataset(h5, "/mesh/topology", &td);
+  if (gd.size() != 2 || gd[1] != 3 || td.size() != 2 || td[1] != 4)
+    throw InputError(h5, "/mesh", "expected n x 3 points and n x 4 tetrahedra");
+  const size_t n_points = gd[0], n_cells = td[0];
+  // A field of this step: "<file>.h5:/path", the path after the colon.
+  auto dataset = [&](const std::string& name, std::vector<size_t>* dims) {
+    const auto it = step.attributes.find(name);
+    if (it == step.attributes.end()) {
+      std::string have;
+      for (const auto& [n, path] : step.attributes) have += (have.empty() ? "" : ", ") + n;
+      throw InputError(view.xdmf, "step at t = " + std::to_string(step.time),
+                       "no field '" + name + "' (the step has: " + have + ")");
+    }
+    return read_h5_dataset(h5, it->second.substr(it->second.find(':') + 1), dims);
+  };
+  std::vector<char> keep(n_cells, 1);
+  if (view.region != 0) {
+    std::vector<size_t> rd;
+    const std::vector<double> region = dataset("region", &rd);
+    size_t kept = 0;
+    for (size_t e = 0; e < n_cells; ++e) kept += keep[e] = region[e] == view.region;
+    if (kept == 0) throw InputError(view.xdmf, "field region", "no tetrahedron of region " + std::to_string(view.region));
+  }
+  std::vector<Vector3d> reference(n_points), moved(n_points);
+  for (size_t i = 0; i < n_points; ++i) reference[i] = moved[i] = Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  if (step.attributes.count("displacement")) {
+    std::vector<size_t> dd;
+    const std::vector<double> u = dataset("displacement", &dd);
+    for (size_t i = 0; i < n_points; ++i) moved[i] += view.warp * Vector3d(u[3 * i], u[3 * i + 1], u[3 * i + 2]);
+  }
+  std::vector<std::array<int, 4>> tets;
+  std::vector<int> tet_id;
+  for (size_t e = 0; e < n_cells; ++e)
+    if (keep[e]) {
+      tets.push_back({int(topo[4 * e]), int(topo[4 * e + 1]), int(topo[4 * e + 2]), int(topo[4 * e + 3])});
+      tet_id.push_back(int(e));
+    }
+  std::vector<int> face_tet;
+  SurfaceScene scene;
+  scene.triangles = boundary_faces(tets, reference, &face_tet);
+  scene.points = moved;
+  std::vector<size_t> fd;
+  const std::vector<double> f = dataset(view.field, &fd);
+  const size_t c = fd.size() > 1 ? fd[1] : 1;
+  auto value = [&](size_t row) {
+    if (c == 1) return f[row];
+    double s2 = 0;
+    for (size_t j = 0; j < c; ++j) s2 += f[row * c + j] * f[row * c + j];
+    return std::sqrt(s2);
+  };
+  if (fd[0] == n_cells && n_cells != n_points) {
+    for (int t : face_tet) scene.values.push_back(value(size_t(tet_id[size_t(t)])));
+  } else if (fd[0] == n_points) {
+    for (size_t i = 0; i < n_points; ++i) scene.values.push_back(value(i));
+  } else {
+    throw InputError(h5, "field " + view.field, "neither a node nor a cell field");
+  }
+  if (view.outline) {  // feature edges of the reference surface: normals apart by more than 45 deg
+    std::map<std::pair<int, int>, std::vector<Vector3d>> edge_normals;
+    for (const auto& t : scene.triangles) {
+      const Vector3d n = (reference[size_t(t[1])] - reference[size_t(t[0])])
+                             .cross(reference[size_t(t[2])] - reference[size_t(t[0])])
+                             .normalized();
+      for (int j = 0; j < 3; ++j) {
+        const int a = t[size_t(j)], b = t[size_t((j + 1) % 3)];
+        edge_normals[{std::min(a, b), std::max(a, b)}].push_back(n);
+      }
+    }
+    for (const auto& [e, normals] : edge_normals)
+      if (normals.size() != 2 || normals[0].dot(normals[1]) < std::cos(M_PI / 4))
+        scene.outline.push_back({reference[size_t(e.first)], reference[size_t(e.second)]});
+  }
+  return scene;
+}
+
+SurfaceView face_on_view(const std::vector<Vector3d>& points) {
+  SurfaceView v;
+  if (points.size() < 3) return v;
+  Vector3d mean = Vector3d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= double(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : points) cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);  // ascending eigenvalues
+  v.direction = -eig.eigenvectors().col(0);
+  v.up = eig.eigenvectors().col(2);
+  return v;
 }
 
 }  // namespace tunica::io

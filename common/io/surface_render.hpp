@@ -24,7 +24,8 @@ struct SurfaceScene {
   /// Black segments drawn over the surface (e.g. the reference position's rims).
   std::vector<std::array<Eigen::Vector3d, 2>> outline;
   std::string title, label;
-  /// The colour bar's range; NaN: the values' own.
+  /// The colour bar's range (values beyond it take its end colours); NaN:
+  /// the values' 1st and 99th percentiles.
   double lo = std::numeric_limits<double>::quiet_NaN(), hi = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -37,8 +38,10 @@ struct SurfaceView {
 /// The colour of s in [0, 1] (clamped): dark blue through green to yellow.
 Color colour_map(double s);
 
-/// Writes the rendering atomically; std::invalid_argument if the values
-/// match neither the triangles nor the points, or the view is degenerate.
+/// The rendering; std::invalid_argument if the values match neither the
+/// triangles nor the points, or the view is degenerate.
+Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view);
+/// render_surface, written atomically as a PNG.
 void write_surface_png(const std::string& file, const SurfaceScene& scene, const SurfaceView& view);
 
 /// The boundary faces of the tetrahedra `tets` (faces no other of them
@@ -46,5 +49,26 @@ void write_surface_png(const std::string& file, const SurfaceScene& scene, const
 std::vector<std::array<int, 3>> boundary_faces(const std::vector<std::array<int, 4>>& tets,
                                                const std::vector<Eigen::Vector3d>& points,
                                                std::vector<int>* tet_of = nullptr);
+
+/// A step of a tunica-solve results.xdmf as a scene: the outer surface of
+/// the tetrahedra of `region` (their physical tag; 0: all), moved by `warp`
+/// times the step's displacement (if it has one), coloured by `field` (a
+/// cell or node field; a vector's or tensor's magnitude); with `outline`,
+/// the reference position's feature edges (the rims) in black.
+struct ResultsView {
+  std::string xdmf;
+  double time = 0;  ///< the step nearest it
+  std::string field = "von_mises";
+  int region = 0;
+  double warp = 1;
+  bool outline = true;
+};
+/// InputError naming the file and the field or step for a bad request;
+/// `step_time` receives the time of the step shown.
+SurfaceScene results_scene(const ResultsView& view, double* step_time = nullptr);
+
+/// The view along the normal of the points' best-fit plane (the smallest
+/// principal axis), up along the largest: a planar vessel seen face-on.
+SurfaceView face_on_view(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace tunica::io

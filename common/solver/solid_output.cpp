@@ -55,6 +55,11 @@ SolidResults::SolidResults(const std::string& stem, const fem::Assembler& assemb
   for (std::size_t e = t0; e < t1; ++e)
     for (int v : m.tets[e]) tets.push_back(v);
   writer_.write_mesh({xyz.data(), n1 - n0, n0}, {tets.data(), t1 - t0, t0});
+  // The region of each tetrahedron (its physical tag: fluid 1, wall 2), for
+  // ParaView's Threshold and tunica-render --region.
+  std::vector<double> region;
+  for (std::size_t e = t0; e < t1; ++e) region.push_back(m.region_tags[std::size_t(m.tet_region[e])]);
+  writer_.write_static("region", io::Center::kCell, 1, {region.data(), t1 - t0, t0});
 }
 
 void SolidResults::write(double time, const UnifiedState& state) {

@@ -1,0 +1,111 @@
+// The curved-tube benchmark's trends (paper Sec. 3.2, issue 10) through the
+// whole pipeline, on a test-size mesh of cases/curved-tube (16 edges around,
+// size 0.5 radii, one boundary layer: ~21k tetrahedra) over the prestretch:
+// the cosine ramp to 3.0 mL/s in 0.1 s and its hold to t = 0.2 s against
+// R = 35553.33 (80 mmHg at the end), dt = 0.05 s. Seven of the case's named
+// variants, one mesh (`make compare`):
+//  - both neo-Hookean cases widen the outlet more than GOH case 3;
+//  - at kappa = 0.333 the fibre term is (nearly) isotropic: the curves of
+//    theta = 40 and 50 deg coincide, to far less than theta moves them at
+//    kappa = 0;
+//  - at kappa = 0 the area change falls as theta grows (40, 47, 50 deg).
+// The paper shows these over the pulse on its fine mesh; the pulse, and the
+// outlet pressure of 80 mmHg at t = 0.2 s (which needs the finer step: at
+// dt = 0.05 s the softest walls are still filling, 78.3 mmHg), are bench
+// runs here (bench/curved-tube-trends.sh, docs/fsi.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "../pipeline/make_testing.hpp"
+#include "../support/testing.hpp"
+
+namespace tunica::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// cases/curved-tube/case.yaml with each `from` replaced by `to` (each must be there).
+std::string test_case() {
+  std::ifstream in(TUNICA_SOURCE_DIR "/cases/curved-tube/case.yaml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::pair<std::string, std::string> edits[] = {
+      {"elements_per_circle: {coarse: 48", "elements_per_circle: {coarse: 16"},
+      {"size: {coarse: {relative: 0.25}", "size: {coarse: {relative: 0.5}"},
+      {"  wall_elements: {coarse: 2", "  layers: 1\n  wall_elements: {coarse: 2"},
+      {"time: {dt: 1e-3 s, end_time: {coarse: 0.005 s", "time: {dt: 0.05 s, end_time: {coarse: 0.2 s"},
+      {"solver: {linear: reused-lu, newton: {rtol: 1e-6}}",
+       "solver: {linear: reused-lu, newton: {rtol: 1e-6, max_iterations: 12}}"}};
+  for (const auto& [from, to] : edits) {
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "cases/curved-tube/case.yaml changed: no '" << from << "'";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+struct Curve {
+  std::vector<double> time, area, pressure;
+  double change() const { return area.back() / area.front() - 1; }  // outlet area change at t = 0.2 s
+};
+
+TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
+  TempDir work("curved-tube-trends");
+  const std::string case_dir = work / "curved-tube";
+  write_file(case_dir + "/case.yaml", test_case());
+  fs::copy_file(TUNICA_SOURCE_DIR "/cases/curved-tube/pulse-flow.csv", case_dir + "/pulse-flow.csv");
+  const std::vector<std::string> variants{"nh-case1",   "nh-case2",       "goh-case3",     "goh-t40-k0",
+                                          "goh-t50-k0", "goh-t40-k0.333", "goh-t50-k0.333"};
+  std::string list;
+  for (const auto& v : variants) list += (list.empty() ? "" : " ") + v;
+  const RunResult r = run(make(work / "runs", "CASE=" + case_dir + " LEVEL=coarse VARIANTS=\"" + list + "\" compare"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string level = work / "runs/curved-tube/coarse";
+  EXPECT_TRUE(fs::exists(level + "/compare.png"));
+
+  std::map<std::string, Curve> c;
+  for (const auto& v : variants) {
+    const auto cols = read_columns(level + "/variants/" + v + "/solve/outlets.csv");
+    Curve& k = c[v];
+    k.time = cols.at("time");
+    k.area = cols.at("outlet_vessel_area");
+    k.pressure = cols.at("outlet_vessel_pressure");
+    ASSERT_EQ(k.time.size(), 5u) << v;
+    ASSERT_NEAR(k.time.back(), 0.2, 1e-12) << v;
+    std::printf("%-15s outlet area %+.3f %% at t = 0.2 s, pressure %.2f mmHg\n", v.c_str(), 100 * k.change(),
+                k.pressure.back() / 1333.22);
+  }
+  // The same mesh for every variant.
+  for (const auto& v : variants) EXPECT_EQ(c[v].area.front(), c["goh-case3"].area.front()) << v;
+
+  // 1. Isotropic walls widen more than case 3's fibre-reinforced one.
+  EXPECT_GT(c["nh-case1"].change(), c["goh-case3"].change());
+  EXPECT_GT(c["nh-case2"].change(), c["goh-case3"].change());
+  EXPECT_GT(c["nh-case1"].change(), c["nh-case2"].change()) << "case 2's mu and K are the larger";
+
+  // 2. kappa = 0.333: theta leaves the curves alone, at every step.
+  const double spread_k0 = std::abs(c["goh-t40-k0"].change() - c["goh-t50-k0"].change());
+  double worst = 0;
+  for (size_t i = 0; i < c["goh-t40-k0.333"].area.size(); ++i)
+    worst = std::max(worst, std::abs(c["goh-t40-k0.333"].area[i] - c["goh-t50-k0.333"].area[i]) /
+                                c["goh-t40-k0.333"].area.front());
+  std::printf("theta 40 vs 50 deg: area change apart by %.2e at kappa = 0.333, by %.2e at kappa = 0\n", worst,
+              spread_k0);
+  EXPECT_LT(worst, 0.01 * spread_k0);
+
+  // 3. kappa = 0: the stiffer, the more circumferential the fibres.
+  EXPECT_GT(c["goh-t40-k0"].change(), c["goh-case3"].change()) << "theta 40 against 47 deg";
+  EXPECT_GT(c["goh-case3"].change(), c["goh-t50-k0"].change()) << "theta 47 against 50 deg";
+}
+
+}  // namespace
+}  // namespace tunica::testing
