@@ -144,6 +144,25 @@ compare-plot: $(BIN)/tunica-plot
 	  --title "$(CASE_NAME)/$(LEVEL): outlet flow (cm^3/s), area (cm^2), mean pressure (dyn/cm^2)" --out $(COMPARE_PNG)
 endif
 
+# ---- renderings of the solve (the paper's figures of the wall at t = 0.536 s) ----
+# render: PNGs at RENDER_TIME (default: the last step) in <variant>/solve/:
+# render-<field>.png of the wall's displacement, von Mises stress and, for a
+# GOH wall, the fibre invariant I = kappa I1 + (1 - 3 kappa) I4 - 1; a rigid
+# scene's lumen pressure and velocity.
+RENDER_TIME ?= 1e30
+.PHONY: render render-scene
+render: solve
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(VRUN)/scene.mk render-scene
+ifdef SCENE_FILE
+RENDER_FIELDS := $(if $(RIGID),pressure velocity,displacement von_mises $(if $(filter goh,$(SCENE_WALL)),fiber_invariant_a0))
+render-scene: $(BIN)/tunica-render
+	@for f in $(RENDER_FIELDS); do \
+	  $(BIN)/tunica-render --results $(VRUN)/solve/results.xdmf --time $(RENDER_TIME) --field $$f \
+	    --region $(if $(RIGID),0,2) --out $(VRUN)/solve/render-$$f.png || exit 1; done
+	@echo "[tunica] rendered $(RENDER_FIELDS) in $(VRUN)/solve/render-*.png"
+endif
+
 # ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
 CENTERLINES := $(RUN)/centerlines.vtp
 $(CENTERLINES): $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline

@@ -170,6 +170,13 @@ TEST_F(FsiScene, MakeAllEndsWithTheFsiSolve) {
   EXPECT_TRUE(physics["regions"].contains("wall"));
   EXPECT_TRUE(physics["regions"].contains("fluid"));
   EXPECT_FALSE(physics["fibres"].get<bool>()) << "a neo-Hookean wall assembled fibre terms";
+  // The renderings of the wall at the last step (a neo-Hookean wall: no fibre invariant).
+  const RunResult png = run(make(*root_ / "runs", "CASE=" + (*root_ / "wave") + " LEVEL=coarse render"));
+  ASSERT_EQ(png.code, 0) << png.output;
+  EXPECT_EQ(png.output.find("tunica-solve"), std::string::npos) << "render re-ran the solve:\n" << png.output;
+  for (const char* f : {"render-displacement.png", "render-von_mises.png"})
+    EXPECT_GT(std::filesystem::file_size(solve + "/" + f), 10000u) << f;
+  EXPECT_FALSE(std::filesystem::exists(solve + "/render-fiber_invariant_a0.png"));
 }
 
 // An outlet pressure switched on at once: the outlet's traction acts on a
