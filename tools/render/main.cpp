@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   std::string out, direction = "auto", title, label;
   double lo = NAN, hi = NAN;
   bool no_outline = false;
-  int width = 960, height = 640;
+  int width = 960;
   return tunica::run_tool(
       "tunica-render", "Renders a field of a results.xdmf step on the moved outer surface into a PNG.", argc, argv,
       [&](CLI::App& app) {
@@ -32,8 +32,8 @@ int main(int argc, char** argv) {
         app.add_option("--warp", view.warp, "displacement scale of the drawn surface")->capture_default_str();
         app.add_option("--view", direction, "viewing direction: auto (face-on to the best-fit plane), +x, -x, +y, -y, +z, -z")
             ->capture_default_str();
-        app.add_option("--min", lo, "colour bar minimum (default: the data's)");
-        app.add_option("--max", hi, "colour bar maximum (default: the data's)");
+        app.add_option("--min", lo, "colour bar minimum (default: the surface values' 1st percentile)");
+        app.add_option("--max", hi, "colour bar maximum (default: their 99th percentile)");
         app.add_flag("--no-outline", no_outline, "leave out the reference position's rims");
         app.add_option("--title", title, "title (default: field, time)");
         app.add_option("--label", label, "colour bar label (default: the field's name)");
