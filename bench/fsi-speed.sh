@@ -63,9 +63,12 @@ lines = ["<!-- solver-fsi:begin -->", "## Solver throughput (tunica-solve, FSI)"
          f"Measured by `bench/fsi-speed.sh` on {cpu}, 2 cores, {datetime.date.today()}: `--scene fsi` on the "
          "pressure-wave tube of the FSI acceptance test (R 0.5, L 5, wall 0.1 cm, neo-Hookean E 3e6 dyn/cm^2, "
          "nu 0.3; bench/fsi-wave-case.yaml), the first steps of the inlet pulse, dt = 1e-4 s, Newton to 1e-6 "
-         "relative per block, harmonic mesh motion after the predictor and every correction. `reused-lu` = GMRES "
-         "on the MUMPS LU of an earlier tangent, refactored when GMRES needs more than 10 iterations; `direct` "
-         "= a fresh LU every Newton iteration (docs/solver.md \"Linear solver\"). Fluid + wall tetrahedra: "
+         "relative per block, harmonic mesh motion (a MUMPS LU factored once) after the predictor and every "
+         "correction. `reused-lu` = Newton over the full Jacobian (the FSI scene's default with it: GMRES on "
+         "differences of the residual, right-preconditioned by the MUMPS LU of an earlier tangent, refactored "
+         "when GMRES needs more than 10 iterations; docs/fsi.md); `direct` = a fresh LU of the tangent every "
+         "Newton iteration, Anderson mixing (docs/solver.md \"Linear solver\"). The linear solve's time includes "
+         "the residuals of the Jacobian-free products. Fluid + wall tetrahedra: "
          + ", ".join(f"{l} {f} + {w}" for l, (f, w) in quality.items()) +
          ". The issue's aim: at most 3.5 s per step on one rank for the 0.1 cm mesh (svMultiPhysics: about 5 s).",
          "",
