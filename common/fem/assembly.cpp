@@ -105,6 +105,7 @@ ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar*
     s.pdot[a] = ydot[l + 3];
   }
   s.fibers = fibers_ ? fibers_ + size_t(tet) * kWallQuadraturePoints : nullptr;
+  s.prestress = prestress_ ? prestress_ + size_t(tet) * kWallQuadraturePoints : nullptr;
   return s;
 }
 

@@ -96,6 +96,11 @@ class Assembler {
   /// is at rest (the default).
   void set_mesh_velocity(Vec vhat) { mesh_velocity_ = vhat; }
 
+  /// The prestress sigma0, kWallQuadraturePoints tensors per tetrahedron
+  /// (mesh order, as the fibres; lent), handed to the kernels; null: none
+  /// (the default). tunica-prestress changes it between its iterations.
+  void set_prestress(const Mat3* sigma0) { prestress_ = sigma0; }
+
   /// int v . n da over a face on the current geometry x = X + u, from
   /// ghosted local arrays; summed over the ranks (collective), each face
   /// counted by the rank that assembles its tetrahedron.
@@ -127,6 +132,7 @@ class Assembler {
   const NodalConstraints& constraints_;
   const material::FiberPair* fibers_;
   Vec mesh_velocity_ = nullptr;
+  const Mat3* prestress_ = nullptr;
   struct Coupled {
     const FluxCoupling* coupling;
     std::vector<BoundaryFace> local_faces;  // this rank's

@@ -49,12 +49,15 @@ struct ElementState {
   TetNodes vhat = TetNodes::Zero();
   /// Fibre pairs at the wall quadrature points (kWallQuadraturePoints), or null.
   const material::FiberPair* fibers = nullptr;
+  /// The prestress sigma0 (Cauchy, reference configuration) at the wall
+  /// quadrature points, or null (none; paper Sec. 2.4, FORMULATION 2.3).
+  const Mat3* prestress = nullptr;
 };
 
 /// Quantities per element for output, averaged over the element's volume
 /// (the wall quadrature, weights included).
 struct ElementOutput {
-  Mat3 cauchy_stress = Mat3::Zero();       ///< sigma = sigma_d - p I
+  Mat3 cauchy_stress = Mat3::Zero();       ///< sigma = sigma_d - p I + sigma0
   double von_mises = 0;                    ///< sqrt(3/2 dev(sigma):dev(sigma))
   double max_principal_strain = 0;         ///< largest eigenvalue of E = (C - I)/2
   double fiber_invariant[2] = {0, 0};      ///< I_f = kappa I1 + (1 - 3 kappa) I4_f - 1 (GOH)

@@ -142,9 +142,11 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
     const Vec3 phi = dynamic ? Vec3(tau_J * vol.rho * a + psi) : psi;
     const double mass_rate = vol.beta * pdot + k.div_v;  // beta pdot + div_x v
 
+    // The prestress: P += J sigma0 F^-T, so grad_X N_A . P = J sigma0 g_A.
+    const Mat3 sigma0 = s.prestress ? s.prestress[q] : Mat3::Zero();
     for (int A = 0; A < 4; ++A) {
       const Vec3 gA = k.g.col(A);
-      R.segment<3>(4 * A) += w * (N[A] * vol.rho * J * a - J * p * gA);
+      R.segment<3>(4 * A) += w * (N[A] * vol.rho * J * a - J * p * gA + J * sigma0 * gA);
       R[4 * A + 3] += w * (N[A] * J * mass_rate + gA.dot(phi));
     }
     if (!K) continue;
@@ -158,8 +160,10 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
         auto Kpv = K->block<1, 3>(4 * A + 3, 4 * B);
         double& Kpp = (*K)(4 * A + 3, 4 * B + 3);
 
-        // Momentum: -J p g_A and the inertia N_A rho J vdot.
+        // Momentum: -J p g_A, J sigma0 g_A (d(J g_A)/du_B = J (g_A g_B^T - g_B g_A^T))
+        // and the inertia N_A rho J vdot.
         Kvv += w * c.delta_u * J * p * (gB * gA.transpose() - gA * gB.transpose());
+        if (s.prestress) Kvv += w * c.delta_u * J * sigma0 * (gA * gB.transpose() - gB * gA.transpose());
         Kvp += w * c.delta * (-J * NB) * gA;
         if (dynamic) {
           Kvv += w * c.alpha_m * NA * vol.rho * J * NB * Mat3::Identity();
@@ -187,6 +191,18 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
   return finite(R, K);
 }
 
+void SolidKernel::quadrature_stress(const ElementState& s, Mat3* sigma) const {
+  const Kinematics k = kinematics(s);
+  const material::IsochoricModel& model = solid_.isochoric();
+  const TetQuadrature& quad = wall_quadrature();
+  Mat3 S;
+  if (!model.uses_fibers()) model.evaluate(k.C, nullptr, S, nullptr);
+  for (int q = 0; q < quad.n_points; ++q) {
+    if (model.uses_fibers()) model.evaluate(k.C, &s.fibers[q], S, nullptr);
+    sigma[q] = k.F * S * k.F.transpose() / k.J - quad.shape[size_t(q)].dot(s.p) * Mat3::Identity();
+  }
+}
+
 ElementOutput SolidKernel::output(const ElementState& s) const {
   const Kinematics k = kinematics(s);
   ElementOutput out;
@@ -195,16 +211,19 @@ ElementOutput SolidKernel::output(const ElementState& s) const {
   integrate_isochoric(solid_.isochoric(), k, s.fibers, S_int, nullptr);
   const TetQuadrature& quad = wall_quadrature();
   double p_int = 0;
+  Mat3 sigma0_int = Mat3::Zero();
   for (int q = 0; q < quad.n_points; ++q) {
     const double w = 6.0 * k.V0 * quad.weight[size_t(q)];
     p_int += w * quad.shape[size_t(q)].dot(s.p);
+    if (s.prestress) sigma0_int += w * s.prestress[q];
     if (s.fibers) {
       double I[2];
       const int n = solid_.isochoric().fiber_invariants(k.C, s.fibers[q], I);
       for (int f = 0; f < n; ++f) out.fiber_invariant[f] += w * I[f] / k.V0;
     }
   }
-  out.cauchy_stress = k.F * S_int * k.F.transpose() / (k.J * k.V0) - p_int / k.V0 * Mat3::Identity();
+  out.cauchy_stress =
+      (k.F * S_int * k.F.transpose() / k.J - p_int * Mat3::Identity() + sigma0_int) / k.V0;
   const Mat3 dev = out.cauchy_stress - out.cauchy_stress.trace() / 3.0 * Mat3::Identity();
   out.von_mises = std::sqrt(1.5 * dev.squaredNorm());
   const Mat3 E = 0.5 * (k.C - Mat3::Identity());

@@ -5,7 +5,9 @@
 // With F = I + grad_X u, J = det F, g_A = F^-T grad_X N_A (the spatial
 // gradient of N_A), S the PK2 stress of G_d and (rho, beta) of G_v(p):
 //
-//   R_A^v = int_X { N_A rho J vdot + grad_X N_A . (F S) - J p g_A }    (inertia: dynamic only)
+//   R_A^v = int_X { N_A rho J vdot + grad_X N_A . (F S) - J p g_A + J sigma0 g_A }
+//   (inertia: dynamic only; sigma0 the prestress, paper Sec. 2.4: the
+//   Cauchy stress is sigma_d - p I + sigma0, its PK1 part J sigma0 F^-T)
 //   R_A^p = int_X { N_A J (beta pdot + div_x v) + stab_A }
 //
 // and the traction faces add their terms (face_kernels.hpp). The pressure
@@ -22,8 +24,8 @@
 // tau_C (grad-div) is zero, as in PERIGEE (FORMULATION 10.3). No body force.
 //
 // The tangent is consistent (section 4) and includes what PERIGEE omits there:
-// dJ/du and drho/dp in the inertia term and the J-dependence of tau_M (the
-// prestress term is not implemented yet). Since F is constant on a P1 element,
+// dJ/du and drho/dp in the inertia term, the J-dependence of tau_M and the
+// prestress term's linearization. Since F is constant on a P1 element,
 // the isochoric terms need only the element integrals of S and CC, so
 // neo-Hookean is evaluated once per element and GOH once per quadrature point
 // (its fibres differ between points). Checked against finite differences of
@@ -46,6 +48,9 @@ class SolidKernel : public VolumeKernel {
   bool evaluate(const ElementState& s, const StageCoefficients& c, ElementVector& R,
                 ElementMatrix* K) const override;
   ElementOutput output(const ElementState& s) const override;
+  /// sigma_d(u) - p I at each wall quadrature point (sigma0 left out): the
+  /// increment of the prestress in Algorithm 3 (tunica-prestress).
+  void quadrature_stress(const ElementState& s, Mat3* sigma) const;
   bool uses_fibers() const override { return solid_.uses_fibers(); }
 
  private:

@@ -160,6 +160,74 @@ INSTANTIATE_TEST_SUITE_P(cases, fem_solid_kernel,
                                            KernelCase{"goh_incompressible_quasistatic", true, true, false}),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// The prestress term J sigma0 F^-T (paper Sec. 2.4) and its linearization:
+// random symmetric sigma0 per quadrature point, both materials, all regimes.
+TEST(fem_solid_kernel_prestress, tangent_matches_finite_differences) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::array<Mat3, kWallQuadraturePoints> sigma0;
+  for (Mat3& s0 : sigma0) {
+    const Mat3 A = Mat3::NullaryExpr([&] { return u(rng); });
+    s0 = 2e5 * (A + A.transpose());
+  }
+  for (bool goh_wall : {false, true})
+    for (bool inertia : {true, false}) {
+      const auto solid = goh_wall ? goh(false) : neo_hookean(false);
+      const SolidKernel kernel(*solid);
+      for (double dt : {1e-5, 1e-1}) {
+        RandomElement e(4);
+        e.s.prestress = sigma0.data();
+        StageCoefficients c{5.0 / 6.0, 2.0 / 3.0 * 2.0 / 3.0 * dt, 0, inertia};
+        c.delta_u = c.delta * c.delta / c.alpha_m;
+        ElementVector R;
+        ElementMatrix K;
+        ASSERT_TRUE(kernel.evaluate(e.s, c, R, &K));
+        expect_tangent_matches(K, fd_tangent(kernel, e.s, c), 2e-6);
+      }
+    }
+}
+
+// A hydrostatic prestress -P I acts as P added to the pressure in the
+// momentum rows (J sigma0 g_A = -J P g_A), and the output stress carries
+// sigma0 as the paper's sigma = sigma_d - p I + sigma0.
+TEST(fem_solid_kernel_prestress, hydrostatic_prestress_is_a_pressure) {
+  const auto solid = goh(false);
+  const SolidKernel kernel(*solid);
+  const double P = 3.7e4;
+  std::array<Mat3, kWallQuadraturePoints> sigma0;
+  sigma0.fill(-P * Mat3::Identity());
+  RandomElement with(9), shifted(9);
+  with.s.prestress = sigma0.data();
+  shifted.s.p.array() += P;
+  const StageCoefficients c{1, 1e-3, 1e-6, false};
+  ElementVector R1, R2;
+  ASSERT_TRUE(kernel.evaluate(with.s, c, R1, nullptr));
+  ASSERT_TRUE(kernel.evaluate(shifted.s, c, R2, nullptr));
+  for (int A = 0; A < 4; ++A)
+    EXPECT_LE((R1.segment<3>(4 * A) - R2.segment<3>(4 * A)).norm(), 1e-12 * R2.norm()) << "node " << A;
+  const ElementOutput a = kernel.output(with.s), b = kernel.output(shifted.s);
+  EXPECT_LE((a.cauchy_stress - b.cauchy_stress).norm(), 1e-9 * b.cauchy_stress.norm());
+}
+
+// quadrature_stress (what Algorithm 3 adds to sigma0): sigma_d - p I at each
+// point, at a homogeneous stretch of incompressible neo-Hookean mu dev(b) - p(x_q) I.
+TEST(fem_solid_kernel_prestress, quadrature_stress_at_a_homogeneous_stretch) {
+  const auto solid = neo_hookean(true);
+  const SolidKernel kernel(*solid);
+  RandomElement e(3);
+  const double l = 1.15, mu = 4e5;
+  const Mat3 F = Vec3(l, 1 / std::sqrt(l), 1 / std::sqrt(l)).asDiagonal();
+  for (int a = 0; a < 4; ++a) e.s.u.col(a) = (F - Mat3::Identity()) * e.s.X.col(a);
+  std::array<Mat3, kWallQuadraturePoints> sigma;
+  kernel.quadrature_stress(e.s, sigma.data());
+  const Mat3 b = F * F.transpose();
+  const TetQuadrature& quad = wall_quadrature();
+  for (int q = 0; q < quad.n_points; ++q) {
+    const Mat3 expected = mu * (b - b.trace() / 3 * Mat3::Identity()) - quad.shape[size_t(q)].dot(e.s.p) * Mat3::Identity();
+    EXPECT_LE((sigma[size_t(q)] - expected).norm(), 1e-9 * expected.norm()) << "point " << q;
+  }
+}
+
 // A rotated, translated element at rest with zero pressure: no stress, no
 // residual (frame indifference of the stress terms).
 TEST(fem_solid_kernel_basic, rigid_motion_at_rest_has_zero_residual) {

@@ -80,7 +80,7 @@ TEST_F(io_fiber_file, RefusesFibresOfAnotherMesh) {
   const MshMesh other_wall = read_msh(at("other.msh"), {{"wall"}, {}});
   EXPECT_NE(fiber_mesh_signature(other_wall).wall_connectivity_hash, fiber_mesh_signature(wall).wall_connectivity_hash);
   const std::string e = input_error([&] { read_fiber_file(at("fibers.h5"), other_wall); });
-  EXPECT_NE(e.find("fibres written for another mesh"), std::string::npos) << e;
+  EXPECT_NE(e.find("fibre file written for another mesh"), std::string::npos) << e;
   EXPECT_NE(e.find(at("fibers.h5")), std::string::npos) << e;
 }
 
