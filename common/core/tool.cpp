@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/exceptions.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <iostream>
 
 #include "core/error.hpp"
@@ -60,6 +62,30 @@ int run_tool(const std::string& name, const std::string& description, int argc, 
     std::cerr << "internal error: unknown exception" << std::endl;
     return kExitInternal;
   }
+}
+
+namespace {
+
+bool is_number(const char* s) {
+  char* end = nullptr;
+  std::strtod(s, &end);
+  return end && end != s && *end == '\0';
+}
+
+}  // namespace
+
+std::vector<char*> without_petsc_options(int argc, char** argv) {
+  std::vector<char*> keep{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    const bool petsc = a[0] == '-' && a[1] != '-' && std::strcmp(a, "-h") != 0 && !is_number(a);
+    if (!petsc) {
+      keep.push_back(argv[i]);
+      continue;
+    }
+    if (i + 1 < argc && (argv[i + 1][0] != '-' || is_number(argv[i + 1]))) ++i;  // its value
+  }
+  return keep;
 }
 
 }  // namespace tunica

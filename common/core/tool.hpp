@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace tunica {
 
@@ -17,5 +18,10 @@ const char* version();
 /// 0, 1 (InputError, CLI parse error), 2 (NumericalError), 3 (other).
 int run_tool(const std::string& name, const std::string& description, int argc, char** argv,
              const std::function<void(CLI::App&)>& declare, const std::function<void()>& run);
+
+/// argv without the single-dash options and their values (-ksp_type gmres,
+/// -options_file f), which go to PETSc: what CLI11 parses in tools that
+/// pass the rest to PetscInitialize. -h stays (CLI11's help).
+std::vector<char*> without_petsc_options(int argc, char** argv);
 
 }  // namespace tunica

@@ -147,6 +147,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the FSI scene couples across it");
   const std::vector<material::FiberPair> wall_fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
+  const std::vector<Eigen::Matrix3d> wall_prestress = read_wall_prestress(in.prestress_file, mesh);
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
   fl.allow_only({"inlet", "outlets", "stabilization"});
@@ -191,14 +192,9 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
         if (!interface.count(v)) inlet_nodes.insert(v);
   for (int v : inlet_nodes) constraints.fix(v);
 
-  std::vector<material::FiberPair> fibers;  // per tetrahedron of the mesh; the wall's from fibers.h5
-  if (!wall_fibers.empty()) {
-    fibers.assign(sm.tets.size() * size_t(fem::kWallQuadraturePoints), material::FiberPair{});
-    size_t k = 0;
-    for (size_t t = 0; t < sm.tets.size(); ++t)
-      if (sm.tet_region[t] == wall)
-        for (int q = 0; q < fem::kWallQuadraturePoints; ++q) fibers[t * fem::kWallQuadraturePoints + size_t(q)] = wall_fibers[k++];
-  }
+  // Per tetrahedron of the mesh; the wall's from fibers.h5 and prestress.h5.
+  const std::vector<material::FiberPair> fibers = on_every_tet(sm, wall_fibers);
+  const std::vector<Eigen::Matrix3d> prestress = on_every_tet(sm, wall_prestress);
   const OutletConditions outlets(outlet_faces(bc), materials.fluid.density(), time.quasi_static);
   const FaceLoads wall_loads = build_face_loads(bcs);
   std::vector<fem::FaceLoad> loads = outlets.loads();
@@ -210,6 +206,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   kernels[size_t(wall)] = &wall_kernel;
   fem::Assembler assembler(pm, kernels, loads, constraints, fibers.empty() ? nullptr : fibers.data(),
                            outlets.coupled());
+  if (!prestress.empty()) assembler.set_prestress(prestress.data());
 
   // 3. Kinematics: Lagrangian velocity nodes of the wall, ALE elsewhere.
   std::vector<char> lagrangian(sm.nodes.size(), 0);
@@ -304,6 +301,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
         {"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
       {"mesh_motion", true},
       {"fibres", !fibers.empty()},
+      {"prestress", !prestress.empty()},
       {"inertia", !time.quasi_static},
       {"outlets", outlet_physics(outlet_faces(bc))}};
   nlohmann::json header = {{"scene", "fsi"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},

@@ -38,6 +38,7 @@ struct FsiRunInputs {
   std::string mesh_file, fibers_file, out_dir;
   bool restart = false;
   std::string variant;   ///< an entry of case.yaml's variants ("" for none)
+  std::string prestress_file;  ///< prestress.h5 of tunica-prestress ("" for none)
 };
 
 /// One row of fsi.csv (at the end of a step).

@@ -10,6 +10,7 @@
 #include "fem/solid_kernel.hpp"
 #include "solver/face_history.hpp"
 #include "io/fiber_file.hpp"
+#include "io/prestress_file.hpp"
 #include "io/msh_reader.hpp"
 #include "material/material_config.hpp"
 #include "solver/boundary_conditions.hpp"
@@ -31,6 +32,11 @@ std::vector<material::FiberPair> read_wall_fibers(const material::Materials& mat
   return io::read_fiber_file(fibers_file, mesh);
 }
 
+std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const io::MshMesh& mesh) {
+  if (prestress_file.empty()) return {};
+  return io::read_prestress_file(prestress_file, mesh);
+}
+
 SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input; nothing is written before this is done.
   const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
@@ -39,6 +45,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
     throw InputError(config.file(), "key material.wall", "missing: the solid scene needs the wall's material");
   const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
+  const std::vector<Eigen::Matrix3d> prestress = read_wall_prestress(in.prestress_file, mesh);
   const std::vector<BoundaryCondition> bcs = read_boundary_conditions(config.section("boundary_conditions"), mesh);
   const TimeSettings time = read_time_settings(config.section("time"));
   const SolverSettings settings = read_solver_settings(config.section("solver"));
@@ -54,7 +61,8 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("wall"))] = &kernel;
-  const fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
+  fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
+  if (!prestress.empty()) assembler.set_prestress(prestress.data());
   UnifiedState state(assembler);
   fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
@@ -99,6 +107,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
                {{"regions", {{"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
                 {"mesh_motion", false},
                 {"fibres", !fibers.empty()},
+                {"prestress", !prestress.empty()},
                 {"inertia", !time.quasi_static}}}};
   header.update(case_json(config));
   RunLog log(summary.log_file, header, comm);

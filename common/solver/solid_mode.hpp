@@ -12,6 +12,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "fem/quadrature.hpp"
 #include "io/msh_reader.hpp"
 #include "material/material_config.hpp"
 #include "solver/linear_solver.hpp"  // add_default_petsc_options
@@ -22,6 +25,7 @@ namespace tunica::solver {
 struct SolidRunInputs {
   std::string case_file, level = "coarse";
   std::string mesh_file, fibers_file, out_dir;
+  std::string prestress_file;  ///< prestress.h5 of tunica-prestress ("" for none)
   bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
   std::string variant;   ///< an entry of case.yaml's variants ("" for none)
 };
@@ -33,6 +37,26 @@ using SolidRunSummary = RunSummary;
 /// file is needed and not given, or written for another mesh.
 std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
                                                   const io::MshMesh& mesh, const std::string& case_file);
+
+/// sigma0 from `prestress_file` (kWallQuadraturePoints per wall tetrahedron
+/// of `mesh`), none if the name is empty; InputError as read_prestress_file.
+std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const io::MshMesh& mesh);
+
+/// Values at the wall's quadrature points (kWallQuadraturePoints per wall
+/// tetrahedron, mesh order) spread over every tetrahedron of `mesh`, T{}
+/// off the wall: the layout the Assembler takes. Empty stays empty.
+template <class T>
+std::vector<T> on_every_tet(const io::MshMesh& mesh, const std::vector<T>& wall_values) {
+  if (wall_values.empty()) return {};
+  constexpr size_t n = fem::kWallQuadraturePoints;
+  const int wall = mesh.region_index("wall");
+  std::vector<T> all(mesh.tets.size() * n, T{});
+  size_t k = 0;
+  for (size_t t = 0; t < mesh.tets.size(); ++t)
+    if (mesh.tet_region[t] == wall)
+      for (size_t q = 0; q < n; ++q) all[t * n + q] = wall_values[k++];
+  return all;
+}
 
 /// PETSc must be initialized. Collective over `comm`.
 SolidRunSummary run_solid(const SolidRunInputs& inputs, MPI_Comm comm);

@@ -19,7 +19,6 @@
 // history, hint).
 #include <petscsys.h>
 
-#include <cstring>
 #include <vector>
 
 #include "core/error.hpp"
@@ -29,33 +28,8 @@
 #include "solver/fsi_mode.hpp"
 #include "solver/solid_mode.hpp"
 
-namespace {
-
-bool is_number(const char* s) {
-  char* end = nullptr;
-  std::strtod(s, &end);
-  return end && end != s && *end == '\0';
-}
-
-// The arguments for CLI11: everything but PETSc's single-dash options and their values.
-std::vector<char*> tunica_arguments(int argc, char** argv) {
-  std::vector<char*> keep{argv[0]};
-  for (int i = 1; i < argc; ++i) {
-    const char* a = argv[i];
-    const bool petsc = a[0] == '-' && a[1] != '-' && std::strcmp(a, "-h") != 0 && !is_number(a);
-    if (!petsc) {
-      keep.push_back(argv[i]);
-      continue;
-    }
-    if (i + 1 < argc && (argv[i + 1][0] != '-' || is_number(argv[i + 1]))) ++i;  // its value
-  }
-  return keep;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  std::vector<char*> args = tunica_arguments(argc, argv);
+  std::vector<char*> args = tunica::without_petsc_options(argc, argv);
   if (PetscInitialize(&argc, &argv, nullptr, nullptr)) return tunica::kExitInternal;
   tunica::solver::SolidRunInputs in;
   std::string scene = "solid";
@@ -72,6 +46,8 @@ int main(int argc, char** argv) {
         app.add_option("--variant", in.variant, "a named variant of case.yaml (section variants)");
         app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (the regions the scene needs)")->required();
         app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
+        app.add_option("--prestress", in.prestress_file,
+                       "prestress.h5 from tunica-prestress: sigma0 in the wall's stress (scenes solid, fsi)");
         app.add_option("--out", in.out_dir, "output folder: results.xdmf, results.h5, solver-log.json")->required();
         app.add_option("--scene", scene, "what to solve: solid, fluid (rigid walls) or fsi")
             ->check(CLI::IsMember({"solid", "fluid", "fsi"}))
@@ -92,7 +68,8 @@ int main(int argc, char** argv) {
         }
         if (scene == "fsi") {
           const auto f = tunica::solver::run_fsi(
-              {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart, in.variant},
+              {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart, in.variant,
+               in.prestress_file},
               PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +

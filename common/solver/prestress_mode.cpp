@@ -1,0 +1,194 @@
+#include "solver/prestress_mode.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_output.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "fem/quadrature.hpp"
+#include "fem/solid_kernel.hpp"
+#include "io/msh_reader.hpp"
+#include "io/prestress_file.hpp"
+#include "material/material_config.hpp"
+#include "solver/boundary_conditions.hpp"
+#include "solver/run_log.hpp"
+#include "solver/solid_mode.hpp"
+#include "solver/solver_settings.hpp"
+#include "solver/time_stepper.hpp"
+
+namespace tunica::solver {
+
+namespace {
+
+struct PrestressSettings {
+  double pressure = 0, tolerance = 1e-6, dt = 0.1;
+  int max_iterations = 30;
+};
+
+PrestressSettings read_prestress_settings(const ConfigNode& n) {
+  if (!n.defined())
+    throw InputError(n.file(), "key prestress", "missing (prestress: {pressure: 80 mmHg}, the lumen's load)");
+  n.allow_only({"pressure", "tolerance", "max_iterations", "dt"});
+  PrestressSettings s;
+  if (!n.has("pressure"))
+    throw InputError(n.file(), "key " + n.key_path("pressure"), "missing (the lumen's diastolic pressure)");
+  s.pressure = n.quantity("pressure", Dimension::kPressure);
+  s.tolerance = n.quantity("tolerance", Dimension::kLength, s.tolerance);
+  s.dt = n.quantity("dt", Dimension::kTime, s.dt);
+  s.max_iterations = int(n.integer("max_iterations", s.max_iterations));
+  const std::pair<const char*, bool> checks[] = {{"pressure", s.pressure > 0 && std::isfinite(s.pressure)},
+                                                 {"tolerance", s.tolerance > 0 && std::isfinite(s.tolerance)},
+                                                 {"dt", s.dt > 0 && std::isfinite(s.dt)},
+                                                 {"max_iterations", s.max_iterations >= 1}};
+  for (const auto& [key, ok] : checks)
+    if (!ok) throw InputError(n.file(), "key " + n.key_path(key), key == std::string("max_iterations") ? "must be >= 1" : "must be > 0");
+  return s;
+}
+
+// The wall's constraints and supports of boundary_conditions, with the
+// lumen pressure in place of any pressure load there.
+std::vector<BoundaryCondition> prestress_loads(std::vector<BoundaryCondition> bcs, double pressure) {
+  bcs.erase(std::remove_if(bcs.begin(), bcs.end(),
+                           [](const BoundaryCondition& b) { return b.type == BoundaryType::kPressure; }),
+            bcs.end());
+  BoundaryCondition lumen;
+  lumen.face = "interface";
+  lumen.type = BoundaryType::kPressure;
+  lumen.pressure = pressure;
+  bcs.push_back(lumen);
+  return bcs;
+}
+
+std::string history(const std::vector<PrestressIteration>& its) {
+  std::string s;
+  for (size_t m = 0; m < its.size(); ++m) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%s%.3e", m ? ", " : "", its[m].displacement);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace
+
+PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
+  // 1. Read and check every input; nothing is written before this is done.
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
+  const material::Materials materials = material::read_materials(config.section("material"));
+  if (!materials.wall)
+    throw InputError(config.file(), "key material.wall", "missing: the prestress is the wall's");
+  const PrestressSettings ps = read_prestress_settings(config.section("prestress"));
+  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
+  if (!mesh.faces.count("interface"))
+    throw InputError(in.mesh_file, "physical surface interface", "missing: the lumen's pressure loads it");
+  const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
+  const std::vector<BoundaryCondition> bcs =
+      prestress_loads(read_boundary_conditions(config.section("boundary_conditions"), mesh), ps.pressure);
+  const SolverSettings settings = read_solver_settings(config.section("solver"));
+  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
+  if (in.out_file.empty()) throw InputError("--out", "", "an output file (prestress.h5) is needed");
+
+  // 2. The wall alone, as the solid scene, with sigma0 in its stress.
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fem::PartitionedMesh pm(mesh, comm);
+  const fem::NodalConstraints constraints = build_constraints(bcs, mesh);
+  const FaceLoads loads = build_face_loads(bcs);
+  const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
+  std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
+  kernels[size_t(mesh.region_index("wall"))] = &kernel;
+  fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
+  constexpr int nq = fem::kWallQuadraturePoints;
+  // sigma0 of this rank's tetrahedra (the others stay zero here; summed over
+  // the ranks for the file).
+  std::vector<Eigen::Matrix3d> sigma0(mesh.tets.size() * nq, Eigen::Matrix3d::Zero());
+  assembler.set_prestress(sigma0.data());
+  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  TimeSettings step;
+  step.dt = ps.dt;
+  step.steps = 1;
+  step.scheme = backward_euler();  // Algorithm 3 (FORMULATION 7.1: the prestress driver's default)
+  if (rank == 0)
+    log_info("prestress: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
+             " wall tetrahedra, lumen pressure " + std::to_string(ps.pressure) + " dyn/cm^2, tolerance " +
+             std::to_string(ps.tolerance) + " cm");
+
+  // 3. Algorithm 3.
+  PrestressSummary summary;
+  for (int m = 0; m < ps.max_iterations && !summary.converged; ++m) {
+    const auto t0 = std::chrono::steady_clock::now();
+    UnifiedState state(assembler);  // from rest at the reference geometry
+    TimeStepper stepper(assembler, state, step, settings.newton, settings.max_cutbacks, ksp);
+    PrestressIteration it;
+    try {
+      stepper.run([&](const StepRecord& r) {
+        for (const NewtonReport& n : r.newton) it.newton_iterations += n.iterations();
+      });
+    } catch (const NumericalError& e) {
+      throw NumericalError("prestress iteration " + std::to_string(m + 1), e.residual(), e.what(),
+                           "|u|_inf of the iterations before: " + history(summary.iterations));
+    }
+    assembler.visit_elements(state.u(), state.y(), state.ydot(),
+                             [&](int tet, const fem::ElementState& s, const fem::VolumeKernel&) {
+                               Eigen::Matrix3d sigma[nq];
+                               kernel.quadrature_stress(s, sigma);
+                               for (int q = 0; q < nq; ++q) sigma0[size_t(tet) * nq + size_t(q)] += sigma[q];
+                             });
+    VecNorm(state.u(), NORM_INFINITY, &it.displacement);
+    it.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    summary.iterations.push_back(it);
+    summary.converged = it.displacement <= ps.tolerance;
+    if (rank == 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "prestress iteration %d: |u|_inf %.3e cm, %d Newton iterations, %.1f s", m + 1,
+                    it.displacement, it.newton_iterations, it.seconds);
+      log_info(buf);
+    }
+  }
+  if (!summary.converged)
+    throw NumericalError("prestress iteration " + std::to_string(ps.max_iterations), summary.iterations.back().displacement,
+                         "the wall still moves by more than the tolerance " + std::to_string(ps.tolerance) +
+                             " cm after prestress.max_iterations; |u|_inf: " + history(summary.iterations),
+                         "raise prestress.max_iterations, or check the wall's constraints (rigid motions)");
+
+  // 4. The file (wall tetrahedra in mesh order: the mesh was read wall only).
+  std::vector<double> flat(sigma0.size() * 9);
+  for (size_t i = 0; i < sigma0.size(); ++i) {
+    Eigen::Map<Eigen::Matrix3d> entry(&flat[9 * i]);
+    entry = sigma0[i];
+  }
+  MPI_Allreduce(MPI_IN_PLACE, flat.data(), int(flat.size()), MPI_DOUBLE, MPI_SUM, comm);
+  summary.log_file = std::filesystem::path(in.out_file).replace_extension("").string() + "-log.json";
+  if (rank == 0) {
+    for (size_t i = 0; i < sigma0.size(); ++i) sigma0[i] = Eigen::Map<const Eigen::Matrix3d>(&flat[9 * i]);
+    nlohmann::json log = {{"tool", "tunica-prestress"},
+                          {"mesh", in.mesh_file},
+                          {"wall_tetrahedra", mesh.tets.size()},
+                          {"ranks", pm.n_ranks()},
+                          {"pressure", ps.pressure},
+                          {"tolerance", ps.tolerance},
+                          {"dt", ps.dt},
+                          {"converged", summary.converged},
+                          {"iterations", nlohmann::json::array()}};
+    for (const PrestressIteration& it : summary.iterations)
+      log["iterations"].push_back(
+          {{"displacement_inf", it.displacement}, {"newton_iterations", it.newton_iterations}, {"seconds", it.seconds}});
+    log.update(case_json(config));
+    OutputSet out;
+    std::ofstream(out.add(summary.log_file)) << log.dump(2) << "\n";
+    io::write_prestress_file(in.out_file, io::wall_mesh_signature(mesh), sigma0);
+    out.commit();
+  }
+  MPI_Barrier(comm);
+  return summary;
+}
+
+}  // namespace tunica::solver

@@ -1,0 +1,57 @@
+// tunica-prestress (prestress initializer, paper Sec. 2.4, Algorithm 3):
+// the wall's prestress sigma0 at every wall quadrature point, so that the
+// imaged wall is in equilibrium with the lumen's diastolic pressure
+// (docs/prestress.md).
+//
+// Sample runs:
+//   tunica-prestress --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/prestress.h5
+//   mpirun -np 2 tunica-prestress --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out prestress.h5
+//
+// Reads case.yaml's prestress, material.wall, boundary_conditions and solver
+// sections; writes prestress.h5 (sigma0, io/prestress_file.hpp) and
+// prestress-log.json (|u|_inf per iteration), both or neither. Then
+// `tunica-solve --prestress prestress.h5` puts sigma0 in the wall's stress.
+// Exit 1 for bad input, 2 if the iteration does not reach the tolerance.
+#include <petscsys.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/progress.hpp"
+#include "core/tool.hpp"
+#include "solver/prestress_mode.hpp"
+
+int main(int argc, char** argv) {
+  std::vector<char*> args = tunica::without_petsc_options(argc, argv);
+  if (PetscInitialize(&argc, &argv, nullptr, nullptr)) return tunica::kExitInternal;
+  tunica::solver::PrestressInputs in;
+  const int code = tunica::run_tool(
+      "tunica-prestress",
+      "Prestress initializer (paper Algorithm 3): fixed-point iteration on sigma0 until the wall, loaded\n"
+      "by prestress.pressure on its `interface`, no longer moves (|u|_inf <= prestress.tolerance).\n"
+      "Single-dash options (-ksp_type, -pc_type, ...) are passed to PETSc.",
+      int(args.size()), args.data(),
+      [&](CLI::App& app) {
+        app.add_option("--case", in.case_file, "case.yaml (sections prestress, material, boundary_conditions, solver)")
+            ->required();
+        app.add_option("--level", in.level, "resolution level for level maps: coarse|medium|fine")->capture_default_str();
+        app.add_option("--variant", in.variant, "a named variant of case.yaml (section variants)");
+        app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (its wall region)")->required();
+        app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
+        app.add_option("--out", in.out_file, "prestress.h5 to write (and <stem>-log.json beside it)")->required();
+      },
+      [&] {
+        int rank = 0;
+        MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+        const auto s = tunica::solver::run_prestress(in, PETSC_COMM_WORLD);
+        if (rank == 0) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "wrote %s (%zu iterations, |u|_inf %.3e cm) and %s", in.out_file.c_str(),
+                        s.iterations.size(), s.iterations.back().displacement, s.log_file.c_str());
+          tunica::log_info(buf);
+        }
+      });
+  PetscFinalize();
+  return code;
+}
