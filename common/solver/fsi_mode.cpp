@@ -150,7 +150,12 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   const std::vector<Eigen::Matrix3d> wall_prestress = read_wall_prestress(in.prestress_file, mesh);
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
-  fl.allow_only({"inlet", "outlets", "stabilization"});
+  fl.allow_only({"inlet", "outlets", "stabilization", "initial_pressure"});
+  // The lumen's pressure at t = 0 (the fluid at rest): with a prestressed
+  // wall (--prestress) the diastolic pressure sigma0 balances.
+  const double initial_pressure = fl.quantity("initial_pressure", Dimension::kPressure, 0.0);
+  if (!std::isfinite(initial_pressure))
+    throw InputError(config.file(), "key " + fl.key_path("initial_pressure"), "must be finite");
   const FluidBoundary bc = read_fluid_boundary(fl, mesh);
   const fem::FluidStabilization stab = read_stabilization(fl);
   const ConfigNode bcs_node = config.section("boundary_conditions");
@@ -260,6 +265,19 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     LumpedState* l = outlets.lumped()[k];
     checkpoint.add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
                           [l](const std::vector<double>& v) { l->load(v); });
+  }
+  if (initial_pressure != 0 && !in.restart) {
+    std::vector<char> fluid_node(sm.nodes.size(), 0);  // the fluid's pressure nodes (twins included)
+    for (size_t t = 0; t < sm.tets.size(); ++t)
+      if (sm.tet_region[t] == fluid)
+        for (int v : sm.tets[t]) fluid_node[size_t(v)] = 1;
+    state.restore([&](Vec, Vec, Vec y, Vec) {
+      PetscScalar* a;
+      TUNICA_PETSC(VecGetArray(y, &a));
+      for (size_t i = 0; i < pm.owned_nodes().size(); ++i)
+        if (fluid_node[size_t(pm.owned_nodes()[i])]) a[4 * i + 3] = initial_pressure;
+      TUNICA_PETSC(VecRestoreArray(y, &a));
+    });
   }
   const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
   if (rank == 0)

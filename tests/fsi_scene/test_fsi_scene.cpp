@@ -233,6 +233,51 @@ TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
   }
 }
 
+// The paper's initialization (Sec. 2.4): the wall prestressed by
+// tunica-prestress (Algorithm 3) at the diastolic pressure holds the lumen
+// at rest at that pressure where it was imaged; without sigma0 the same
+// start inflates the wall (by about P R^2/(E h) = 0.011 cm here).
+TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
+  const double P0 = 1.3332e4;  // 10 mmHg
+  WaveTube w;
+  w.dt = 1e-3, w.steps = 2;
+  std::string text = wave_case(w);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("{face: inlet, pressure: {type: table, file: pulse.csv, period: 1 s}}", "{face: inlet, pressure: 10 mmHg}");
+  replace("{type: resistance, R: 731}", "{type: pressure, value: 10 mmHg}\n  initial_pressure: 10 mmHg");
+  text += "prestress: {pressure: 10 mmHg, tolerance: 1e-7 cm}\n";
+  write_file(*root_ / "held.yaml", text);
+  const RunResult p = run(bin("tunica-prestress") + " --case " + (*root_ / "held.yaml") + " --mesh " + mesh_file() +
+                          " --out " + (*root_ / "held-prestress.h5"));
+  ASSERT_EQ(p.code, 0) << p.output;
+  const auto log = nlohmann::json::parse(std::ifstream(*root_ / "held-prestress-log.json"));
+  std::printf("prestress of the wave tube at 10 mmHg: %zu iterations, |u|_inf %.2e cm\n", log["iterations"].size(),
+              log["iterations"].back()["displacement_inf"].get<double>());
+
+  const auto largest_motion = [&](const std::string& out) {
+    double m = 0;
+    const auto steps = io::read_xdmf_steps(out + "/results.xdmf");
+    for (size_t k = 0; k < steps.size(); ++k)
+      for (double x : io::read_h5_dataset(out + "/results.h5", "/displacement/" + std::to_string(k)))
+        m = std::max(m, std::abs(x));
+    return m;
+  };
+  const std::string held = *root_ / "held", free = *root_ / "free";
+  RunResult r = solve("held", text, held, "--prestress " + (*root_ / "held-prestress.h5"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = solve("held", text, free);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const double u_held = largest_motion(held), u_free = largest_motion(free);
+  std::printf("lumen at 10 mmHg from rest, 2 ms: largest displacement %.3e cm prestressed, %.3e cm without\n", u_held,
+              u_free);
+  EXPECT_GT(u_free, 2e-3);
+  EXPECT_LT(u_held, 1e-3 * u_free);
+}
+
 // One rank against two (PT-Scotch cuts through the interface twins' ties),
 // and a run interrupted at its step-2 checkpoint and restarted.
 TEST_F(FsiScene, TwoRanksMatchOneAndARestartReproducesTheRun) {
