@@ -4,7 +4,9 @@
 # A wall scene ends with the FSI solve when case.yaml has the sections fluid
 # and time (SCENE_SOLVE, from the scene file included later: hence `=`);
 # without them it stops at its mesh (and fibres).
-FSI_SOLVE           = $(if $(filter true,$(SCENE_SOLVE)),solve-scene)
+# scene.prestress: true adds the prestress initializer (Algorithm 3) before
+# the FSI solve, which then starts from sigma0 (SCENE_PRESTRESS).
+FSI_SOLVE           = $(if $(filter true,$(SCENE_SOLVE)),$(if $(filter true,$(SCENE_PRESTRESS)),prestress-scene) solve-scene)
 STAGES_rigid       := lumen mesh-scene solve-scene
 STAGES_neo-hookean  = lumen wall mesh-scene $(FSI_SOLVE)
 STAGES_goh          = lumen wall mesh-scene centerlines fibers-scene $(FSI_SOLVE)

@@ -22,7 +22,7 @@ CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctg
 
 include pipeline/scene.mk
 
-.PHONY: check-case input lumen wall mesh mesh-scene centerlines fibers fibers-scene solve solve-scene run-scene
+.PHONY: check-case input lumen wall mesh mesh-scene centerlines fibers fibers-scene prestress prestress-scene solve solve-scene run-scene
 check-case:
 	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
 	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
@@ -34,11 +34,11 @@ $(SECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 $(SECTIONS)/%.yaml: $(SECTIONS)/%.stamp ;
 # Named explicitly, the stamps are not intermediate files (make would delete
 # them after each run, and then extract the sections again every time).
-SECTION_NAMES := geometry lumen wall mesh centerline fiber material fluid boundary_conditions time solver
+SECTION_NAMES := geometry lumen wall mesh centerline fiber material fluid boundary_conditions time solver prestress
 $(foreach s,$(SECTION_NAMES),$(SECTIONS)/$(s).stamp $(SECTIONS)/$(s).yaml): | check-case
 ifneq ($(VARIANT),)
 # The variant's sections (those a variant may set: the stages after the mesh).
-VSECTION_NAMES := fiber material fluid boundary_conditions time solver
+VSECTION_NAMES := fiber material fluid boundary_conditions time solver prestress
 $(VSECTIONS)/%.stamp: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --section $* --out $(VSECTIONS)/$*.yaml
 	@touch $@
@@ -74,6 +74,9 @@ fibers: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 solve: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(VRUN)/scene.mk solve-scene
+prestress: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(VRUN)/scene.mk prestress-scene
 
 # ---- stage 0: the SimVascular inputs (generated, or checked and copied) -------
 $(RUN)/input.stamp: $(SECTIONS)/geometry.yaml $(CASE_FILES) $(BIN)/tunica-case
@@ -117,10 +120,20 @@ $(SOLVE) &: $(RUN)/mesh.msh $(SOLVE_SECTIONS) $(BIN)/tunica-solve
 	  --out $(VRUN)/solve
 else
 GOH := $(filter goh,$(SCENE_WALL))
-$(SOLVE) $(VRUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(SOLVE_SECTIONS) \
-            $(VSECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
+# ---- stage 6: prestress initializer (paper Sec. 2.4, Algorithm 3;
+# docs/prestress.md), when scene.prestress is true: sigma0 from the sections
+# prestress, material, boundary_conditions and solver.
+PRESTRESSED := $(filter true,$(SCENE_PRESTRESS))
+PRESTRESS := $(VRUN)/prestress.h5 $(VRUN)/prestress-log.json
+$(PRESTRESS) &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(VSECTIONS)/prestress.yaml \
+            $(VSECTIONS)/material.yaml $(VSECTIONS)/boundary_conditions.yaml $(VSECTIONS)/solver.yaml $(BIN)/tunica-prestress
+	$(BIN)/tunica-prestress --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
+	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) --out $(VRUN)/prestress.h5
+prestress-scene: $(PRESTRESS)
+$(SOLVE) $(VRUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(if $(PRESTRESSED),$(VRUN)/prestress.h5) \
+            $(SOLVE_SECTIONS) $(VSECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
 	$(BIN)/tunica-solve --scene fsi --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
-	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) --out $(VRUN)/solve
+	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) $(if $(PRESTRESSED),--prestress $(VRUN)/prestress.h5) --out $(VRUN)/solve
 endif
 solve-scene: $(SOLVE)
 endif

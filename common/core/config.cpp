@@ -253,7 +253,7 @@ const std::vector<std::string>& case_sections() {
 
 const std::vector<std::string>& variant_sections() {
   static const std::vector<std::string> sections = {"description", "scene",  "fiber",  "material",
-                                                    "boundary_conditions", "fluid", "time", "solver"};
+                                                    "boundary_conditions", "fluid", "time", "solver", "prestress"};
   return sections;
 }
 

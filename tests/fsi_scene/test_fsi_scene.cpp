@@ -238,25 +238,31 @@ TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
 // at rest at that pressure where it was imaged; without sigma0 the same
 // start inflates the wall (by about P R^2/(E h) = 0.011 cm here).
 TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
-  const double P0 = 1.3332e4;  // 10 mmHg
-  WaveTube w;
-  w.dt = 1e-3, w.steps = 2;
-  std::string text = wave_case(w);
-  const auto replace = [&](const std::string& from, const std::string& to) {
-    const size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
-  replace("{face: inlet, pressure: {type: table, file: pulse.csv, period: 1 s}}", "{face: inlet, pressure: 10 mmHg}");
-  replace("{type: resistance, R: 731}", "{type: pressure, value: 10 mmHg}\n  initial_pressure: 10 mmHg");
-  text += "prestress: {pressure: 10 mmHg, tolerance: 1e-7 cm}\n";
-  write_file(*root_ / "held.yaml", text);
-  const RunResult p = run(bin("tunica-prestress") + " --case " + (*root_ / "held.yaml") + " --mesh " + mesh_file() +
-                          " --out " + (*root_ / "held-prestress.h5"));
-  ASSERT_EQ(p.code, 0) << p.output;
-  const auto log = nlohmann::json::parse(std::ifstream(*root_ / "held-prestress-log.json"));
+  // Two variants of the wave case through `make all`: the lumen at rest at
+  // 10 mmHg, with (held: scene.prestress, so the pipeline runs
+  // tunica-prestress before the solve) and without (free) sigma0.
+  const std::string at_rest =
+      "    fluid.inlet: {face: inlet, pressure: 10 mmHg}\n"
+      "    fluid.outlets.outlet_tube: {type: pressure, value: 10 mmHg}\n"
+      "    fluid.initial_pressure: 10 mmHg\n"
+      "    time.dt: 1e-3\n"
+      "    time.steps: 2\n";
+  write_file(*root_ / "wave/case.yaml", wave_case({}) + "variants:\n  held:\n" + at_rest +
+                                            "    scene.prestress: true\n"
+                                            "    prestress: {pressure: 10 mmHg, tolerance: 1e-7 cm}\n"
+                                            "  free:\n" + at_rest);
+  const std::string runs = *root_ / "runs", variants = runs + "/wave/coarse/variants/";
+  for (const char* v : {"held", "free"}) {
+    const RunResult m = run(make(runs, "CASE=" + (*root_ / "wave") + " LEVEL=coarse VARIANT=" + v + " all"));
+    ASSERT_EQ(m.code, 0) << m.output;
+    EXPECT_EQ(m.output.find("tunica-mesh"), std::string::npos) << "the variants share the case's mesh";
+    EXPECT_EQ(m.output.find("tunica-prestress") != std::string::npos, std::string(v) == "held") << m.output;
+  }
+  const auto log = nlohmann::json::parse(std::ifstream(variants + "held/prestress-log.json"));
   std::printf("prestress of the wave tube at 10 mmHg: %zu iterations, |u|_inf %.2e cm\n", log["iterations"].size(),
               log["iterations"].back()["displacement_inf"].get<double>());
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(variants + "held/solve/solver-log.json"))["physics"]["prestress"]);
+  EXPECT_FALSE(std::filesystem::exists(variants + "free/prestress.h5"));
 
   const auto largest_motion = [&](const std::string& out) {
     double m = 0;
@@ -266,12 +272,7 @@ TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
         m = std::max(m, std::abs(x));
     return m;
   };
-  const std::string held = *root_ / "held", free = *root_ / "free";
-  RunResult r = solve("held", text, held, "--prestress " + (*root_ / "held-prestress.h5"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = solve("held", text, free);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const double u_held = largest_motion(held), u_free = largest_motion(free);
+  const double u_held = largest_motion(variants + "held/solve"), u_free = largest_motion(variants + "free/solve");
   std::printf("lumen at 10 mmHg from rest, 2 ms: largest displacement %.3e cm prestressed, %.3e cm without\n", u_held,
               u_free);
   EXPECT_GT(u_free, 2e-3);
