@@ -238,45 +238,43 @@ TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
 // at rest at that pressure where it was imaged; without sigma0 the same
 // start inflates the wall (by about P R^2/(E h) = 0.011 cm here).
 TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
-  // Two variants of the wave case through `make all`: the lumen at rest at
-  // 10 mmHg, with (held: scene.prestress, so the pipeline runs
-  // tunica-prestress before the solve) and without (free) sigma0.
-  const std::string at_rest =
-      "    fluid.inlet: {face: inlet, pressure: 10 mmHg}\n"
-      "    fluid.outlets.outlet_tube: {type: pressure, value: 10 mmHg}\n"
-      "    fluid.initial_pressure: 10 mmHg\n"
-      "    time.dt: 1e-3\n"
-      "    time.steps: 2\n";
-  write_file(*root_ / "wave/case.yaml", wave_case({}) + "variants:\n  held:\n" + at_rest +
+  // A variant of the wave case through `make all`: the lumen at rest at
+  // 10 mmHg, scene.prestress (so the pipeline runs tunica-prestress before
+  // the solve). Without sigma0 the wall would inflate by about
+  // P R^2/(E h) = 0.011 cm (Lame's thick cylinder: 0.0107 cm); measured
+  // 0.017 cm over 2 ms with the inertia's overshoot, in 40 s of Newton
+  // cut-backs: that control run is not repeated here (the solid one is, in
+  // tests/solver/test_prestress.cpp).
+  write_file(*root_ / "wave/case.yaml", wave_case({}) +
+                                            "variants:\n  held:\n"
+                                            "    fluid.inlet: {face: inlet, pressure: 10 mmHg}\n"
+                                            "    fluid.outlets.outlet_tube: {type: pressure, value: 10 mmHg}\n"
+                                            "    fluid.initial_pressure: 10 mmHg\n"
+                                            "    time.dt: 1e-3\n"
+                                            "    time.steps: 2\n"
                                             "    scene.prestress: true\n"
-                                            "    prestress: {pressure: 10 mmHg, tolerance: 1e-7 cm}\n"
-                                            "  free:\n" + at_rest);
-  const std::string runs = *root_ / "runs", variants = runs + "/wave/coarse/variants/";
-  for (const char* v : {"held", "free"}) {
-    const RunResult m = run(make(runs, "CASE=" + (*root_ / "wave") + " LEVEL=coarse VARIANT=" + v + " all"));
-    ASSERT_EQ(m.code, 0) << m.output;
-    EXPECT_EQ(m.output.find("tunica-mesh"), std::string::npos) << "the variants share the case's mesh";
-    EXPECT_EQ(m.output.find("tunica-prestress") != std::string::npos, std::string(v) == "held") << m.output;
-  }
-  const auto log = nlohmann::json::parse(std::ifstream(variants + "held/prestress-log.json"));
+                                            "    prestress: {pressure: 10 mmHg, tolerance: 1e-7 cm}\n");
+  const std::string runs = *root_ / "runs", held = runs + "/wave/coarse/variants/held/";
+  const RunResult m = run(make(runs, "CASE=" + (*root_ / "wave") + " LEVEL=coarse VARIANT=held all"));
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(m.output.find("tunica-mesh"), std::string::npos) << "the variant shares the case's mesh";
+  EXPECT_NE(m.output.find("tunica-prestress"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("--prestress " + held + "prestress.h5"), std::string::npos) << m.output;
+  const auto log = nlohmann::json::parse(std::ifstream(held + "prestress-log.json"));
   std::printf("prestress of the wave tube at 10 mmHg: %zu iterations, |u|_inf %.2e cm\n", log["iterations"].size(),
               log["iterations"].back()["displacement_inf"].get<double>());
-  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(variants + "held/solve/solver-log.json"))["physics"]["prestress"]);
-  EXPECT_FALSE(std::filesystem::exists(variants + "free/prestress.h5"));
+  EXPECT_TRUE(nlohmann::json::parse(std::ifstream(held + "solve/solver-log.json"))["physics"]["prestress"]);
 
-  const auto largest_motion = [&](const std::string& out) {
-    double m = 0;
-    const auto steps = io::read_xdmf_steps(out + "/results.xdmf");
-    for (size_t k = 0; k < steps.size(); ++k)
-      for (double x : io::read_h5_dataset(out + "/results.h5", "/displacement/" + std::to_string(k)))
-        m = std::max(m, std::abs(x));
-    return m;
-  };
-  const double u_held = largest_motion(variants + "held/solve"), u_free = largest_motion(variants + "free/solve");
-  std::printf("lumen at 10 mmHg from rest, 2 ms: largest displacement %.3e cm prestressed, %.3e cm without\n", u_held,
-              u_free);
-  EXPECT_GT(u_free, 2e-3);
-  EXPECT_LT(u_held, 1e-3 * u_free);
+  double u_held = 0;
+  const auto steps = io::read_xdmf_steps(held + "solve/results.xdmf");
+  ASSERT_EQ(steps.size(), 3u);
+  for (size_t k = 0; k < steps.size(); ++k)
+    for (double x : io::read_h5_dataset(held + "solve/results.h5", "/displacement/" + std::to_string(k)))
+      u_held = std::max(u_held, std::abs(x));
+  const double inflation = 1.3332e4 * kR * kR / (kE * kH);
+  std::printf("lumen at 10 mmHg from rest, 2 ms: largest displacement %.3e cm prestressed (P R^2/(E h) = %.3e cm)\n",
+              u_held, inflation);
+  EXPECT_LT(u_held, 1e-5 * inflation);
 }
 
 // One rank against two (PT-Scotch cuts through the interface twins' ties),
