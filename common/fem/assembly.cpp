@@ -252,6 +252,7 @@ void Assembler::assemble_faces(const FaceKernel& kernel, const std::vector<Bound
       const int node = f.nodes[size_t(a)];
       const int lv = kDofsPerNode * mesh_.local_index(mesh_.velocity_node(node));
       s.X.col(a) = mesh_.mesh().nodes[size_t(node)];
+      s.nodes[size_t(a)] = node;
       for (int i = 0; i < 3; ++i) s.u(i, a) = u[lv + i], s.v(i, a) = y[lv + i];
     }
     Rf.setZero();

@@ -16,6 +16,8 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <array>
+
 #include "fem/tetrahedron.hpp"
 #include "fem/triangle.hpp"
 #include "material/fibers.hpp"
@@ -85,6 +87,7 @@ class VolumeKernel {
 struct FaceState {
   TriNodes X, u, v;
   double time = 0;  ///< t_{n+af}, for time-dependent loads
+  std::array<int, 3> nodes{{-1, -1, -1}};  ///< the mesh's node ids, for loads given per node
 };
 
 class FaceKernel {

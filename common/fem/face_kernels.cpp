@@ -18,14 +18,16 @@ Mat3 cross_matrix(const Vec3& d) {
 void FollowerPressure::evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
                                 FaceMatrix* K) const {
   const double P = pressure(s.time);
+  double Pn[3], sum = 0;
+  for (int A = 0; A < 3; ++A) sum += Pn[A] = nodal_.empty() ? P : P * nodal_[size_t(s.nodes[size_t(A)])];
   const TriNodes x = s.X + s.u;
   const Vec3 a = tri_area_normal(x);
-  for (int A = 0; A < 3; ++A) R.segment<3>(4 * A) += P / 3.0 * a;
+  for (int A = 0; A < 3; ++A) R.segment<3>(4 * A) += (Pn[A] + sum) / 12.0 * a;
   if (!K || !geometric_tangent_) return;
   for (int B = 0; B < 3; ++B) {
     const Vec3 d = x.col((B + 1) % 3) - x.col((B + 2) % 3);
     const Mat3 da_dxB = -0.5 * cross_matrix(d);
-    for (int A = 0; A < 3; ++A) K->block<3, 3>(4 * A, 4 * B) += c.delta_u * P / 3.0 * da_dxB;
+    for (int A = 0; A < 3; ++A) K->block<3, 3>(4 * A, 4 * B) += c.delta_u * (Pn[A] + sum) / 12.0 * da_dxB;
   }
 }
 

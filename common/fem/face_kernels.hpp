@@ -4,6 +4,7 @@
 // Checked against finite differences in tests/fem/test_solid_kernel.cpp.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "fem/element_kernel.hpp"
 
@@ -22,16 +23,26 @@ using LoadHistory = std::function<double(double t)>;
 /// motion, not with the velocity unknowns (FORMULATION 6: no shape
 /// derivatives in the tangent), so the term would be spurious there, and
 /// it grows with P dt^2 (the FSI Newton stalled under outlet pressure).
+///
+/// Given per node (P_B at the face's mesh nodes, times the history), P is
+/// linear on the face: R_A^v += sum_B M_AB P_B a/A, M_AB = A (1 + d_AB)/12,
+/// i.e. (P_A + P_0 + P_1 + P_2)/12 a (P/3 a when all are P).
 class FollowerPressure : public FaceKernel {
  public:
   FollowerPressure(double pressure, LoadHistory history, bool geometric_tangent = true)
       : pressure_(pressure), history_(std::move(history)), geometric_tangent_(geometric_tangent) {}
+  /// `nodal_pressure` indexed by the mesh's node ids (FaceState::nodes).
+  FollowerPressure(std::vector<double> nodal_pressure, LoadHistory history, bool geometric_tangent = true)
+      : pressure_(1), nodal_(std::move(nodal_pressure)), history_(std::move(history)),
+        geometric_tangent_(geometric_tangent) {}
   void evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
                 FaceMatrix* K) const override;
+  /// The uniform pressure at t (the nodal factor 1).
   double pressure(double t) const { return pressure_ * history_(t); }
 
  private:
   double pressure_;
+  std::vector<double> nodal_;  // empty: uniform
   LoadHistory history_;
   bool geometric_tangent_;
 };

@@ -14,9 +14,11 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "fem/quadrature.hpp"
+#include "fem/face_kernels.hpp"
 #include "fem/solid_kernel.hpp"
 #include "io/msh_reader.hpp"
 #include "io/prestress_file.hpp"
+#include "io/xdmf.hpp"
 #include "material/material_config.hpp"
 #include "solver/boundary_conditions.hpp"
 #include "solver/run_log.hpp"
@@ -33,14 +35,16 @@ struct PrestressSettings {
   int max_iterations = 30;
 };
 
-PrestressSettings read_prestress_settings(const ConfigNode& n) {
-  if (!n.defined())
+PrestressSettings read_prestress_settings(const ConfigNode& n, bool from_flow) {
+  if (!n.defined() && !from_flow)
     throw InputError(n.file(), "key prestress", "missing (prestress: {pressure: 80 mmHg}, the lumen's load)");
   n.allow_only({"pressure", "tolerance", "max_iterations", "dt"});
   PrestressSettings s;
-  if (!n.has("pressure"))
-    throw InputError(n.file(), "key " + n.key_path("pressure"), "missing (the lumen's diastolic pressure)");
-  s.pressure = n.quantity("pressure", Dimension::kPressure);
+  if (n.has("pressure") == from_flow)
+    throw InputError(n.file(), "key " + n.key_path("pressure"),
+                     from_flow ? "--flow gives the lumen's pressure: leave prestress.pressure out"
+                               : "missing (the lumen's diastolic pressure, or --flow with a rigid-wall flow)");
+  s.pressure = from_flow ? 1.0 : n.quantity("pressure", Dimension::kPressure);
   s.tolerance = n.quantity("tolerance", Dimension::kLength, s.tolerance);
   s.dt = n.quantity("dt", Dimension::kTime, s.dt);
   s.max_iterations = int(n.integer("max_iterations", s.max_iterations));
@@ -53,18 +57,54 @@ PrestressSettings read_prestress_settings(const ConfigNode& n) {
   return s;
 }
 
-// The wall's constraints and supports of boundary_conditions, with the
-// lumen pressure in place of any pressure load there.
-std::vector<BoundaryCondition> prestress_loads(std::vector<BoundaryCondition> bcs, double pressure) {
+// The wall's constraints and supports of boundary_conditions, without its
+// pressure loads (the lumen's takes their place).
+std::vector<BoundaryCondition> without_pressure_loads(std::vector<BoundaryCondition> bcs) {
   bcs.erase(std::remove_if(bcs.begin(), bcs.end(),
                            [](const BoundaryCondition& b) { return b.type == BoundaryType::kPressure; }),
             bcs.end());
-  BoundaryCondition lumen;
-  lumen.face = "interface";
-  lumen.type = BoundaryType::kPressure;
-  lumen.pressure = pressure;
-  bcs.push_back(lumen);
   return bcs;
+}
+
+// The pressure of a rigid-wall flow (results.xdmf of the fluid scene on the
+// fluid region of `mesh_file`) at the interface nodes of `wall` (the wall
+// region of the same file), 0 elsewhere; nodes matched by their ids in the file.
+std::vector<double> lumen_pressure(const std::string& xdmf, double time, const std::string& mesh_file,
+                                   const io::MshMesh& wall) {
+  const std::vector<io::XdmfStep> steps = io::read_xdmf_steps(xdmf);
+  if (steps.empty()) throw InputError(xdmf, "", "no time step");
+  size_t k = steps.size() - 1;
+  if (time >= 0) {
+    k = steps.size();
+    for (size_t i = 0; i < steps.size(); ++i)
+      if (std::abs(steps[i].time - time) <= 1e-9 * std::max(1.0, std::abs(time))) k = i;
+    if (k == steps.size())
+      throw InputError(xdmf, "--flow-time " + std::to_string(time),
+                       "no step at that time (steps from " + std::to_string(steps.front().time) + " to " +
+                           std::to_string(steps.back().time) + " s)");
+  }
+  const auto at = steps[k].attributes.find("pressure");
+  if (at == steps[k].attributes.end() || at->second.find(':') == std::string::npos)
+    throw InputError(xdmf, "step " + std::to_string(k), "no pressure field (a fluid scene's results.xdmf?)");
+  const std::string h5 = (std::filesystem::path(xdmf).parent_path() / at->second.substr(0, at->second.rfind(':'))).string();
+  const std::vector<double> p = io::read_h5_dataset(h5, at->second.substr(at->second.rfind(':') + 1));
+  const io::MshMesh fluid = io::read_msh(mesh_file, {{"fluid"}, {}});
+  if (p.size() != fluid.nodes.size())
+    throw InputError(xdmf, "pressure of step " + std::to_string(k),
+                     std::to_string(p.size()) + " values, the fluid region of " + mesh_file + " has " +
+                         std::to_string(fluid.nodes.size()) + " nodes: the flow was computed on another mesh");
+  std::vector<int> fluid_index(fluid.n_original_nodes, -1);
+  for (size_t v = 0; v < fluid.nodes.size(); ++v) fluid_index[size_t(fluid.original_node[v])] = int(v);
+  std::vector<double> nodal(wall.nodes.size(), 0.0);
+  for (const auto& t : wall.faces.at("interface"))
+    for (int v : t) {
+      const int f = fluid_index[size_t(wall.original_node[size_t(v)])];
+      if (f < 0)
+        throw InputError(mesh_file, "physical surface interface",
+                         "node " + std::to_string(wall.original_node[size_t(v)] + 1) + " is not a node of the fluid region");
+      nodal[size_t(v)] = p[size_t(f)];
+    }
+  return nodal;
 }
 
 std::string history(const std::vector<PrestressIteration>& its) {
@@ -85,13 +125,17 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   const material::Materials materials = material::read_materials(config.section("material"));
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the prestress is the wall's");
-  const PrestressSettings ps = read_prestress_settings(config.section("prestress"));
+  const PrestressSettings ps = read_prestress_settings(config.section("prestress"), !in.flow_file.empty());
   const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the lumen's pressure loads it");
   const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
   const std::vector<BoundaryCondition> bcs =
-      prestress_loads(read_boundary_conditions(config.section("boundary_conditions"), mesh), ps.pressure);
+      without_pressure_loads(read_boundary_conditions(config.section("boundary_conditions"), mesh));
+  const fem::FollowerPressure lumen_load =
+      in.flow_file.empty() ? fem::FollowerPressure(ps.pressure, fem::ramp(0, false))
+                           : fem::FollowerPressure(lumen_pressure(in.flow_file, in.flow_time, in.mesh_file, mesh),
+                                                   fem::ramp(0, false));
   const SolverSettings settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_file.empty()) throw InputError("--out", "", "an output file (prestress.h5) is needed");
@@ -102,10 +146,12 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   const fem::PartitionedMesh pm(mesh, comm);
   const fem::NodalConstraints constraints = build_constraints(bcs, mesh);
   const FaceLoads loads = build_face_loads(bcs);
+  std::vector<fem::FaceLoad> face_loads = loads.loads;
+  face_loads.push_back({"interface", &lumen_load});
   const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("wall"))] = &kernel;
-  fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
+  fem::Assembler assembler(pm, kernels, face_loads, constraints, fibers.empty() ? nullptr : fibers.data());
   constexpr int nq = fem::kWallQuadraturePoints;
   // sigma0 of this rank's tetrahedra (the others stay zero here; summed over
   // the ranks for the file).
@@ -118,8 +164,9 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   step.scheme = backward_euler();  // Algorithm 3 (FORMULATION 7.1: the prestress driver's default)
   if (rank == 0)
     log_info("prestress: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
-             " wall tetrahedra, lumen pressure " + std::to_string(ps.pressure) + " dyn/cm^2, tolerance " +
-             std::to_string(ps.tolerance) + " cm");
+             " wall tetrahedra, lumen pressure " +
+             (in.flow_file.empty() ? std::to_string(ps.pressure) + " dyn/cm^2" : "of the flow " + in.flow_file) +
+             ", tolerance " + std::to_string(ps.tolerance) + " cm");
 
   // 3. Algorithm 3.
   PrestressSummary summary;
@@ -173,7 +220,8 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
                           {"mesh", in.mesh_file},
                           {"wall_tetrahedra", mesh.tets.size()},
                           {"ranks", pm.n_ranks()},
-                          {"pressure", ps.pressure},
+                          {"pressure", in.flow_file.empty() ? nlohmann::json(ps.pressure) : nlohmann::json(nullptr)},
+                          {"flow", in.flow_file},
                           {"tolerance", ps.tolerance},
                           {"dt", ps.dt},
                           {"converged", summary.converged},

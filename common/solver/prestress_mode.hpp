@@ -15,15 +15,17 @@
 // reference configuration (div sigma0 = 0, sigma0 n = -P n on the lumen).
 // case.yaml:
 //   prestress:
-//     pressure: 80 mmHg      # the lumen (`interface`) load, the diastolic pressure (required)
+//     pressure: 80 mmHg      # the lumen (`interface`) load, the diastolic pressure
+//                            # (required, unless --flow gives it)
 //     tolerance: 1e-6 cm     # tol_P of Algorithm 3 on |u|_inf (default 1e-6 cm, PERIGEE's)
 //     max_iterations: 30     # m_max (default 30)
 //     dt: 0.1 s              # the pseudo-time step (default 0.1 s)
 // with `material.wall` and the wall's constraints of `boundary_conditions`
 // (their pressure loads and ramps are not used: the load is prestress.pressure,
-// at once), the `solver` section as for the solid scene. The load is uniform
-// (the paper takes it from a rigid-wall flow: in a large artery at rest the
-// pressure varies along the lumen by a few per cent of the diastolic value).
+// at once), the `solver` section as for the solid scene. The load is
+// uniform, or, as in the paper, the pressure of a rigid-wall flow
+// (`flow_file`: the results.xdmf of `tunica-solve --scene fluid` on the same
+// mesh.msh, its fluid region) at the interface nodes, linear on each face.
 // Writes prestress.h5 (io/prestress_file.hpp) and <stem>-log.json with the
 // iteration history; exit 1 for bad input (nothing written), 2 if the
 // iteration does not reach the tolerance (the history in the message).
@@ -39,6 +41,8 @@ struct PrestressInputs {
   std::string case_file, level = "coarse", variant;
   std::string mesh_file, fibers_file;
   std::string out_file;  ///< prestress.h5
+  std::string flow_file;   ///< results.xdmf of a rigid-wall flow on mesh_file ("" for prestress.pressure)
+  double flow_time = -1;   ///< its step at this time (< 0: the last)
 };
 
 struct PrestressIteration {

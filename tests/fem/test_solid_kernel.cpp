@@ -323,6 +323,52 @@ TEST(fem_face_kernels, follower_pressure) {
   }
 }
 
+// A pressure given per node (linear on the face): the nodal forces against
+// int N_A P da n by the edge-midpoint rule (exact for the quadratic N_A P),
+// the tangent by central differences, and equal nodal values as the uniform load.
+TEST(fem_face_kernels, follower_pressure_per_node) {
+  std::vector<double> nodal(10, 0.0);
+  nodal[4] = 1.0e4, nodal[7] = 2.5e4, nodal[2] = 0.5e4;
+  FollowerPressure load(nodal, ramp(0.0, false));
+  FaceState s;
+  s.X << 0, 0.1, 0.02, 0, 0.01, 0.09, 0.01, 0.02, 0.03;
+  s.u << 0.003, -0.002, 0.001, 0.002, 0.004, -0.001, -0.003, 0.001, 0.002;
+  s.v.setZero();
+  s.nodes = {4, 7, 2};
+  StageCoefficients c{1.5, 1e-3, 1e-6 / 1.5, true};
+  FaceVector R = FaceVector::Zero();
+  FaceMatrix K = FaceMatrix::Zero();
+  load.evaluate(s, c, R, &K);
+  const TriNodes x = s.X + s.u;
+  const Vec3 a = tri_area_normal(x);
+  const double P[3] = {1.0e4, 2.5e4, 0.5e4};
+  for (int A = 0; A < 3; ++A) {
+    double integral = 0;  // int N_A P da / area: midpoints of the edges, weights 1/3
+    for (int m = 0; m < 3; ++m) {
+      const int i = m, j = (m + 1) % 3;
+      const double NA = (A == i || A == j) ? 0.5 : 0.0;
+      integral += NA * 0.5 * (P[i] + P[j]) / 3;
+    }
+    EXPECT_LE((R.segment<3>(4 * A) - integral * a).norm(), 1e-12 * R.norm()) << "node " << A;
+  }
+  for (int k = 0; k < 12; ++k) {
+    if (k % 4 == 3) continue;
+    const double eps = 1e-2;
+    FaceState sp = s, sm = s;
+    sp.u(k % 4, k / 4) += c.delta_u * eps;
+    sm.u(k % 4, k / 4) -= c.delta_u * eps;
+    FaceVector Rp = FaceVector::Zero(), Rm = FaceVector::Zero();
+    load.evaluate(sp, c, Rp, nullptr);
+    load.evaluate(sm, c, Rm, nullptr);
+    EXPECT_LE((K.col(k) - (Rp - Rm) / (2 * eps)).norm(), 1e-7 * K.norm()) << "column " << k;
+  }
+  std::vector<double> same(10, 1.6e4);
+  FaceVector Ru = FaceVector::Zero(), Rn = FaceVector::Zero();
+  FollowerPressure(1.6e4, ramp(0.0, false)).evaluate(s, c, Ru, nullptr);
+  FollowerPressure(same, ramp(0.0, false)).evaluate(s, c, Rn, nullptr);
+  EXPECT_LE((Ru - Rn).norm(), 1e-14 * Ru.norm());
+}
+
 // On a fluid face (an outlet) the nodes follow the mesh motion, not the
 // unknowns: the same traction, no geometric tangent.
 TEST(fem_face_kernels, follower_pressure_on_a_fluid_face_has_no_geometric_tangent) {

@@ -6,6 +6,7 @@
 // Sample runs:
 //   tunica-prestress --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/prestress.h5
 //   mpirun -np 2 tunica-prestress --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out prestress.h5
+//   tunica-prestress --case case.yaml --mesh mesh.msh --flow rigid/results.xdmf --out prestress.h5
 //
 // Reads case.yaml's prestress, material.wall, boundary_conditions and solver
 // sections; writes prestress.h5 (sigma0, io/prestress_file.hpp) and
@@ -40,6 +41,10 @@ int main(int argc, char** argv) {
         app.add_option("--mesh", in.mesh_file, "mesh.msh from tunica-mesh (its wall region)")->required();
         app.add_option("--fibers", in.fibers_file, "fibers.h5 from tunica-fiber (required for a goh wall)");
         app.add_option("--out", in.out_file, "prestress.h5 to write (and <stem>-log.json beside it)")->required();
+        app.add_option("--flow", in.flow_file,
+                       "results.xdmf of a rigid-wall flow (tunica-solve --scene fluid on this mesh.msh): its "
+                       "pressure loads the lumen, in place of prestress.pressure");
+        app.add_option("--flow-time", in.flow_time, "the flow's step at this time, s (default: its last)");
       },
       [&] {
         int rank = 0;
