@@ -162,11 +162,12 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   step.dt = ps.dt;
   step.steps = 1;
   step.scheme = backward_euler();  // Algorithm 3 (FORMULATION 7.1: the prestress driver's default)
-  if (rank == 0)
+  if (rank == 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g dyn/cm^2", ps.pressure);
     log_info("prestress: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
-             " wall tetrahedra, lumen pressure " +
-             (in.flow_file.empty() ? std::to_string(ps.pressure) + " dyn/cm^2" : "of the flow " + in.flow_file) +
-             ", tolerance " + std::to_string(ps.tolerance) + " cm");
+             " wall tetrahedra, lumen pressure " + (in.flow_file.empty() ? std::string(buf) : "of the flow " + in.flow_file));
+  }
 
   // 3. Algorithm 3.
   PrestressSummary summary;
@@ -200,11 +201,15 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
       log_info(buf);
     }
   }
-  if (!summary.converged)
+  if (!summary.converged) {
+    char tol[32];
+    std::snprintf(tol, sizeof tol, "%.3g", ps.tolerance);
     throw NumericalError("prestress iteration " + std::to_string(ps.max_iterations), summary.iterations.back().displacement,
-                         "the wall still moves by more than the tolerance " + std::to_string(ps.tolerance) +
+                         std::string("the wall still moves by more than the tolerance ") + tol +
                              " cm after prestress.max_iterations; |u|_inf: " + history(summary.iterations),
-                         "raise prestress.max_iterations, or check the wall's constraints (rigid motions)");
+                         "raise prestress.max_iterations (the iteration slows where the prestress's geometric "
+                         "stiffness rivals the wall's), or check that the wall's constraints leave no rigid motion");
+  }
 
   // 4. The file (wall tetrahedra in mesh order: the mesh was read wall only).
   std::vector<double> flat(sigma0.size() * 9);

@@ -27,7 +27,10 @@
 #include "../support/series_testing.hpp"
 #include "../support/testing.hpp"
 #include "wave_case.hpp"
+#include "fem/quadrature.hpp"
+#include "fem/tetrahedron.hpp"
 #include "io/msh_reader.hpp"
+#include "io/prestress_file.hpp"
 #include "io/xdmf.hpp"
 
 namespace tunica::testing {
@@ -275,6 +278,94 @@ TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
   std::printf("lumen at 10 mmHg from rest, 2 ms: largest displacement %.3e cm prestressed (P R^2/(E h) = %.3e cm)\n",
               u_held, inflation);
   EXPECT_LT(u_held, 1e-5 * inflation);
+}
+
+// Algorithm 3 as the paper runs it: the lumen loaded by the pressure of a
+// rigid-wall flow (tunica-solve --scene fluid on the same mesh.msh, 3 mL/s
+// against R = 4444 dyn s/cm^5: about 10 mmHg), then tunica-prestress --flow.
+// The fixed point balances that pressure in the discrete sense: for the
+// nodal interpolant w_h of w = r_perp (s - s_in)/L (r_perp the position
+// across the axis, s along it), admissible (zero on
+// the fixed inlet ring, no axial part), int sigma0 : grad w_h dV must equal
+// int P_h w_h . n da, both computed here from the mesh, the flow's nodal
+// pressure and the file (P_h w_h is quadratic on a face: edge midpoints).
+TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
+  write_file(*root_ / "rigid.yaml",
+             "material:\n  fluid: {density: 1.0, viscosity: 0.03}\n"
+             "fluid:\n  inlet: {face: inlet, flow: 3 mL/s, ramp: 0.01 s}\n"
+             "  outlets:\n    outlet_tube: {type: resistance, R: 4444}\n"
+             "time: {dt: 5e-3, steps: 6}\nsolver: {linear: direct}\n");
+  const std::string flow = *root_ / "rigid";
+  RunResult r = run(bin("tunica-solve") + " --scene fluid --case " + (*root_ / "rigid.yaml") + " --mesh " +
+                    mesh_file() + " --out " + flow);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const double mu = kE / (2 * (1 + kNu)), K = kE / (3 * (1 - 2 * kNu));
+  write_file(*root_ / "flow-prestress.yaml",
+             "material:\n  wall: {model: neo-hookean, mu: " + std::to_string(mu) + ", bulk_modulus: " +
+                 std::to_string(K) + ", density: 1.2}\n"
+                 "boundary_conditions:\n  wall_inlet: {type: fixed}\n  wall_outlet_tube: {type: fixed_axial}\n"
+                 "prestress: {tolerance: 1e-7 cm}\n");
+  const std::string ps = *root_ / "flow-prestress.h5";
+  r = run(bin("tunica-prestress") + " --case " + (*root_ / "flow-prestress.yaml") + " --mesh " + mesh_file() +
+          " --flow " + flow + "/results.xdmf --out " + ps);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto log = nlohmann::json::parse(std::ifstream(*root_ / "flow-prestress-log.json"));
+  std::printf("prestress from the flow: %zu iterations, |u|_inf %.2e cm\n", log["iterations"].size(),
+              log["iterations"].back()["displacement_inf"].get<double>());
+
+  const io::MshMesh all = io::read_msh(mesh_file()), wall = io::read_msh(mesh_file(), {{"wall"}, {}}),
+                    fluid = io::read_msh(mesh_file(), {{"fluid"}, {}});
+  const auto steps = io::read_xdmf_steps(flow + "/results.xdmf");
+  const auto p = io::read_h5_dataset(flow + "/results.h5", "/pressure/" + std::to_string(steps.size() - 1));
+  ASSERT_EQ(p.size(), fluid.nodes.size());
+  std::map<int, double> p_of;  // by the file's node id
+  for (size_t v = 0; v < fluid.nodes.size(); ++v) p_of[fluid.original_node[v]] = p[v];
+  // The tube's axis: the longest side of the bounding box, through its centre.
+  Eigen::Vector3d lo = all.nodes[0], hi = all.nodes[0];
+  for (const auto& x : all.nodes) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  int k = 0;
+  (hi - lo).maxCoeff(&k);
+  const Eigen::Vector3d centre = 0.5 * (lo + hi), axis = Eigen::Vector3d::Unit(k);
+  const auto transverse = [&](const Eigen::Vector3d& x) {
+    const Eigen::Vector3d d = x - centre;
+    return Eigen::Vector3d(d - d.dot(axis) * axis);
+  };
+  const auto w = [&](int v) {
+    const Eigen::Vector3d& x = wall.nodes[size_t(v)];
+    return Eigen::Vector3d(transverse(x) * (x[k] - lo[k]) / (hi[k] - lo[k]));
+  };
+  double external = 0, p_lo = 1e300, p_hi = -1e300;
+  for (const auto& t : wall.faces.at("interface")) {
+    Eigen::Vector3d x[3], wv[3];
+    double P[3];
+    for (int a = 0; a < 3; ++a) {
+      x[a] = wall.nodes[size_t(t[size_t(a)])], wv[a] = w(t[size_t(a)]);
+      P[a] = p_of.at(wall.original_node[size_t(t[size_t(a)])]);
+      p_lo = std::min(p_lo, P[a]), p_hi = std::max(p_hi, P[a]);
+    }
+    Eigen::Vector3d area = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);
+    const Eigen::Vector3d c = (x[0] + x[1] + x[2]) / 3;
+    if (area.dot(transverse(c)) < 0) area = -area;  // into the wall
+    for (int m = 0; m < 3; ++m) {
+      const int i = m, j = (m + 1) % 3;
+      external += (0.5 * (P[i] + P[j])) * (0.5 * (wv[i] + wv[j])).dot(area) / 3;
+    }
+  }
+  const auto sigma0 = io::read_prestress_file(ps, wall);
+  const fem::TetQuadrature& quad = fem::wall_quadrature();
+  double internal = 0;
+  for (size_t e = 0; e < wall.tets.size(); ++e) {
+    fem::TetNodes X, W;
+    for (int a = 0; a < 4; ++a) X.col(a) = wall.nodes[size_t(wall.tets[e][size_t(a)])], W.col(a) = w(wall.tets[e][size_t(a)]);
+    const fem::TetGeometry g = fem::tet_geometry(X);
+    const Eigen::Matrix3d grad_w = W * g.grad.transpose();
+    for (int q = 0; q < quad.n_points; ++q)
+      internal += 6 * std::abs(g.volume) * quad.weight[size_t(q)] * (sigma0[e * 5 + size_t(q)].cwiseProduct(grad_w)).sum();
+  }
+  std::printf("lumen pressure of the flow %.1f-%.1f dyn/cm^2; int sigma0 : grad w_h dV = %.8e, pressure work %.8e\n",
+              p_lo, p_hi, internal, external);
+  EXPECT_GT(p_hi - p_lo, 10.0) << "the flow's pressure should vary along the lumen for the test to mean something";
+  EXPECT_NEAR(internal, external, 1e-5 * std::abs(external));
 }
 
 // One rank against two (PT-Scotch cuts through the interface twins' ties),
