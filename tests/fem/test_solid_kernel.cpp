@@ -290,6 +290,25 @@ TEST(fem_solid_kernel_basic, fiber_invariant_output) {
   EXPECT_NEAR(out.fiber_invariant[1], expected[1], 1e-12);
 }
 
+// The displacement columns of a face kernel's tangent against central
+// differences of its residual (u moved by delta_u eps); pressure columns zero.
+void expect_face_tangent(const FaceKernel& load, const FaceState& s, const StageCoefficients& c, const FaceMatrix& K) {
+  for (int k = 0; k < 12; ++k) {
+    if (k % 4 == 3) {
+      EXPECT_EQ(K.col(k).norm(), 0.0);
+      continue;
+    }
+    const double eps = 1e-2;
+    FaceState sp = s, sm = s;
+    sp.u(k % 4, k / 4) += c.delta_u * eps;
+    sm.u(k % 4, k / 4) -= c.delta_u * eps;
+    FaceVector Rp = FaceVector::Zero(), Rm = FaceVector::Zero();
+    load.evaluate(sp, c, Rp, nullptr);
+    load.evaluate(sm, c, Rm, nullptr);
+    EXPECT_LE((K.col(k) - (Rp - Rm) / (2 * eps)).norm(), 1e-7 * K.norm()) << "column " << k;
+  }
+}
+
 // Face kernels: tangent by central differences; the pressure's total force
 // P a on a flat face, the Robin force k u A for a uniform u.
 TEST(fem_face_kernels, follower_pressure) {
@@ -307,20 +326,7 @@ TEST(fem_face_kernels, follower_pressure) {
   load.evaluate(s, c, R, &K);
   const Vec3 total = R.segment<3>(0) + R.segment<3>(4) + R.segment<3>(8);
   EXPECT_LE((total - load.pressure(0.05) * tri_area_normal(s.X + s.u)).norm(), 1e-9 * total.norm());
-  for (int k = 0; k < 12; ++k) {
-    if (k % 4 == 3) {
-      EXPECT_EQ(K.col(k).norm(), 0.0);
-      continue;
-    }
-    const double eps = 1e-2;
-    FaceState sp = s, sm = s;
-    sp.u(k % 4, k / 4) += c.delta_u * eps;
-    sm.u(k % 4, k / 4) -= c.delta_u * eps;
-    FaceVector Rp = FaceVector::Zero(), Rm = FaceVector::Zero();
-    load.evaluate(sp, c, Rp, nullptr);
-    load.evaluate(sm, c, Rm, nullptr);
-    EXPECT_LE((K.col(k) - (Rp - Rm) / (2 * eps)).norm(), 1e-7 * K.norm()) << "column " << k;
-  }
+  expect_face_tangent(load, s, c, K);
 }
 
 // A pressure given per node (linear on the face): the nodal forces against
@@ -351,17 +357,7 @@ TEST(fem_face_kernels, follower_pressure_per_node) {
     }
     EXPECT_LE((R.segment<3>(4 * A) - integral * a).norm(), 1e-12 * R.norm()) << "node " << A;
   }
-  for (int k = 0; k < 12; ++k) {
-    if (k % 4 == 3) continue;
-    const double eps = 1e-2;
-    FaceState sp = s, sm = s;
-    sp.u(k % 4, k / 4) += c.delta_u * eps;
-    sm.u(k % 4, k / 4) -= c.delta_u * eps;
-    FaceVector Rp = FaceVector::Zero(), Rm = FaceVector::Zero();
-    load.evaluate(sp, c, Rp, nullptr);
-    load.evaluate(sm, c, Rm, nullptr);
-    EXPECT_LE((K.col(k) - (Rp - Rm) / (2 * eps)).norm(), 1e-7 * K.norm()) << "column " << k;
-  }
+  expect_face_tangent(load, s, c, K);
   std::vector<double> same(10, 1.6e4);
   FaceVector Ru = FaceVector::Zero(), Rn = FaceVector::Zero();
   FollowerPressure(1.6e4, ramp(0.0, false)).evaluate(s, c, Ru, nullptr);

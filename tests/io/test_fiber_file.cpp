@@ -9,22 +9,11 @@
 #include "fem/quadrature.hpp"
 #include "io/xdmf.hpp"
 #include "io_test_util.hpp"
+#include "wall_file_testing.hpp"
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::io::test {
 namespace {
-
-// Fluid tet 0123, wall tets 1234 and 1245 (as in test_msh_reader.cpp, plus one).
-mesh::FsiMesh small_mesh() {
-  mesh::FsiMesh m;
-  m.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {2, 1, 0}};
-  m.tets = {{0, 1, 2, 3}, {1, 2, 3, 4}, {1, 2, 4, 5}};
-  m.region = {1, 2, 2};
-  m.face_names = {"inlet"};
-  m.faces = {{0, 2, 1}};
-  m.face_tag = {1};
-  return m;
-}
 
 FiberField field_for(const MshMesh& wall) {
   FiberField f;
@@ -32,16 +21,6 @@ FiberField field_for(const MshMesh& wall) {
   for (size_t e = 0; e < wall.tets.size() * fem::kWallQuadraturePoints; ++e)
     f.fibers.push_back({Eigen::Vector3d(std::cos(0.1 * e), std::sin(0.1 * e), 0), Eigen::Vector3d::UnitZ()});
   return f;
-}
-
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 class io_fiber_file : public ScratchTest {};

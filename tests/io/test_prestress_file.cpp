@@ -12,22 +12,11 @@
 #include "io/fiber_file.hpp"
 #include "io/xdmf.hpp"
 #include "io_test_util.hpp"
+#include "wall_file_testing.hpp"
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::io::test {
 namespace {
-
-// Fluid tet 0123, wall tets 1234 and 1245.
-mesh::FsiMesh small_mesh() {
-  mesh::FsiMesh m;
-  m.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {2, 1, 0}};
-  m.tets = {{0, 1, 2, 3}, {1, 2, 3, 4}, {1, 2, 4, 5}};
-  m.region = {1, 2, 2};
-  m.face_names = {"inlet"};
-  m.faces = {{0, 2, 1}};
-  m.face_tag = {1};
-  return m;
-}
 
 std::vector<Eigen::Matrix3d> tensors(size_t n) {
   std::vector<Eigen::Matrix3d> s(n);
@@ -38,16 +27,6 @@ std::vector<Eigen::Matrix3d> tensors(size_t n) {
         5 * k, 4 * k, 3 * k;      // xx 1, yy 2, zz 3, yz 4, xz 5, xy 6 (times k)
   }
   return s;
-}
-
-template <class F>
-std::string input_error(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 class io_prestress_file : public ScratchTest {};

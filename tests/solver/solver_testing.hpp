@@ -103,15 +103,18 @@ inline void write_tube_fibers(const std::string& fibers_file, const std::string&
 /// case.yaml for the inflation of the quarter tube: plane strain (ends
 /// axially fixed), symmetry planes, a follower pressure ramped linearly over
 /// the steps, quasi-static.
-inline std::string inflation_case(const std::string& wall_material, double pressure, int steps,
-                                  const std::string& extra = "") {
-  return "material:\n  wall: " + wall_material +
-         "\n"
-         "boundary_conditions:\n"
+/// The quarter tube's constraints: plane strain and the symmetry planes.
+inline std::string quarter_tube_constraints() {
+  return "boundary_conditions:\n"
          "  wall_inlet: {type: fixed_axial}\n"
          "  wall_outlet: {type: fixed_axial}\n"
          "  sym_x: {type: fixed_axial}\n"
-         "  sym_y: {type: fixed_axial}\n"
+         "  sym_y: {type: fixed_axial}\n";
+}
+
+inline std::string inflation_case(const std::string& wall_material, double pressure, int steps,
+                                  const std::string& extra = "") {
+  return "material:\n  wall: " + wall_material + "\n" + quarter_tube_constraints() +
          "  interface: {type: pressure, value: " +
          std::to_string(pressure) + ", ramp: 1.0}\n" +
          "time: {dt: " + std::to_string(1.0 / steps) + ", steps: " + std::to_string(steps) +

@@ -30,14 +30,7 @@ constexpr double kP = 1.0e4;  // dyn/cm^2 (7.5 mmHg: strains ~ 1e-2 with mu 1e6)
 const char* kWall = "{model: neo-hookean, mu: 1e6, bulk_modulus: 1e7}";
 
 std::string prestress_case(const std::string& material, const std::string& prestress) {
-  return "material:\n  wall: " + material +
-         "\n"
-         "boundary_conditions:\n"
-         "  wall_inlet: {type: fixed_axial}\n"
-         "  wall_outlet: {type: fixed_axial}\n"
-         "  sym_x: {type: fixed_axial}\n"
-         "  sym_y: {type: fixed_axial}\n"
-         "prestress: " + prestress + "\n";
+  return "material:\n  wall: " + material + "\n" + quarter_tube_constraints() + "prestress: " + prestress + "\n";
 }
 
 RunResult prestress(const std::string& case_file, const std::string& mesh, const std::string& out,
