@@ -53,6 +53,10 @@ boundary_conditions:
   wall_outlet_vessel: {type: fixed_axial}
 time: {dt: 1e-3 s, end_time: {coarse: 0.005 s, medium: 1.2 s, fine: 1.2 s}, output_every: {coarse: 1, medium: 10, fine: 10}}
 solver: {linear: reused-lu, newton: {rtol: 1e-6}}
+# The paper's benchmark inflates the tube by the prestretch (above), not by a
+# prestress; this section serves `make ... prestress` and bench/prestress.sh:
+# the sigma0 (Algorithm 3) that would hold the tube where it is at 80 mmHg.
+prestress: {pressure: 80 mmHg, tolerance: 1e-6 cm, max_iterations: 40}
 # The paper's material cases (Sec. 3.2.1) and its GOH sweep (Sec. 3.2.2) as
 # named variants: one mesh, one solve each (docs/case-format.md "Variants";
 # make -f Makefile.cases VARIANT=nh-case1 all). goh-case3 is the case itself;
