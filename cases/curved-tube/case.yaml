@@ -56,7 +56,9 @@ solver: {linear: reused-lu, newton: {rtol: 1e-6}}
 # The paper's benchmark inflates the tube by the prestretch (above), not by a
 # prestress; this section serves `make ... prestress` and bench/prestress.sh:
 # the sigma0 (Algorithm 3) that would hold the tube where it is at 80 mmHg.
-prestress: {pressure: 80 mmHg, tolerance: 1e-6 cm, max_iterations: 40}
+# relaxation 0.4: with the paper's 1 the GOH wall (a matrix of 21.4 kPa
+# under 10.7 kPa) oscillates and its sixth solve fails (docs/prestress.md).
+prestress: {pressure: 80 mmHg, tolerance: 1e-6 cm, max_iterations: 60, relaxation: 0.4}
 # The paper's material cases (Sec. 3.2.1) and its GOH sweep (Sec. 3.2.2) as
 # named variants: one mesh, one solve each (docs/case-format.md "Variants";
 # make -f Makefile.cases VARIANT=nh-case1 all). goh-case3 is the case itself;

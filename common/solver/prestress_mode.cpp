@@ -31,14 +31,14 @@ namespace tunica::solver {
 namespace {
 
 struct PrestressSettings {
-  double pressure = 0, tolerance = 1e-6, dt = 0.1;
+  double pressure = 0, tolerance = 1e-6, dt = 0.1, relaxation = 1;
   int max_iterations = 30;
 };
 
 PrestressSettings read_prestress_settings(const ConfigNode& n, bool from_flow) {
   if (!n.defined() && !from_flow)
     throw InputError(n.file(), "key prestress", "missing (prestress: {pressure: 80 mmHg}, the lumen's load)");
-  n.allow_only({"pressure", "tolerance", "max_iterations", "dt"});
+  n.allow_only({"pressure", "tolerance", "max_iterations", "dt", "relaxation"});
   PrestressSettings s;
   if (n.has("pressure") == from_flow)
     throw InputError(n.file(), "key " + n.key_path("pressure"),
@@ -48,12 +48,18 @@ PrestressSettings read_prestress_settings(const ConfigNode& n, bool from_flow) {
   s.tolerance = n.quantity("tolerance", Dimension::kLength, s.tolerance);
   s.dt = n.quantity("dt", Dimension::kTime, s.dt);
   s.max_iterations = int(n.integer("max_iterations", s.max_iterations));
+  s.relaxation = n.number("relaxation", s.relaxation);
   const std::pair<const char*, bool> checks[] = {{"pressure", s.pressure > 0 && std::isfinite(s.pressure)},
                                                  {"tolerance", s.tolerance > 0 && std::isfinite(s.tolerance)},
                                                  {"dt", s.dt > 0 && std::isfinite(s.dt)},
-                                                 {"max_iterations", s.max_iterations >= 1}};
+                                                 {"max_iterations", s.max_iterations >= 1},
+                                                 {"relaxation", s.relaxation > 0 && s.relaxation <= 1}};
   for (const auto& [key, ok] : checks)
-    if (!ok) throw InputError(n.file(), "key " + n.key_path(key), key == std::string("max_iterations") ? "must be >= 1" : "must be > 0");
+    if (!ok)
+      throw InputError(n.file(), "key " + n.key_path(key),
+                       key == std::string("max_iterations") ? "must be >= 1"
+                       : key == std::string("relaxation")   ? "must be in (0, 1]"
+                                                            : "must be > 0");
   return s;
 }
 
@@ -188,7 +194,7 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
                              [&](int tet, const fem::ElementState& s, const fem::VolumeKernel&) {
                                Eigen::Matrix3d sigma[nq];
                                kernel.quadrature_stress(s, sigma);
-                               for (int q = 0; q < nq; ++q) sigma0[size_t(tet) * nq + size_t(q)] += sigma[q];
+                               for (int q = 0; q < nq; ++q) sigma0[size_t(tet) * nq + size_t(q)] += ps.relaxation * sigma[q];
                              });
     VecNorm(state.u(), NORM_INFINITY, &it.displacement);
     it.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -229,6 +235,7 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
                           {"flow", in.flow_file},
                           {"tolerance", ps.tolerance},
                           {"dt", ps.dt},
+                          {"relaxation", ps.relaxation},
                           {"converged", summary.converged},
                           {"iterations", nlohmann::json::array()}};
     for (const PrestressIteration& it : summary.iterations)

@@ -8,7 +8,7 @@
 //     from rest at the reference geometry, one backward-Euler step of dt of
 //     the wall alone, loaded by the lumen pressure, with sigma0_(m) in the
 //     stress                                        -> u_(m+1), p_(m+1)
-//     sigma0_(m+1) = sigma_d(u_(m+1)) - p_(m+1) I + sigma0_(m)   (each quadrature point)
+//     sigma0_(m+1) = omega (sigma_d(u_(m+1)) - p_(m+1) I) + sigma0_(m)   (each quadrature point)
 //     stop when |u_(m+1)|_inf <= tol
 //
 // At the fixed point u = 0, so sigma0 alone balances the load on the
@@ -20,6 +20,11 @@
 //     tolerance: 1e-6 cm     # tol_P of Algorithm 3 on |u|_inf (default 1e-6 cm, PERIGEE's)
 //     max_iterations: 30     # m_max (default 30)
 //     dt: 0.1 s              # the pseudo-time step (default 0.1 s)
+//     relaxation: 1          # omega in (0, 1] (default 1: the paper's). The
+//                            # fixed point is the same; omega < 1 damps the
+//                            # modes in which the wall's tangent is much softer
+//                            # than its material stiffness (a soft matrix under
+//                            # high pressure), where omega = 1 oscillates
 // with `material.wall` and the wall's constraints of `boundary_conditions`
 // (their pressure loads and ramps are not used: the load is prestress.pressure,
 // at once), the `solver` section as for the solid scene. The load is

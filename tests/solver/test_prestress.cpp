@@ -203,6 +203,31 @@ TEST_F(solver_prestress, goh_wall_at_80_mmhg) {
   expect_balance(d / "tube.msh", d / "goh-prestress.h5", 80 * 1333.22368, 1e-5);
 }
 
+// Under-relaxation (prestress.relaxation omega < 1): slower, the same
+// balance; the limit differs from omega = 1 only by the path's
+// nonlinearity (any self-equilibrated field could be added to a fixed
+// point; the increments of a linear response span none).
+TEST_F(solver_prestress, relaxation_keeps_the_balance) {
+  ASSERT_EQ(result_->code, 0) << result_->output;
+  const TempDir& d = *dir_;
+  write_file(d / "relaxed.yaml",
+             prestress_case(kWall, "{pressure: " + std::to_string(kP) + ", tolerance: 1e-9 cm, relaxation: 0.5}"));
+  const RunResult r = prestress(d / "relaxed.yaml", d / "tube.msh", d / "relaxed.h5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  nlohmann::json log, plain;
+  std::ifstream(d / "relaxed-log.json") >> log;
+  std::ifstream(d / "prestress-log.json") >> plain;
+  print_iterations(log["iterations"]);
+  EXPECT_GT(log["iterations"].size(), plain["iterations"].size());
+  expect_balance(d / "tube.msh", d / "relaxed.h5", kP, 1e-6);
+  const io::MshMesh mesh = io::read_msh(d / "tube.msh", {{"wall"}, {}});
+  const auto a = io::read_prestress_file(d / "prestress.h5", mesh), b = io::read_prestress_file(d / "relaxed.h5", mesh);
+  double diff = 0, scale = 0;
+  for (size_t i = 0; i < a.size(); ++i) diff = std::max(diff, (a[i] - b[i]).norm()), scale = std::max(scale, a[i].norm());
+  std::printf("  max |sigma0(omega 0.5) - sigma0(omega 1)| = %.2e of max |sigma0|\n", diff / scale);
+  EXPECT_LT(diff, 1e-2 * scale);
+}
+
 TEST_F(solver_prestress, two_ranks_give_the_same_prestress) {
   ASSERT_EQ(result_->code, 0) << result_->output;
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
@@ -228,6 +253,7 @@ TEST_F(solver_prestress, bad_input_and_non_convergence_write_nothing) {
       {"no-section", prestress_case(kWall, "{}"), "pressure"},
       {"negative", prestress_case(kWall, "{pressure: -80 mmHg}"), "must be > 0"},
       {"unknown-key", prestress_case(kWall, "{pressure: 80 mmHg, tol: 1}"), "tol"},
+      {"relaxation", prestress_case(kWall, "{pressure: 80 mmHg, relaxation: 1.5}"), "(0, 1]"},
       {"no-wall", "boundary_conditions: {}\nprestress: {pressure: 80 mmHg}\n", "material"},
   };
   for (const Bad& b : bad) {
