@@ -12,7 +12,7 @@ CSV=bench/results/prestress.csv
 LEVELS=${*:-coarse}
 mkdir -p bench/results
 VARIANTS=${VARIANTS:-nh-case1 goh-case3}
-echo "level,variant,converged,iterations,newton_iterations,displacement_inf_cm,first_displacement_cm,seconds" > "$CSV"
+echo "level,variant,relaxation,converged,iterations,newton_iterations,displacement_inf_cm,first_displacement_cm,seconds" > "$CSV"
 for level in $LEVELS; do
   for variant in $VARIANTS; do
     rm -f "$RUNS/curved-tube/$level/variants/$variant/prestress.h5"
@@ -23,7 +23,10 @@ for level in $LEVELS; do
     make -f Makefile.cases NO_BUILD=1 RUNS="$RUNS" CASE=curved-tube LEVEL="$level" VARIANT="$variant" prestress > "$log" 2>&1 || ok=no
     seconds=$(/usr/bin/python3 -c "import time; print(time.time() - $start)")
     # The iterations from the progress lines (a run that does not converge writes no prestress-log.json).
-    /usr/bin/python3 - "$log" "$level" "$variant" "$ok" "$seconds" >> "$CSV" <<'PY'
+    build/bin/tunica-config --case cases/curved-tube/case.yaml --variant "$variant" --section prestress \
+      --out /tmp/tunica-prestress-section.yaml
+    omega=$(sed -n 's/.*relaxation: *\([0-9.]*\).*/\1/p' /tmp/tunica-prestress-section.yaml)
+    /usr/bin/python3 - "$log" "$level" "$variant,${omega:-1}" "$ok" "$seconds" >> "$CSV" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
 its = re.findall(r"prestress iteration \d+: \|u\|_inf ([0-9.e+-]+) cm, (\d+) Newton", text)
@@ -44,10 +47,10 @@ lines = ["<!-- prestress:begin -->", "## Prestress (tunica-prestress)", "",
          "pseudo-steps of 0.1 s; the wall's constraints of the benchmark: axial components of both annuli and the "
          "inlet's radial line), fibres of `tunica-fiber` for GOH. Each iteration is one Newton solve of the wall "
          "from rest with the current sigma0 (docs/prestress.md).", "",
-         "| level | wall | converged | iterations | Newton its (all) | first \\|u\\|_inf (cm) | last \\|u\\|_inf (cm) | wall time (s) |",
-         "|---|---|---|---|---|---|---|---|"]
+         "| level | wall | relaxation | converged | iterations | Newton its (all) | first \\|u\\|_inf (cm) | last \\|u\\|_inf (cm) | wall time (s) |",
+         "|---|---|---|---|---|---|---|---|---|"]
 for r in rows:
-    lines.append(f'| {r["level"]} | {r["variant"]} | {r["converged"]} | {r["iterations"]} | {r["newton_iterations"]} | '
+    lines.append(f'| {r["level"]} | {r["variant"]} | {r["relaxation"]} | {r["converged"]} | {r["iterations"]} | {r["newton_iterations"]} | '
                  f'{r["first_displacement_cm"]} | {r["displacement_inf_cm"]} | {r["seconds"]} |')
 lines.append("<!-- prestress:end -->")
 doc = open(sys.argv[2]).read()

@@ -57,7 +57,8 @@ solver: {linear: reused-lu, newton: {rtol: 1e-6}}
 # prestress; this section serves `make ... prestress` and bench/prestress.sh:
 # the sigma0 (Algorithm 3) that would hold the tube where it is at 80 mmHg.
 # relaxation 0.4: with the paper's 1 the GOH wall (a matrix of 21.4 kPa
-# under 10.7 kPa) oscillates and its sixth solve fails (docs/prestress.md).
+# under 10.7 kPa) oscillates and its sixth solve fails; the neo-Hookean
+# variants keep 1, where 0.4 is twice as slow (docs/prestress.md).
 prestress: {pressure: 80 mmHg, tolerance: 1e-6 cm, max_iterations: 60, relaxation: 0.4}
 # The paper's material cases (Sec. 3.2.1) and its GOH sweep (Sec. 3.2.2) as
 # named variants: one mesh, one solve each (docs/case-format.md "Variants";
@@ -65,9 +66,9 @@ prestress: {pressure: 80 mmHg, tolerance: 1e-6 cm, max_iterations: 60, relaxatio
 # goh-t<theta>-k<kappa> sets the fibre angle and dispersion of case 3's wall
 # (kappa = 0.333: isotropic fibres, theta has no effect).
 variants:
-  nh-case1: {scene.wall: neo-hookean,
+  nh-case1: {scene.wall: neo-hookean, prestress.relaxation: 1,
              material.wall: {model: neo-hookean, mu: 127.52 kPa, bulk_modulus: 6333.3 kPa, density: 1.2}}
-  nh-case2: {scene.wall: neo-hookean,
+  nh-case2: {scene.wall: neo-hookean, prestress.relaxation: 1,
              material.wall: {model: neo-hookean, mu: 147.65 kPa, bulk_modulus: 7333.3 kPa, density: 1.2}}
   goh-case3: {}
   goh-t40-k0: {material.wall.theta: 40 deg, material.wall.kappa: 0}
