@@ -24,7 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy IOImage RenderingCore
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonComputationalGeometry IOXML IOLegacy IOImage RenderingCore
              RenderingFreeType)  # the last three: PNG plots without a display (io/curve_plot)
 
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)

@@ -1,8 +1,16 @@
 #!/usr/bin/env python3
-"""An independent re-implementation of SimVascular's NURBS loft of one contour
-group, to tell apart "our loft differs from SimVascular's method" from "the
-stored SimVascular loft differs from its method" (docs/verification.md).
+"""Independent re-implementations of SimVascular's two loft methods of one
+contour group, to tell apart "our loft differs from SimVascular's method" from
+"the stored SimVascular loft was made by another method" (docs/verification.md).
 
+The "spline" method: through the i-th points of the aligned 60-point sections,
+a VTK Kochanek spline (tension, bias and continuity 0) on the contour index,
+sampled at 10 x 12N parameters over [0, N] (VTK clamps beyond the last index),
+then resampled at 12N points of equal arc length; neighbouring lines joined by
+straight edges. It reproduces the stored lofted-aorta.vtp to round-off, so that
+file is SimVascular's spline loft.
+
+The "nurbs" method:
 Written from a reading of the method (not its code): every contour resampled
 by arc length to the largest point count, aligned to its predecessor (reversed
 if its normal opposes, then the cyclic shift of least summed squared
@@ -14,7 +22,7 @@ parameters from contour 0 and averaged knots around it (an open loop with its
 first point repeated); evaluated on a 12N x 60 grid.
 
 Usage: simvascular-loft-reference.py CTGR SV_LOFT.vtp [OUR_LUMEN.vtp]
-Prints the distances of the re-implemented grid to SimVascular's stored loft
+Prints the distances of each re-implemented grid to SimVascular's stored loft
 and (if given) to the wall face of our lumen.vtp.  Needs python3-vtk9, numpy.
 """
 import re
@@ -104,6 +112,28 @@ def loft_grid(sections, p=2):
     return np.einsum("ua,akc,vk->uvc", BU, P, BV).reshape(-1, 3)
 
 
+def spline_loft_grid(sections, per_span=12, linear_factor=10):
+    n = len(sections)
+    rows = per_span * n
+    dense = linear_factor * rows
+    lines = []
+    for i in range(sections.shape[1]):
+        fits = [vtk.vtkKochanekSpline() for _ in range(3)]
+        for f in fits:
+            f.SetDefaultTension(0.0)
+            f.SetDefaultBias(0.0)
+            f.SetDefaultContinuity(0.0)
+        for k in range(n):
+            for a in range(3):
+                fits[a].AddPoint(k, sections[k, i, a])
+        t = np.arange(dense) * n / (dense - 1)
+        curve = np.array([[f.Evaluate(x) for f in fits] for x in t])
+        s = np.concatenate([[0], np.cumsum(np.linalg.norm(np.diff(curve, axis=0), axis=1))])
+        at = np.arange(rows) * s[-1] / (rows - 1)
+        lines.append(np.array([np.interp(at, s, curve[:, a]) for a in range(3)]).T)
+    return np.array(lines).transpose(1, 0, 2).reshape(-1, 3)
+
+
 def read_surface(vtp, wall_only=False):
     r = vtk.vtkXMLPolyDataReader()
     r.SetFileName(vtp)
@@ -140,13 +170,14 @@ def main():
         sys.exit(__doc__)
     contours = read_contours(sys.argv[1])
     sections = aligned_sections(contours)
-    grid = loft_grid(sections)
     radius = np.mean([np.linalg.norm(c - c.mean(0), axis=1).mean() for c in contours])
-    for name, surface in [("SimVascular's stored loft", read_surface(sys.argv[2]))] + \
-            ([("our lumen wall", read_surface(sys.argv[3], True))] if len(sys.argv) > 3 else []):
-        d = distances(grid, surface)
-        print(f"re-implemented loft -> {name}: max {d.max():.4f} cm ({100 * d.max() / radius:.2f} % of "
-              f"the mean radius {radius:.3f} cm), mean {d.mean():.4f} cm")
+    targets = [("SimVascular's stored loft", read_surface(sys.argv[2]))] + \
+        ([("our lumen wall", read_surface(sys.argv[3], True))] if len(sys.argv) > 3 else [])
+    for method, grid in [("spline", spline_loft_grid(sections)), ("nurbs", loft_grid(sections))]:
+        for name, surface in targets:
+            d = distances(grid, surface)
+            print(f"re-implemented {method} loft -> {name}: max {d.max():.2e} cm ({100 * d.max() / radius:.2f} % "
+                  f"of the mean radius {radius:.3f} cm), mean {d.mean():.2e} cm")
 
 
 if __name__ == "__main__":

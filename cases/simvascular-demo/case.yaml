@@ -8,6 +8,10 @@ geometry:
   project: ../../../shared/data/simvascular-demo
   branches: [aorta, right_iliac]
 lumen:
+  # SimVascular's default loft method, as this project's lofting_parameters;
+  # `spline` is the method that made Segmentations/lofted-aorta.vtp
+  # (docs/verification.md).
+  loft: nurbs
   # Edges per 2*pi*radius by level (curvature-based sizing, docs/case-format.md).
   elements_per_circle: {coarse: 48, medium: 64, fine: 96}
 wall:

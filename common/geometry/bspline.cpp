@@ -128,6 +128,33 @@ ClampedBSpline interpolate_with_end_derivatives(const std::vector<Eigen::Vector3
   return c;
 }
 
+ClampedBSpline interpolate_catmull_rom(const std::vector<Eigen::Vector3d>& Q) {
+  const size_t K = Q.size();
+  ClampedBSpline c;
+  c.degree = 3;
+  c.knots.assign(4, 0.0);
+  for (size_t k = 1; k + 1 < K; ++k) c.knots.insert(c.knots.end(), 2, double(k) / double(K - 1));
+  c.knots.insert(c.knots.end(), 4, 1.0);
+  // Tangents per unit of the point index; on a span of parameter length
+  // 1/(K-1) the Bezier poles beside Q_k are Q_k -+ T_k / 3. With double knots
+  // these are the B-spline poles (the shared Bezier pole Q_k, their midpoint,
+  // drops out).
+  auto tangent = [&](size_t k) -> Eigen::Vector3d {
+    if (k == 0) return Q[1] - Q[0];
+    if (k == K - 1) return Q[K - 1] - Q[K - 2];
+    return 0.5 * (Q[k + 1] - Q[k - 1]);
+  };
+  c.poles.push_back(Q[0]);
+  c.poles.push_back(Q[0] + tangent(0) / 3);
+  for (size_t k = 1; k + 1 < K; ++k) {
+    c.poles.push_back(Q[k] - tangent(k) / 3);
+    c.poles.push_back(Q[k] + tangent(k) / 3);
+  }
+  c.poles.push_back(Q[K - 1] - tangent(K - 1) / 3);
+  c.poles.push_back(Q[K - 1]);
+  return c;
+}
+
 ClampedBSpline insert_knot(const ClampedBSpline& c, double t) {
   const int p = c.degree;
   int k = p;  // span: knots[k] <= t < knots[k+1]

@@ -48,6 +48,14 @@ ClampedBSpline interpolate_clamped(const std::vector<Eigen::Vector3d>& points,
 ClampedBSpline interpolate_with_end_derivatives(const std::vector<Eigen::Vector3d>& points,
                                                 const std::vector<double>& params, int degree);
 
+/// The C1 cubic B-spline through `points` at uniform parameters k/(K-1) whose
+/// tangent at each interior point is half the difference of its neighbours
+/// (Catmull-Rom: the Kochanek spline with zero tension, bias and continuity on
+/// the point index, which SimVascular's "spline" loft fits along the vessel),
+/// and at each end the difference to its neighbour. Interior knots are double
+/// (the cubic Hermite pieces as one B-spline: 2K poles).
+ClampedBSpline interpolate_catmull_rom(const std::vector<Eigen::Vector3d>& points);
+
 /// Boehm's knot insertion: the same curve with knot `t` added (one more pole).
 ClampedBSpline insert_knot(const ClampedBSpline& c, double t);
 

@@ -50,10 +50,14 @@ namespace {
 
 // Skinning (Piegl & Tiller, The NURBS Book, sec. 10.3): the compatible section
 // curves share the u knots, so the surface interpolates, for every pole index,
-// the poles of the sections along v: chord-length parameters averaged over the
-// pole columns, knots by averaging, degree `v_degree` (2, as SimVascular's
-// loft). The surface, closed by the two planar end caps, bounds the branch solid.
-int loft_branch(const LoftBranch& b, int v_degree) {
+// the poles of the sections along v. "nurbs": centripetal parameters averaged
+// over the pole columns, degree `v_degree` (2, as SimVascular's NURBS loft)
+// with end derivatives from the data (two sections: a ruled surface).
+// "spline": SimVascular's spline loft, the Catmull-Rom cubic on the section
+// index. Interpolation is linear in the data, so interpolating the section
+// poles interpolates the section curves. The surface, closed by the two planar
+// end caps, bounds the branch solid.
+int loft_branch(const LoftBranch& b, const std::string& method, int v_degree) {
   const size_t K = b.sections.size();
   std::vector<PeriodicBSpline> curves;
   for (const auto& s : b.sections) curves.push_back(interpolate_periodic(s.points));
@@ -66,22 +70,29 @@ int loft_branch(const LoftBranch& b, int v_degree) {
     for (size_t k = 1; k < K; ++k) v[k] += chord[k] / chord[K - 1] / double(n);
   }
   v[K - 1] = 1.0;
-  const int q = std::min<int>(v_degree, int(K) - 1);
-  // Two sections: a ruled surface; more: end derivatives from the data.
-  const bool ends = K > 2;
-  const auto knots = ends ? std::vector<double>() : averaged_knots(v, q);
+  const bool spline = method == "spline";
+  const int q = spline ? 3 : std::min<int>(v_degree, int(K) - 1);
+  const bool ends = !spline && K > 2;
+  const auto knots = spline || ends ? std::vector<double>() : averaged_knots(v, q);
+  auto across = [&](const std::vector<Vec3>& column) {
+    if (spline) return interpolate_catmull_rom(column);
+    return ends ? interpolate_with_end_derivatives(column, v, q)
+                : interpolate_clamped(column, v, knots, q);
+  };
+  const size_t poles_v = spline ? 2 * K : ends ? K + 2 : K;
   // gmsh 4.8 takes a net with as many poles along v as along u (closing pole
   // included) for periodic in v too: one inserted knot (same surface) avoids it.
-  const bool square = (ends ? K + 2 : K) == n + 1;
-  const size_t J = (ends ? K + 2 : K) + (square ? 1 : 0);
+  const bool square = poles_v == n + 1;
+  const double extra_knot = spline ? (double(K / 2) - 0.75) / double(K - 1)
+                                   : 0.75 * v[K / 2 - 1] + 0.25 * v[K / 2];
+  const size_t J = poles_v + (square ? 1 : 0);
   std::vector<std::vector<int>> tags(J, std::vector<int>(n));  // tags[j][i]: pole j along v, i along u
   std::vector<double> net_knots;
   for (size_t i = 0; i < n; ++i) {
     std::vector<Vec3> column;
     for (const auto& c : curves) column.push_back(c.poles[i]);
-    auto net = ends ? interpolate_with_end_derivatives(column, v, q)
-                    : interpolate_clamped(column, v, knots, q);
-    if (square) net = insert_knot(net, 0.75 * v[K / 2 - 1] + 0.25 * v[K / 2]);
+    auto net = across(column);
+    if (square) net = insert_knot(net, extra_knot);
     net_knots = net.knots;
     for (size_t j = 0; j < J; ++j)
       tags[j][i] = occ::addPoint(net.poles[j].x(), net.poles[j].y(), net.poles[j].z());
@@ -187,7 +198,7 @@ UnitedSurface loft_and_unite(const std::vector<LoftBranch>& branches, const Loft
     // Step 2: loft each branch into a capped solid.
     std::vector<int> volumes;
     for (const auto& b : branches) {
-      volumes.push_back(loft_branch(b, options.max_degree));
+      volumes.push_back(loft_branch(b, options.method, options.max_degree));
       check_loft_area(b, volumes.back());
     }
     // Step 4: boolean union.

@@ -22,7 +22,11 @@ struct LoftBranch {
 struct LoftOptions {
   double max_size = 0.1;          // largest triangle edge (cm)
   int elements_per_circle = 32;   // size from curvature: edges per 2*pi*radius
-  int max_degree = 2;             // of the loft surface across sections (SimVascular's v degree)
+  // Across the sections, as SimVascular's two loft methods: "nurbs" (degree
+  // max_degree, centripetal parameters, end derivatives from the data) or
+  // "spline" (C1 cubic Catmull-Rom on the section index).
+  std::string method = "nurbs";
+  int max_degree = 2;             // of the "nurbs" loft across sections (SimVascular's u degree)
   std::string brep_file;          // where the united B-Rep is written ("" = not written)
 };
 

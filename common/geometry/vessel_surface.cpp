@@ -10,12 +10,13 @@
 namespace tunica::geometry {
 
 SurfaceSettings read_surface_settings(const ConfigNode& lumen) {
-  lumen.allow_only({"contour_samples", "surface_size", "elements_per_circle", "smoothing"});
+  lumen.allow_only({"contour_samples", "loft", "surface_size", "elements_per_circle", "smoothing"});
   SurfaceSettings s;
   s.contour_samples = int(lumen.integer("contour_samples", s.contour_samples));
   if (s.contour_samples < 8)
     throw InputError(lumen.file(), "key " + lumen.key_path("contour_samples"),
                      "must be at least 8");
+  s.loft = lumen.choice("loft", {"nurbs", "spline"}, s.loft);
   const auto size = lumen.length_or_relative("surface_size", {s.size, s.relative_size});
   s.size = size.absolute, s.relative_size = size.absolute > 0 ? s.relative_size : size.relative;
   s.elements_per_circle = int(lumen.integer("elements_per_circle", s.elements_per_circle));
@@ -85,6 +86,7 @@ VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
   LoftOptions lo;
   lo.max_size = settings.size > 0 ? settings.size : settings.relative_size * smallest;
   lo.elements_per_circle = settings.elements_per_circle;
+  lo.method = settings.loft;
   lo.brep_file = brep_file;
   Progress loft("loft, union and tessellation", 1);
   out.united = loft_and_unite(out.branches, lo);

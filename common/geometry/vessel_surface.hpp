@@ -15,6 +15,7 @@ namespace tunica::geometry {
 /// Settings of case.yaml's `lumen` section (docs/case-format.md).
 struct SurfaceSettings {
   int contour_samples = 64;
+  std::string loft = "nurbs";    // across sections: SimVascular's "nurbs" or "spline" method
   double size = 0;               // absolute max edge (cm), used when > 0
   double relative_size = 0.25;   // else: this times the smallest contour radius
   int elements_per_circle = 48;

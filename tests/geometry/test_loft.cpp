@@ -2,6 +2,8 @@
 #include <Eigen/Dense>
 #include <gmsh.h>
 #include <gtest/gtest.h>
+#include <vtkKochanekSpline.h>
+#include <vtkNew.h>
 
 #include <cmath>
 
@@ -196,4 +198,39 @@ TEST(BSpline, EndDerivativeInterpolation) {
   EXPECT_LT((d0 - (q[1] - q[0]) / (u[1] - u[0])).norm(), 1e-4);
   const Vector3d d1 = (c.evaluate(1) - c.evaluate(1 - h)) / h;
   EXPECT_LT((d1 - (q[5] - q[4]) / (u[5] - u[4])).norm(), 1e-4);
+}
+
+// SimVascular's spline loft fits, along the vessel, VTK's Kochanek spline with
+// zero tension, bias and continuity on the contour index. Ours is the same
+// cubic on every span that does not touch an end (VTK's ends have zero slope,
+// ours the difference to the neighbour, so that the surface is regular there).
+TEST(BSpline, CatmullRomIsVtksKochanekSplineAwayFromTheEnds) {
+  std::vector<Vector3d> q;
+  const int K = 8;
+  for (int k = 0; k < K; ++k) q.emplace_back(k + 0.3 * std::sin(2.0 * k), std::cos(k), 0.1 * k * k);
+  const auto c = interpolate_catmull_rom(q);
+  EXPECT_EQ(c.poles.size(), size_t(2 * K));
+  for (int k = 0; k < K; ++k) EXPECT_LT((c.evaluate(k / double(K - 1)) - q[size_t(k)]).norm(), 1e-12) << k;
+  vtkNew<vtkKochanekSpline> vtk[3];
+  for (int a = 0; a < 3; ++a) {
+    vtk[a]->SetDefaultTension(0), vtk[a]->SetDefaultBias(0), vtk[a]->SetDefaultContinuity(0);
+    for (int k = 0; k < K; ++k) vtk[a]->AddPoint(k, q[size_t(k)][a]);
+  }
+  double worst = 0;
+  for (int i = 0; i <= 400; ++i) {
+    const double t = 1.0 + (K - 3.0) * i / 400.0;  // spans 1 .. K-3
+    const Vector3d ref(vtk[0]->Evaluate(t), vtk[1]->Evaluate(t), vtk[2]->Evaluate(t));
+    worst = std::max(worst, (c.evaluate(t / (K - 1)) - ref).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+  // C1 everywhere, and the end slopes are the end differences (per unit index).
+  const double h = 1e-7;
+  for (int k = 1; k + 1 < K; ++k) {
+    const double t = k / double(K - 1);
+    const Vector3d left = (c.evaluate(t) - c.evaluate(t - h)) / h, right = (c.evaluate(t + h) - c.evaluate(t)) / h;
+    EXPECT_LT((left - right).norm(), 1e-4 * right.norm()) << k;
+    EXPECT_LT((right / (K - 1) - 0.5 * (q[size_t(k + 1)] - q[size_t(k - 1)])).norm(), 1e-5) << k;
+  }
+  EXPECT_LT(((c.evaluate(h) - c.evaluate(0)) / h / (K - 1) - (q[1] - q[0])).norm(), 1e-5);
+  EXPECT_LT(((c.evaluate(1) - c.evaluate(1 - h)) / h / (K - 1) - (q[K - 1] - q[K - 2])).norm(), 1e-5);
 }

@@ -156,6 +156,26 @@ TEST(Smoothing, MovesNoVertexOutsideItsNeighbourhood) {
   EXPECT_GT(moved, flagged / 2);  // smoothing did act inside
 }
 
+// SimVascular's other loft method across the sections (lumen.loft: spline),
+// through the union of two branches.
+TEST(SplineLoft, TJunctionIsValidAndFaithful) {
+  TempDir dir("spline-loft");
+  generate("t-junction", dir.str());
+  const auto config = CaseConfig::load(dir / "case.yaml");
+  const auto branches = io::read_case_branches(config);
+  auto settings = geometry::read_surface_settings(config.section("lumen"));
+  settings.loft = "spline";
+  geometry::write_vessel_surface(geometry::build_vessel_surface(branches, settings, ""),
+                                 dir / "lumen.vtp", dir / "lumen.faces.json");
+  const auto lumen = io::read_vtp(dir / "lumen.vtp");
+  expect_valid_surface(lumen, "t-junction spline-loft lumen");
+  size_t n = 0;
+  const double err = worst_fidelity(lumen, branches, &n);
+  std::cout << "t-junction, spline loft: lumen fidelity " << err * 100 << " % of r over " << n << " points\n";
+  EXPECT_LT(err, 0.01);
+  EXPECT_GT(n, 0u);
+}
+
 // ---- the SimVascular demo project -------------------------------------------
 
 TEST(DemoProject, AortaAndIliacLumenAndExterior) {
@@ -178,10 +198,16 @@ TEST(DemoProject, AortaAndIliacLumenAndExterior) {
                                             geometry::face_subset(b.exterior, 1)));
 }
 
+// The stored lofted-aorta.vtp is SimVascular's spline loft (the Kochanek
+// spline on the contour index, 12 samples per span, 60 around): a
+// re-implementation of that method reproduces the file to 1e-5 cm
+// (bench/simvascular-loft-reference.py), so it is compared with our loft by
+// the same method. SimVascular's NURBS method is 6.5 % of the radius from it.
 TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
   if (!have_demo()) GTEST_SKIP() << "no SimVascular demo at " << demo_dir();
   const auto branches = io::read_project(demo_dir() + "/Paths", demo_dir() + "/Segmentations", {"aorta"});
   geometry::SurfaceSettings settings;
+  settings.loft = "spline";
   const auto ours = geometry::build_vessel_surface(branches, settings, "");
   // SimVascular's loft has no caps: compare against our wall face only.
   const io::PolyData wall = geometry::face_subset(ours.united.surface, 1);
@@ -197,11 +223,6 @@ TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
   std::cout << "demo aorta: Hausdorff distance to SimVascular's loft " << h << " cm = "
             << 100 * h / mean_r << " % of the mean radius " << mean_r << " cm; mean distance "
             << mean << " cm = " << 100 * mean / mean_r << " %\n";
-  // The issue asks for a Hausdorff distance of at most 3 % of the mean radius;
-  // we measure 6.4 % (0.049 cm, between contours 6 and 7, 2.8 cm apart), so
-  // that target is not met. A re-implementation of SimVascular's method
-  // (bench/simvascular-loft-reference.py) is 1.7 % from our loft and 6.5 % from
-  // the stored file (docs/verification.md). These bounds guard what we reach.
-  EXPECT_LT(h, 0.07 * mean_r);
-  EXPECT_LT(mean, 0.01 * mean_r);
+  EXPECT_LT(h, 0.03 * mean_r);
+  EXPECT_LT(mean, 0.005 * mean_r);
 }
