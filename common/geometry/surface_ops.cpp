@@ -162,15 +162,29 @@ std::vector<double> distances_to_surface(const io::PolyData& surface,
   return d;
 }
 
-std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries) {
-  Mesh mesh = to_mesh(surface);
+struct SurfaceProjector::Tree {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
-  tree.accelerate_distance_queries();
+  using Aabb = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  explicit Tree(const io::PolyData& surface) : mesh(to_mesh(surface)), aabb(faces(mesh).first, faces(mesh).second, mesh) {
+    aabb.accelerate_distance_queries();
+  }
+  Mesh mesh;
+  Aabb aabb;
+};
+
+SurfaceProjector::SurfaceProjector(const io::PolyData& surface) : tree_(std::make_unique<Tree>(surface)) {}
+SurfaceProjector::~SurfaceProjector() = default;
+SurfaceProjector::SurfaceProjector(SurfaceProjector&&) noexcept = default;
+
+Eigen::Vector3d SurfaceProjector::closest(const Eigen::Vector3d& x) const {
+  return to_eigen(tree_->aabb.closest_point(Point(x.x(), x.y(), x.z())));
+}
+
+std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries) {
+  const SurfaceProjector projector(surface);
   std::vector<Eigen::Vector3d> out;
   out.reserve(queries.size());
-  for (const auto& q : queries) out.push_back(to_eigen(tree.closest_point(Point(q.x(), q.y(), q.z()))));
+  for (const auto& q : queries) out.push_back(projector.closest(q));
   return out;
 }
 

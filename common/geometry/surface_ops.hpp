@@ -4,8 +4,8 @@
 #pragma once
 #include <Eigen/Core>
 
-#include <string>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "io/vtk_io.hpp"
@@ -48,6 +48,20 @@ std::vector<double> distances_to_surface(const io::PolyData& surface,
 
 /// The nearest point of the surface to each query point (AABB tree).
 std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries);
+
+/// The nearest point of one surface, for many queries one at a time (the AABB
+/// tree is built once).
+class SurfaceProjector {
+ public:
+  explicit SurfaceProjector(const io::PolyData& surface);
+  ~SurfaceProjector();
+  SurfaceProjector(SurfaceProjector&&) noexcept;
+  Eigen::Vector3d closest(const Eigen::Vector3d& x) const;
+
+ private:
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
 
 /// The triangles of one face (cell data ModelFaceID == id) with their points only.
 io::PolyData face_subset(const io::PolyData& surface, int id);

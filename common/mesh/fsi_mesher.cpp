@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "geometry/surface_ops.hpp"
+#include "mesh/node_relocation.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/wall_extrusion.hpp"
 
@@ -127,6 +128,37 @@ double smallest_dihedral(const FsiMesh& m) {
     worst = std::min(worst, min_dihedral_deg(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])],
                                              m.nodes[size_t(t[3])]));
   return worst;
+}
+
+// The wall's worst tets lifted by moving wall nodes (node_relocation.hpp):
+// nodes inside the wall freely, exterior nodes along the exterior; interface,
+// cap and fluid nodes stay, so the fluid, the shared lumen surface and the
+// planar caps are untouched.
+void relocate_wall_nodes(FsiMesh& m, const geometry::SurfaceProjector& exterior) {
+  std::vector<NodeFreedom> freedom(m.nodes.size(), NodeFreedom::fixed);
+  std::vector<std::array<int, 4>> wall_tets;
+  for (size_t t = 0; t < m.tets.size(); ++t)
+    if (m.region[t] == 2) {
+      wall_tets.push_back(m.tets[t]);
+      for (int v : m.tets[t]) freedom[size_t(v)] = NodeFreedom::free;
+    }
+  if (wall_tets.empty()) return;
+  for (size_t f = 0; f < m.faces.size(); ++f)
+    if (m.face_names[size_t(m.face_tag[f] - 1)] == "exterior")
+      for (int v : m.faces[f])
+        if (freedom[size_t(v)] == NodeFreedom::free) freedom[size_t(v)] = NodeFreedom::on_surface;
+  for (size_t f = 0; f < m.faces.size(); ++f)
+    if (m.face_names[size_t(m.face_tag[f] - 1)] != "exterior")
+      for (int v : m.faces[f]) freedom[size_t(v)] = NodeFreedom::fixed;
+  for (size_t t = 0; t < m.tets.size(); ++t)
+    if (m.region[t] != 2)
+      for (int v : m.tets[t]) freedom[size_t(v)] = NodeFreedom::fixed;
+  const auto r = relocate_nodes(m.nodes, wall_tets, freedom,
+                                [&](int, const Vector3d& x) { return exterior.closest(x); });
+  if (r.bad_before > 0)
+    log_info("wall node relocation: smallest dihedral angle " + std::to_string(r.before_deg) + " -> " +
+             std::to_string(r.after_deg) + " deg; tets under " + std::to_string(int(RelocationOptions{}.target_deg)) + " deg " + std::to_string(r.bad_before) + " -> " +
+             std::to_string(r.bad_after) + " (" + std::to_string(r.moves) + " moves)");
 }
 
 struct RawTet {
@@ -373,6 +405,8 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   // Elements across the wall: n extruded layers (wall_extrusion.hpp), or,
   // where the extrusion fails, a Delaunay wall at the size that gives them.
   bool extrude = wall;
+  const auto exterior_projector =
+      wall ? std::make_unique<const geometry::SurfaceProjector>(ext_wall_faces) : nullptr;
   auto size_field = [&] {
     return std::make_unique<const SizeField>(lumen_wall_faces, ext_wall_faces,
                                              SizeRule{options.size, options.relative_size, result.wall_elements, extrude});
@@ -779,6 +813,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       // best. Again after that too (up to kQualityTries in all): gmsh's
       // Delaunay volumes differ from run to run (pointer-ordered sets), and
       // parallel-branches' wall crotch measured 4.59-6.07 deg over runs.
+      if (wall) relocate_wall_nodes(result, *exterior_projector);
       const double worst = smallest_dihedral(result);
       if (!best || worst > smallest_dihedral(*best)) best = result;
       if (worst < kMinDihedralDeg && ++quality_tries < kQualityTries) {

@@ -95,12 +95,8 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   for (const auto& [region, q] : quality["regions"].items()) {
     std::cout << kind << " " << region << ": " << q["tetrahedra"] << " tets, min dihedral " << q["min_dihedral_deg"]
               << " deg, min scaled Jacobian " << q["min_scaled_jacobian"] << "\n";
-    // Issue 4: at least 5 degrees on every generated case at every level. Not
-    // reliably met on parallel-branches' Delaunay wall (HXT differs run to run:
-    // measured 4.98-5.69 deg, needles at the exterior's crease, docs/mesh.md):
-    // guarded there at the measured floor, the target stays open.
-    const double floor = kind == "parallel-branches" && region == "wall" ? 4.5 : 5.0;
-    EXPECT_GE(q["min_dihedral_deg"].get<double>(), floor) << region << "\n" << quality["worst_tetrahedra"].dump(1);
+    // Issue 4: at least 5 degrees on every generated case at every level.
+    EXPECT_GE(q["min_dihedral_deg"].get<double>(), 5.0) << region << "\n" << quality["worst_tetrahedra"].dump(1);
     EXPECT_GT(q["min_scaled_jacobian"].get<double>(), 0.0) << region;
   }
   // Issue 4, wall resolution: the requested elements across the wall, along
