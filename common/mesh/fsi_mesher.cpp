@@ -910,7 +910,16 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   j["boundary_layer"]["scaled_with_local_radius"] = mesh.bl_scaled;
   if (mesh.bl_scaled) j["boundary_layer"]["reference_radius"] = mesh.bl_reference_radius;
   j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
-  if (mesh.wall_elements > 0) j["wall_elements_across"]["requested"] = mesh.wall_elements;
+  if (mesh.wall_elements > 0) {
+    auto& across = j["wall_elements_across"];
+    across["requested"] = mesh.wall_elements;
+    // A Delaunay wall (at a wall bridge the extrusion gives up) is sized for the
+    // count but does not guarantee it: say so rather than let it pass unseen.
+    if (across.contains("min") && across["min"].get<double>() < mesh.wall_elements)
+      log_info("warning: " + std::to_string(int(mesh.wall_elements)) + " elements across the wall were asked; the " +
+               mesh.wall_mesh + " wall has at least " + std::to_string(across["min"].get<int>()) +
+               " along the lumen normals (mean " + std::to_string(across["mean"].get<double>()) + ")");
+  }
   if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
   if (mesh.wall_layers > 0) j["wall_layers"] = mesh.wall_layers;
   std::ofstream(file) << j.dump(2) << "\n";

@@ -9,10 +9,10 @@
 //    theta = 40 and 50 deg coincide, to far less than theta moves them at
 //    kappa = 0;
 //  - at kappa = 0 the area change falls as theta grows (40, 47, 50 deg).
-// The paper shows these over the pulse on its fine mesh; the pulse, and the
-// outlet pressure of 80 mmHg at t = 0.2 s (which needs the finer step: at
-// dt = 0.05 s the softest walls are still filling, 78.3 mmHg), are bench
-// runs here (bench/curved-tube-trends.sh, docs/fsi.md).
+// And the outlet pressure of 80 mmHg at t = 0.2 s for the paper's three
+// material cases. The paper shows the trends over the pulse on its fine
+// mesh; the pulse (108 mmHg at t = 0.536 s) is a bench run here
+// (bench/curved-tube-trends.sh, docs/fsi.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -105,6 +105,15 @@ TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
   // 3. kappa = 0: the stiffer, the more circumferential the fibres.
   EXPECT_GT(c["goh-t40-k0"].change(), c["goh-case3"].change()) << "theta 40 against 47 deg";
   EXPECT_GT(c["goh-case3"].change(), c["goh-t50-k0"].change()) << "theta 47 against 50 deg";
+
+  // 4. The outlet pressure at the end of the prestretch: Q R = 3.0 mL/s x
+  //    35553.33 = 80.00 mmHg once the wall has stopped filling, for the
+  //    paper's three material cases (Sec. 3.2.1) within 2 % (measured
+  //    80.17-80.36). The two kappa = 0.333 walls, the softest (+51 %), are
+  //    still filling at this step (78.3 mmHg); at dt = 8 ms GOH case 3 gives
+  //    79.99 (bench/curved-tube-trends.sh, docs/fsi.md).
+  for (const std::string v : {"nh-case1", "nh-case2", "goh-case3"})
+    EXPECT_NEAR(c[v].pressure.back() / 1333.22, 80.0, 0.02 * 80.0) << v;
 }
 
 }  // namespace

@@ -24,9 +24,14 @@ double smallest(const std::vector<Vector3d>& x, const std::vector<std::array<int
   return q;
 }
 
-void orient(const std::vector<Vector3d>& x, std::vector<std::array<int, 4>>& tets) {
+// Orients the tets positively; returns the mesh's smallest dihedral angle.
+double orient(const std::vector<Vector3d>& x, std::vector<std::array<int, 4>>& tets) {
   for (auto& t : tets)
     if (tet_volume(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]) < 0) std::swap(t[2], t[3]);
+  double vol = 0;
+  const double q = smallest(x, tets, &vol);
+  EXPECT_GT(vol, 0);
+  return q;
 }
 
 }  // namespace
@@ -40,16 +45,14 @@ TEST(NodeRelocation, AFreeNodeMovesBackToWhereItsTetsAreGood) {
   for (int a : {1, 2})
     for (int b : {3, 4})
       for (int c : {5, 6}) tets.push_back({0, a, b, c});
-  orient(x, tets);
+  const double before = orient(x, tets);
   const auto fixed = x;
-  double vol = 0;
-  const double before = smallest(x, tets, &vol);
-  ASSERT_GT(vol, 0);
   std::vector<NodeFreedom> freedom(x.size(), NodeFreedom::fixed);
   freedom[0] = NodeFreedom::free;
   RelocationOptions options;
   options.target_deg = 50, options.sweeps = 200;
   const auto r = relocate_nodes(x, tets, freedom, [](int, const Vector3d& p) { return p; }, options);
+  double vol = 0;
   const double after = smallest(x, tets, &vol);
   std::cout << "octahedron: smallest dihedral " << before << " -> " << after << " deg, centre at "
             << x[0].transpose() << ", " << r.moves << " moves\n";
@@ -77,11 +80,8 @@ TEST(NodeRelocation, ASurfaceNodeStaysOnItsSurface) {
       tets.push_back({a, b, d, 9});
       tets.push_back({a, d, c, 9});
     }
-  orient(x, tets);
+  const double before = orient(x, tets);
   const auto start = x;
-  double vol = 0;
-  const double before = smallest(x, tets, &vol);
-  ASSERT_GT(vol, 0);
   std::vector<NodeFreedom> freedom(x.size(), NodeFreedom::fixed);
   freedom[4] = NodeFreedom::on_surface;
   int projections = 0;
@@ -94,6 +94,7 @@ TEST(NodeRelocation, ASurfaceNodeStaysOnItsSurface) {
   options.sweeps = 100;
   options.target_deg = 30;
   relocate_nodes(x, tets, freedom, plane, options);
+  double vol = 0;
   const double after = smallest(x, tets, &vol);
   std::cout << "plane fan: smallest dihedral " << before << " -> " << after << " deg, centre at " << x[4].transpose()
             << "\n";

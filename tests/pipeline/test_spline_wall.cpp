@@ -135,12 +135,25 @@ INSTANTIATE_TEST_SUITE_P(Cases, IdealizedCase,
                          ::testing::Values("straight-tube", "curved-tube", "t-junction",
                                            "abdominal-aorta", "parallel-branches"), param_name);
 
+namespace {
+
+// The t-junction case's branches and lumen settings, generated in `dir`.
+struct TJunction {
+  std::vector<io::Branch> branches;
+  geometry::SurfaceSettings settings;
+  explicit TJunction(const TempDir& dir) {
+    generate("t-junction", dir.str());
+    const auto config = CaseConfig::load(dir / "case.yaml");
+    branches = io::read_case_branches(config);
+    settings = geometry::read_surface_settings(config.section("lumen"));
+  }
+};
+
+}  // namespace
+
 TEST(Smoothing, MovesNoVertexOutsideItsNeighbourhood) {
   TempDir dir("smoothing");
-  generate("t-junction", dir.str());
-  const auto config = CaseConfig::load(dir / "case.yaml");
-  const auto branches = io::read_case_branches(config);
-  auto settings = geometry::read_surface_settings(config.section("lumen"));
+  auto [branches, settings] = TJunction(dir);
   const auto smooth = geometry::build_vessel_surface(branches, settings, "");
   settings.smoothing.method = "none";
   const auto raw = geometry::build_vessel_surface(branches, settings, "");
@@ -160,10 +173,7 @@ TEST(Smoothing, MovesNoVertexOutsideItsNeighbourhood) {
 // through the union of two branches.
 TEST(SplineLoft, TJunctionIsValidAndFaithful) {
   TempDir dir("spline-loft");
-  generate("t-junction", dir.str());
-  const auto config = CaseConfig::load(dir / "case.yaml");
-  const auto branches = io::read_case_branches(config);
-  auto settings = geometry::read_surface_settings(config.section("lumen"));
+  auto [branches, settings] = TJunction(dir);
   settings.loft = "spline";
   geometry::write_vessel_surface(geometry::build_vessel_surface(branches, settings, ""),
                                  dir / "lumen.vtp", dir / "lumen.faces.json");
