@@ -35,18 +35,7 @@ for run in $RUNS; do
   echo "[bench] $level $linear $ranks rank(s)"
   $launch "$BIN/tunica-solve" --scene fsi --case "$OUT/case/$linear.yaml" --level "$level" \
     --mesh "$OUT/runs/case/$level/mesh.msh" --out "$out" > "$out.log" 2>&1
-  /usr/bin/python3 - "$out/solver-log.json" "$level" "$linear" "$ranks" >> "$CSV" <<'PY'
-import json, sys
-log = json.load(open(sys.argv[1]))
-steps = log["steps"]
-n = len(steps)
-newton = sum(s["newton_iterations"] for s in steps) / n
-linear = sum(s["linear_iterations"] for s in steps) / n
-seconds = sum(s["seconds"] for s in steps) / n
-print(f'{sys.argv[2]},{sys.argv[3]},{sys.argv[4]},{log["nodes"]},{log["interface_twins"]},{log["tetrahedra"]},{n},'
-      f'{seconds:.3f},{newton:.2f},{linear:.2f},{log["assembly"]["tangent_seconds"]:.2f},'
-      f'{log["linear_solve_seconds"]:.2f},{log["wall_seconds"]:.2f}')
-PY
+  /usr/bin/python3 bench/solver_log_row.py "$out/solver-log.json" "$level" "$linear" "$ranks" >> "$CSV"
   tail -1 "$CSV"
 done
 
