@@ -63,8 +63,10 @@ prestress: {pressure: 80 mmHg, tolerance: 1e-6 cm, max_iterations: 60, relaxatio
 # The paper's material cases (Sec. 3.2.1) and its GOH sweep (Sec. 3.2.2) as
 # named variants: one mesh, one solve each (docs/case-format.md "Variants";
 # make -f Makefile.cases VARIANT=nh-case1 all). goh-case3 is the case itself;
-# goh-t<theta>-k<kappa> sets the fibre angle and dispersion of case 3's wall
-# (kappa = 0.333: isotropic fibres, theta has no effect).
+# goh-t<theta>-k<kappa> sets the fibre angle and dispersion of case 3's wall;
+# the paper's kappa = 0.111, 0.222, 0.333 are the thirds of its range [0, 1/3],
+# given exactly: at kappa = 1/3 the fibres are isotropic (1 - 3 kappa = 0) and
+# theta has no effect.
 variants:
   nh-case1: {scene.wall: neo-hookean, prestress.relaxation: 1,
              material.wall: {model: neo-hookean, mu: 127.52 kPa, bulk_modulus: 6333.3 kPa, density: 1.2}}
@@ -77,21 +79,21 @@ variants:
   goh-t46-k0: {material.wall.theta: 46 deg, material.wall.kappa: 0}
   goh-t48-k0: {material.wall.theta: 48 deg, material.wall.kappa: 0}
   goh-t50-k0: {material.wall.theta: 50 deg, material.wall.kappa: 0}
-  goh-t40-k0.111: {material.wall.theta: 40 deg, material.wall.kappa: 0.111}
-  goh-t42-k0.111: {material.wall.theta: 42 deg, material.wall.kappa: 0.111}
-  goh-t44-k0.111: {material.wall.theta: 44 deg, material.wall.kappa: 0.111}
-  goh-t46-k0.111: {material.wall.theta: 46 deg, material.wall.kappa: 0.111}
-  goh-t48-k0.111: {material.wall.theta: 48 deg, material.wall.kappa: 0.111}
-  goh-t50-k0.111: {material.wall.theta: 50 deg, material.wall.kappa: 0.111}
-  goh-t40-k0.222: {material.wall.theta: 40 deg, material.wall.kappa: 0.222}
-  goh-t42-k0.222: {material.wall.theta: 42 deg, material.wall.kappa: 0.222}
-  goh-t44-k0.222: {material.wall.theta: 44 deg, material.wall.kappa: 0.222}
-  goh-t46-k0.222: {material.wall.theta: 46 deg, material.wall.kappa: 0.222}
-  goh-t48-k0.222: {material.wall.theta: 48 deg, material.wall.kappa: 0.222}
-  goh-t50-k0.222: {material.wall.theta: 50 deg, material.wall.kappa: 0.222}
-  goh-t40-k0.333: {material.wall.theta: 40 deg, material.wall.kappa: 0.333}
-  goh-t42-k0.333: {material.wall.theta: 42 deg, material.wall.kappa: 0.333}
-  goh-t44-k0.333: {material.wall.theta: 44 deg, material.wall.kappa: 0.333}
-  goh-t46-k0.333: {material.wall.theta: 46 deg, material.wall.kappa: 0.333}
-  goh-t48-k0.333: {material.wall.theta: 48 deg, material.wall.kappa: 0.333}
-  goh-t50-k0.333: {material.wall.theta: 50 deg, material.wall.kappa: 0.333}
+  goh-t40-k0.111: {material.wall.theta: 40 deg, material.wall.kappa: 1/9}
+  goh-t42-k0.111: {material.wall.theta: 42 deg, material.wall.kappa: 1/9}
+  goh-t44-k0.111: {material.wall.theta: 44 deg, material.wall.kappa: 1/9}
+  goh-t46-k0.111: {material.wall.theta: 46 deg, material.wall.kappa: 1/9}
+  goh-t48-k0.111: {material.wall.theta: 48 deg, material.wall.kappa: 1/9}
+  goh-t50-k0.111: {material.wall.theta: 50 deg, material.wall.kappa: 1/9}
+  goh-t40-k0.222: {material.wall.theta: 40 deg, material.wall.kappa: 2/9}
+  goh-t42-k0.222: {material.wall.theta: 42 deg, material.wall.kappa: 2/9}
+  goh-t44-k0.222: {material.wall.theta: 44 deg, material.wall.kappa: 2/9}
+  goh-t46-k0.222: {material.wall.theta: 46 deg, material.wall.kappa: 2/9}
+  goh-t48-k0.222: {material.wall.theta: 48 deg, material.wall.kappa: 2/9}
+  goh-t50-k0.222: {material.wall.theta: 50 deg, material.wall.kappa: 2/9}
+  goh-t40-k0.333: {material.wall.theta: 40 deg, material.wall.kappa: 1/3}
+  goh-t42-k0.333: {material.wall.theta: 42 deg, material.wall.kappa: 1/3}
+  goh-t44-k0.333: {material.wall.theta: 44 deg, material.wall.kappa: 1/3}
+  goh-t46-k0.333: {material.wall.theta: 46 deg, material.wall.kappa: 1/3}
+  goh-t48-k0.333: {material.wall.theta: 48 deg, material.wall.kappa: 1/3}
+  goh-t50-k0.333: {material.wall.theta: 50 deg, material.wall.kappa: 1/3}

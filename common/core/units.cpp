@@ -136,7 +136,21 @@ double parse_quantity(const std::string& text, Dimension dim, const std::string&
     throw InputError(file, record,
                      "\"" + t + "\" is not a number or \"<number> <unit>\" for " + name + " (" +
                          expectation(dim) + ")");
-  const std::string unit = normalize_unit(std::string(stop, end));
+  // "<a>/<b>" with no space is a fraction, so that a value the paper rounds
+  // (kappa = 0.333) can be given exactly (1/3); "2 1/s" is still a unit.
+  const char* rest = stop;
+  if (rest != end && *rest == '/' && rest + 1 != end && *(rest + 1) != '+' && *(rest + 1) != '-') {
+    double denominator = 0;
+    const auto [after, ec2] = std::from_chars(rest + 1, end, denominator);
+    if (ec2 == std::errc() && after != rest + 1) {
+      if (!(denominator != 0) || !std::isfinite(denominator))
+        throw InputError(file, record,
+                         "\"" + t + "\": a fraction's denominator must be finite and not 0");
+      value /= denominator;
+      rest = after;
+    }
+  }
+  const std::string unit = normalize_unit(std::string(rest, end));
   if (unit.empty()) return value;  // a plain number is already CGS
   for (const Unit& u : units()) {
     if (unit != u.name) continue;
@@ -148,7 +162,7 @@ double parse_quantity(const std::string& text, Dimension dim, const std::string&
     return value * u.factor;
   }
   throw InputError(file, record,
-                   "unknown unit \"" + trim(std::string(stop, end)) + "\" for " + name + " (" +
+                   "unknown unit \"" + trim(std::string(rest, end)) + "\" for " + name + " (" +
                        expectation(dim) + ")");
 }
 

@@ -2,7 +2,8 @@
 //
 // A case.yaml value may be a plain number (already CGS) or a string
 // "<number> <unit>", e.g. "80 mmHg", "3.0 mL/s", "127.52 kPa", "0.04 P",
-// "47 deg", "2 mm". The expected dimension is given by the caller; a unit of
+// "47 deg", "2 mm". The number may be a fraction "<a>/<b>" without spaces
+// ("1/3", "2/9 mm"). The expected dimension is given by the caller; a unit of
 // another dimension ("80 mmHg" for a length) or an unknown unit is refused
 // with an InputError naming the file and key.
 #pragma once

@@ -44,6 +44,17 @@ TEST(Units, PlainNumbersAreCgsAndSpacingIsFree) {
   expect_rel(q("100 ms", Dimension::kTime), 0.1);
 }
 
+TEST(Units, AFractionIsTheQuotientToRoundOff) {
+  EXPECT_EQ(q("1/3", Dimension::kDimensionless), 1.0 / 3.0);
+  EXPECT_EQ(3 * q("1/3", Dimension::kDimensionless), 1.0) << "GOH's 1 - 3 kappa is then 0";
+  EXPECT_EQ(q("2/9", Dimension::kDimensionless), 2.0 / 9.0);
+  expect_rel(q("3/2 mm", Dimension::kLength), 0.15);
+  expect_rel(q("2 1/s", Dimension::kFrequency), 2);  // a unit, not a fraction
+  EXPECT_NE(refusal("1/0", Dimension::kDimensionless, "kappa").find("denominator"), std::string::npos);
+  EXPECT_NE(refusal("1/", Dimension::kDimensionless, "kappa"), "");
+  EXPECT_NE(refusal("1/-3", Dimension::kDimensionless, "kappa"), "");
+}
+
 TEST(Units, EveryDimension) {
   expect_rel(q("1 Pa", Dimension::kPressure), 10);
   expect_rel(q("1 MPa", Dimension::kPressure), 1e7);

@@ -5,9 +5,9 @@
 // R = 35553.33 (80 mmHg at the end), dt = 0.05 s. Seven of the case's named
 // variants, one mesh (`make compare`):
 //  - both neo-Hookean cases widen the outlet more than GOH case 3;
-//  - at kappa = 0.333 the fibre term is (nearly) isotropic: the curves of
-//    theta = 40 and 50 deg coincide, to far less than theta moves them at
-//    kappa = 0;
+//  - at kappa = 1/3 (the paper's 0.333) the fibre term is isotropic: the
+//    curves of theta = 40 and 50 deg coincide to solver tolerance, where
+//    theta moves them by a quarter of A_0 at kappa = 0;
 //  - at kappa = 0 the area change falls as theta grows (40, 47, 50 deg).
 // And the outlet pressure of 80 mmHg at t = 0.2 s for the paper's three
 // material cases. The paper shows the trends over the pulse on its fine
@@ -64,7 +64,7 @@ TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
   write_file(case_dir + "/case.yaml", test_case());
   fs::copy_file(TUNICA_SOURCE_DIR "/cases/curved-tube/pulse-flow.csv", case_dir + "/pulse-flow.csv");
   const std::vector<std::string> variants{"nh-case1",   "nh-case2",       "goh-case3",     "goh-t40-k0",
-                                          "goh-t50-k0", "goh-t40-k0.333", "goh-t50-k0.333"};
+                                          "goh-t50-k0", "goh-t40-k0.333", "goh-t50-k0.333"};  // k0.333: kappa 1/3
   std::string list;
   for (const auto& v : variants) list += (list.empty() ? "" : " ") + v;
   const RunResult r = run(make(work / "runs", "CASE=" + case_dir + " LEVEL=coarse VARIANTS=\"" + list + "\" compare"));
@@ -92,15 +92,18 @@ TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
   EXPECT_GT(c["nh-case2"].change(), c["goh-case3"].change());
   EXPECT_GT(c["nh-case1"].change(), c["nh-case2"].change()) << "case 2's mu and K are the larger";
 
-  // 2. kappa = 0.333: theta leaves the curves alone, at every step.
+  // 2. kappa = 1/3: theta leaves the curves alone, at every step, to the
+  //    Newton tolerance (rtol 1e-6; the fibre direction enters the GOH
+  //    energy only through (1 - 3 kappa) I4, which is then 0).
   const double spread_k0 = std::abs(c["goh-t40-k0"].change() - c["goh-t50-k0"].change());
   double worst = 0;
   for (size_t i = 0; i < c["goh-t40-k0.333"].area.size(); ++i)
     worst = std::max(worst, std::abs(c["goh-t40-k0.333"].area[i] - c["goh-t50-k0.333"].area[i]) /
                                 c["goh-t40-k0.333"].area.front());
-  std::printf("theta 40 vs 50 deg: area change apart by %.2e at kappa = 0.333, by %.2e at kappa = 0\n", worst,
+  std::printf("theta 40 vs 50 deg: area change apart by %.2e at kappa = 1/3, by %.2e at kappa = 0\n", worst,
               spread_k0);
-  EXPECT_LT(worst, 0.01 * spread_k0);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(spread_k0, 0.1) << "at kappa = 0, theta 40 against 50 deg";
 
   // 3. kappa = 0: the stiffer, the more circumferential the fibres.
   EXPECT_GT(c["goh-t40-k0"].change(), c["goh-case3"].change()) << "theta 40 against 47 deg";
@@ -109,7 +112,7 @@ TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
   // 4. The outlet pressure at the end of the prestretch: Q R = 3.0 mL/s x
   //    35553.33 = 80.00 mmHg once the wall has stopped filling, for the
   //    paper's three material cases (Sec. 3.2.1) within 2 % (measured
-  //    80.17-80.36). The two kappa = 0.333 walls, the softest (+51 %), are
+  //    80.17-80.36). The two kappa = 1/3 walls, the softest (+51 %), are
   //    still filling at this step (78.3 mmHg); at dt = 8 ms GOH case 3 gives
   //    79.99 (bench/curved-tube-trends.sh, docs/fsi.md).
   for (const std::string v : {"nh-case1", "nh-case2", "goh-case3"})
