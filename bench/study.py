@@ -536,7 +536,74 @@ solver: {linear: reused-lu, newton: {rtol: 1e-6}}
                     linear=m["linear"])
 
 
-STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), WomersleyMesh(), InflationGoh(), FibersTJunction(), CurvedTubePulsatile())}
+class CurvedTubeFsi:
+    """The paper's curved-tube FSI benchmark (Sec. 3.2, GOH case 3: mu 21.4 kPa,
+    k1 1018.8 kPa, k2 20, kappa 0, theta 47 deg) through the whole pipeline
+    (spline, wall, mesh, centerlines, fibres, the FSI solve) over the
+    prestretch: the cosine ramp to 3.0 mL/s in 0.1 s and its hold to
+    t = 0.2 s against R = 35553.33 (80 mmHg), dt = 0.05 s (the test-size
+    setting of tests/fsi_scene's trends test: one boundary layer, 2 elements
+    across the wall), at element sizes relative to the radius, 8/h edges
+    around. The measures at t = 0.2 s: the outlet-area change A/A_0 - 1 and
+    the wall's peak von Mises stress (fsi.csv); the error is the larger of
+    their relative differences against the finest run (h/r = 0.25, not a
+    rung). The time step is the same on every rung: the spatial error alone.
+    The wall time is the whole pipeline's."""
+    name, ladder, parameter = "curved-tube-fsi", "mesh", "relative size h/r"
+    reference = "the finest run (h/r = 0.25): outlet-area change and the wall's peak von Mises stress at t = 0.2 s"
+    finest = 0.25
+    note = """"value" is the outlet-area change at t = 0.2 s in per cent. The
+    pulse (t = 0.2-1.2 s) is not in the ladder: at the case's coarse level
+    it is about 16 s per 1 ms step here (docs/benchmarks.md), over four hours
+    a rung."""
+
+    def rungs(self):
+        return [0.6, 0.5, 0.4, 0.33]
+
+    def case_text(self, h):
+        with open(os.path.join(ROOT, "cases", "curved-tube", "case.yaml")) as f:
+            text = f.read()
+        edits = [("elements_per_circle: {coarse: 48", f"elements_per_circle: {{coarse: {round(8 / h)}"),
+                 ("size: {coarse: {relative: 0.25}", f"size: {{coarse: {{relative: {h:g}}}"),
+                 ("  wall_elements: {coarse: 2", "  layers: 1\n  wall_elements: {coarse: 2"),
+                 ("time: {dt: 1e-3 s, end_time: {coarse: 0.005 s", "time: {dt: 0.05 s, end_time: {coarse: 0.2 s"),
+                 ("solver: {linear: reused-lu, newton: {rtol: 1e-6}}",
+                  "solver: {linear: reused-lu, newton: {rtol: 1e-6, max_iterations: 12}}")]
+        for old, new in edits:
+            if old not in text:
+                raise RuntimeError(f"cases/curved-tube/case.yaml changed: no '{old}'")
+            text = text.replace(old, new)
+        return text
+
+    def measure(self, h, folder, runner):
+        case_dir = os.path.join(folder, "curved-tube")
+        os.makedirs(case_dir)
+        with open(os.path.join(case_dir, "case.yaml"), "w") as f:
+            f.write(self.case_text(h))
+        shutil.copy(os.path.join(ROOT, "cases", "curved-tube", "pulse-flow.csv"), case_dir)
+        runs = os.path.join(folder, "runs")
+        runner.make(runs, "CASE=" + case_dir, "LEVEL=coarse", "solve")
+        out = os.path.join(runs, "curved-tube", "coarse", "solve")
+        with open(os.path.join(out, "outlets.csv")) as f:
+            rows = list(csv.DictReader(f))
+        if abs(float(rows[-1]["time"]) - 0.2) > 1e-9:
+            raise RuntimeError(f"{out}/outlets.csv ends at t = {rows[-1]['time']}, not 0.2 s")
+        area = float(rows[-1]["outlet_vessel_area"]) / float(rows[0]["outlet_vessel_area"]) - 1
+        von_mises = last_row(os.path.join(out, "fsi.csv"))["max_von_mises_wall"]
+        return dict(area=area, von_mises=von_mises, **solver_log(out))
+
+    def run(self, h, folder, runner):
+        m, ref = self.measure(h, folder, runner), self.reference_result
+        error = max(abs(m["area"] - ref["area"]) / abs(ref["area"]),
+                    abs(m["von_mises"] - ref["von_mises"]) / ref["von_mises"])
+        print(f"[tunica]   area change {100 * m['area']:+.3f} % (finest {100 * ref['area']:+.3f} %), peak von Mises "
+              f"{m['von_mises']:.4g} (finest {ref['von_mises']:.4g}) dyn/cm^2", flush=True)
+        return dict(value=100 * m["area"], error=error, unknowns=m["unknowns"], newton=m["newton"],
+                    linear=m["linear"])
+
+
+STUDIES = {s.name: s for s in (Poiseuille(), InflationNeoHookean(), FibersStraightTube(), CenterlineCurvedTube(), WomersleySteps(), WomersleyMesh(), InflationGoh(), FibersTJunction(), CurvedTubePulsatile(),
+                                CurvedTubeFsi())}
 
 
 # ---- the harness ------------------------------------------------------------------

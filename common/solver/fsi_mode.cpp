@@ -112,7 +112,8 @@ class FsiHistory {
  public:
   FsiHistory(std::string file, double resume_time) : file_(std::move(file)) {
     csv_ = resume_time >= 0 ? csv_rows_up_to(file_, resume_time)
-                            : "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip\n";
+                            : "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip,"
+                              "max_von_mises_wall\n";
   }
   /// The row at m.time (the volume rate: the backward difference from the
   /// previous measure); `write` false: only remembered (the start of a restart).
@@ -121,8 +122,8 @@ class FsiHistory {
     previous_ = m;
     if (!write) return;
     char row[256];
-    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g\n", m.time, m.lumen_volume, rate,
-                  m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip);
+    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g\n", m.time, m.lumen_volume,
+                  rate, m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip, m.max_von_mises_wall);
     csv_ += row;
     if (rank != 0) return;
     OutputSet out;
@@ -304,6 +305,14 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     FsiStepMeasure m = measure_state(pm, state, fluid, interface_nodes);
     m.time = t;
     for (const auto& cap : caps) m.net_inflow -= measure_face(pm, cap, state.u(), state.y()).flow;
+    // The wall's peak stress per step (the study ladder's measure, and where a
+    // user looks first); the results' von_mises field holds it per element.
+    assembler.visit_elements(state.u(), state.y(), state.ydot(),
+                             [&](int tet, const fem::ElementState& s, const fem::VolumeKernel& kernel) {
+                               if (pm.mesh().tet_region[size_t(tet)] != fluid)
+                                 m.max_von_mises_wall = std::max(m.max_von_mises_wall, kernel.output(s).von_mises);
+                             });
+    MPI_Allreduce(MPI_IN_PLACE, &m.max_von_mises_wall, 1, MPI_DOUBLE, MPI_MAX, pm.comm());
     summary.measures.push_back(m);
     fsi_history.record(m, write, rank);
   };

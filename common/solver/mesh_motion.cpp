@@ -37,6 +37,17 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
     : constraints_(mesh_constraints(pm, region, boundary)),
       assembler_(pm, region_kernel(pm, region, &kernel_), {}, constraints_, nullptr) {
   K_ = assembler_.create_matrix();
+  // Every row's diagonal as an explicit zero before the assembly, so that the
+  // final assembly keeps its slot: inserted after it, in the rows no element
+  // of the region reaches (the wall's), each entry moved the rest of the
+  // matrix (t-junction coarse: 90 s of memmove before the first step).
+  {
+    PetscInt first = 0, end = 0;
+    TUNICA_PETSC(MatGetOwnershipRange(K_, &first, &end));
+    for (PetscInt i = first; i < end; ++i) TUNICA_PETSC(MatSetValue(K_, i, i, 0.0, INSERT_VALUES));
+    TUNICA_PETSC(MatAssemblyBegin(K_, MAT_FLUSH_ASSEMBLY));
+    TUNICA_PETSC(MatAssemblyEnd(K_, MAT_FLUSH_ASSEMBLY));
+  }
   R_ = assembler_.create_vector();
   x_ = assembler_.create_vector();
   zero_ = assembler_.create_vector();
@@ -53,9 +64,7 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
   for (PetscInt i = 0; i < n; ++i)
     if (a[i] == 0) a[i] = 1;
   TUNICA_PETSC(VecRestoreArray(d, &a));
-  // (rows of nodes outside the region hold no entry after assembly: allowed to grow once)
-  TUNICA_PETSC(MatSetOption(K_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
-  TUNICA_PETSC(MatDiagonalSet(K_, d, INSERT_VALUES));
+  TUNICA_PETSC(MatDiagonalSet(K_, d, INSERT_VALUES));  // into the kept slots: no new nonzero
 
   TUNICA_PETSC(KSPCreate(pm.comm(), ksp_.out()));
   TUNICA_PETSC(KSPSetOptionsPrefix(ksp_, "mesh_"));

@@ -155,6 +155,27 @@ TEST_F(FsiScene, PressureWaveThroughACompliantTube) {
   std::printf("wave: volume balance |dV/dt - (Q_in - Q_out)| <= %.3g cm^3/s, peak net inflow %.3g cm^3/s (%.2f %%)\n",
               worst_balance, peak_flow, 100 * worst_balance / peak_flow);
   EXPECT_LT(worst_balance, 0.01 * peak_flow);
+
+  // The wall's peak von Mises stress (fsi.csv) against Lame's thick tube
+  // under an inner pressure P: at the bore sigma_t = P (Ro^2 + Ri^2)/(Ro^2 -
+  // Ri^2), sigma_r = -P, sigma_z = 0 (open ends) or nu (sigma_t + sigma_r)
+  // (plane strain). Above the static value at the first station's peak
+  // pressure (the pulse, 3 ms, outlasts the wall's ring period 2 pi R /
+  // sqrt(E/rho) = 2 ms), and below twice the static value at the inlet's peak
+  // (a linear wall under a load switched on at once overshoots at most 2x).
+  const double ri = kR, ro = kR + kH, st = (ro * ro + ri * ri) / (ro * ro - ri * ri);
+  const double vm_open = std::sqrt(st * st + 1 + st);  // per unit P
+  const double sz = kNu * (st - 1);
+  const double vm_plane = std::sqrt(0.5 * ((st + 1) * (st + 1) + (1 + sz) * (1 + sz) + (sz - st) * (sz - st)));
+  double vm_peak = 0, p_inlet = 0;
+  for (double s : rows.at("max_von_mises_wall")) vm_peak = std::max(vm_peak, s);
+  for (double p : read_columns(out + "/outlets.csv").at("inlet_pressure")) p_inlet = std::max(p_inlet, p);
+  const double p_first = *std::max_element(p_station[0].begin(), p_station[0].end());
+  std::printf("wave: peak von Mises %.4g dyn/cm^2; Lame: %.4g (plane strain, first station's peak %.0f), "
+              "%.4g (open ends, inlet's peak %.0f)\n", vm_peak, vm_plane * p_first, p_first,
+              vm_open * p_inlet, p_inlet);
+  EXPECT_GT(vm_peak, std::min(vm_plane, vm_open) * p_first);
+  EXPECT_LT(vm_peak, 2 * std::max(vm_plane, vm_open) * p_inlet);
 }
 
 // `make ... all` of a wall scene with sections fluid and time ends with the
