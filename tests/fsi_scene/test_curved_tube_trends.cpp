@@ -10,9 +10,11 @@
 //    theta moves them by a quarter of A_0 at kappa = 0;
 //  - at kappa = 0 the area change falls as theta grows (40, 47, 50 deg).
 // And the outlet pressure of 80 mmHg at t = 0.2 s for the paper's three
-// material cases. The paper shows the trends over the pulse on its fine
-// mesh; the pulse (108 mmHg at t = 0.536 s) is a bench run here
-// (bench/curved-tube-trends.sh, docs/fsi.md).
+// material cases. Cases 1 and 3 go on into the pulse to t = 0.55 s, the
+// step nearest the inflow's peak: the outlet pressure near 108 mmHg, case 1
+// wider than case 3 at every step. The paper shows the whole pulse on its
+// fine mesh; here that is a bench run (bench/curved-tube-trends.sh,
+// docs/fsi.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,7 +46,11 @@ std::string test_case() {
       {"  wall_elements: {coarse: 2", "  layers: 1\n  wall_elements: {coarse: 2"},
       {"time: {dt: 1e-3 s, end_time: {coarse: 0.005 s", "time: {dt: 0.05 s, end_time: {coarse: 0.2 s"},
       {"solver: {linear: reused-lu, newton: {rtol: 1e-6}}",
-       "solver: {linear: reused-lu, newton: {rtol: 1e-6, max_iterations: 12}}"}};
+       "solver: {linear: reused-lu, newton: {rtol: 1e-6, max_iterations: 12}}"},
+      // The paper's case 1 and case 3 on into the pulse, to t = 0.55 s: the
+      // step nearest the inflow's peak (7.97 mL/s at t = 0.536 s).
+      {"  nh-case1: {scene.wall: neo-hookean,", "  nh-case1: {scene.wall: neo-hookean, time.end_time: 0.55 s,"},
+      {"  goh-case3: {}", "  goh-case3: {time.end_time: 0.55 s}"}};
   for (const auto& [from, to] : edits) {
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << "cases/curved-tube/case.yaml changed: no '" << from << "'";
@@ -55,7 +61,9 @@ std::string test_case() {
 
 struct Curve {
   std::vector<double> time, area, pressure;
-  double change() const { return area.back() / area.front() - 1; }  // outlet area change at t = 0.2 s
+  // The outlet area change and pressure at step k (default: t = 0.2 s, the end of the prestretch).
+  double change(size_t k = 4) const { return area.at(k) / area.front() - 1; }
+  double mmHg(size_t k = 4) const { return pressure.at(k) / 1333.22; }
 };
 
 TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
@@ -79,10 +87,13 @@ TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
     k.time = cols.at("time");
     k.area = cols.at("outlet_vessel_area");
     k.pressure = cols.at("outlet_vessel_pressure");
-    ASSERT_EQ(k.time.size(), 5u) << v;
-    ASSERT_NEAR(k.time.back(), 0.2, 1e-12) << v;
-    std::printf("%-15s outlet area %+.3f %% at t = 0.2 s, pressure %.2f mmHg\n", v.c_str(), 100 * k.change(),
-                k.pressure.back() / 1333.22);
+    const bool pulse = v == "nh-case1" || v == "goh-case3";
+    ASSERT_EQ(k.time.size(), pulse ? 12u : 5u) << v;
+    ASSERT_NEAR(k.time[4], 0.2, 1e-12) << v;
+    ASSERT_NEAR(k.time.back(), pulse ? 0.55 : 0.2, 1e-12) << v;
+    std::printf("%-15s outlet area %+.3f %% at t = 0.2 s, pressure %.2f mmHg", v.c_str(), 100 * k.change(), k.mmHg());
+    if (pulse) std::printf("; at t = 0.55 s %+.3f %%, %.2f mmHg", 100 * k.change(11), k.mmHg(11));
+    std::printf("\n");
   }
   // The same mesh for every variant.
   for (const auto& v : variants) EXPECT_EQ(c[v].area.front(), c["goh-case3"].area.front()) << v;
@@ -116,7 +127,16 @@ TEST(CurvedTubeTrends, ThePrestretchOrdersTheWallsAsThePaperDoes) {
   //    still filling at this step (78.3 mmHg); at dt = 8 ms GOH case 3 gives
   //    79.99 (bench/curved-tube-trends.sh, docs/fsi.md).
   for (const std::string v : {"nh-case1", "nh-case2", "goh-case3"})
-    EXPECT_NEAR(c[v].pressure.back() / 1333.22, 80.0, 0.02 * 80.0) << v;
+    EXPECT_NEAR(c[v].mmHg(), 80.0, 0.02 * 80.0) << v;
+
+  // 5. Into the pulse (R = 7720.86, P_d = 83472.39): near the inflow's peak
+  //    the outlet pressure is the paper's 108 mmHg within 2 % (7.97 mL/s x R
+  //    + P_d = 108.8 mmHg; measured at t = 0.55 s, the step nearest 0.536 s:
+  //    nh-case1 107.66, goh-case3 108.09), and case 1's wall widens more than
+  //    case 3's at every step of the pulse.
+  for (const std::string v : {"nh-case1", "goh-case3"}) EXPECT_NEAR(c[v].mmHg(11), 108.0, 0.02 * 108.0) << v;
+  for (size_t k = 5; k < 12; ++k)
+    EXPECT_GT(c["nh-case1"].change(k), c["goh-case3"].change(k)) << "t = " << c["goh-case3"].time[k];
 }
 
 }  // namespace
