@@ -553,9 +553,21 @@ class CurvedTubeFsi:
     reference = "the finest run (h/r = 0.25): outlet-area change and the wall's peak von Mises stress at t = 0.2 s"
     finest = 0.25
     note = """"value" is the outlet-area change at t = 0.2 s in per cent. The
+    two measures converge differently. The area change does: +14.39, +14.34,
+    +15.01, +15.05 % on the rungs against +14.96 % (errors 3.8, 4.2, 0.3,
+    0.6 %). The wall's peak von Mises stress does not: 1.157e6, 1.167e6,
+    1.074e6, 1.241e6 dyn/cm^2 against 1.133e6 (errors 2.1, 3.0, 5.2, 9.5 %),
+    so it sets the error column and the rising curve of the figure; by the
+    area change alone h/r = 0.4 (70 s) is the cheapest rung under 1 %. It is the largest of the linear
+    tetrahedra's piecewise-constant stresses, about ten times the stress of
+    the wall's bulk and not on the outer surface in tunica-render's view of
+    the reference (0.5e5 to 1.5e5 dyn/cm^2 there, with element-to-element
+    noise at 2 elements across the wall): a pointwise maximum that
+    refinement moves rather than settles. A
+    smoothed or volume-averaged peak would be the quantity to converge. The
     pulse (t = 0.2-1.2 s) is not in the ladder: at the case's coarse level
-    it is about 16 s per 1 ms step here (docs/benchmarks.md), over four hours
-    a rung."""
+    it is several seconds per 1 ms step here (docs/benchmarks.md), hours a
+    rung."""
 
     def rungs(self):
         return [0.6, 0.5, 0.4, 0.33]
