@@ -9,15 +9,17 @@
 # I = kappa I1 + (1 - 3 kappa) I4 - 1 at END for each case (tunica-render,
 # one colour range per field for all eight) and tiles them as the paper
 # does: docs/fsi-trends/eight-<field>.png, theta 40 deg on the top row,
-# 50 deg below, kappa growing to the right. Ranges: VM_MAX, U_MAX, I_MAX.
+# 50 deg below, kappa growing to the right. Ranges: U_MAX (cm), VM_MAX
+# (dyn/cm^2), I_MIN and I_MAX.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${BIN:-build/bin}
 OUT=${OUT:-/tmp/tunica-bench-eight}
 END=${END:-0.55}
-U_MAX=${U_MAX:-0.04}
-VM_MAX=${VM_MAX:-3e5}
-I_MAX=${I_MAX:-0.3}
+U_MAX=${U_MAX:-0.4}
+VM_MAX=${VM_MAX:-4e5}
+I_MIN=${I_MIN:--0.02}
+I_MAX=${I_MAX:-0.04}
 KAPPAS="0 0.111 0.222 0.333"
 VARIANTS=""
 for t in 40 50; do for k in $KAPPAS; do VARIANTS="$VARIANTS goh-t$t-k$k"; done; done
@@ -43,7 +45,7 @@ for v in $VARIANTS; do
   "$BIN/tunica-render" --results "$r/results.xdmf" --time "$END" --field von_mises --region 2 \
     --min 0 --max "$VM_MAX" --title "$v: von Mises (dyn/cm^2)" --out "$OUT/$v-von_mises.png"
   "$BIN/tunica-render" --results "$r/results.xdmf" --time "$END" --field fiber_invariant_a0 --region 2 \
-    --min 0 --max "$I_MAX" --title "$v: I (fibre a0)" --out "$OUT/$v-fiber_invariant_a0.png"
+    --min "$I_MIN" --max "$I_MAX" --title "$v: I (fibre a0)" --out "$OUT/$v-fiber_invariant_a0.png"
 done
 /usr/bin/python3 - "$OUT" "$END" $VARIANTS <<'PY'
 import sys

@@ -46,14 +46,17 @@ $(VSECTIONS)/%.yaml: $(VSECTIONS)/%.stamp ;
 $(foreach s,$(VSECTION_NAMES),$(VSECTIONS)/$(s).stamp $(VSECTIONS)/$(s).yaml): | check-case
 $(VRUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@mkdir -p $(VRUN)
-	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --scene-make $@.new
-	@cmp -s $@.new $@ && rm -f $@.new || mv $@.new $@
+	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --scene-make $@.$$$$.new && \
+	  { cmp -s $@.$$$$.new $@ && rm -f $@.$$$$.new || mv $@.$$$$.new $@; }
 endif
 
+# Rewritten only when it changes (its stages do not re-run for an unchanged
+# scene), so after a case.yaml edit every make re-runs this recipe: a temp
+# file of its own per shell ($$$$), as variants of one case run side by side.
 $(RUN)/scene.mk: $(CASE_YAML) $(BIN)/tunica-config | check-case
 	@mkdir -p $(RUN)
-	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) --scene-make $@.new
-	@cmp -s $@.new $@ && rm -f $@.new || mv $@.new $@
+	@$(BIN)/tunica-config --case $(CASE_YAML) --level $(LEVEL) --scene-make $@.$$$$.new && \
+	  { cmp -s $@.$$$$.new $@ && rm -f $@.$$$$.new || mv $@.$$$$.new $@; }
 
 # ---- the scene decides the stages (pipeline/scene.mk) -------------------------
 all: check-case $(RUN)/scene.mk $(VRUN)/scene.mk

@@ -32,7 +32,7 @@ mesh:
 # held 0.1 s, against R = 35553.33 with zero distal pressure), then the
 # pulsatile inflow of pulse-flow.csv (ours: the paper gives it as a figure)
 # against R = 7720.86, P_d = 83472.39. Coarse runs the first 5 ms only (the
-# CI's short FSI run: 25.6k nodes, 139k tetrahedra, ~7 s per step here);
+# CI's short FSI run: 25.6k nodes, 139k tetrahedra, ~3 s per step here);
 # medium and fine the whole benchmark (1.2 s). The wall's density is ours.
 material:
   wall: {model: goh, mu: 21.4 kPa, k1: 1018.8 kPa, k2: 20, kappa: 0, theta: 47 deg, bulk_modulus: 207.1 kPa,
