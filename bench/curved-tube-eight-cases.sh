@@ -23,21 +23,14 @@ I_MAX=${I_MAX:-0.04}
 KAPPAS="0 0.111 0.222 0.333"
 VARIANTS=""
 for t in 40 50; do for k in $KAPPAS; do VARIANTS="$VARIANTS goh-t$t-k$k"; done; done
-mkdir -p "$OUT/case" docs/fsi-trends
-cp cases/curved-tube/pulse-flow.csv "$OUT/case/"
-sed -e 's/elements_per_circle: {coarse: 48/elements_per_circle: {coarse: 16/' \
-    -e 's/size: {coarse: {relative: 0.25}/size: {coarse: {relative: 0.5}/' \
-    -e 's/^  wall_elements: {coarse: 2/  layers: 1\n  wall_elements: {coarse: 2/' \
-    -e "s/^time:.*/time: {dt: 0.05 s, end_time: $END s, output_every: 1}/" \
-    -e 's/newton: {rtol: 1e-6}}/newton: {rtol: 1e-6, max_iterations: 12}}/' \
-    cases/curved-tube/case.yaml > "$OUT/case/case.yaml"
-grep -q "elements_per_circle: {coarse: 16" "$OUT/case/case.yaml" || { echo "cases/curved-tube/case.yaml changed" >&2; exit 1; }
-MAKE_CASE=(make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs"
-           CASE="$OUT/case" LEVEL=coarse)
-"${MAKE_CASE[@]}" mesh centerlines > "$OUT/shared.log" 2>&1 || { tail -20 "$OUT/shared.log" >&2; exit 1; }
-printf '%s\n' $VARIANTS | xargs -P "${JOBS:-2}" -I{} sh -c \
-  '"$@" VARIANT={} all > "'"$OUT"'/{}.log" 2>&1 || { echo "variant {} failed: '"$OUT"'/{}.log" >&2; exit 1; }' \
-  sh "${MAKE_CASE[@]}"
+mkdir -p docs/fsi-trends
+. bench/curved-tube-variants.sh
+curved_tube_copy 's/elements_per_circle: {coarse: 48/elements_per_circle: {coarse: 16/' \
+                 's/size: {coarse: {relative: 0.25}/size: {coarse: {relative: 0.5}/' \
+                 's/^  wall_elements: {coarse: 2/  layers: 1\n  wall_elements: {coarse: 2/' \
+                 "s/^time:.*/time: {dt: 0.05 s, end_time: $END s, output_every: 1}/" \
+                 's/newton: {rtol: 1e-6}}/newton: {rtol: 1e-6, max_iterations: 12}}/'
+curved_tube_variants $VARIANTS
 for v in $VARIANTS; do
   r="$OUT/runs/case/coarse/variants/$v/solve"
   "$BIN/tunica-render" --results "$r/results.xdmf" --time "$END" --field displacement --region 2 \

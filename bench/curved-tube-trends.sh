@@ -20,21 +20,14 @@ DT=${DT:-1e-2}
 END=${END:-0.1}
 VARIANTS=${VARIANTS:-"nh-case1 goh-case3 goh-t40-k0 goh-t50-k0 goh-t40-k0.333 goh-t50-k0.333"}
 CSV=bench/results/curved-tube-trends.csv
-mkdir -p "$OUT/case" bench/results docs/fsi-trends
-cp cases/curved-tube/pulse-flow.csv "$OUT/case/"
-sed -e 's/elements_per_circle: {coarse: 48/elements_per_circle: {coarse: 24/' \
-    -e 's/size: {coarse: {relative: 0.25}/size: {coarse: {relative: 0.35}/' \
-    -e "s/^time:.*/time: {dt: $DT s, end_time: $END s, output_every: 1}/" \
-    cases/curved-tube/case.yaml > "$OUT/case/case.yaml"
-grep -q "elements_per_circle: {coarse: 24" "$OUT/case/case.yaml" || { echo "cases/curved-tube/case.yaml changed" >&2; exit 1; }
-MAKE_CASE=(make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs"
-           CASE="$OUT/case" LEVEL=coarse)
+mkdir -p bench/results docs/fsi-trends
+. bench/curved-tube-variants.sh
+curved_tube_copy 's/elements_per_circle: {coarse: 48/elements_per_circle: {coarse: 24/' \
+                 's/size: {coarse: {relative: 0.25}/size: {coarse: {relative: 0.35}/' \
+                 "s/^time:.*/time: {dt: $DT s, end_time: $END s, output_every: 1}/"
 # The shared stages first, then JOBS variants at a time (each a solve of
 # its own), then `compare`, which finds them all done and plots.
-"${MAKE_CASE[@]}" mesh centerlines > "$OUT/shared.log" 2>&1 || { tail -20 "$OUT/shared.log" >&2; exit 1; }
-printf '%s\n' $VARIANTS | xargs -P "${JOBS:-2}" -I{} sh -c \
-  '"$@" VARIANT={} all > "'"$OUT"'/{}.log" 2>&1 || { echo "variant {} failed: '"$OUT"'/{}.log" >&2; exit 1; }' \
-  sh "${MAKE_CASE[@]}"
+curved_tube_variants $VARIANTS
 "${MAKE_CASE[@]}" VARIANTS="$VARIANTS" compare > "$OUT/compare.log" 2>&1 || { tail -20 "$OUT/compare.log" >&2; exit 1; }
 cp "$OUT/runs/case/coarse/compare.png" docs/fsi-trends/compare.png
 echo "variant,area_0,area_end,area_change,pressure_end_mmHg,newton_per_step,volume_balance_pct,wall_s" > "$CSV"
