@@ -545,12 +545,14 @@ class CurvedTubeFsi:
     setting of tests/fsi_scene's trends test: one boundary layer, 2 elements
     across the wall), at element sizes relative to the radius, 8/h edges
     around. The measures at t = 0.2 s: the outlet-area change A/A_0 - 1 and
-    the wall's peak von Mises stress (fsi.csv); the error is the larger of
-    their relative differences against the finest run (h/r = 0.25, not a
-    rung). The time step is the same on every rung: the spatial error alone.
+    the wall's peak von Mises stress as the value exceeded in 1 % of the
+    wall's volume (fsi.csv p99_von_mises_wall; its largest element value is
+    reported beside it); the error is the larger of their relative
+    differences against the finest run (h/r = 0.25, not a rung). The time step is the same on every rung: the spatial error alone.
     The wall time is the whole pipeline's."""
     name, ladder, parameter = "curved-tube-fsi", "mesh", "relative size h/r"
-    reference = "the finest run (h/r = 0.25): outlet-area change and the wall's peak von Mises stress at t = 0.2 s"
+    reference = ("the finest run (h/r = 0.25): outlet-area change and the wall's peak (99th-percentile) von Mises "
+                 "stress at t = 0.2 s")
     finest = 0.25
     note = """"value" is the outlet-area change at t = 0.2 s in per cent. The
     two measures converge differently. The area change does: +14.39, +14.34,
@@ -601,15 +603,17 @@ class CurvedTubeFsi:
         if abs(float(rows[-1]["time"]) - 0.2) > 1e-9:
             raise RuntimeError(f"{out}/outlets.csv ends at t = {rows[-1]['time']}, not 0.2 s")
         area = float(rows[-1]["outlet_vessel_area"]) / float(rows[0]["outlet_vessel_area"]) - 1
-        von_mises = last_row(os.path.join(out, "fsi.csv"))["max_von_mises_wall"]
-        return dict(area=area, von_mises=von_mises, **solver_log(out))
+        last = last_row(os.path.join(out, "fsi.csv"))
+        return dict(area=area, von_mises=last["p99_von_mises_wall"], peak=last["max_von_mises_wall"],
+                    **solver_log(out))
 
     def run(self, h, folder, runner):
         m, ref = self.measure(h, folder, runner), self.reference_result
         error = max(abs(m["area"] - ref["area"]) / abs(ref["area"]),
                     abs(m["von_mises"] - ref["von_mises"]) / ref["von_mises"])
-        print(f"[tunica]   area change {100 * m['area']:+.3f} % (finest {100 * ref['area']:+.3f} %), peak von Mises "
-              f"{m['von_mises']:.4g} (finest {ref['von_mises']:.4g}) dyn/cm^2", flush=True)
+        print(f"[tunica]   area change {100 * m['area']:+.3f} % (finest {100 * ref['area']:+.3f} %), von Mises "
+              f"99th percentile {m['von_mises']:.4g} (finest {ref['von_mises']:.4g}), largest {m['peak']:.4g} "
+              f"(finest {ref['peak']:.4g}) dyn/cm^2", flush=True)
         return dict(value=100 * m["area"], error=error, unknowns=m["unknowns"], newton=m["newton"],
                     linear=m["linear"])
 

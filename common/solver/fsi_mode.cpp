@@ -106,6 +106,46 @@ FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState&
   return m;
 }
 
+// The wall's von Mises stress: its largest element value, and the value
+// exceeded in 1 % of the wall's volume (the "peak wall stress" of vascular
+// biomechanics: a single element at a constrained node or line, where the
+// exact stress is singular, does not set it).
+void measure_wall_stress(const fem::Assembler& assembler, const fem::PartitionedMesh& pm, const UnifiedState& state,
+                         int fluid, FsiStepMeasure& m) {
+  std::vector<double> local;  // (von Mises, volume) per wall element of this rank
+  assembler.visit_elements(state.u(), state.y(), state.ydot(),
+                           [&](int tet, const fem::ElementState& s, const fem::VolumeKernel& kernel) {
+                             if (pm.mesh().tet_region[size_t(tet)] == fluid) return;
+                             const Eigen::Matrix3d e = (Eigen::Matrix3d() << s.X.col(1) - s.X.col(0),
+                                                        s.X.col(2) - s.X.col(0), s.X.col(3) - s.X.col(0))
+                                                           .finished();
+                             local.push_back(kernel.output(s).von_mises);
+                             local.push_back(std::abs(e.determinant()) / 6);
+                           });
+  int n_local = int(local.size()), ranks = 1;
+  MPI_Comm_size(pm.comm(), &ranks);
+  std::vector<int> counts(static_cast<size_t>(ranks), 0), offsets(static_cast<size_t>(ranks), 0);
+  MPI_Allgather(&n_local, 1, MPI_INT, counts.data(), 1, MPI_INT, pm.comm());
+  for (int r = 1; r < ranks; ++r) offsets[size_t(r)] = offsets[size_t(r - 1)] + counts[size_t(r - 1)];
+  std::vector<double> all(size_t(offsets.back() + counts.back()));
+  MPI_Allgatherv(local.data(), n_local, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                 pm.comm());
+  std::vector<std::pair<double, double>> elements;
+  double volume = 0;
+  for (size_t i = 0; i + 1 < all.size(); i += 2) elements.emplace_back(all[i], all[i + 1]), volume += all[i + 1];
+  if (elements.empty()) return;
+  std::sort(elements.begin(), elements.end());
+  m.max_von_mises_wall = elements.back().first;
+  double above = 0;  // the volume of the elements above the current one
+  for (auto it = elements.rbegin(); it != elements.rend(); ++it) {
+    above += it->second;
+    if (above >= 0.01 * volume) {
+      m.p99_von_mises_wall = it->first;
+      break;
+    }
+  }
+}
+
 // fsi.csv, rewritten atomically at each row (rank 0); after a restart the
 // rows up to the checkpoint are kept.
 class FsiHistory {
@@ -113,7 +153,7 @@ class FsiHistory {
   FsiHistory(std::string file, double resume_time) : file_(std::move(file)) {
     csv_ = resume_time >= 0 ? csv_rows_up_to(file_, resume_time)
                             : "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip,"
-                              "max_von_mises_wall\n";
+                              "max_von_mises_wall,p99_von_mises_wall\n";
   }
   /// The row at m.time (the volume rate: the backward difference from the
   /// previous measure); `write` false: only remembered (the start of a restart).
@@ -122,8 +162,9 @@ class FsiHistory {
     previous_ = m;
     if (!write) return;
     char row[256];
-    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g\n", m.time, m.lumen_volume,
-                  rate, m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip, m.max_von_mises_wall);
+    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g,%.10g\n", m.time,
+                  m.lumen_volume, rate, m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip,
+                  m.max_von_mises_wall, m.p99_von_mises_wall);
     csv_ += row;
     if (rank != 0) return;
     OutputSet out;
@@ -305,14 +346,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     FsiStepMeasure m = measure_state(pm, state, fluid, interface_nodes);
     m.time = t;
     for (const auto& cap : caps) m.net_inflow -= measure_face(pm, cap, state.u(), state.y()).flow;
-    // The wall's peak stress per step (the study ladder's measure, and where a
-    // user looks first); the results' von_mises field holds it per element.
-    assembler.visit_elements(state.u(), state.y(), state.ydot(),
-                             [&](int tet, const fem::ElementState& s, const fem::VolumeKernel& kernel) {
-                               if (pm.mesh().tet_region[size_t(tet)] != fluid)
-                                 m.max_von_mises_wall = std::max(m.max_von_mises_wall, kernel.output(s).von_mises);
-                             });
-    MPI_Allreduce(MPI_IN_PLACE, &m.max_von_mises_wall, 1, MPI_DOUBLE, MPI_MAX, pm.comm());
+    measure_wall_stress(assembler, pm, state, fluid, m);
     summary.measures.push_back(m);
     fsi_history.record(m, write, rank);
   };

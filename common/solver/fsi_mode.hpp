@@ -48,7 +48,8 @@ struct FsiStepMeasure {
   double net_inflow = 0;          ///< -sum of int v.n da over inlet and outlets (into the lumen)
   double min_J_fluid = 0, min_J_wall = 0;  ///< det of the deformation gradient (fluid: the mesh map)
   double interface_slip = 0;      ///< max |vhat_{n+am} - v_{n+af}| over interface nodes
-  double max_von_mises_wall = 0;  ///< peak von Mises stress of the wall's elements (dyn/cm^2)
+  double max_von_mises_wall = 0;  ///< largest von Mises stress of the wall's elements (dyn/cm^2)
+  double p99_von_mises_wall = 0;  ///< the von Mises stress exceeded in 1 % of the wall's volume
 };
 
 struct FsiRunSummary : RunSummary {

@@ -176,6 +176,11 @@ TEST_F(FsiScene, PressureWaveThroughACompliantTube) {
               vm_open * p_inlet, p_inlet);
   EXPECT_GT(vm_peak, std::min(vm_plane, vm_open) * p_first);
   EXPECT_LT(vm_peak, 2 * std::max(vm_plane, vm_open) * p_inlet);
+  // The stress exceeded in 1 % of the wall's volume: at most the largest.
+  for (size_t k = 1; k < rows.at("time").size(); ++k) {
+    EXPECT_GT(rows.at("p99_von_mises_wall")[k], 0) << "step " << k;
+    EXPECT_LE(rows.at("p99_von_mises_wall")[k], rows.at("max_von_mises_wall")[k]) << "step " << k;
+  }
 }
 
 // `make ... all` of a wall scene with sections fluid and time ends with the
