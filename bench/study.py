@@ -554,22 +554,19 @@ class CurvedTubeFsi:
     reference = ("the finest run (h/r = 0.25): outlet-area change and the wall's peak (99th-percentile) von Mises "
                  "stress at t = 0.2 s")
     finest = 0.25
-    note = """"value" is the outlet-area change at t = 0.2 s in per cent. The
-    two measures converge differently. The area change does: +14.39, +14.34,
-    +15.01, +15.05 % on the rungs against +14.96 % (errors 3.8, 4.2, 0.3,
-    0.6 %). The wall's peak von Mises stress does not: 1.157e6, 1.167e6,
-    1.074e6, 1.241e6 dyn/cm^2 against 1.133e6 (errors 2.1, 3.0, 5.2, 9.5 %),
-    so it sets the error column and the rising curve of the figure; by the
-    area change alone h/r = 0.4 (70 s) is the cheapest rung under 1 %. It is the largest of the linear
-    tetrahedra's piecewise-constant stresses, about ten times the stress of
-    the wall's bulk and not on the outer surface in tunica-render's view of
-    the reference (0.5e5 to 1.5e5 dyn/cm^2 there, with element-to-element
-    noise at 2 elements across the wall): a pointwise maximum that
-    refinement moves rather than settles. A
-    smoothed or volume-averaged peak would be the quantity to converge. The
-    pulse (t = 0.2-1.2 s) is not in the ladder: at the case's coarse level
-    it is several seconds per 1 ms step here (docs/benchmarks.md), hours a
-    rung."""
+    note = """"value" is the outlet-area change at t = 0.2 s in per cent. Both
+    measures converge: the area change +14.39, +14.34, +15.01, +15.05 %
+    against +14.96 % (3.8, 4.2, 0.3, 0.6 %), the 99th-percentile von Mises
+    stress 9.29e5, 9.24e5, 9.18e5, 9.12e5 against 9.04e5 dyn/cm^2 (2.8, 2.3,
+    1.5, 0.9 %, monotone). The largest element value does not: 1.157e6,
+    1.167e6, 1.074e6, 1.241e6 against 1.133e6 (2.1-9.5 %), the noise of the
+    linear tetrahedra's piecewise-constant stresses in the most loaded
+    element; it is 1.2-1.4 times the 99th percentile, so the high stress is a
+    region (the bore; the outer surface carries 0.5e5-1.5e5), not one
+    element. A first run of this ladder used the largest value and its
+    error rose with cost (to 9.5 %). The pulse (t = 0.2-1.2 s) is not in the
+    ladder: at the case's coarse level it is several seconds per 1 ms step
+    here (docs/benchmarks.md), hours a rung."""
 
     def rungs(self):
         return [0.6, 0.5, 0.4, 0.33]
