@@ -127,16 +127,24 @@ GOH := $(filter goh,$(SCENE_WALL))
 # docs/prestress.md), when scene.prestress is true: sigma0 from the sections
 # prestress, material, boundary_conditions and solver.
 PRESTRESSED := $(filter true,$(SCENE_PRESTRESS))
+# With prestress.flow (the paper's initialization), first a rigid-wall flow
+# on the mesh (the fluid scene with prestress.flow's keys applied), whose
+# pressure and WSS load the prestress and whose state starts the FSI solve.
+INITIAL_FLOW := $(if $(filter true,$(SCENE_PRESTRESS_FLOW)),$(VRUN)/initial-flow/results.xdmf)
+$(INITIAL_FLOW): $(RUN)/mesh.msh $(VSECTIONS)/prestress.yaml $(SOLVE_SECTIONS) $(BIN)/tunica-solve
+	$(BIN)/tunica-solve --scene fluid --initialization --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) \
+	  --mesh $(RUN)/mesh.msh --out $(VRUN)/initial-flow
 PRESTRESS := $(VRUN)/prestress.h5 $(VRUN)/prestress-log.json
-$(PRESTRESS) &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(VSECTIONS)/prestress.yaml \
+$(PRESTRESS) &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(INITIAL_FLOW) $(VSECTIONS)/prestress.yaml \
             $(VSECTIONS)/material.yaml $(VSECTIONS)/boundary_conditions.yaml $(VSECTIONS)/solver.yaml $(BIN)/tunica-prestress
 	$(BIN)/tunica-prestress --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
-	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) --out $(VRUN)/prestress.h5
+	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) $(if $(INITIAL_FLOW),--flow $(INITIAL_FLOW)) --out $(VRUN)/prestress.h5
 prestress-scene: $(PRESTRESS)
 $(SOLVE) $(VRUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(if $(PRESTRESSED),$(VRUN)/prestress.h5) \
-            $(SOLVE_SECTIONS) $(VSECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
+            $(INITIAL_FLOW) $(SOLVE_SECTIONS) $(VSECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
 	$(BIN)/tunica-solve --scene fsi --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
-	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) $(if $(PRESTRESSED),--prestress $(VRUN)/prestress.h5) --out $(VRUN)/solve
+	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) $(if $(PRESTRESSED),--prestress $(VRUN)/prestress.h5) \
+	  $(if $(INITIAL_FLOW),--initial-flow $(INITIAL_FLOW)) --out $(VRUN)/solve
 endif
 solve-scene: $(SOLVE)
 endif

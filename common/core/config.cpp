@@ -286,14 +286,19 @@ void apply_variant(YAML::Node doc, const std::string& file, const std::string& n
                                                (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                                                (known.empty() ? ": the case has none" : ": it has " + join(known)));
   }
-  const YAML::Node entries = all[name];
+  apply_dotted_keys(doc, file, all[name], "variants." + name);
+}
+
+}  // namespace
+
+void apply_dotted_keys(YAML::Node doc, const std::string& file, const YAML::Node& entries, const std::string& at) {
   if (!entries.IsMap())
-    throw InputError(file, "key variants." + name, "expected a map of dotted keys (material.wall.theta: 40 deg)");
+    throw InputError(file, "key " + at, "expected a map of dotted keys (material.wall.theta: 40 deg)");
   const std::string wall_before = scene_wall_of(doc);
   for (const auto& kv : entries) {
     const std::string path = kv.first.as<std::string>();
     const std::vector<std::string> parts = split_path(path);
-    const std::string where = "key variants." + name + "." + path;
+    const std::string where = "key " + at + "." + path;
     for (const std::string& p : parts)
       if (p.empty()) throw InputError(file, where, "an empty part in the dotted key");
     if (!contains(variant_sections(), parts[0]))
@@ -310,11 +315,9 @@ void apply_variant(YAML::Node doc, const std::string& file, const std::string& n
     node[parts.back()] = YAML::Clone(kv.second);
   }
   if ((wall_before == "rigid") != (scene_wall_of(doc) == "rigid"))
-    throw InputError(file, "key variants." + name,
+    throw InputError(file, "key " + at,
                      "a variant keeps its case's mesh: it cannot change a rigid scene to a wall scene or back");
 }
-
-}  // namespace
 
 CaseConfig CaseConfig::load(const std::string& file, const std::string& level, const std::string& variant) {
   CaseConfig c;
@@ -347,6 +350,13 @@ CaseConfig CaseConfig::load(const std::string& file, const std::string& level, c
     c.variant_ = variant;
   }
   return c;
+}
+
+void CaseConfig::apply_overrides(const std::string& section, const std::string& key) {
+  const YAML::Node s = static_cast<const YAML::Node&>(doc_)[section];
+  if (!s || !s.IsMap() || !s[key])
+    throw InputError(file_, "key " + section + "." + key, "missing");
+  apply_dotted_keys(doc_, file_, YAML::Clone(s[key]), section + "." + key);
 }
 
 std::vector<std::string> CaseConfig::variants() const {

@@ -98,6 +98,11 @@ class CaseConfig {
   static CaseConfig load(const std::string& file, const std::string& level = "coarse",
                          const std::string& variant = "");
 
+  /// Applies the map `<section>.<key>` of dotted keys as a variant's (the
+  /// same sections allowed): the prestress's rigid-wall flow is the case with
+  /// `prestress.flow` applied.
+  void apply_overrides(const std::string& section, const std::string& key);
+
   ConfigNode root() const;
   ConfigNode section(const std::string& name) const { return root().child(name); }
   const std::string& file() const { return file_; }
@@ -121,5 +126,9 @@ class CaseConfig {
 
 /// The sections a variant may set (those read after the mesh is built).
 const std::vector<std::string>& variant_sections();
+
+/// Sets every dotted key of the map `entries` (found at key `at` of `file`,
+/// for messages) in `doc`, restricted to variant_sections().
+void apply_dotted_keys(YAML::Node doc, const std::string& file, const YAML::Node& entries, const std::string& at);
 
 }  // namespace tunica

@@ -42,6 +42,13 @@ void RobinSupport::evaluate(const FaceState& s, const StageCoefficients& c, Face
     }
 }
 
+void NodalTraction::evaluate(const FaceState& s, const StageCoefficients&, FaceVector& R, FaceMatrix*) const {
+  const double area = tri_area(s.X);
+  for (int A = 0; A < 3; ++A)
+    for (int B = 0; B < 3; ++B)
+      R.segment<3>(4 * A) -= area * (A == B ? 2.0 : 1.0) / 12.0 * Vec3(&t_[3 * size_t(s.nodes[size_t(B)])]);
+}
+
 void BackflowStabilization::evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
                                      FaceMatrix* K) const {
   const TriNodes x = s.X + s.u;

@@ -84,6 +84,22 @@ class BackflowStabilization : public FaceKernel {
   double rho_, beta_;
 };
 
+/// Dead traction t per unit reference area, given per node (3 per mesh
+/// node, indexed by FaceState::nodes) and linear on the face, h = t:
+///   R_A^v -= int_X N_A t dA = sum_B M_AB t_B,  M_AB = A0 (1 + d_AB)/12;
+/// no tangent. The wall shear of a rigid-wall flow in the prestress's load
+/// (paper Sec. 2.4: sigma0 balances the pressure and the WSS); it is small
+/// against the pressure, so held fixed in direction and size.
+class NodalTraction : public FaceKernel {
+ public:
+  explicit NodalTraction(std::vector<double> traction) : t_(std::move(traction)) {}
+  void evaluate(const FaceState& s, const StageCoefficients& c, FaceVector& R,
+                FaceMatrix* K) const override;
+
+ private:
+  std::vector<double> t_;
+};
+
 /// Cosine or linear ramp from 0 at t = 0 to 1 at t = duration, then 1
 /// (duration 0: a step). The cosine ramp (1 - cos(pi t/T))/2 avoids the
 /// jump in the load rate (paper Sec. 3.2, after Balzani et al.).

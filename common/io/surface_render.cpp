@@ -192,16 +192,8 @@ SurfaceScene results_scene(const ResultsView& view, double* step_time) {
   if (gd.size() != 2 || gd[1] != 3 || td.size() != 2 || td[1] != 4)
     throw InputError(h5, "/mesh", "expected n x 3 points and n x 4 tetrahedra");
   const size_t n_points = gd[0], n_cells = td[0];
-  // A field of this step: "<file>.h5:/path", the path after the colon.
   auto dataset = [&](const std::string& name, std::vector<size_t>* dims) {
-    const auto it = step.attributes.find(name);
-    if (it == step.attributes.end()) {
-      std::string have;
-      for (const auto& [n, path] : step.attributes) have += (have.empty() ? "" : ", ") + n;
-      throw InputError(view.xdmf, "step at t = " + std::to_string(step.time),
-                       "no field '" + name + "' (the step has: " + have + ")");
-    }
-    return read_h5_dataset(h5, it->second.substr(it->second.find(':') + 1), dims);
+    return read_xdmf_field(view.xdmf, step, name, dims);
   };
   std::vector<char> keep(n_cells, 1);
   if (view.region != 0) {

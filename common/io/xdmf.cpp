@@ -442,4 +442,28 @@ std::vector<XdmfStep> read_xdmf_steps(const std::string& xdmf_file) {
   return steps;
 }
 
+std::size_t xdmf_step_at(const std::vector<XdmfStep>& steps, double time, const std::string& xdmf_file,
+                         const std::string& option) {
+  if (steps.empty()) throw InputError(xdmf_file, "", "no time step");
+  if (time < 0) return steps.size() - 1;
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (std::abs(steps[i].time - time) <= 1e-9 * std::max(1.0, std::abs(time))) return i;
+  throw InputError(xdmf_file, option + " " + std::to_string(time),
+                   "no step at that time (steps from " + std::to_string(steps.front().time) + " to " +
+                       std::to_string(steps.back().time) + " s)");
+}
+
+std::vector<double> read_xdmf_field(const std::string& xdmf_file, const XdmfStep& step, const std::string& name,
+                                    std::vector<std::size_t>* dims) {
+  const auto it = step.attributes.find(name);
+  if (it == step.attributes.end() || it->second.find(':') == std::string::npos) {
+    std::string have;
+    for (const auto& kv : step.attributes) have += (have.empty() ? "" : ", ") + kv.first;
+    throw InputError(xdmf_file, "step at t = " + std::to_string(step.time),
+                     "no field '" + name + "' (the step has: " + have + ")");
+  }
+  const std::string h5 = (fs::path(xdmf_file).parent_path() / it->second.substr(0, it->second.rfind(':'))).string();
+  return read_h5_dataset(h5, it->second.substr(it->second.rfind(':') + 1), dims);
+}
+
 }  // namespace tunica::io

@@ -138,4 +138,14 @@ struct XdmfStep {
 /// InputError naming the file if it is missing or not such an XDMF file.
 std::vector<XdmfStep> read_xdmf_steps(const std::string& xdmf_file);
 
+/// The index of the step at `time` (within 1e-9 relative; `time` < 0: the
+/// last); InputError naming `option` and the steps' range if there is none.
+std::size_t xdmf_step_at(const std::vector<XdmfStep>& steps, double time, const std::string& xdmf_file,
+                         const std::string& option = "time");
+
+/// Field `name` of `step` of `xdmf_file` (its dataset in the .h5 the step
+/// names); InputError naming the step and the fields it has if absent.
+std::vector<double> read_xdmf_field(const std::string& xdmf_file, const XdmfStep& step, const std::string& name,
+                                    std::vector<std::size_t>* dims = nullptr);
+
 }  // namespace tunica::io

@@ -162,7 +162,8 @@ void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, cons
 
 FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
+  CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
+  if (in.initialization) config.apply_overrides("prestress", "flow");
   const material::Materials materials = material::read_materials(config.section("material"));
   const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
   const ConfigNode fl = config.section("fluid");

@@ -41,6 +41,9 @@ struct FluidRunInputs {
   std::string mesh_file, out_dir;
   bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
   std::string variant;   ///< an entry of case.yaml's variants ("" for none)
+  /// The rigid-wall flow of the prestress initialization (paper Sec. 2.4):
+  /// the case with prestress.flow's dotted keys applied (time, inflow, ...).
+  bool initialization = false;
 };
 
 struct FluidRunSummary : RunSummary {

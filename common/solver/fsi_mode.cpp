@@ -19,6 +19,8 @@
 #include "fem/solid_kernel.hpp"
 #include "io/curve_plot.hpp"
 #include "io/fiber_file.hpp"
+#include "io/msh_reader.hpp"
+#include "io/xdmf.hpp"
 #include "material/material_config.hpp"
 #include "solver/boundary_conditions.hpp"
 #include "solver/checkpoint.hpp"
@@ -177,6 +179,33 @@ class FsiHistory {
   std::optional<FsiStepMeasure> previous_;
 };
 
+// (v, p) per node of `mesh` (4 each; 0 off the fluid) from the last step of
+// the rigid-wall flow `xdmf` (the fluid scene on the fluid region of
+// `mesh_file`); empty for "".
+std::vector<double> read_initial_flow(const std::string& xdmf, const std::string& mesh_file, const io::MshMesh& mesh) {
+  if (xdmf.empty()) return {};
+  const std::vector<io::XdmfStep> steps = io::read_xdmf_steps(xdmf);
+  const io::XdmfStep& step = steps[io::xdmf_step_at(steps, -1, xdmf)];
+  const std::vector<double> v = io::read_xdmf_field(xdmf, step, "velocity");
+  const std::vector<double> p = io::read_xdmf_field(xdmf, step, "pressure");
+  const io::MshMesh flow_mesh = io::read_msh(mesh_file, {{"fluid"}, {}});
+  if (p.size() != flow_mesh.nodes.size() || v.size() != 3 * p.size())
+    throw InputError(xdmf, "step at t = " + std::to_string(step.time),
+                     std::to_string(p.size()) + " nodes, the fluid region of " + mesh_file + " has " +
+                         std::to_string(flow_mesh.nodes.size()) + ": the flow was computed on another mesh");
+  std::vector<int> index(size_t(mesh.n_original_nodes), -1);
+  for (size_t k = 0; k < mesh.nodes.size(); ++k) index[size_t(mesh.original_node[k])] = int(k);
+  std::vector<double> y(4 * mesh.nodes.size(), 0.0);
+  for (size_t f = 0; f < flow_mesh.nodes.size(); ++f) {
+    const int k = index[size_t(flow_mesh.original_node[f])];
+    for (int c = 0; c < 3; ++c) y[4 * size_t(k) + size_t(c)] = v[3 * f + size_t(c)];
+    y[4 * size_t(k) + 3] = p[f];
+  }
+  for (double x : y)
+    if (!std::isfinite(x)) throw InputError(xdmf, "step at t = " + std::to_string(step.time), "a value is not finite");
+  return y;
+}
+
 }  // namespace
 
 FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
@@ -198,6 +227,10 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   const double initial_pressure = fl.quantity("initial_pressure", Dimension::kPressure, 0.0);
   if (!std::isfinite(initial_pressure))
     throw InputError(config.file(), "key " + fl.key_path("initial_pressure"), "must be finite");
+  if (!in.initial_flow.empty() && fl.has("initial_pressure"))
+    throw InputError(config.file(), "key " + fl.key_path("initial_pressure"),
+                     "the fluid starts from the flow of --initial-flow: leave fluid.initial_pressure out");
+  const std::vector<double> initial_flow = read_initial_flow(in.initial_flow, in.mesh_file, mesh);
   const FluidBoundary bc = read_fluid_boundary(fl, mesh);
   const fem::FluidStabilization stab = read_stabilization(fl);
   const ConfigNode bcs_node = config.section("boundary_conditions");
@@ -308,16 +341,25 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     checkpoint.add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
                           [l](const std::vector<double>& v) { l->load(v); });
   }
-  if (initial_pressure != 0 && !in.restart) {
+  if ((initial_pressure != 0 || !initial_flow.empty()) && !in.restart) {
     std::vector<char> fluid_node(sm.nodes.size(), 0);  // the fluid's pressure nodes (twins included)
     for (size_t t = 0; t < sm.tets.size(); ++t)
       if (sm.tet_region[t] == fluid)
         for (int v : sm.tets[t]) fluid_node[size_t(v)] = 1;
+    // The fluid's nodes keep their mesh ids in the split mesh (the wall's
+    // side of the interface gets the twins).
     state.restore([&](Vec, Vec, Vec y, Vec) {
       PetscScalar* a;
       TUNICA_PETSC(VecGetArray(y, &a));
-      for (size_t i = 0; i < pm.owned_nodes().size(); ++i)
-        if (fluid_node[size_t(pm.owned_nodes()[i])]) a[4 * i + 3] = initial_pressure;
+      for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
+        const int v = pm.owned_nodes()[i];
+        if (!fluid_node[size_t(v)]) continue;
+        if (initial_flow.empty()) {
+          a[4 * i + 3] = initial_pressure;
+        } else {
+          for (int c = 0; c < 4; ++c) a[4 * i + size_t(c)] = initial_flow[4 * size_t(v) + size_t(c)];
+        }
+      }
       TUNICA_PETSC(VecRestoreArray(y, &a));
     });
   }
@@ -363,6 +405,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
       {"mesh_motion", true},
       {"fibres", !fibers.empty()},
       {"prestress", !prestress.empty()},
+      {"initial_flow", in.initial_flow.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.initial_flow)},
       {"inertia", !time.quasi_static},
       {"outlets", outlet_physics(outlet_faces(bc))}};
   nlohmann::json header = {{"scene", "fsi"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},

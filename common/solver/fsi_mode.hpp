@@ -39,6 +39,9 @@ struct FsiRunInputs {
   bool restart = false;
   std::string variant;   ///< an entry of case.yaml's variants ("" for none)
   std::string prestress_file;  ///< prestress.h5 of tunica-prestress ("" for none)
+  /// results.xdmf of the rigid-wall flow on this mesh ("" for none): the
+  /// fluid's velocity and pressure at t = 0 are its last step's.
+  std::string initial_flow;
 };
 
 /// One row of fsi.csv (at the end of a step).

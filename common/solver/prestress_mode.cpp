@@ -38,7 +38,8 @@ struct PrestressSettings {
 PrestressSettings read_prestress_settings(const ConfigNode& n, bool from_flow) {
   if (!n.defined() && !from_flow)
     throw InputError(n.file(), "key prestress", "missing (prestress: {pressure: 80 mmHg}, the lumen's load)");
-  n.allow_only({"pressure", "tolerance", "max_iterations", "dt", "relaxation"});
+  // `flow` (the rigid-wall flow's settings) is the pipeline's, read by the fluid scene.
+  n.allow_only({"pressure", "tolerance", "max_iterations", "dt", "relaxation", "flow"});
   PrestressSettings s;
   if (n.has("pressure") == from_flow)
     throw InputError(n.file(), "key " + n.key_path("pressure"),
@@ -72,45 +73,61 @@ std::vector<BoundaryCondition> without_pressure_loads(std::vector<BoundaryCondit
   return bcs;
 }
 
-// The pressure of a rigid-wall flow (results.xdmf of the fluid scene on the
-// fluid region of `mesh_file`) at the interface nodes of `wall` (the wall
-// region of the same file), 0 elsewhere; nodes matched by their ids in the file.
-std::vector<double> lumen_pressure(const std::string& xdmf, double time, const std::string& mesh_file,
-                                   const io::MshMesh& wall) {
+// The load of a rigid-wall flow on the wall (the fluid scene's results.xdmf
+// and wall_shear.xdmf on the fluid region of `mesh_file`): its pressure and
+// its wall shear stress at the interface nodes of `wall` (the wall region of
+// the same file), 0 elsewhere; nodes matched by their ids in the file.
+struct FlowLoad {
+  std::vector<double> pressure;  // per node of `wall`
+  std::vector<double> shear;     // 3 per node of `wall`: the traction on the wall
+};
+
+FlowLoad flow_load(const std::string& xdmf, double time, const std::string& mesh_file, const io::MshMesh& wall) {
   const std::vector<io::XdmfStep> steps = io::read_xdmf_steps(xdmf);
-  if (steps.empty()) throw InputError(xdmf, "", "no time step");
-  size_t k = steps.size() - 1;
-  if (time >= 0) {
-    k = steps.size();
-    for (size_t i = 0; i < steps.size(); ++i)
-      if (std::abs(steps[i].time - time) <= 1e-9 * std::max(1.0, std::abs(time))) k = i;
-    if (k == steps.size())
-      throw InputError(xdmf, "--flow-time " + std::to_string(time),
-                       "no step at that time (steps from " + std::to_string(steps.front().time) + " to " +
-                           std::to_string(steps.back().time) + " s)");
-  }
-  const auto at = steps[k].attributes.find("pressure");
-  if (at == steps[k].attributes.end() || at->second.find(':') == std::string::npos)
-    throw InputError(xdmf, "step " + std::to_string(k), "no pressure field (a fluid scene's results.xdmf?)");
-  const std::string h5 = (std::filesystem::path(xdmf).parent_path() / at->second.substr(0, at->second.rfind(':'))).string();
-  const std::vector<double> p = io::read_h5_dataset(h5, at->second.substr(at->second.rfind(':') + 1));
+  const size_t k = io::xdmf_step_at(steps, time, xdmf, "--flow-time");
+  const std::vector<double> p = io::read_xdmf_field(xdmf, steps[k], "pressure");
   const io::MshMesh fluid = io::read_msh(mesh_file, {{"fluid"}, {}});
   if (p.size() != fluid.nodes.size())
     throw InputError(xdmf, "pressure of step " + std::to_string(k),
                      std::to_string(p.size()) + " values, the fluid region of " + mesh_file + " has " +
                          std::to_string(fluid.nodes.size()) + " nodes: the flow was computed on another mesh");
+  // The WSS series beside it, at the same time.
+  const std::string shear_xdmf = (std::filesystem::path(xdmf).parent_path() / "wall_shear.xdmf").string();
+  if (!std::filesystem::exists(shear_xdmf))
+    throw InputError(xdmf, "", "no wall_shear.xdmf beside it: the flow's wall shear stress loads the wall too "
+                               "(tunica-solve --scene fluid writes both)");
+  const std::vector<io::XdmfStep> shear_steps = io::read_xdmf_steps(shear_xdmf);
+  const size_t ks = io::xdmf_step_at(shear_steps, steps[k].time, shear_xdmf, "--flow-time");
+  const std::vector<double> wss = io::read_xdmf_field(shear_xdmf, shear_steps[ks], "wss");
+  const std::string shear_h5 = (std::filesystem::path(shear_xdmf).replace_extension(".h5")).string();
+  const std::vector<double> surface_node = io::read_h5_dataset(shear_h5, "/mesh/mesh_node");
+  if (wss.size() != 3 * surface_node.size())
+    throw InputError(shear_xdmf, "step " + std::to_string(ks), "wss and mesh_node sizes differ");
+
   std::vector<int> fluid_index(fluid.n_original_nodes, -1);
   for (size_t v = 0; v < fluid.nodes.size(); ++v) fluid_index[size_t(fluid.original_node[v])] = int(v);
-  std::vector<double> nodal(wall.nodes.size(), 0.0);
+  std::vector<int> shear_index(fluid.nodes.size(), -1);  // fluid node -> surface node
+  for (size_t j = 0; j < surface_node.size(); ++j) {
+    const double f = surface_node[j];
+    if (!(f >= 0 && f < double(fluid.nodes.size())))
+      throw InputError(shear_h5, "/mesh/mesh_node " + std::to_string(j), "not a node of the fluid region of " + mesh_file);
+    shear_index[size_t(f)] = int(j);
+  }
+  FlowLoad load{std::vector<double>(wall.nodes.size(), 0.0), std::vector<double>(3 * wall.nodes.size(), 0.0)};
   for (const auto& t : wall.faces.at("interface"))
     for (int v : t) {
       const int f = fluid_index[size_t(wall.original_node[size_t(v)])];
       if (f < 0)
         throw InputError(mesh_file, "physical surface interface",
                          "node " + std::to_string(wall.original_node[size_t(v)] + 1) + " is not a node of the fluid region");
-      nodal[size_t(v)] = p[size_t(f)];
+      load.pressure[size_t(v)] = p[size_t(f)];
+      const int j = shear_index[size_t(f)];
+      if (j < 0)
+        throw InputError(shear_xdmf, "", "interface node " + std::to_string(wall.original_node[size_t(v)] + 1) +
+                                             " has no WSS: the flow's walls (fluid.walls) must include the interface");
+      for (int c = 0; c < 3; ++c) load.shear[3 * size_t(v) + size_t(c)] = wss[3 * size_t(j) + size_t(c)];
     }
-  return nodal;
+  return load;
 }
 
 std::string history(const std::vector<PrestressIteration>& its) {
@@ -138,10 +155,12 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
   const std::vector<BoundaryCondition> bcs =
       without_pressure_loads(read_boundary_conditions(config.section("boundary_conditions"), mesh));
-  const fem::FollowerPressure lumen_load =
-      in.flow_file.empty() ? fem::FollowerPressure(ps.pressure, fem::ramp(0, false))
-                           : fem::FollowerPressure(lumen_pressure(in.flow_file, in.flow_time, in.mesh_file, mesh),
-                                                   fem::ramp(0, false));
+  FlowLoad flow;
+  if (!in.flow_file.empty()) flow = flow_load(in.flow_file, in.flow_time, in.mesh_file, mesh);
+  const fem::FollowerPressure lumen_load = in.flow_file.empty()
+                                               ? fem::FollowerPressure(ps.pressure, fem::ramp(0, false))
+                                               : fem::FollowerPressure(flow.pressure, fem::ramp(0, false));
+  const fem::NodalTraction lumen_shear(flow.shear);
   const SolverSettings settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_file.empty()) throw InputError("--out", "", "an output file (prestress.h5) is needed");
@@ -154,6 +173,7 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   const FaceLoads loads = build_face_loads(bcs);
   std::vector<fem::FaceLoad> face_loads = loads.loads;
   face_loads.push_back({"interface", &lumen_load});
+  if (!in.flow_file.empty()) face_loads.push_back({"interface", &lumen_shear});
   const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("wall"))] = &kernel;

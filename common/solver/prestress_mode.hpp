@@ -28,9 +28,11 @@
 // with `material.wall` and the wall's constraints of `boundary_conditions`
 // (their pressure loads and ramps are not used: the load is prestress.pressure,
 // at once), the `solver` section as for the solid scene. The load is
-// uniform, or, as in the paper, the pressure of a rigid-wall flow
-// (`flow_file`: the results.xdmf of `tunica-solve --scene fluid` on the same
-// mesh.msh, its fluid region) at the interface nodes, linear on each face.
+// uniform, or, as in the paper, the pressure and the wall shear stress of a
+// rigid-wall flow (`flow_file`: the results.xdmf of `tunica-solve --scene
+// fluid` on the same mesh.msh, its fluid region, and the wall_shear.xdmf
+// beside it) at the interface nodes, linear on each face: the pressure a
+// follower load, the WSS a dead traction.
 // Writes prestress.h5 (io/prestress_file.hpp) and <stem>-log.json with the
 // iteration history; exit 1 for bad input (nothing written), 2 if the
 // iteration does not reach the tolerance (the history in the message).

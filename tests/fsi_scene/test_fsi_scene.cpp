@@ -306,6 +306,81 @@ TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
   EXPECT_LT(u_held, 1e-5 * inflation);
 }
 
+// The paper's initialization as a pipeline (Sec. 2.4, prestress.flow): a
+// rigid-wall flow run to a steady state on the case's mesh, the prestress
+// loaded by its pressure and WSS, the FSI run from its velocity and
+// pressure. The wall then holds where it was imaged and the flow goes on
+// unchanged. A viscous fluid (3 P) makes the flow steady soon (the slowest
+// viscous mode decays in R^2/(nu j0^2) = 14 ms: 0.2 s is 14 of them) and its
+// WSS a load (4 mu Q/(pi R^3) = 92 dyn/cm^2, against 13.3e3 of pressure).
+// The flow and the FSI run share the step: the VMS stabilization's tau
+// depends on it, and so does the discrete steady flow.
+// Measured: the wall moves 7.4e-5 cm in 10 ms and the velocity departs by
+// 7.5e-4 of its largest; with the WSS left out of the prestress's load (by
+// hand, once) 1.0e-3 cm and 9.3e-3. What is left is the difference between
+// the recovered nodal WSS and pressure and the fluid's consistent traction
+// on the wall (its viscous normal stress, the stabilization's terms).
+TEST_F(FsiScene, TheFlowInitializedRunGoesOnFromTheSteadyRigidWallFlow) {
+  write_file(*root_ / "wave/case.yaml", wave_case({}) +
+                                            "variants:\n  initialized:\n"
+                                            "    material.fluid.viscosity: 3\n"
+                                            "    fluid.inlet: {face: inlet, flow: 3 mL/s}\n"
+                                            "    fluid.outlets.outlet_tube: {type: resistance, R: 3833}\n"
+                                            "    time.dt: 5e-3\n"
+                                            "    time.steps: 2\n"
+                                            "    solver: {linear: direct}\n"
+                                            // no rigid motion left free (Algorithm 3 restarts from rest)
+                                            "    boundary_conditions.wall_inlet: {type: fixed}\n"
+                                            "    scene.prestress: true\n"
+                                            "    prestress:\n"
+                                            "      tolerance: 1e-7 cm\n"
+                                            "      flow:\n"
+                                            "        fluid.inlet: {face: inlet, flow: 3 mL/s, ramp: 0.01 s}\n"
+                                            "        time.steps: 40\n");
+  const std::string runs = *root_ / "runs", dir = runs + "/wave/coarse/variants/initialized/";
+  const RunResult m = run(make(runs, "CASE=" + (*root_ / "wave") + " LEVEL=coarse VARIANT=initialized all"));
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_NE(m.output.find("--scene fluid --initialization"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("--flow " + dir + "initial-flow/results.xdmf"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("--initial-flow " + dir + "initial-flow/results.xdmf"), std::string::npos) << m.output;
+
+  const io::MshMesh fluid = io::read_msh(mesh_file(), {{"fluid"}, {}}), all = io::read_msh(mesh_file());
+  const auto flow_steps = io::read_xdmf_steps(dir + "initial-flow/results.xdmf");
+  ASSERT_NEAR(flow_steps.back().time, 0.2, 1e-12);
+  const std::string flow_xdmf = dir + "initial-flow/results.xdmf";
+  const auto v_flow = io::read_xdmf_field(flow_xdmf, flow_steps.back(), "velocity");
+  const auto v_before = io::read_xdmf_field(flow_xdmf, flow_steps[flow_steps.size() - 2], "velocity");
+  const auto fsi_steps = io::read_xdmf_steps(dir + "solve/results.xdmf");
+  ASSERT_NEAR(fsi_steps.back().time, 0.01, 1e-12);
+  const auto v_fsi = io::read_xdmf_field(dir + "solve/results.xdmf", fsi_steps.back(), "velocity");
+  std::vector<int> index(size_t(all.n_original_nodes), -1);
+  for (size_t k = 0; k < all.nodes.size(); ++k) index[size_t(all.original_node[k])] = int(k);
+  double v_max = 0, last_change = 0, apart = 0;
+  for (size_t f = 0; f < fluid.nodes.size(); ++f) {
+    const Eigen::Vector3d v0(&v_flow[3 * f]), vb(&v_before[3 * f]),
+        vf(&v_fsi[3 * size_t(index[size_t(fluid.original_node[f])])]);
+    v_max = std::max(v_max, v0.norm());
+    last_change = std::max(last_change, (v0 - vb).norm());
+    apart = std::max(apart, (vf - v0).norm());
+  }
+  double u_max = 0;
+  for (const auto& step : fsi_steps)
+    for (double x : io::read_xdmf_field(dir + "solve/results.xdmf", step, "displacement")) u_max = std::max(u_max, std::abs(x));
+  const auto p_flow = read_columns(dir + "initial-flow/outlets.csv").at("outlet_tube_pressure");
+  const auto p_fsi = read_columns(dir + "solve/outlets.csv").at("outlet_tube_pressure");
+  const double inflation = 1.3332e4 * kR * kR / (kE * kH);
+  std::printf("steady rigid-wall flow: last step changed the velocity by %.2e of its largest (%.3f cm/s); outlet "
+              "pressure %.2f dyn/cm^2\n", last_change / v_max, v_max, p_flow.back());
+  std::printf("FSI from it, 10 ms: velocity %.2e of the largest from the flow's, outlet pressure %.2f dyn/cm^2, "
+              "largest displacement %.3e cm (P R^2/(E h) = %.3e cm)\n",
+              apart / v_max, p_fsi.back(), u_max, inflation);
+  EXPECT_LT(last_change, 1e-4 * v_max) << "the flow should be steady for the test to mean something";
+  EXPECT_LT(apart, 2e-3 * v_max);
+  // (the first step's outlet pressure dips by 3.5e-4, the later ones 6e-5)
+  for (size_t k = 0; k < p_fsi.size(); ++k) EXPECT_NEAR(p_fsi[k], p_flow.back(), 1e-3 * p_flow.back()) << "row " << k;
+  EXPECT_LT(u_max, 1e-2 * inflation);
+}
+
 // Algorithm 3 as the paper runs it: the lumen loaded by the pressure of a
 // rigid-wall flow (tunica-solve --scene fluid on the same mesh.msh, 3 mL/s
 // against R = 4444 dyn s/cm^5: about 10 mmHg), then tunica-prestress --flow.
@@ -356,42 +431,74 @@ TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
     const Eigen::Vector3d d = x - centre;
     return Eigen::Vector3d(d - d.dot(axis) * axis);
   };
-  const auto w = [&](int v) {
-    const Eigen::Vector3d& x = wall.nodes[size_t(v)];
+  // Two admissible test fields (zero on the fixed inlet ring, no axial part
+  // at the outlet ring): radial w = r_perp s/L, which the pressure works on,
+  // and axial w = e_s s (L - s)/L^2, which the WSS works on.
+  const auto radial = [&](const Eigen::Vector3d& x) {
     return Eigen::Vector3d(transverse(x) * (x[k] - lo[k]) / (hi[k] - lo[k]));
   };
-  double external = 0, p_lo = 1e300, p_hi = -1e300;
-  for (const auto& t : wall.faces.at("interface")) {
-    Eigen::Vector3d x[3], wv[3];
-    double P[3];
-    for (int a = 0; a < 3; ++a) {
-      x[a] = wall.nodes[size_t(t[size_t(a)])], wv[a] = w(t[size_t(a)]);
-      P[a] = p_of.at(wall.original_node[size_t(t[size_t(a)])]);
-      p_lo = std::min(p_lo, P[a]), p_hi = std::max(p_hi, P[a]);
-    }
-    Eigen::Vector3d area = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);
-    const Eigen::Vector3d c = (x[0] + x[1] + x[2]) / 3;
-    if (area.dot(transverse(c)) < 0) area = -area;  // into the wall
-    for (int m = 0; m < 3; ++m) {
-      const int i = m, j = (m + 1) % 3;
-      external += (0.5 * (P[i] + P[j])) * (0.5 * (wv[i] + wv[j])).dot(area) / 3;
-    }
-  }
+  const auto axial = [&](const Eigen::Vector3d& x) {
+    const double s = (x[k] - lo[k]) / (hi[k] - lo[k]);
+    return Eigen::Vector3d(axis * s * (1 - s));
+  };
+  // The flow's WSS (wall_shear.h5: per surface node, the traction on the
+  // wall), a dead load on the interface beside the pressure.
+  const auto shear_steps = io::read_xdmf_steps(flow + "/wall_shear.xdmf");
+  const auto wss = io::read_xdmf_field(flow + "/wall_shear.xdmf", shear_steps.back(), "wss");
+  const auto surface_node = io::read_h5_dataset(flow + "/wall_shear.h5", "/mesh/mesh_node");
+  std::map<int, Eigen::Vector3d> tau_of;  // by the file's node id
+  for (size_t j = 0; j < surface_node.size(); ++j)
+    tau_of[fluid.original_node[size_t(surface_node[j])]] = Eigen::Vector3d(&wss[3 * j]);
   const auto sigma0 = io::read_prestress_file(ps, wall);
   const fem::TetQuadrature& quad = fem::wall_quadrature();
-  double internal = 0;
-  for (size_t e = 0; e < wall.tets.size(); ++e) {
-    fem::TetNodes X, W;
-    for (int a = 0; a < 4; ++a) X.col(a) = wall.nodes[size_t(wall.tets[e][size_t(a)])], W.col(a) = w(wall.tets[e][size_t(a)]);
-    const fem::TetGeometry g = fem::tet_geometry(X);
-    const Eigen::Matrix3d grad_w = W * g.grad.transpose();
-    for (int q = 0; q < quad.n_points; ++q)
-      internal += 6 * std::abs(g.volume) * quad.weight[size_t(q)] * (sigma0[e * 5 + size_t(q)].cwiseProduct(grad_w)).sum();
-  }
-  std::printf("lumen pressure of the flow %.1f-%.1f dyn/cm^2; int sigma0 : grad w_h dV = %.8e, pressure work %.8e\n",
-              p_lo, p_hi, internal, external);
+  double p_lo = 1e300, p_hi = -1e300;
+  struct Work { double internal = 0, pressure = 0, shear = 0; };
+  const auto balance = [&](const auto& field) {
+    Work W;
+    for (const auto& t : wall.faces.at("interface")) {
+      Eigen::Vector3d x[3], wv[3], tau[3];
+      double P[3];
+      for (int a = 0; a < 3; ++a) {
+        x[a] = wall.nodes[size_t(t[size_t(a)])], wv[a] = field(x[a]);
+        P[a] = p_of.at(wall.original_node[size_t(t[size_t(a)])]);
+        tau[a] = tau_of.at(wall.original_node[size_t(t[size_t(a)])]);
+        p_lo = std::min(p_lo, P[a]), p_hi = std::max(p_hi, P[a]);
+      }
+      Eigen::Vector3d area = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]);
+      const Eigen::Vector3d c = (x[0] + x[1] + x[2]) / 3;
+      if (area.dot(transverse(c)) < 0) area = -area;  // into the wall
+      for (int m = 0; m < 3; ++m) {
+        const int i = m, j = (m + 1) % 3;
+        W.pressure += (0.5 * (P[i] + P[j])) * (0.5 * (wv[i] + wv[j])).dot(area) / 3;
+      }
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) W.shear += area.norm() * (a == b ? 2.0 : 1.0) / 12.0 * tau[b].dot(wv[a]);
+    }
+    for (size_t e = 0; e < wall.tets.size(); ++e) {
+      fem::TetNodes X, Wn;
+      for (int a = 0; a < 4; ++a) {
+        X.col(a) = wall.nodes[size_t(wall.tets[e][size_t(a)])];
+        Wn.col(a) = field(Eigen::Vector3d(X.col(a)));
+      }
+      const fem::TetGeometry g = fem::tet_geometry(X);
+      const Eigen::Matrix3d grad_w = Wn * g.grad.transpose();
+      for (int q = 0; q < quad.n_points; ++q)
+        W.internal += 6 * std::abs(g.volume) * quad.weight[size_t(q)] * (sigma0[e * 5 + size_t(q)].cwiseProduct(grad_w)).sum();
+    }
+    return W;
+  };
+  const Work r_w = balance(radial), a_w = balance(axial);
+  std::printf("lumen pressure of the flow %.1f-%.1f dyn/cm^2\n", p_lo, p_hi);
+  std::printf("radial w: int sigma0 : grad w_h dV = %.8e, work of the pressure %.8e and the WSS %.3e\n", r_w.internal,
+              r_w.pressure, r_w.shear);
+  std::printf("axial w:  int sigma0 : grad w_h dV = %.8e, work of the pressure %.3e and the WSS %.8e\n", a_w.internal,
+              a_w.pressure, a_w.shear);
   EXPECT_GT(p_hi - p_lo, 10.0) << "the flow's pressure should vary along the lumen for the test to mean something";
-  EXPECT_NEAR(internal, external, 1e-5 * std::abs(external));
+  EXPECT_NEAR(r_w.internal, r_w.pressure + r_w.shear, 1e-5 * std::abs(r_w.pressure));
+  // Along the axis the WSS carries the load: without it in the prestress the
+  // two sides would differ by the WSS's share.
+  EXPECT_GT(std::abs(a_w.shear), std::abs(a_w.pressure)) << "the axial field should be the WSS's";
+  EXPECT_NEAR(a_w.internal, a_w.pressure + a_w.shear, 1e-4 * std::abs(a_w.shear));
 }
 
 // One rank against two (PT-Scotch cuts through the interface twins' ties),

@@ -160,6 +160,7 @@ TEST_P(solver_tool_bad_input, exits_1_without_output) {
     write_tube_fibers(dir / "other.h5", other, 0.8);
     args = "--fibers " + (dir / "other.h5");
   }
+  if (b.args.rfind("--", 0) == 0) args = b.args;  // options as given
   const RunResult r = solve(dir / "case.yaml", f.mesh, dir / "out", args);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find(b.expect), std::string::npos) << r.output;
@@ -205,7 +206,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "time.rho_inf", true},
         BadCase{"unknown_solver_key", kNeoHookean, "solver: {newton: {rtoll: 1e-6}}\n", "", "solver.newton.rtoll"},
         BadCase{"bad_petsc_options", kNeoHookean, "solver: {petsc_options: \"ksp_type gmres\"}\n", "",
-                "solver.petsc_options"}),
+                "solver.petsc_options"},
+        // The initialization's options belong to their scenes (the fluid's flow, the FSI's start).
+        BadCase{"initial_flow_outside_fsi", kNeoHookean, "", "--initial-flow flow/results.xdmf", "--scene fsi"},
+        BadCase{"initialization_outside_fluid", kNeoHookean, "", "--initialization", "--scene fluid"},
+        BadCase{"initialization_without_prestress_flow", kNeoHookean, "", "--scene fluid --initialization",
+                "prestress.flow"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(solver_tool, missing_mesh_exits_1) {

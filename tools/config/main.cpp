@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         app.add_option("--section", section, "top-level section to extract");
         app.add_option("--out", out, "file the section is written to (only if changed)");
         app.add_option("--scene-make", scene_make,
-                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS, SCENE_SOLVE, SCENE_OUTLETS)");
+                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS, SCENE_PRESTRESS_FLOW, SCENE_SOLVE, SCENE_OUTLETS)");
       },
       [&] {
         const auto config = tunica::CaseConfig::load(case_file, level, variant);
@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
           s << "# scene of " << config.file() << "\n"
             << "SCENE_WALL := " << config.scene_wall() << "\n"
             << "SCENE_PRESTRESS := " << (config.scene_prestress() ? "true" : "false") << "\n"
+            // the paper's initialization: the prestress loaded by a rigid-wall flow (prestress.flow)
+            << "SCENE_PRESTRESS_FLOW := "
+            << (config.scene_prestress() && config.section("prestress").has("flow") ? "true" : "false") << "\n"
             // a wall scene is solved (FSI) when the case says what flows: sections fluid and time
             << "SCENE_SOLVE := "
             << (config.section("fluid").defined() && config.section("time").defined() ? "true" : "false") << "\n"

@@ -9,6 +9,8 @@
 //   mpirun -np 2 tunica-solve --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out out -ksp_type gmres -pc_type asm
 //   tunica-solve --scene fluid --case case.yaml --mesh lumen/mesh.msh --out runs/flow --restart
 //   tunica-solve --scene fsi --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out runs/fsi
+//   tunica-solve --scene fluid --initialization ... --out flow   # then tunica-prestress --flow flow/results.xdmf,
+//   tunica-solve --scene fsi --prestress prestress.h5 --initial-flow flow/results.xdmf ...  # the paper's start
 //
 // Single-dash arguments (-ksp_type gmres, -options_file f) go to PETSc and
 // win over solver.petsc_options of case.yaml. Writes <out>/results.xdmf +
@@ -32,7 +34,8 @@ int main(int argc, char** argv) {
   std::vector<char*> args = tunica::without_petsc_options(argc, argv);
   if (PetscInitialize(&argc, &argv, nullptr, nullptr)) return tunica::kExitInternal;
   tunica::solver::SolidRunInputs in;
-  std::string scene = "solid";
+  std::string scene = "solid", initial_flow;
+  bool initialization = false;
   const int code = tunica::run_tool(
       "tunica-solve",
       "Unified-continuum solver (Liu & Marsden 2018). Scenes: solid (the wall region alone), fluid\n"
@@ -52,15 +55,26 @@ int main(int argc, char** argv) {
         app.add_option("--scene", scene, "what to solve: solid, fluid (rigid walls) or fsi")
             ->check(CLI::IsMember({"solid", "fluid", "fsi"}))
             ->capture_default_str();
+        app.add_option("--initial-flow", initial_flow,
+                       "scene fsi: results.xdmf of a rigid-wall flow on this mesh.msh (the paper's "
+                       "initialization): the fluid's velocity and pressure at t = 0 are its last step's");
+        app.add_flag("--initialization", initialization,
+                     "scene fluid: the rigid-wall flow of the prestress initialization, the case with the "
+                     "dotted keys of prestress.flow applied (its time, inflow, ...)");
         app.add_flag("--restart", in.restart,
                      "continue from <out>/checkpoint.h5 (time.checkpoint_every), appending to the outputs there");
       },
       [&] {
+        if (initialization && scene != "fluid")
+          throw tunica::InputError("--initialization", "", "is the fluid scene's (--scene fluid)");
+        if (!initial_flow.empty() && scene != "fsi")
+          throw tunica::InputError("--initial-flow", "", "is the FSI scene's (--scene fsi)");
         int rank = 0;
         MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
         if (scene == "fluid") {
-          const auto f = tunica::solver::run_fluid({in.case_file, in.level, in.mesh_file, in.out_dir, in.restart, in.variant},
-                                                   PETSC_COMM_WORLD);
+          const auto f = tunica::solver::run_fluid(
+              {in.case_file, in.level, in.mesh_file, in.out_dir, in.restart, in.variant, initialization},
+              PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
                              std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + " and " + f.log_file);
@@ -69,7 +83,7 @@ int main(int argc, char** argv) {
         if (scene == "fsi") {
           const auto f = tunica::solver::run_fsi(
               {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart, in.variant,
-               in.prestress_file},
+               in.prestress_file, initial_flow},
               PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
