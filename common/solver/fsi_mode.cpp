@@ -247,6 +247,9 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   // mixing where it is a direct solve.
   SolverSettings fsi_defaults;
   fsi_defaults.newton.jacobian_free = true;
+  // A load step Newton only crawls through (a GOH wall's first step from
+  // rest) is cut back after three short line-search steps, not twelve.
+  fsi_defaults.newton.stall_after = 3;
   SolverSettings settings = read_solver_settings(config.section("solver"), fsi_defaults);
   if (!settings.newton.jacobian_free && !config.section("solver").child("newton").has("anderson"))
     settings.newton.anderson = 5;

@@ -237,6 +237,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       if (on) KSPSetTolerances(ksp, r, a, d, m), KSPSetPCSide(ksp, side), KSPSetNormType(ksp, norm);
     }
   } restore{ksp_, s_.jacobian_free, rtol0, abstol0, dtol0, maxit0, side0, norm0};
+  int short_steps = 0;  // iterations in a row with alpha <= 1/8
   for (int k = 0;; ++k) {
     if (converged(current, k)) {
       report.converged = true;
@@ -340,6 +341,15 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
         return report;
       }
       K_current = true;
+    }
+    short_steps = alpha <= 0.125 ? short_steps + 1 : 0;
+    if (s_.stall_after > 0 && short_steps >= s_.stall_after && !converged(trial, k + 1)) {
+      report.history.back().linear_iterations = int(its);
+      report.history.back().step_length = alpha;
+      report.history.push_back(trial);
+      report.failure = "the line search kept at most 1/8 of the step " + std::to_string(short_steps) +
+                       " times in a row (newton.stall_after): the step is too large for Newton from here";
+      return report;
     }
     if (anderson) anderson->applied(x_, alpha);
     ref_v = std::max(ref_v, trial.residual_v);

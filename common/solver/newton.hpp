@@ -50,6 +50,11 @@ struct NewtonSettings {
   bool jacobian_free = false;
   /// Relative tolerance of the Jacobian-free linear solve (the forcing term).
   double forcing = 1e-3;
+  /// > 0: give up (a failure, so the time step is cut back) after this many
+  /// iterations in a row whose line search kept at most 1/8 of the step: a
+  /// load step too large for Newton from here (an exponential wall's first
+  /// step from rest crawls on at 1/16 for ten iterations); 0: off.
+  int stall_after = 0;
 };
 
 /// One Newton iteration's residual (before its correction) and linear solve.

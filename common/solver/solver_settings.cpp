@@ -60,7 +60,7 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
   solver.allow_only({"newton", "max_cutbacks", "linear", "petsc_options", "stabilization"});
   const ConfigNode newton = solver.child("newton");
   newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after", "anderson",
-                      "jacobian_free", "forcing"});
+                      "jacobian_free", "forcing", "stall_after"});
   NewtonSettings& n = s.newton;
   n.rtol = positive(newton, "rtol", newton.number("rtol", n.rtol));
   n.atol = positive(newton, "atol", newton.number("atol", n.atol));
@@ -68,6 +68,7 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
   n.line_search = newton.flag("line_search", n.line_search);
   n.max_halvings = int(at_least(newton, "max_halvings", newton.integer("max_halvings", n.max_halvings), 0));
   n.anderson = int(at_least(newton, "anderson", newton.integer("anderson", n.anderson), 0));
+  n.stall_after = int(at_least(newton, "stall_after", newton.integer("stall_after", n.stall_after), 0));
   s.max_cutbacks = int(at_least(solver, "max_cutbacks", solver.integer("max_cutbacks", s.max_cutbacks), 0));
   s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit", "reused-lu"}, "direct"));
   if (s.linear == LinearSolverKind::kReusedLu)

@@ -166,3 +166,69 @@ TEST(NewtonJacobianFree, ConvergesAsNewtonWhereTheTangentLeavesACouplingOut) {
 
 }  // namespace
 }  // namespace tunica::testing
+
+namespace tunica::testing {
+namespace {
+
+// newton.stall_after: R(z) = z - b with a tangent twenty times too soft
+// (K = I/20, as a stiffening wall's tangent at rest against its secant).
+// Every full step overshoots to -19 (z - b); the line search keeps 1/16
+// (the residual times 1/4), so Newton crawls at 1/16 a step. With
+// stall_after = 3 it gives up after three such iterations (the time
+// stepper then cuts the step); off, it crawls to convergence.
+class SoftTangent : public solver::NonlinearSystem {
+ public:
+  explicit SoftTangent(const Eigen::VectorXd& b) : b_(b), z_(Eigen::VectorXd::Zero(b.size())) {}
+  bool assemble(Vec R, Mat K) override {
+    fill(R, Eigen::VectorXd(z_ - b_));
+    if (K) {
+      for (int i = 0; i < int(b_.size()); ++i) TUNICA_PETSC(MatSetValue(K, i, i, 0.05, INSERT_VALUES));
+      TUNICA_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
+      TUNICA_PETSC(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+    }
+    return true;
+  }
+  void update(Vec x, double scale) override { z_ += scale * values(x); }
+
+ private:
+  Eigen::VectorXd b_, z_;
+};
+
+solver::NewtonReport crawl(int stall_after) {
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(kN, 1, 3);
+  fem::PetscVec R, x;
+  fem::PetscMat K;
+  TUNICA_PETSC(VecCreateSeq(PETSC_COMM_SELF, kN, R.out()));
+  TUNICA_PETSC(VecSetBlockSize(R, 4));
+  TUNICA_PETSC(VecDuplicate(R, x.out()));
+  TUNICA_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, kN, kN, nullptr, K.out()));
+  fem::PetscKsp ksp;
+  TUNICA_PETSC(KSPCreate(PETSC_COMM_SELF, ksp.out()));
+  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
+  PC pc;
+  TUNICA_PETSC(KSPGetPC(ksp, &pc));
+  TUNICA_PETSC(PCSetType(pc, PCLU));
+  solver::NewtonSettings s;
+  s.max_iterations = 60;
+  s.stall_after = stall_after;
+  solver::NewtonSolver newton(s, ksp, R, K, x);
+  SoftTangent system(b);
+  return newton.solve(system);
+}
+
+TEST(NewtonStall, ShortLineSearchStepsEndTheAttemptEarly) {
+  const solver::NewtonReport on = crawl(3), off = crawl(0);
+  std::printf("tangent 20x too soft: stall_after 3: %s after %d iterations (%s); off: %s in %d, step lengths",
+              on.converged ? "converged" : "gave up", on.iterations(), on.failure.c_str(),
+              off.converged ? "converged" : "not converged", off.iterations());
+  for (const auto& h : off.history) std::printf(" %g", h.step_length);
+  std::printf("\n");
+  ASSERT_TRUE(off.converged);
+  for (int k = 0; k < off.iterations(); ++k) EXPECT_EQ(off.history[size_t(k)].step_length, 1.0 / 16) << k;
+  EXPECT_FALSE(on.converged);
+  EXPECT_EQ(on.iterations(), 3);
+  EXPECT_NE(on.failure.find("newton.stall_after"), std::string::npos) << on.failure;
+}
+
+}  // namespace
+}  // namespace tunica::testing
