@@ -33,6 +33,7 @@
 #include "solver/solid_mode.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
+#include "solver/wall_shear.hpp"
 
 namespace tunica::solver {
 
@@ -344,6 +345,12 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     checkpoint.add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
                           [l](const std::vector<double>& v) { l->load(v); });
   }
+  // WSS on the moving wall (the fluid's side of the interface), TAWSS and
+  // OSI over the last cycle, as the fluid scene's.
+  WallShearOutput wss(pm, {"interface"}, materials.fluid.viscosity(),
+                      wss_window_start(time.steps * time.dt, time.period > 0 ? time.period : bc.inlet_value.period(),
+                                       false));
+  checkpoint.add_values("wall_shear", [&] { return wss.state(); }, [&](const auto& v) { wss.restore(v); });
   if ((initial_pressure != 0 || !initial_flow.empty()) && !in.restart) {
     std::vector<char> fluid_node(sm.nodes.size(), 0);  // the fluid's pressure nodes (twins included)
     for (size_t t = 0; t < sm.tets.size(); ++t)
@@ -395,9 +402,12 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     summary.measures.push_back(m);
     fsi_history.record(m, write, rank);
   };
+  wss.open(in.out_dir + "/wall_shear", {in.restart, start.time});
   if (!in.restart) {
     results.write(0.0, state);
     history.record(pm, 0.0, state.u(), state.y());
+    wss.sample(0.0, state.y(), state.u());
+    wss.write(0.0);
   }
   measure(start.time, !in.restart);
 
@@ -435,9 +445,11 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
             throw NumericalError("step " + std::to_string(r.step), std::min(m.min_J_fluid, m.min_J_wall), what,
                                  "a smaller time step (time.dt), a slower ramp, or a finer mesh near the moving wall");
           }
+          wss.sample(r.time, state.y(), state.u());
           if (r.step % time.output_every == 0 || r.step == time.steps) {
             results.write(r.time, state);
             history.record(pm, r.time, state.u(), state.y());
+            wss.write(r.time);
           }
           if (checkpoint.due(r.step)) checkpoint.write({r.step, r.time, r.level}, state);
         },
@@ -451,6 +463,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     log_info("fsi: mesh motion " + std::to_string(mesh_solves) + " extensions, " +
              std::to_string(mesh_iterations) + " linear iterations");
   log.write("completed", "", assembler);
+  wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
   return summary;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "core/atomic_output.hpp"
 #include "fem/element_kernel.hpp"
@@ -98,56 +99,75 @@ WallShearStress::WallShearStress(const fem::PartitionedMesh& mesh, const std::ve
     i = k++;
     nodes_.push_back(node);
   }
-  node_area_.assign(nodes_.size(), 0.0);
-  const auto& X = mesh.mesh().nodes;
   for (std::size_t i = 0; i < faces_.size(); ++i) {
     const auto& n = faces_[i].nodes;
     triangles_.push_back({index[n[0]], index[n[1]], index[n[2]]});
-    const double area = 0.5 * (X[size_t(n[1])] - X[size_t(n[0])]).cross(X[size_t(n[2])] - X[size_t(n[0])]).norm();
-    for (int a : triangles_.back()) node_area_[size_t(a)] += area;
     if (mesh.tet_owner(faces_[i].tet) == mesh.rank()) local_.push_back(i);
   }
   face_wss_.assign(3 * faces_.size(), 0.0);
   node_wss_.assign(3 * nodes_.size(), 0.0);
+  node_u_.assign(3 * nodes_.size(), 0.0);
 }
 
-void WallShearStress::compute(Vec y) {
-  std::fill(face_wss_.begin(), face_wss_.end(), 0.0);
+void WallShearStress::compute(Vec y, Vec u) {
+  // Per triangle (computed by one rank): tau, its current area, and (with u)
+  // each corner's displacement; a sum over the ranks gathers them.
+  std::vector<double> face(7 * faces_.size() + (u ? 9 * faces_.size() : 0), 0.0);
   {
     const fem::GhostedRead Y(y);
+    std::optional<fem::GhostedRead> U;
+    if (u) U.emplace(u);
     const auto& X = mesh_.mesh().nodes;
     for (std::size_t i : local_) {
       const fem::BoundaryFace& f = faces_[i];
-      fem::TetNodes x, v;
       const auto& tet = mesh_.mesh().tets[size_t(f.tet)];
+      auto position = [&](int node) {
+        Vector3d x = X[size_t(node)];
+        if (U) {
+          const int l = fem::kDofsPerNode * mesh_.local_index(node);
+          x += Vector3d(U->data()[l], U->data()[l + 1], U->data()[l + 2]);
+        }
+        return x;
+      };
+      fem::TetNodes x, v;
       for (int a = 0; a < 4; ++a) {
         const int node = tet[size_t(a)];
         const int l = fem::kDofsPerNode * mesh_.local_index(node);
-        x.col(a) = X[size_t(node)];
+        x.col(a) = position(node);
         v.col(a) = Vector3d(Y.data()[l], Y.data()[l + 1], Y.data()[l + 2]);
       }
       const fem::Mat3 L = v * fem::tet_gradients(x).transpose();  // L_ij = dv_i/dx_j
       const fem::Mat3 D = L + L.transpose();
-      const Vector3d n = (X[size_t(f.nodes[1])] - X[size_t(f.nodes[0])])
-                             .cross(X[size_t(f.nodes[2])] - X[size_t(f.nodes[0])])
-                             .normalized();
+      const Vector3d xf[3] = {position(f.nodes[0]), position(f.nodes[1]), position(f.nodes[2])};
+      const Vector3d an = (xf[1] - xf[0]).cross(xf[2] - xf[0]);
+      const Vector3d n = an.normalized();
       const Vector3d t = mu_ * D * n;
       const Vector3d tau = -(t - n.dot(t) * n);
-      for (int c = 0; c < 3; ++c) face_wss_[3 * i + size_t(c)] = tau[c];
+      for (int c = 0; c < 3; ++c) face[7 * i + size_t(c)] = tau[c];
+      face[7 * i + 6] = 0.5 * an.norm();
+      if (U)
+        for (int a = 0; a < 3; ++a)
+          for (int c = 0; c < 3; ++c) face[7 * faces_.size() + 9 * i + 3 * size_t(a) + size_t(c)] = (xf[a] - X[size_t(f.nodes[size_t(a)])])[c];
     }
   }
-  // Each triangle is computed by exactly one rank: a sum gathers them.
-  MPI_Allreduce(MPI_IN_PLACE, face_wss_.data(), int(face_wss_.size()), MPI_DOUBLE, MPI_SUM, mesh_.comm());
+  MPI_Allreduce(MPI_IN_PLACE, face.data(), int(face.size()), MPI_DOUBLE, MPI_SUM, mesh_.comm());
+  for (std::size_t i = 0; i < faces_.size(); ++i)
+    for (int c = 0; c < 3; ++c) face_wss_[3 * i + size_t(c)] = face[7 * i + size_t(c)];
+  // Nodal values: area-weighted means of the adjacent triangles' (current areas).
   std::fill(node_wss_.begin(), node_wss_.end(), 0.0);
-  const auto& X = mesh_.mesh().nodes;
-  for (std::size_t i = 0; i < faces_.size(); ++i) {
-    const auto& n = faces_[i].nodes;
-    const double area = 0.5 * (X[size_t(n[1])] - X[size_t(n[0])]).cross(X[size_t(n[2])] - X[size_t(n[0])]).norm();
-    for (int a : triangles_[i])
-      for (int c = 0; c < 3; ++c) node_wss_[3 * size_t(a) + size_t(c)] += area * face_wss_[3 * i + size_t(c)];
-  }
+  std::vector<double> area(nodes_.size(), 0.0);
+  for (std::size_t i = 0; i < faces_.size(); ++i)
+    for (int a : triangles_[i]) {
+      area[size_t(a)] += face[7 * i + 6];
+      for (int c = 0; c < 3; ++c) node_wss_[3 * size_t(a) + size_t(c)] += face[7 * i + 6] * face_wss_[3 * i + size_t(c)];
+    }
   for (std::size_t k = 0; k < nodes_.size(); ++k)
-    for (int c = 0; c < 3; ++c) node_wss_[3 * k + size_t(c)] /= node_area_[k];
+    for (int c = 0; c < 3; ++c) node_wss_[3 * k + size_t(c)] /= area[k];
+  if (u)
+    for (std::size_t i = 0; i < faces_.size(); ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c)
+          node_u_[3 * size_t(triangles_[i][size_t(a)]) + size_t(c)] = face[7 * faces_.size() + 9 * i + 3 * size_t(a) + size_t(c)];
 }
 
 // ---- WallShearOutput ---------------------------------------------------------
@@ -179,8 +199,9 @@ void WallShearOutput::open(const std::string& stem, io::XdmfResume resume) {
   writer_->write_static("mesh_node", io::Center::kNode, 1, {ids.data(), n1 - n0, n0});
 }
 
-void WallShearOutput::sample(double t, Vec y) {
-  wss_.compute(y);
+void WallShearOutput::sample(double t, Vec y, Vec u) {
+  wss_.compute(y, u);
+  moving_ = moving_ || u != nullptr;
   if (t < window_start_ - 1e-9 * std::max(1.0, std::abs(window_start_))) return;  // round-off of t += dt
   faces_.add(t, wss_.face_wss());
   nodes_.add(t, wss_.node_wss());
@@ -193,6 +214,8 @@ void WallShearOutput::write(double t) {
   writer_->begin_step(t);
   writer_->write_field("wss", io::Center::kNode, 3, {wss_.node_wss().data() + 3 * n0, n1 - n0, n0});
   writer_->write_field("wss_face", io::Center::kCell, 3, {wss_.face_wss().data() + 3 * f0, f1 - f0, f0});
+  if (moving_)
+    writer_->write_field("displacement", io::Center::kNode, 3, {wss_.node_displacement().data() + 3 * n0, n1 - n0, n0});
   writer_->end_step();
 }
 

@@ -61,10 +61,15 @@ class WallShearStress {
   /// `mesh` is lent. Every rank holds the whole surface.
   WallShearStress(const fem::PartitionedMesh& mesh, const std::vector<std::string>& wall_faces, double viscosity);
   /// tau per wall triangle and per surface node at the state y (ghosted,
-  /// (v, p) per node, ghosts up to date). Collective; every rank gets all values.
-  void compute(Vec y);
+  /// (v, p) per node, ghosts up to date). With `u` (the unified state's
+  /// displacement, same layout: the mesh displacement in the fluid, the
+  /// FSI scene), on the moved wall: x = X + u for the velocity gradient,
+  /// the normal and the areas. Collective; every rank gets all values.
+  void compute(Vec y, Vec u = nullptr);
   const std::vector<double>& face_wss() const { return face_wss_; }  ///< 3 per triangle
   const std::vector<double>& node_wss() const { return node_wss_; }  ///< 3 per surface node
+  /// u at the surface nodes (3 each) of the last compute() with `u`; zeros otherwise.
+  const std::vector<double>& node_displacement() const { return node_u_; }
 
   std::size_t n_faces() const { return faces_.size(); }
   std::size_t n_nodes() const { return nodes_.size(); }
@@ -81,8 +86,7 @@ class WallShearStress {
   std::vector<std::size_t> local_;           // those this rank computes
   std::vector<int> nodes_;
   std::vector<std::array<int, 3>> triangles_;
-  std::vector<double> node_area_;            // sum of the adjacent triangle areas
-  std::vector<double> face_wss_, node_wss_;
+  std::vector<double> face_wss_, node_wss_, node_u_;
 };
 
 /// The WSS outputs of a run: <stem>.xdmf/.h5, a surface series (fields
@@ -95,8 +99,12 @@ class WallShearOutput {
                   double window_start);
   /// Creates the series (or continues it after a restart). Collective.
   void open(const std::string& stem, io::XdmfResume resume = {});
-  /// tau at the state y (t_n, ghosted) and, inside the window, into the statistics.
-  void sample(double t, Vec y);
+  /// tau at the state y (t_n, ghosted; on the moved wall with `u`, as
+  /// WallShearStress::compute) and, inside the window, into the statistics.
+  /// With `u` the series also carries the wall's `displacement` (ParaView's
+  /// Warp By Vector shows the moved wall); TAWSS and OSI stay on the
+  /// reference surface.
+  void sample(double t, Vec y, Vec u = nullptr);
   /// Writes the last sample as a step of the series. Collective.
   void write(double t);
   /// TAWSS, OSI into `vtp_file` (rank 0, atomically). Collective.
@@ -113,6 +121,7 @@ class WallShearOutput {
   double window_start_;
   WssCycleStatistics faces_, nodes_;
   std::unique_ptr<io::XdmfWriter> writer_;
+  bool moving_ = false;  // sampled with a displacement: the series carries it
 };
 
 /// The start of the averaging window of a run ending at t_end: the last

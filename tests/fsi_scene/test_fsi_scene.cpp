@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +82,61 @@ StationSeries station_pressures(const std::string& mesh_file, const std::string&
   return s;
 }
 
+// The WSS of wall_shear.h5's triangles at step k evaluated here from the
+// run's results.h5 (velocity; with `moved`, the displacement too): for each
+// triangle the fluid tetrahedron on it (found from the mesh), the velocity
+// gradient and normal on x = X + u (or on X), tau = -(mu D n - (n.mu D n) n),
+// n out of the fluid. Returns the largest |tau_here - tau_file| and |tau_file|.
+std::pair<double, double> wss_against_results(const std::string& mesh_file, const std::string& out, size_t k,
+                                              double mu, bool moved) {
+  const io::MshMesh mesh = io::read_msh(mesh_file);
+  const int fluid = mesh.region_index("fluid");
+  std::map<std::array<int, 3>, size_t> fluid_tet;  // sorted face -> fluid tet
+  for (size_t t = 0; t < mesh.tets.size(); ++t) {
+    if (mesh.tet_region[t] != fluid) continue;
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      for (int a = 0, j = 0; a < 4; ++a)
+        if (a != skip) f[size_t(j++)] = mesh.tets[t][size_t(a)];
+      std::sort(f.begin(), f.end());
+      fluid_tet[f] = t;
+    }
+  }
+  const auto v = io::read_h5_dataset(out + "/results.h5", "/velocity/" + std::to_string(k));
+  const auto u = io::read_h5_dataset(out + "/results.h5", "/displacement/" + std::to_string(k));
+  const auto node = io::read_h5_dataset(out + "/wall_shear.h5", "/mesh/mesh_node");
+  const auto tri = io::read_h5_dataset(out + "/wall_shear.h5", "/mesh/topology");
+  const auto wss = io::read_h5_dataset(out + "/wall_shear.h5", "/wss_face/" + std::to_string(k));
+  const auto x = [&](size_t n) {
+    Eigen::Vector3d p = mesh.nodes[n];
+    if (moved) p += Eigen::Vector3d(&u[3 * n]);
+    return p;
+  };
+  double worst = 0, largest = 0;
+  for (size_t f = 0; 3 * f < tri.size(); ++f) {
+    std::array<int, 3> n;
+    for (int a = 0; a < 3; ++a) n[size_t(a)] = int(node[size_t(tri[3 * f + size_t(a)])]);
+    std::array<int, 3> key = n;
+    std::sort(key.begin(), key.end());
+    const size_t t = fluid_tet.at(key);
+    fem::TetNodes X, V;
+    int opposite = -1;
+    for (int a = 0; a < 4; ++a) {
+      const size_t m = size_t(mesh.tets[t][size_t(a)]);
+      X.col(a) = x(m), V.col(a) = Eigen::Vector3d(&v[3 * m]);
+      if (std::find(n.begin(), n.end(), int(m)) == n.end()) opposite = int(m);
+    }
+    const Eigen::Matrix3d L = V * fem::tet_geometry(X).grad.transpose(), D = L + L.transpose();
+    const Eigen::Vector3d p0 = x(size_t(n[0]));
+    Eigen::Vector3d normal = (x(size_t(n[1])) - p0).cross(x(size_t(n[2])) - p0).normalized();
+    if (normal.dot(x(size_t(opposite)) - p0) > 0) normal = -normal;
+    const Eigen::Vector3d traction = mu * D * normal, tau = -(traction - normal.dot(traction) * normal);
+    worst = std::max(worst, (tau - Eigen::Vector3d(&wss[3 * f])).norm());
+    largest = std::max(largest, Eigen::Vector3d(&wss[3 * f]).norm());
+  }
+  return {worst, largest};
+}
+
 // Lame's thick cylinder (inner radius a, outer b) under an inner pressure,
 // axial stress free (the wall slides axially between its fixed ends): the
 // stiffness per unit area K_w = p / u_r(a).
@@ -113,6 +170,25 @@ TEST_F(FsiScene, PressureWaveThroughACompliantTube) {
   const std::string out = *root_ / "wave-run", mesh_file = FsiScene::mesh_file();
   const RunResult r = solve("wave", wave_case({110}), out);
   ASSERT_EQ(r.code, 0) << r.output;
+
+  // WSS on the moving wall (wall_shear.xdmf), at t = 6 ms with the pulse
+  // mid-tube: the file's against an evaluation here on the moved geometry,
+  // and on the reference one (which the file must not be).
+  {
+    const size_t k = 60;
+    const auto on_moved = wss_against_results(mesh_file, out, k, 0.03, true),
+               on_reference = wss_against_results(mesh_file, out, k, 0.03, false);
+    double u_wall = 0;
+    for (double x : io::read_h5_dataset(out + "/wall_shear.h5", "/displacement/" + std::to_string(k)))
+      u_wall = std::max(u_wall, std::abs(x));
+    std::printf("wall shear at t = 6 ms: largest %.4f dyn/cm^2; the file against an evaluation on the moved wall "
+                "%.2e, on the reference wall %.2e; wall displacement up to %.2e cm\n",
+                on_moved.second, on_moved.first, on_reference.first, u_wall);
+    EXPECT_LT(on_moved.first, 1e-9 * on_moved.second);
+    EXPECT_GT(on_reference.first, 1e-3 * on_moved.second) << "the moved wall should differ from the reference one";
+    EXPECT_GT(u_wall, 1e-3) << "the series carries the wall's displacement";
+    EXPECT_TRUE(std::filesystem::exists(out + "/wall_shear_cycle.vtp"));
+  }
 
   const double z_station[2] = {1.5, 3.5};
   const StationSeries series = station_pressures(mesh_file, out, {z_station[0], z_station[1]});
