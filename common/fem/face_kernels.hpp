@@ -87,9 +87,10 @@ class BackflowStabilization : public FaceKernel {
 /// Dead traction t per unit reference area, given per node (3 per mesh
 /// node, indexed by FaceState::nodes) and linear on the face, h = t:
 ///   R_A^v -= int_X N_A t dA = sum_B M_AB t_B,  M_AB = A0 (1 + d_AB)/12;
-/// no tangent. The wall shear of a rigid-wall flow in the prestress's load
-/// (paper Sec. 2.4: sigma0 balances the pressure and the WSS); it is small
-/// against the pressure, so held fixed in direction and size.
+/// no tangent. The prestress's load from a rigid-wall flow (paper Sec. 2.4:
+/// sigma0 balances its pressure and WSS): the flow's consistent traction,
+/// whose nodal forces it reproduces exactly (solver/fluid_mode.cpp); dead,
+/// since Algorithm 3 ends with the wall where it was imaged.
 class NodalTraction : public FaceKernel {
  public:
   explicit NodalTraction(std::vector<double> traction) : t_(std::move(traction)) {}

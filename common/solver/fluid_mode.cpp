@@ -27,6 +27,7 @@
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/wall_shear.hpp"
+#include "io/vtk_io.hpp"
 
 namespace tunica::solver {
 
@@ -160,6 +161,75 @@ void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, cons
   state.prescribe(base, mask, [Q](double t) { return Q(t); });
 }
 
+namespace {
+
+// The flow's consistent traction on its walls: the momentum residual at a
+// no-slip row is the force the wall exerts on the fluid, so the fluid's on
+// the wall is F_a = -R_a, R assembled without the constraints at the last
+// state (inertia, convection, viscous and stabilization terms, the outlets'
+// loads: all of it). t is its P1 traction, sum_B M_AB t_B = F_A on the wall
+// surface (the L2 projection; M the surface mass matrix), which the
+// prestress applies as a dead load (tunica-prestress --flow): a wall that
+// holds it is in discrete equilibrium with this flow, whatever the mesh.
+void write_wall_traction(const std::string& file, const fem::PartitionedMesh& pm,
+                         const std::vector<const fem::VolumeKernel*>& kernels, const OutletConditions& outlets,
+                         const UnifiedState& state, const TimeSettings& time, double t, const WallShearStress& surface) {
+  const fem::NodalConstraints none(int(pm.mesh().nodes.size()));
+  const fem::Assembler free(pm, kernels, outlets.loads(), none, nullptr, outlets.coupled());
+  fem::PetscVec R = free.create_vector();
+  fem::StageCoefficients c;
+  c.dt = time.dt;
+  c.inertia = !time.quasi_static;
+  if (!free.assemble(state.u(), state.y(), state.ydot(), c, t, R, nullptr))
+    throw NumericalError("wall traction", 0, "the last state's residual could not be assembled", "");
+  const std::vector<int>& nodes = surface.nodes();
+  std::vector<int> index(pm.mesh().nodes.size(), -1);
+  for (size_t k = 0; k < nodes.size(); ++k) index[size_t(nodes[k])] = int(k);
+  std::vector<double> F(3 * nodes.size(), 0.0);
+  {
+    const PetscScalar* r;
+    TUNICA_PETSC(VecGetArrayRead(R, &r));
+    for (size_t i = 0; i < pm.owned_nodes().size(); ++i)
+      if (const int k = index[size_t(pm.owned_nodes()[i])]; k >= 0)
+        for (int d = 0; d < 3; ++d) F[3 * size_t(k) + size_t(d)] = -r[4 * i + size_t(d)];
+    TUNICA_PETSC(VecRestoreArrayRead(R, &r));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, F.data(), int(F.size()), MPI_DOUBLE, MPI_SUM, pm.comm());
+  if (pm.rank() == 0) {
+    const auto& X = pm.mesh().nodes;
+    std::vector<Eigen::Triplet<double>> m;
+    for (const auto& tri : surface.triangles()) {
+      const Eigen::Vector3d& x0 = X[size_t(nodes[size_t(tri[0])])];
+      const double area = 0.5 * (X[size_t(nodes[size_t(tri[1])])] - x0).cross(X[size_t(nodes[size_t(tri[2])])] - x0).norm();
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) m.emplace_back(tri[size_t(a)], tri[size_t(b)], area * (a == b ? 2.0 : 1.0) / 12.0);
+    }
+    Eigen::SparseMatrix<double> M(long(nodes.size()), long(nodes.size()));
+    M.setFromTriplets(m.begin(), m.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
+    io::PolyData poly;
+    for (int v : nodes) poly.points.push_back(X[size_t(v)]);
+    poly.triangles = surface.triangles();
+    std::vector<double> traction(F.size());
+    for (int d = 0; d < 3; ++d) {
+      Eigen::VectorXd f(long(nodes.size()));
+      for (size_t k = 0; k < nodes.size(); ++k) f[long(k)] = F[3 * k + size_t(d)];
+      const Eigen::VectorXd td = ldlt.solve(f);
+      for (size_t k = 0; k < nodes.size(); ++k) traction[3 * k + size_t(d)] = td[long(k)];
+    }
+    poly.point_data["traction"] = {3, traction, false};
+    poly.point_data["force"] = {3, F, false};
+    poly.point_data["mesh_node"] = {1, std::vector<double>(nodes.begin(), nodes.end()), true};
+    poly.field_data["time"] = {std::to_string(t)};
+    OutputSet out;
+    io::write_vtp(out.add(file), poly);
+    out.commit();
+  }
+  MPI_Barrier(pm.comm());
+}
+
+}  // namespace
+
 FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
   CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
@@ -265,6 +335,8 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   }
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
+  write_wall_traction(in.out_dir + "/wall_traction.vtp", pm, kernels, outlets, state, time,
+                      summary.steps.empty() ? start.time : summary.steps.back().time, wss.wss());
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
   return summary;
 }

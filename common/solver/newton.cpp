@@ -200,13 +200,20 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
   NewtonIteration current = norms(0, 1);
   report.history.push_back(current);
   double ref_v = current.residual_v, ref_p = current.residual_p;
+  // Each block (momentum rows, mass rows) against its own largest value in
+  // the step; a block whose largest value is still within atol (zero, or
+  // round-off: a step that starts in equilibrium, the mass rows at 5e-14
+  // where the momentum rows hold 5e-3) is left out of the merit, where it
+  // would veto every step by rising to 1e-11, and is not asked for rtol
+  // times its round-off.
   auto merit = [&](const NewtonIteration& it) {
-    const double a = ref_v > 0 ? it.residual_v / ref_v : 0, b = ref_p > 0 ? it.residual_p / ref_p : 0;
+    const double a = ref_v > s_.atol ? it.residual_v / ref_v : 0, b = ref_p > s_.atol ? it.residual_p / ref_p : 0;
     return std::hypot(a, b);
   };
   auto converged = [&](const NewtonIteration& it, int k) {
     if (it.residual <= s_.atol) return true;
-    return k >= 1 && it.residual_v <= s_.rtol * ref_v && it.residual_p <= s_.rtol * ref_p;
+    return k >= 1 && it.residual_v <= std::max(s_.rtol * ref_v, s_.atol) &&
+           it.residual_p <= std::max(s_.rtol * ref_p, s_.atol);
   };
   std::optional<Anderson> anderson;
   if (s_.anderson > 0) anderson.emplace(s_.anderson);

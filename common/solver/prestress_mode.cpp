@@ -18,6 +18,7 @@
 #include "fem/solid_kernel.hpp"
 #include "io/msh_reader.hpp"
 #include "io/prestress_file.hpp"
+#include "io/vtk_io.hpp"
 #include "io/xdmf.hpp"
 #include "material/material_config.hpp"
 #include "solver/boundary_conditions.hpp"
@@ -73,61 +74,45 @@ std::vector<BoundaryCondition> without_pressure_loads(std::vector<BoundaryCondit
   return bcs;
 }
 
-// The load of a rigid-wall flow on the wall (the fluid scene's results.xdmf
-// and wall_shear.xdmf on the fluid region of `mesh_file`): its pressure and
-// its wall shear stress at the interface nodes of `wall` (the wall region of
-// the same file), 0 elsewhere; nodes matched by their ids in the file.
-struct FlowLoad {
-  std::vector<double> pressure;  // per node of `wall`
-  std::vector<double> shear;     // 3 per node of `wall`: the traction on the wall
-};
-
-FlowLoad flow_load(const std::string& xdmf, double time, const std::string& mesh_file, const io::MshMesh& wall) {
-  const std::vector<io::XdmfStep> steps = io::read_xdmf_steps(xdmf);
-  const size_t k = io::xdmf_step_at(steps, time, xdmf, "--flow-time");
-  const std::vector<double> p = io::read_xdmf_field(xdmf, steps[k], "pressure");
+// The load of a rigid-wall flow on the wall: the consistent traction the
+// fluid scene writes at its end (wall_traction.vtp beside its results.xdmf,
+// solver/fluid_mode.cpp: the nodal forces of its momentum residual at the
+// no-slip rows, as a P1 traction), at the interface nodes of `wall` (the
+// wall region of `mesh_file`; the flow ran on its fluid region), 3 per node
+// of `wall`, 0 elsewhere; nodes matched by their ids in the file.
+std::vector<double> flow_traction(const std::string& xdmf, const std::string& mesh_file, const io::MshMesh& wall) {
+  const std::string file = (std::filesystem::path(xdmf).parent_path() / "wall_traction.vtp").string();
+  if (!std::filesystem::exists(file))
+    throw InputError(xdmf, "", "no wall_traction.vtp beside it: the flow's traction on the wall (tunica-solve "
+                               "--scene fluid writes it at the end of its run)");
+  const io::PolyData p = io::read_vtp(file);
+  const auto t = p.point_data.find("traction"), id = p.point_data.find("mesh_node");
+  if (t == p.point_data.end() || id == p.point_data.end() || t->second.components != 3 ||
+      t->second.values.size() != 3 * id->second.values.size())
+    throw InputError(file, "", "expected point arrays traction (3 components) and mesh_node");
   const io::MshMesh fluid = io::read_msh(mesh_file, {{"fluid"}, {}});
-  if (p.size() != fluid.nodes.size())
-    throw InputError(xdmf, "pressure of step " + std::to_string(k),
-                     std::to_string(p.size()) + " values, the fluid region of " + mesh_file + " has " +
-                         std::to_string(fluid.nodes.size()) + " nodes: the flow was computed on another mesh");
-  // The WSS series beside it, at the same time.
-  const std::string shear_xdmf = (std::filesystem::path(xdmf).parent_path() / "wall_shear.xdmf").string();
-  if (!std::filesystem::exists(shear_xdmf))
-    throw InputError(xdmf, "", "no wall_shear.xdmf beside it: the flow's wall shear stress loads the wall too "
-                               "(tunica-solve --scene fluid writes both)");
-  const std::vector<io::XdmfStep> shear_steps = io::read_xdmf_steps(shear_xdmf);
-  const size_t ks = io::xdmf_step_at(shear_steps, steps[k].time, shear_xdmf, "--flow-time");
-  const std::vector<double> wss = io::read_xdmf_field(shear_xdmf, shear_steps[ks], "wss");
-  const std::string shear_h5 = (std::filesystem::path(shear_xdmf).replace_extension(".h5")).string();
-  const std::vector<double> surface_node = io::read_h5_dataset(shear_h5, "/mesh/mesh_node");
-  if (wss.size() != 3 * surface_node.size())
-    throw InputError(shear_xdmf, "step " + std::to_string(ks), "wss and mesh_node sizes differ");
-
-  std::vector<int> fluid_index(fluid.n_original_nodes, -1);
-  for (size_t v = 0; v < fluid.nodes.size(); ++v) fluid_index[size_t(fluid.original_node[v])] = int(v);
-  std::vector<int> shear_index(fluid.nodes.size(), -1);  // fluid node -> surface node
-  for (size_t j = 0; j < surface_node.size(); ++j) {
-    const double f = surface_node[j];
+  std::vector<int> wall_index(size_t(wall.n_original_nodes), -1);
+  for (size_t v = 0; v < wall.nodes.size(); ++v) wall_index[size_t(wall.original_node[v])] = int(v);
+  std::vector<char> on_interface(wall.nodes.size(), 0);
+  for (const auto& tri : wall.faces.at("interface"))
+    for (int v : tri) on_interface[size_t(v)] = 1;
+  std::vector<double> traction(3 * wall.nodes.size(), 0.0);
+  std::vector<char> given(wall.nodes.size(), 0);
+  for (size_t j = 0; j < id->second.values.size(); ++j) {
+    const double f = id->second.values[j];
     if (!(f >= 0 && f < double(fluid.nodes.size())))
-      throw InputError(shear_h5, "/mesh/mesh_node " + std::to_string(j), "not a node of the fluid region of " + mesh_file);
-    shear_index[size_t(f)] = int(j);
+      throw InputError(file, "mesh_node " + std::to_string(j),
+                       "not a node of the fluid region of " + mesh_file + ": the flow was computed on another mesh");
+    const int w = wall_index[size_t(fluid.original_node[size_t(f)])];
+    if (w < 0 || !on_interface[size_t(w)]) continue;  // a wall of the flow that is not the interface
+    for (int c = 0; c < 3; ++c) traction[3 * size_t(w) + size_t(c)] = t->second.values[3 * j + size_t(c)];
+    given[size_t(w)] = 1;
   }
-  FlowLoad load{std::vector<double>(wall.nodes.size(), 0.0), std::vector<double>(3 * wall.nodes.size(), 0.0)};
-  for (const auto& t : wall.faces.at("interface"))
-    for (int v : t) {
-      const int f = fluid_index[size_t(wall.original_node[size_t(v)])];
-      if (f < 0)
-        throw InputError(mesh_file, "physical surface interface",
-                         "node " + std::to_string(wall.original_node[size_t(v)] + 1) + " is not a node of the fluid region");
-      load.pressure[size_t(v)] = p[size_t(f)];
-      const int j = shear_index[size_t(f)];
-      if (j < 0)
-        throw InputError(shear_xdmf, "", "interface node " + std::to_string(wall.original_node[size_t(v)] + 1) +
-                                             " has no WSS: the flow's walls (fluid.walls) must include the interface");
-      for (int c = 0; c < 3; ++c) load.shear[3 * size_t(v) + size_t(c)] = wss[3 * size_t(j) + size_t(c)];
-    }
-  return load;
+  for (size_t v = 0; v < wall.nodes.size(); ++v)
+    if (on_interface[v] && !given[v])
+      throw InputError(file, "", "interface node " + std::to_string(wall.original_node[v] + 1) +
+                                     " has no traction: the flow's walls (fluid.walls) must include the interface");
+  return traction;
 }
 
 std::string history(const std::vector<PrestressIteration>& its) {
@@ -155,12 +140,9 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
   const std::vector<BoundaryCondition> bcs =
       without_pressure_loads(read_boundary_conditions(config.section("boundary_conditions"), mesh));
-  FlowLoad flow;
-  if (!in.flow_file.empty()) flow = flow_load(in.flow_file, in.flow_time, in.mesh_file, mesh);
-  const fem::FollowerPressure lumen_load = in.flow_file.empty()
-                                               ? fem::FollowerPressure(ps.pressure, fem::ramp(0, false))
-                                               : fem::FollowerPressure(flow.pressure, fem::ramp(0, false));
-  const fem::NodalTraction lumen_shear(flow.shear);
+  const fem::FollowerPressure lumen_pressure(in.flow_file.empty() ? ps.pressure : 0.0, fem::ramp(0, false));
+  const fem::NodalTraction flow_load(in.flow_file.empty() ? std::vector<double>{}
+                                                          : flow_traction(in.flow_file, in.mesh_file, mesh));
   const SolverSettings settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_file.empty()) throw InputError("--out", "", "an output file (prestress.h5) is needed");
@@ -172,8 +154,8 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   const fem::NodalConstraints constraints = build_constraints(bcs, mesh);
   const FaceLoads loads = build_face_loads(bcs);
   std::vector<fem::FaceLoad> face_loads = loads.loads;
-  face_loads.push_back({"interface", &lumen_load});
-  if (!in.flow_file.empty()) face_loads.push_back({"interface", &lumen_shear});
+  face_loads.push_back({"interface", in.flow_file.empty() ? static_cast<const fem::FaceKernel*>(&lumen_pressure)
+                                                           : static_cast<const fem::FaceKernel*>(&flow_load)});
   const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("wall"))] = &kernel;

@@ -28,11 +28,10 @@
 // with `material.wall` and the wall's constraints of `boundary_conditions`
 // (their pressure loads and ramps are not used: the load is prestress.pressure,
 // at once), the `solver` section as for the solid scene. The load is
-// uniform, or, as in the paper, the pressure and the wall shear stress of a
-// rigid-wall flow (`flow_file`: the results.xdmf of `tunica-solve --scene
-// fluid` on the same mesh.msh, its fluid region, and the wall_shear.xdmf
-// beside it) at the interface nodes, linear on each face: the pressure a
-// follower load, the WSS a dead traction.
+// uniform, or, as in the paper, that of a rigid-wall flow, pressure and
+// WSS (`flow_file`: the results.xdmf of `tunica-solve --scene fluid` on the
+// same mesh.msh, its fluid region): the consistent traction of its last
+// step (wall_traction.vtp beside it), a dead load linear on each face.
 // Writes prestress.h5 (io/prestress_file.hpp) and <stem>-log.json with the
 // iteration history; exit 1 for bad input (nothing written), 2 if the
 // iteration does not reach the tolerance (the history in the message).
@@ -49,7 +48,6 @@ struct PrestressInputs {
   std::string mesh_file, fibers_file;
   std::string out_file;  ///< prestress.h5
   std::string flow_file;   ///< results.xdmf of a rigid-wall flow on mesh_file ("" for prestress.pressure)
-  double flow_time = -1;   ///< its step at this time (< 0: the last)
 };
 
 struct PrestressIteration {

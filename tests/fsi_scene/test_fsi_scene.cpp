@@ -33,6 +33,7 @@
 #include "fem/tetrahedron.hpp"
 #include "io/msh_reader.hpp"
 #include "io/prestress_file.hpp"
+#include "io/vtk_io.hpp"
 #include "io/xdmf.hpp"
 
 namespace tunica::testing {
@@ -391,11 +392,12 @@ TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
 // WSS a load (4 mu Q/(pi R^3) = 92 dyn/cm^2, against 13.3e3 of pressure).
 // The flow and the FSI run share the step: the VMS stabilization's tau
 // depends on it, and so does the discrete steady flow.
-// Measured: the wall moves 7.4e-5 cm in 10 ms and the velocity departs by
-// 7.5e-4 of its largest; with the WSS left out of the prestress's load (by
-// hand, once) 1.0e-3 cm and 9.3e-3. What is left is the difference between
-// the recovered nodal WSS and pressure and the fluid's consistent traction
-// on the wall (its viscous normal stress, the stabilization's terms).
+// The prestress's load is the flow's consistent traction (the momentum
+// residual's nodal forces at the no-slip rows, wall_traction.vtp), so the
+// FSI run starts in discrete equilibrium and stays there to the prestress's
+// and Newton's tolerances. Measured before (the load the nodal pressure and the
+// recovered WSS): the wall moved 7.4e-5 cm in 10 ms, the velocity departed
+// by 7.5e-4 of its largest; without the WSS 1.0e-3 cm and 9.3e-3.
 TEST_F(FsiScene, TheFlowInitializedRunGoesOnFromTheSteadyRigidWallFlow) {
   write_file(*root_ / "wave/case.yaml", wave_case({}) +
                                             "variants:\n  initialized:\n"
@@ -404,7 +406,10 @@ TEST_F(FsiScene, TheFlowInitializedRunGoesOnFromTheSteadyRigidWallFlow) {
                                             "    fluid.outlets.outlet_tube: {type: resistance, R: 3833}\n"
                                             "    time.dt: 5e-3\n"
                                             "    time.steps: 2\n"
-                                            "    solver: {linear: direct}\n"
+                                            // Newton over the full Jacobian (the FSI scene's default):
+                                            // from equilibrium, the direct solve's inexact tangent
+                                            // (Anderson) crawls, its mass rows rising from 5e-14 to 2e-9
+                                            "    solver: {linear: reused-lu}\n"
                                             // no rigid motion left free (Algorithm 3 restarts from rest)
                                             "    boundary_conditions.wall_inlet: {type: fixed}\n"
                                             "    scene.prestress: true\n"
@@ -451,10 +456,11 @@ TEST_F(FsiScene, TheFlowInitializedRunGoesOnFromTheSteadyRigidWallFlow) {
               "largest displacement %.3e cm (P R^2/(E h) = %.3e cm)\n",
               apart / v_max, p_fsi.back(), u_max, inflation);
   EXPECT_LT(last_change, 1e-4 * v_max) << "the flow should be steady for the test to mean something";
-  EXPECT_LT(apart, 2e-3 * v_max);
-  // (the first step's outlet pressure dips by 3.5e-4, the later ones 6e-5)
-  for (size_t k = 0; k < p_fsi.size(); ++k) EXPECT_NEAR(p_fsi[k], p_flow.back(), 1e-3 * p_flow.back()) << "row " << k;
-  EXPECT_LT(u_max, 1e-2 * inflation);
+  // Measured: 2e-6 of the largest velocity, the outlet pressure to 1e-8, the
+  // wall 1.4e-7 cm from its place: the prestress's tolerance (1e-7 cm).
+  EXPECT_LT(apart, 1e-5 * v_max);
+  for (size_t k = 0; k < p_fsi.size(); ++k) EXPECT_NEAR(p_fsi[k], p_flow.back(), 1e-7 * p_flow.back()) << "row " << k;
+  EXPECT_LT(u_max, 10 * 1e-7);
 }
 
 // Algorithm 3 as the paper runs it: the lumen loaded by the pressure of a
@@ -525,10 +531,17 @@ TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
   std::map<int, Eigen::Vector3d> tau_of;  // by the file's node id
   for (size_t j = 0; j < surface_node.size(); ++j)
     tau_of[fluid.original_node[size_t(surface_node[j])]] = Eigen::Vector3d(&wss[3 * j]);
+  // The load the prestress got: the flow's consistent force per node
+  // (wall_traction.vtp: the momentum residual at the no-slip rows).
+  const io::PolyData wt = io::read_vtp(flow + "/wall_traction.vtp");
+  std::map<int, Eigen::Vector3d> force_of;  // by the file's node id
+  for (size_t j = 0; j < wt.points.size(); ++j)
+    force_of[fluid.original_node[size_t(wt.point_data.at("mesh_node").values[j])]] =
+        Eigen::Vector3d(&wt.point_data.at("force").values[3 * j]);
   const auto sigma0 = io::read_prestress_file(ps, wall);
   const fem::TetQuadrature& quad = fem::wall_quadrature();
   double p_lo = 1e300, p_hi = -1e300;
-  struct Work { double internal = 0, pressure = 0, shear = 0; };
+  struct Work { double internal = 0, pressure = 0, shear = 0, force = 0; };
   const auto balance = [&](const auto& field) {
     Work W;
     for (const auto& t : wall.faces.at("interface")) {
@@ -550,6 +563,9 @@ TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b) W.shear += area.norm() * (a == b ? 2.0 : 1.0) / 12.0 * tau[b].dot(wv[a]);
     }
+    std::set<int> on_interface;
+    for (const auto& t : wall.faces.at("interface")) on_interface.insert(t.begin(), t.end());
+    for (int v : on_interface) W.force += force_of.at(wall.original_node[size_t(v)]).dot(field(wall.nodes[size_t(v)]));
     for (size_t e = 0; e < wall.tets.size(); ++e) {
       fem::TetNodes X, Wn;
       for (int a = 0; a < 4; ++a) {
@@ -565,16 +581,22 @@ TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
   };
   const Work r_w = balance(radial), a_w = balance(axial);
   std::printf("lumen pressure of the flow %.1f-%.1f dyn/cm^2\n", p_lo, p_hi);
-  std::printf("radial w: int sigma0 : grad w_h dV = %.8e, work of the pressure %.8e and the WSS %.3e\n", r_w.internal,
-              r_w.pressure, r_w.shear);
-  std::printf("axial w:  int sigma0 : grad w_h dV = %.8e, work of the pressure %.3e and the WSS %.8e\n", a_w.internal,
-              a_w.pressure, a_w.shear);
+  std::printf("radial w: int sigma0 : grad w_h dV = %.8e, sum F . w = %.8e; work of the nodal pressure %.8e and "
+              "WSS %.3e\n", r_w.internal, r_w.force, r_w.pressure, r_w.shear);
+  std::printf("axial w:  int sigma0 : grad w_h dV = %.8e, sum F . w = %.8e; work of the nodal pressure %.3e and "
+              "WSS %.8e\n", a_w.internal, a_w.force, a_w.pressure, a_w.shear);
   EXPECT_GT(p_hi - p_lo, 10.0) << "the flow's pressure should vary along the lumen for the test to mean something";
-  EXPECT_NEAR(r_w.internal, r_w.pressure + r_w.shear, 1e-5 * std::abs(r_w.pressure));
-  // Along the axis the WSS carries the load: without it in the prestress the
-  // two sides would differ by the WSS's share.
+  // The fixed point: sigma0 balances the flow's force exactly (discretely).
+  EXPECT_NEAR(r_w.internal, r_w.force, 1e-5 * std::abs(r_w.force));
+  EXPECT_NEAR(a_w.internal, a_w.force, 1e-4 * std::abs(a_w.force));
+  // And that force is the flow's pressure and WSS. Radially the pressure's
+  // (measured 7e-7 apart from the nodal pressure's work). Axially the wall
+  // shear's, which the nodal WSS recovered from P1 gradients on one
+  // boundary layer only estimates (the developing flow's Stokes layer is
+  // thinner than the layer): measured 7.36 against the nodal values' 6.27.
+  EXPECT_NEAR(r_w.force, r_w.pressure + r_w.shear, 1e-4 * std::abs(r_w.pressure));
   EXPECT_GT(std::abs(a_w.shear), std::abs(a_w.pressure)) << "the axial field should be the WSS's";
-  EXPECT_NEAR(a_w.internal, a_w.pressure + a_w.shear, 1e-4 * std::abs(a_w.shear));
+  EXPECT_NEAR(a_w.force, a_w.pressure + a_w.shear, 0.25 * std::abs(a_w.shear));
 }
 
 // One rank against two (PT-Scotch cuts through the interface twins' ties),

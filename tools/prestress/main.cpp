@@ -43,9 +43,8 @@ int main(int argc, char** argv) {
         app.add_option("--out", in.out_file, "prestress.h5 to write (and <stem>-log.json beside it)")->required();
         app.add_option("--flow", in.flow_file,
                        "results.xdmf of a rigid-wall flow (tunica-solve --scene fluid on this mesh.msh): its "
-                       "pressure and wall shear stress (wall_shear.xdmf beside it) load the lumen, in place of "
+                       "traction on the wall at its end (wall_traction.vtp beside it) loads the lumen, in place of "
                        "prestress.pressure");
-        app.add_option("--flow-time", in.flow_time, "the flow's step at this time, s (default: its last)");
       },
       [&] {
         int rank = 0;
