@@ -98,26 +98,34 @@ struct Options {
   int fixed = 0;
 };
 
-Outcome run(bool exact_tangent, int anderson, Options o = {}) {
-  const Problem p;
+// Newton's lent work objects for kN unknowns: R, x, a dense K, and an LU
+// (alone, or preconditioning GMRES).
+struct Workspace {
   fem::PetscVec R, x;
   fem::PetscMat K;
-  TUNICA_PETSC(VecCreateSeq(PETSC_COMM_SELF, kN, R.out()));
-  TUNICA_PETSC(VecSetBlockSize(R, 4));
-  TUNICA_PETSC(VecDuplicate(R, x.out()));
-  TUNICA_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, kN, kN, nullptr, K.out()));
   fem::PetscKsp ksp;
-  TUNICA_PETSC(KSPCreate(PETSC_COMM_SELF, ksp.out()));
-  TUNICA_PETSC(KSPSetType(ksp, o.jacobian_free ? KSPGMRES : KSPPREONLY));
-  PC pc;
-  TUNICA_PETSC(KSPGetPC(ksp, &pc));
-  TUNICA_PETSC(PCSetType(pc, PCLU));
+  explicit Workspace(bool gmres) {
+    TUNICA_PETSC(VecCreateSeq(PETSC_COMM_SELF, kN, R.out()));
+    TUNICA_PETSC(VecSetBlockSize(R, 4));
+    TUNICA_PETSC(VecDuplicate(R, x.out()));
+    TUNICA_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, kN, kN, nullptr, K.out()));
+    TUNICA_PETSC(KSPCreate(PETSC_COMM_SELF, ksp.out()));
+    TUNICA_PETSC(KSPSetType(ksp, gmres ? KSPGMRES : KSPPREONLY));
+    PC pc;
+    TUNICA_PETSC(KSPGetPC(ksp, &pc));
+    TUNICA_PETSC(PCSetType(pc, PCLU));
+  }
+};
+
+Outcome run(bool exact_tangent, int anderson, Options o = {}) {
+  const Problem p;
+  Workspace w(o.jacobian_free);
   solver::NewtonSettings s;
   s.max_iterations = 60;
   s.anderson = anderson;
   s.jacobian_free = o.jacobian_free;
   s.refactor_after = o.refactor_after;
-  solver::NewtonSolver newton(s, ksp, R, K, x);
+  solver::NewtonSolver newton(s, w.ksp, w.R, w.K, w.x);
   System system(p, exact_tangent, o.fixed);
   const solver::NewtonReport r = newton.solve(system);
   Eigen::VectorXd full = p.residual(system.z());
@@ -196,22 +204,11 @@ class SoftTangent : public solver::NonlinearSystem {
 
 solver::NewtonReport crawl(int stall_after) {
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(kN, 1, 3);
-  fem::PetscVec R, x;
-  fem::PetscMat K;
-  TUNICA_PETSC(VecCreateSeq(PETSC_COMM_SELF, kN, R.out()));
-  TUNICA_PETSC(VecSetBlockSize(R, 4));
-  TUNICA_PETSC(VecDuplicate(R, x.out()));
-  TUNICA_PETSC(MatCreateSeqDense(PETSC_COMM_SELF, kN, kN, nullptr, K.out()));
-  fem::PetscKsp ksp;
-  TUNICA_PETSC(KSPCreate(PETSC_COMM_SELF, ksp.out()));
-  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
-  PC pc;
-  TUNICA_PETSC(KSPGetPC(ksp, &pc));
-  TUNICA_PETSC(PCSetType(pc, PCLU));
+  Workspace w(false);
   solver::NewtonSettings s;
   s.max_iterations = 60;
   s.stall_after = stall_after;
-  solver::NewtonSolver newton(s, ksp, R, K, x);
+  solver::NewtonSolver newton(s, w.ksp, w.R, w.K, w.x);
   SoftTangent system(b);
   return newton.solve(system);
 }
