@@ -17,6 +17,8 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "geometry/surface_ops.hpp"
+#include "mesh/bridge_fill.hpp"
+#include "mesh/gmsh_generate.hpp"
 #include "mesh/node_relocation.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/wall_extrusion.hpp"
@@ -204,6 +206,7 @@ WallExtrusion extrude_wall_layers(const std::vector<RawTet>& raw, const std::vec
   in.caps = caps;
   in.layers = layers;
   in.first_tag = long(position.rbegin()->first) + 1;
+  in.bridges = true;
   return extrude_wall(in);
 }
 
@@ -312,13 +315,17 @@ std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& in) {
 // the excess over the radius).
 size_t nearest_cap(const std::vector<SurfaceFace>& caps, const Vector3d& p, double* distance) {
   size_t best = 0;
-  double bd = INFINITY;
+  double bd = INFINITY, b_ratio = INFINITY;
   for (size_t k = 0; k < caps.size(); ++k) {
     const Vector3d d = p - caps[k].center;
     const double axial = std::abs(d.dot(caps[k].normal));
     const double radial = (d - d.dot(caps[k].normal) * caps[k].normal).norm();
     const double score = axial + std::max(0.0, radial - 1.5 * caps[k].radius);
-    if (score < bd) bd = score, best = k;
+    // Two coplanar caps side by side both score 0 between them (an outlet's
+    // exterior rim within 1.5 radii of its neighbour's centre): the one the
+    // point is nearer in radii wins.
+    const double ratio = radial / caps[k].radius;
+    if (score < bd || (score == bd && ratio < b_ratio)) bd = score, best = k, b_ratio = ratio;
   }
   if (distance) *distance = bd;
   return best;
@@ -413,25 +420,6 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   };
   auto sizes_ptr = size_field();
   const SizeField* sizes = sizes_ptr.get();
-  if (extrude) {
-    // A wall bridge between two lumens (a bifurcation's divider) is seen on
-    // the input already: a normal ray meets the lumen before the exterior.
-    // The columns could not mesh it (wall_extrusion.hpp): Delaunay from the start.
-    const auto& t = sizes->thicknesses();
-    std::vector<double> sorted_t(t.begin(), t.end());
-    std::nth_element(sorted_t.begin(), sorted_t.begin() + long(sorted_t.size() / 2), sorted_t.end());
-    const auto back = geometry::ray_hit_distances(lumen_wall_faces, lumen_wall_faces.points,
-                                                  vertex_normals(lumen_wall_faces), 0.05 * sorted_t[sorted_t.size() / 2]);
-    long bridge = 0;
-    for (size_t v = 0; v < back.size(); ++v) bridge += back[v] < t[v];
-    if (bridge > 0) {
-      log_info("wall: " + std::to_string(bridge) + " lumen normals meet the lumen again inside the wall (a wall bridge "
-               "between two lumens); meshing the wall by Delaunay");
-      extrude = false;
-      sizes_ptr = size_field();
-      sizes = sizes_ptr.get();
-    }
-  }
   result.size = sizes->max_size(), result.min_size = sizes->min_size();
   // The layer next to the wall is split into tets whose smallest dihedral
   // angle falls with h_1 / s (s the triangle size): below about 0.15 it drops
@@ -662,7 +650,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
       gmsh::option::setNumber("Mesh.Algorithm3D", 10);
       for (int s : lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, interface_algorithm);
-      gmsh::model::mesh::generate(3);
+      generate_mesh(3);
       // Gmsh's own optimizer (node relocation and swaps on tets under quality
       // 0.3) over the Delaunay volumes: HXT's output differs with the CPU's libm
       // (glibc picks FMA variants at run time), and at parallel-branches' wall
@@ -720,19 +708,47 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       if (extrude) {
         const auto layers = extrude_wall_layers(raw, lumen_surfaces, position, lumen_wall_faces, ext_wall_faces, caps,
                                                 sizes->wall_layers());
-        if (!layers.failure.empty()) {
-          log_info("wall extrusion: " + layers.failure + "; meshing the wall by Delaunay instead");
+        std::string failure = layers.failure;
+        BridgeFill bridge;
+        if (failure.empty()) {
+          for (size_t i = 0; i < layers.new_tags.size(); ++i) position[size_t(layers.new_tags[i])] = layers.new_xyz[i];
+          if (!layers.bridge_shell.empty()) {
+            // A wall bridge between two lumens (a bifurcation's divider): the
+            // columns leave it (wall_extrusion.hpp), Delaunay fills it.
+            BridgeFillInput fill;
+            fill.shell = layers.bridge_shell;
+            fill.tops = layers.exterior;
+            fill.position = &position;
+            fill.exterior = &ext_wall_faces;
+            fill.size = [&](const Vector3d& x) { return sizes->size(x, SizeRegion::bridge); };
+            fill.first_tag = long(position.rbegin()->first) + 1;
+            bridge = fill_bridge(fill);
+            failure = bridge.failure;
+          }
+        }
+        if (!failure.empty()) {
+          log_info("wall extrusion: " + failure + "; meshing the wall by Delaunay instead");
           extrude = false;
           sizes_ptr = size_field();
           sizes = sizes_ptr.get();
           blank.size = sizes->max_size(), blank.min_size = sizes->min_size();
           continue;
         }
-        for (size_t i = 0; i < layers.new_tags.size(); ++i) position[size_t(layers.new_tags[i])] = layers.new_xyz[i];
         for (const auto& t : layers.tets) raw.push_back({t, 2, true});
         for (const auto& t : layers.exterior) extruded_faces.push_back({t, "exterior"});
         for (size_t k = 0; k < caps.size(); ++k)
           for (const auto& t : layers.cap_faces[k]) extruded_faces.push_back({t, "wall_" + caps[k].name});
+        if (!bridge.tets.empty()) {
+          for (size_t i = 0; i < bridge.new_tags.size(); ++i) position[size_t(bridge.new_tags[i])] = bridge.new_xyz[i];
+          for (const auto& t : bridge.tets) raw.push_back({t, 2, false});
+          for (const auto& t : bridge.exterior) extruded_faces.push_back({t, "exterior"});
+          result.wall_mesh = "layers+bridge";
+          result.bridge_tets = long(bridge.tets.size());
+          log_info("wall: columns of " + std::to_string(sizes->wall_layers()) + " layers; " +
+                   std::to_string(layers.bridge_nodes) + " interface nodes at a wall bridge between two lumens, " +
+                   std::to_string(bridge.rims) + " region(s) filled by Delaunay (" +
+                   std::to_string(bridge.tets.size()) + " tetrahedra)");
+        }
       }
       std::map<Tri, std::array<int, 2>> face_count;  // per sorted face: fluid and wall tets
       for (auto& [t, region, prism] : raw) {
@@ -798,9 +814,13 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
           throw NumericalError("volume meshing", NAN, "a triangle is shared by more than two tetrahedra");
         if (!fluid_bnd && !wall_bnd) continue;
         const auto it = tag_of.find(f);
-        if (it == tag_of.end())
+        if (it == tag_of.end()) {
+          const Vector3d c = (position.at(size_t(f[0])) + position.at(size_t(f[1])) + position.at(size_t(f[2]))) / 3;
+          std::ostringstream where;
+          where << " (at " << c.x() << ", " << c.y() << ", " << c.z() << ")";
           throw NumericalError("face tagging", NAN, "a boundary triangle of the " + std::string(fluid_bnd ? "fluid" : "wall") +
-                                                        " lies on no tagged surface");
+                                                        " lies on no tagged surface" + where.str());
+        }
         const std::string& name = result.face_names[size_t(it->second - 1)];
         if (name == "interface" && wall && !(fluid_bnd && wall_bnd))
           throw NumericalError("conformity", NAN, "an interface triangle is not shared by one fluid and one wall tetrahedron");
@@ -816,6 +836,18 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       if (wall) relocate_wall_nodes(result, *exterior_projector);
       const double worst = smallest_dihedral(result);
       if (!best || worst > smallest_dihedral(*best)) best = result;
+      // A wall bridge's fill still under it with Frontal-Delaunay on the
+      // lumen: the Delaunay wall, its tries afresh (the best mesh is kept).
+      if (worst < kMinDihedralDeg && result.bridge_tets > 0 && interface_algorithm == kFrontalDelaunay) {
+        log_info("smallest dihedral angle " + std::to_string(worst) +
+                 " deg with the columns and a bridge fill; meshing the wall by Delaunay instead");
+        extrude = false;
+        sizes_ptr = size_field();
+        sizes = sizes_ptr.get();
+        blank.size = sizes->max_size(), blank.min_size = sizes->min_size();
+        quality_tries = 0;
+        continue;
+      }
       if (worst < kMinDihedralDeg && ++quality_tries < kQualityTries) {
         log_info("smallest dihedral angle " + std::to_string(worst) + " deg with " +
                  (interface_algorithm == kMeshAdapt ? "MeshAdapt" : "Frontal-Delaunay") +
@@ -921,6 +953,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
                " along the lumen normals (mean " + std::to_string(across["mean"].get<double>()) + ")");
   }
   if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
+  if (mesh.bridge_tets > 0) j["bridge_tetrahedra"] = mesh.bridge_tets;
   if (mesh.wall_layers > 0) j["wall_layers"] = mesh.wall_layers;
   std::ofstream(file) << j.dump(2) << "\n";
 }

@@ -67,7 +67,9 @@ struct FsiMesh {
   double min_size = 0;                   ///< the smallest
   double min_local_radius = 0, max_local_radius = 0;
   double wall_elements = 0;              ///< requested elements across the wall (0: not asked)
-  std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "delaunay", "" (no wall)
+  std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "layers+bridge" (and a
+                                         ///< Delaunay fill at a wall bridge, bridge_fill.hpp), "delaunay", "" (no wall)
+  long bridge_tets = 0;                  ///< tetrahedra of the bridge fill
   int wall_layers = 0;                   ///< layers of an extruded wall
 };
 

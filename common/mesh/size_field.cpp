@@ -103,6 +103,10 @@ SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, co
     std::nth_element(known.begin(), known.begin() + long(known.size() / 2), known.end());
     for (double& t : thickness_)
       if (!std::isfinite(t)) t = known.empty() ? 0 : known[known.size() / 2];
+    // Across a wall bridge (a bifurcation's divider) the wall ends at the other lumen.
+    const double skip = known.empty() ? 0 : 0.05 * known[known.size() / 2];
+    const auto back = geometry::ray_hit_distances(lumen, lumen.points, normals, skip);
+    for (size_t v = 0; v < thickness_.size(); ++v) thickness_[v] = std::min(thickness_[v], back[v]);
     smooth_on_surface(lumen, thickness_, 3);
   }
   // An extruded wall with no count asked gets layers about one element size
@@ -139,6 +143,10 @@ double SizeField::size(const Vector3d& x, SizeRegion region) const {
     case SizeRegion::fluid: return fluid_size(v);
     case SizeRegion::wall:
     case SizeRegion::interface: return wall_size(v);
+    case SizeRegion::bridge:
+      // No coarser than the interface beside it: a thin fill meshed on its
+      // boundary nodes alone is all slivers.
+      return thickness_[v] > 0 && layers_ > 0 ? std::min(wall_size(v), kAcross * thickness_[v] / layers_) : wall_size(v);
   }
   return fluid_size(v);
 }

@@ -5,7 +5,8 @@
 //
 // Both are measured once at the lumen wall vertices by ray casting (local
 // radius: half the distance to the opposite wall along the inward normal;
-// wall thickness: distance to the exterior along the outward normal) and
+// wall thickness: distance to the exterior along the outward normal, or to
+// the lumen where the normal meets it first, across a wall bridge) and
 // carried to any point by its nearest lumen vertex.
 #pragma once
 #include <Eigen/Core>
@@ -44,7 +45,9 @@ constexpr double kWallLayerShare = 0.3;
 /// thickness, grow by at most this per unit length.
 constexpr double kRadiusSlope = 0.3;
 
-enum class SizeRegion { fluid, wall, interface };
+/// bridge: the Delaunay fill of a wall bridge between two lumens
+/// (bridge_fill.hpp), sized as a Delaunay wall of wall_layers() elements.
+enum class SizeRegion { fluid, wall, interface, bridge };
 
 class SizeField {
  public:

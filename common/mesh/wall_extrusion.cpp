@@ -123,6 +123,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   const io::PolyData& lumen = *in.lumen;
   const auto nearest = geometry::closest_points(*in.exterior, X);
   long reentries = 0;
+  std::vector<char> bridge(nv, 0);  // no column here (WallExtrusionInput::bridges)
   auto cast = [&](const std::vector<int>& which) {
     std::vector<Vector3d> o, d;
     std::vector<int> free_nodes;
@@ -141,6 +142,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
       const auto v = size_t(free_nodes[i]);
       const double closest = (nearest[v] - X[v]).norm();
       reentries += back[i] < hit[i];
+      if (back[i] < hit[i] && in.bridges) bridge[v] = 1;
       if (back[i] < hit[i] || !(hit[i] <= kRunOff * closest)) {
         dir[v] = (nearest[v] - X[v]) / closest;
         length[v] = closest;
@@ -154,11 +156,43 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   cast(all);
   // A column meeting the lumen again crosses a wall bridge between two lumens
   // (the divider of a bifurcation): columns from both sides would meet in it.
-  if (reentries > 0) {
+  if (reentries > 0 && !in.bridges) {
     out.failure = std::to_string(reentries) + " of " + std::to_string(nv) +
                   " wall columns meet the lumen again (a wall bridge between two lumens)";
     return out;
   }
+  auto in_bridge = [&](const std::array<int, 3>& t) {
+    return bridge[size_t(t[0])] || bridge[size_t(t[1])] || bridge[size_t(t[2])];
+  };
+  std::map<Edge, std::vector<size_t>> edge_triangles;
+  for (size_t i = 0; i < T.size(); ++i)
+    for (int k = 0; k < 3; ++k) edge_triangles[edge_key(T[i][size_t(k)], T[i][size_t((k + 1) % 3)])].push_back(i);
+  // The region left to the bridge fill: the re-entering columns and rings
+  // around them, so that the columns beside it do not lean into it.
+  auto widen_bridge = [&](const std::vector<char>& seed, int rings) {
+    std::vector<char> front = seed;
+    for (int r = 0; r < rings; ++r) {
+      std::vector<char> next = front;
+      for (size_t v = 0; v < nv; ++v)
+        if (front[v])
+          for (int w : ring[v]) next[size_t(w)] = 1;
+      front.swap(next);
+    }
+    for (size_t v = 0; v < nv; ++v) bridge[v] = bridge[v] || front[v];
+    // A column node where the region meets it in two fans (more than two of
+    // its edges between a bridge and a column triangle) would pinch the
+    // region's shell there: it joins the region, until none is left.
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::vector<int> mixed(nv, 0);
+      for (const auto& [e, tris] : edge_triangles)
+        if (tris.size() == 2 && in_bridge(T[tris[0]]) != in_bridge(T[tris[1]])) ++mixed[size_t(e.first)], ++mixed[size_t(e.second)];
+      for (size_t v = 0; v < nv; ++v)
+        if (!bridge[v] && mixed[v] > 2) bridge[v] = 1, changed = true;
+    }
+  };
+  constexpr int kBridgeRings = 2;
+  if (reentries > 0) widen_bridge(bridge, kBridgeRings);
 
   auto tag = [&](int v, int k) { return k == 0 ? in.node_tags[size_t(v)] : in.first_tag + long(v) * n + (k - 1); };
   auto position = [&](int v, int k) -> Vector3d { return X[size_t(v)] + (double(k) / n) * length[size_t(v)] * dir[size_t(v)]; };
@@ -168,8 +202,9 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
     std::vector<char> bad(nv, 0);
     double worst = 180;
     for (size_t v = 0; v < nv; ++v)
-      if (!std::isfinite(length[v]) || !(length[v] > 0)) bad[v] = 1;
+      if (!bridge[v] && (!std::isfinite(length[v]) || !(length[v] > 0))) bad[v] = 1;
     for (const auto& t : T) {
+      if (in_bridge(t)) continue;
       if (bad[size_t(t[0])] || bad[size_t(t[1])] || bad[size_t(t[2])]) {
         for (int v : t) bad[size_t(v)] = 1;
         continue;
@@ -227,9 +262,12 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   // Gives up early when the columns below min_dihedral_deg stop decreasing
   // (a wall bridge between two lumens at a bifurcation: columns from both
   // sides meet inside it, which no smoothing undoes).
+  // With bridges, columns that stay invalid join the bridge region instead
+  // (a ring around them too), up to kAbsorb times.
   std::vector<char> smoothed(nv, 0);
   long fewest = long(nv) + 1;
-  int stalled = 0;
+  int stalled = 0, absorbed = 0;
+  constexpr int kAbsorb = 4;
   for (int round = 0;; ++round) {
     const auto bad = build(false, nullptr, in.target_dihedral_deg);
     std::vector<int> region;
@@ -244,6 +282,39 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
       std::string where;
       const auto failed = build(false, &where, in.min_dihedral_deg);
       if (std::count(failed.begin(), failed.end(), 1) == 0) break;
+      // Only columns beside the bridge region join it: elsewhere (a crease of
+      // the exterior) the region would be a thin strip, all slivers.
+      // (each edge-connected group of failing columns must touch it).
+      bool beside = in.bridges && absorbed < kAbsorb;
+      std::vector<char> near = bridge;  // the region and two rings around it
+      for (int r = 0; r < 2; ++r) {
+        std::vector<char> next = near;
+        for (size_t v = 0; v < nv; ++v)
+          if (near[v])
+            for (int w : ring[v]) next[size_t(w)] = 1;
+        near.swap(next);
+      }
+      std::vector<int> group(nv, -1);
+      for (size_t v0 = 0; v0 < nv && beside; ++v0) {
+        if (!failed[v0] || group[v0] >= 0) continue;
+        bool touches = false;
+        std::vector<int> stack = {int(v0)};
+        group[v0] = int(v0);
+        while (!stack.empty()) {
+          const auto v = size_t(stack.back());
+          stack.pop_back();
+          for (int w : ring[v]) {
+            touches = touches || near[size_t(w)];
+            if (failed[size_t(w)] && group[size_t(w)] < 0) group[size_t(w)] = int(v0), stack.push_back(w);
+          }
+        }
+        beside = touches;
+      }
+      if (beside) {
+        widen_bridge(failed, 1);
+        ++absorbed, fewest = long(nv) + 1, stalled = 0, round = -1;
+        continue;
+      }
       out.failure = std::to_string(std::count(failed.begin(), failed.end(), 1)) + " of " + std::to_string(nv) + " wall columns stay invalid after " +
                     std::to_string(round) + " rounds of smoothing" + (where.empty() ? "" : ", e.g. " + where);
       return out;
@@ -255,7 +326,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
     }
     std::vector<int> moved;
     for (size_t v = 0; v < nv; ++v)
-      if (grow[v]) moved.push_back(int(v)), smoothed[v] = 1;
+      if (grow[v] && !bridge[v]) moved.push_back(int(v)), smoothed[v] = 1;
     if (round < in.smoothing_rounds / 2) {
       std::vector<Vector3d> next = dir;
       for (int v : moved) {
@@ -293,16 +364,43 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   out.smoothed_columns = int(std::count(smoothed.begin(), smoothed.end(), 1));
 
   build(true, nullptr, in.min_dihedral_deg);
+  std::vector<char> column(nv, 0);
+  for (const auto& t : T)
+    if (!in_bridge(t))
+      for (int v : t) column[size_t(v)] = 1;
   for (size_t v = 0; v < nv; ++v)
-    for (int k = 1; k <= n; ++k) out.new_tags.push_back(tag(int(v), k)), out.new_xyz.push_back(position(int(v), k));
-  for (const auto& t : T) out.exterior.push_back({tag(t[0], n), tag(t[1], n), tag(t[2], n)});
+    if (column[v])
+      for (int k = 1; k <= n; ++k) out.new_tags.push_back(tag(int(v), k)), out.new_xyz.push_back(position(int(v), k));
+  for (const auto& t : T)
+    if (!in_bridge(t)) out.exterior.push_back({tag(t[0], n), tag(t[1], n), tag(t[2], n)});
   out.cap_faces.resize(in.caps.size());
   for (const auto& [a, b] : rim) {
     const auto cap = size_t(nearest_cap(in.caps, 0.5 * (X[size_t(a)] + X[size_t(b)])));
+    if (bridge[size_t(a)] || bridge[size_t(b)]) {
+      out.failure = "the wall bridge reaches the rim of cap " + in.caps[cap].name;
+      return out;
+    }
     for (int k = 0; k < n; ++k)
       for (const auto& tri : split_quad({tag(a, k), tag(b, k), tag(b, k + 1), tag(a, k + 1)}))
         out.cap_faces[cap].push_back(tri);
   }
+  // The bridge region's shell: its interface triangles (normals into the
+  // wall), and along each edge it shares with a column triangle that
+  // column pair's lateral quads, traversed so as to match the triangle.
+  for (size_t i = 0; i < T.size(); ++i) {
+    const auto& t = T[i];
+    if (!in_bridge(t)) continue;
+    out.bridge_shell.push_back({tag(t[0], 0), tag(t[1], 0), tag(t[2], 0)});
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
+      for (size_t j : edge_triangles.at(edge_key(a, b)))
+        if (j != i && !in_bridge(T[j]))
+          for (int layer = 0; layer < n; ++layer)
+            for (const auto& tri : split_quad({tag(b, layer), tag(a, layer), tag(a, layer + 1), tag(b, layer + 1)}))
+              out.bridge_shell.push_back(tri);
+    }
+  }
+  out.bridge_nodes = int(std::count(bridge.begin(), bridge.end(), 1));
   return out;
 }
 

@@ -13,10 +13,13 @@
 // Where tets come out flatter than target_dihedral_deg, the offending columns
 // are repaired: directions averaged with their neighbours', then (columns
 // converging in a concave crease of the exterior) their ends relaxed over the
-// exterior. The extrusion reports failure, and the caller meshes the wall by
-// Delaunay, when a column meets the lumen again (a wall bridge between two
-// lumens: the divider of a bifurcation, where columns from both sides would
-// meet), or when tets stay inverted or under min_dihedral_deg.
+// exterior. A column that meets the lumen again crosses a wall bridge between
+// two lumens (the divider of a bifurcation, where columns from both sides
+// would meet): with `bridges` its node, two rings around it and any column
+// that stays inverted or under min_dihedral_deg after smoothing are left out,
+// and the region they leave (bridge_shell: its interface triangles and the
+// lateral faces of the columns around it) is for bridge_fill.hpp; without,
+// the extrusion reports failure and the caller meshes the wall by Delaunay.
 #pragma once
 #include <Eigen/Core>
 
@@ -41,6 +44,7 @@ struct WallExtrusionInput {
   double target_dihedral_deg = 10;             ///< columns of flatter tets are smoothed, up to smoothing_rounds times
   double min_dihedral_deg = 5;                 ///< then flatter (or inverted) tets count as failures
   int smoothing_rounds = 40;
+  bool bridges = false;                        ///< leave a bridge region instead of failing (see above)
 };
 
 struct WallExtrusion {
@@ -51,6 +55,12 @@ struct WallExtrusion {
   std::vector<std::vector<std::array<long, 3>>> cap_faces;  ///< per cap: the lateral faces of the rim columns
   double min_dihedral_deg = 180;
   int smoothed_columns = 0;                   ///< columns whose direction was averaged
+  /// With `bridges`: the bridge region's boundary so far, its interface
+  /// triangles and the columns' lateral faces (split as their tets split
+  /// them), all with normals into the region; its open rims are the column
+  /// tops on the exterior.
+  std::vector<std::array<long, 3>> bridge_shell;
+  int bridge_nodes = 0;                       ///< interface nodes without a column
   std::string failure;                        ///< empty when the extrusion is valid
 };
 

@@ -2,7 +2,8 @@
 // surfaces with known answers: a flat interface under a flat or tilted
 // exterior (every column ends on the exterior, n equal steps, 3n tets per
 // triangle filling the slab's volume exactly, planar side faces), and a
-// second lumen sheet between them (a wall bridge: refused). Then the
+// second lumen sheet between them (a wall bridge: refused, or with `bridges`
+// left to a Delaunay fill). Then the
 // straight tube through build_fsi_mesh with wall_elements 3: the count
 // across at every sampled node, the analytic wall volume.
 #include <gtest/gtest.h>
@@ -11,6 +12,9 @@
 #include <map>
 #include <set>
 
+#include <gmsh.h>
+
+#include "mesh/bridge_fill.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/wall_extrusion.hpp"
 #include "tube_mesh.hpp"
@@ -139,6 +143,90 @@ TEST(WallExtrusion, RefusesAWallBridgeBetweenTwoLumens) {
   const auto r = mesh::extrude_wall(slab_input(interface, &exterior, &lumen, 2));
   EXPECT_NE(r.failure.find("wall bridge"), std::string::npos) << r.failure;
   EXPECT_TRUE(r.tets.empty());
+}
+
+// The same sheet over the middle only, with `bridges`: the columns under it
+// are left out (with two rings), the region they leave is closed on the
+// planar exterior and filled by Delaunay (bridge_fill.hpp). Columns and fill
+// together: the slab's volume exactly, every face inside shared by two tets
+// and every boundary face on the interface, the exterior or the side planes.
+TEST(WallExtrusion, LeavesAWallBridgeToADelaunayFill) {
+  const int n = 16, layers = 2;
+  const double H = 0.3;
+  const auto interface = grid(n, 1.0, [](double, double) { return 0.0; });
+  io::PolyData lumen = interface;
+  io::PolyData sheet = grid(2, 0.2, [](double, double) { return 0.15; }, true);
+  for (auto& p : sheet.points) p += Vector3d(0.4, 0.4, 0);
+  const int offset = int(lumen.points.size());
+  for (const auto& t : sheet.triangles) lumen.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  lumen.points.insert(lumen.points.end(), sheet.points.begin(), sheet.points.end());
+  const auto exterior = grid(8, 1.0, [&](double, double) { return H; }, true);
+  auto in = slab_input(interface, &exterior, &lumen, layers);
+  in.bridges = true;
+  const auto r = mesh::extrude_wall(in);
+  ASSERT_TRUE(r.failure.empty()) << r.failure;
+  EXPECT_GT(r.bridge_nodes, 0);
+  ASSERT_FALSE(r.bridge_shell.empty());
+  // Nodes under the sheet have no column; the rest n steps of H / n.
+  std::map<size_t, Vector3d> x;
+  for (size_t v = 0; v < interface.points.size(); ++v) x[v + 1] = interface.points[v];
+  for (size_t i = 0; i < r.new_tags.size(); ++i) x[size_t(r.new_tags[i])] = r.new_xyz[i];
+  EXPECT_LT(r.new_tags.size(), interface.points.size() * layers);
+  EXPECT_EQ(r.tets.size() % 3, 0u);
+
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("test");
+  mesh::BridgeFillInput fill;
+  fill.shell = r.bridge_shell;
+  fill.tops = r.exterior;
+  fill.position = &x;
+  fill.exterior = &exterior;
+  fill.size = [](const Vector3d&) { return 0.08; };
+  fill.first_tag = long(x.rbegin()->first) + 1;
+  const auto f = mesh::fill_bridge(fill);
+  std::string current;
+  gmsh::model::getCurrent(current);
+  gmsh::finalize();
+  ASSERT_TRUE(f.failure.empty()) << f.failure;
+  EXPECT_EQ(current, "test");  // the caller's model is current again
+  EXPECT_EQ(f.rims, 1);
+  for (size_t i = 0; i < f.new_tags.size(); ++i) x[size_t(f.new_tags[i])] = f.new_xyz[i];
+  for (const auto& t : f.exterior)
+    for (long v : t) EXPECT_NEAR(x.at(size_t(v)).z(), H, 1e-12);
+
+  std::vector<std::array<long, 4>> tets = r.tets;
+  tets.insert(tets.end(), f.tets.begin(), f.tets.end());
+  double volume = 0, worst = 180;
+  std::map<std::array<long, 3>, int> faces;
+  for (const auto& t : tets) {
+    const auto& a = x.at(size_t(t[0])), &b = x.at(size_t(t[1])), &c = x.at(size_t(t[2])), &d = x.at(size_t(t[3]));
+    const double v = std::abs(mesh::tet_volume(a, b, c, d));
+    EXPECT_GT(v, 1e-9);
+    volume += v;
+    worst = std::min(worst, mesh::min_dihedral_deg(a, b, c, d));
+    for (int k = 0; k < 4; ++k) {
+      std::array<long, 3> face = {t[size_t((k + 1) % 4)], t[size_t((k + 2) % 4)], t[size_t((k + 3) % 4)]};
+      std::sort(face.begin(), face.end());
+      ++faces[face];
+    }
+  }
+  EXPECT_NEAR(volume, H, 1e-12);
+  std::cout << r.tets.size() << " column tets, " << f.tets.size() << " fill tets, smallest dihedral " << worst << " deg\n";
+  EXPECT_GT(worst, 5);
+  for (const auto& [face, count] : faces) {
+    ASSERT_LE(count, 2);
+    if (count == 2) continue;
+    // A boundary face lies on z = 0, z = H or a side plane x, y in {0, 1}.
+    bool on = false;
+    for (int axis = 0; axis < 3 && !on; ++axis)
+      for (double level : axis == 2 ? std::vector<double>{0, H} : std::vector<double>{0, 1}) {
+        bool all = true;
+        for (long v : face) all = all && std::abs(x.at(size_t(v))[axis] - level) < 1e-12;
+        on = on || all;
+      }
+    EXPECT_TRUE(on) << "an open face inside the slab";
+  }
 }
 
 // Issue 4, wall resolution: at least the requested count across the wall at

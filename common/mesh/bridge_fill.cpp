@@ -1,0 +1,473 @@
+#include "mesh/bridge_fill.hpp"
+
+#ifndef CGAL_EIGEN3_ENABLED
+#define CGAL_EIGEN3_ENABLED  // Tutte's map solves its system with Eigen
+#endif
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh_parameterization/Barycentric_mapping_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <gmsh.h>
+
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "geometry/surface_ops.hpp"
+#include "mesh/gmsh_generate.hpp"
+
+namespace tunica::mesh {
+using Eigen::Vector3d;
+
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = Mesh::Vertex_index;
+using FaceIndex = Mesh::Face_index;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+using Point_2 = Kernel::Point_2;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<
+    Kernel,
+    CGAL::Triangulation_data_structure_2<CGAL::Triangulation_vertex_base_2<Kernel>,
+                                         CGAL::Constrained_triangulation_face_base_2<Kernel>>,
+    CGAL::Exact_predicates_tag>;
+
+Vector3d to_eigen(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+Kernel::Point_3 to_cgal(const Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+io::PolyData tag_surface(const std::vector<std::array<long, 3>>& triangles, const std::map<size_t, Vector3d>& position) {
+  io::PolyData s;
+  std::unordered_map<long, int> index;
+  for (const auto& t : triangles) {
+    std::array<int, 3> local{};
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = index.emplace(t[size_t(k)], int(s.points.size()));
+      if (fresh) s.points.push_back(position.at(size_t(t[size_t(k)])));
+      local[size_t(k)] = it->second;
+    }
+    s.triangles.push_back(local);
+  }
+  return s;
+}
+
+FaceIndex nearest_face(const Mesh& m, const Vector3d& x) {
+  const AabbTree tree(faces(m).first, faces(m).second, m);
+  return tree.closest_point_and_primitive(to_cgal(x)).second;
+}
+
+// Keeps the faces edge-connected to `seed`.
+void keep_component(Mesh& m, FaceIndex seed) {
+  std::vector<FaceIndex> component;
+  PMP::connected_component(seed, m, std::back_inserter(component));
+  std::vector<char> keep(m.number_of_faces() + m.number_of_removed_faces(), 0);
+  for (auto f : component) keep[size_t(f)] = 1;
+  std::vector<FaceIndex> drop;
+  for (auto f : m.faces())
+    if (!keep[size_t(f)]) drop.push_back(f);
+  for (auto f : drop) CGAL::Euler::remove_face(m.halfedge(f), m);
+  m.collect_garbage();
+}
+
+std::vector<Mesh::Halfedge_index> border_cycles(const Mesh& m) {
+  std::vector<Mesh::Halfedge_index> cycles;
+  std::vector<char> seen(m.number_of_halfedges(), 0);
+  for (auto h : m.halfedges()) {
+    if (!m.is_border(h) || seen[size_t(h)]) continue;
+    cycles.push_back(h);
+    for (auto g : CGAL::halfedges_around_face(h, m)) seen[size_t(g)] = 1;
+  }
+  return cycles;
+}
+
+// Closes every border cycle but the longest (covered islands inside D).
+void close_small_holes(Mesh& m) {
+  const auto cycles = border_cycles(m);
+  if (cycles.size() < 2) return;
+  const auto longest = PMP::longest_border(m).first;
+  std::vector<Mesh::Halfedge_index> holes;
+  for (auto h : cycles) {
+    bool is_longest = false;
+    for (auto g : CGAL::halfedges_around_face(h, m)) is_longest = is_longest || g == longest;
+    if (!is_longest) holes.push_back(h);
+  }
+  for (auto h : holes) {
+    std::vector<FaceIndex> added;
+    PMP::triangulate_hole(m, h, std::back_inserter(added));
+  }
+}
+
+bool is_disk(const Mesh& m) {
+  const long chi = long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
+  return m.number_of_faces() > 0 && chi == 1 && border_cycles(m).size() == 1;
+}
+
+// Barycentric coordinates of x (in the plane of the triangle) in c.
+Eigen::Vector3d barycentric(const std::array<Vector3d, 3>& c, const Vector3d& x) {
+  const Vector3d e1 = c[1] - c[0], e2 = c[2] - c[0], d = x - c[0];
+  const double a = e1.dot(e1), b = e1.dot(e2), cc = e2.dot(e2), p = d.dot(e1), q = d.dot(e2);
+  const double det = a * cc - b * b;
+  if (!(std::abs(det) > 0)) return {1, 0, 0};
+  const double u = (cc * p - b * q) / det, v = (a * q - b * p) / det;
+  return {1 - u - v, u, v};
+}
+
+// Nesting depth of every face: 0 outside, odd inside a constraint polygon.
+void mark_nesting(const Cdt& cdt, std::map<Cdt::Face_handle, int>& depth) {
+  std::vector<Cdt::Edge> pending;
+  auto flood = [&](Cdt::Face_handle start, int level) {
+    std::vector<Cdt::Face_handle> queue = {start};
+    while (!queue.empty()) {
+      const auto f = queue.back();
+      queue.pop_back();
+      if (depth.count(f)) continue;
+      depth[f] = level;
+      for (int i = 0; i < 3; ++i) {
+        const auto n = f->neighbor(i);
+        if (depth.count(n)) continue;
+        if (cdt.is_constrained(Cdt::Edge(f, i))) pending.emplace_back(f, i);
+        else queue.push_back(n);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while (!pending.empty()) {
+    const auto e = pending.back();
+    pending.pop_back();
+    const auto n = e.first->neighbor(e.second);
+    if (!depth.count(n)) flood(n, depth.at(e.first) + 1);
+  }
+}
+
+}  // namespace
+
+BridgeFill fill_bridge(const BridgeFillInput& in) {
+  BridgeFill out;
+  // 1. The open shell as a surface mesh; its vertices and faces are fixed.
+  Mesh sm;
+  std::unordered_map<long, VertexIndex> vertex_of;
+  std::vector<long> tag_of_vertex;
+  auto vertex = [&](long tag) {
+    auto it = vertex_of.find(tag);
+    if (it != vertex_of.end()) return it->second;
+    const VertexIndex v = sm.add_vertex(to_cgal(in.position->at(size_t(tag))));
+    vertex_of.emplace(tag, v);
+    tag_of_vertex.resize(size_t(v) + 1, -1);
+    tag_of_vertex[size_t(v)] = tag;
+    return v;
+  };
+  for (const auto& t : in.shell)
+    if (sm.add_face(vertex(t[0]), vertex(t[1]), vertex(t[2])) == Mesh::null_face()) {
+      out.failure = "the bridge region's shell is not a manifold surface";
+      return out;
+    }
+  auto fixed_vertex = sm.add_property_map<VertexIndex, bool>("v:fixed", false).first;  // the shell's
+  auto fixed_face = sm.add_property_map<FaceIndex, bool>("f:fixed", false).first;
+  for (auto v : sm.vertices()) fixed_vertex[v] = true;
+  for (auto f : sm.faces()) fixed_face[f] = true;
+
+  // 2. The exterior the columns leave, in a disk D of the input exterior's
+  // triangles around each rim: those near a rim or far from every column top.
+  std::vector<std::vector<Mesh::Halfedge_index>> rims;
+  {
+    std::vector<char> seen(sm.number_of_halfedges(), 0);
+    for (auto h : sm.halfedges()) {
+      if (!sm.is_border(h) || seen[size_t(h)]) continue;
+      rims.emplace_back();
+      for (auto g : CGAL::halfedges_around_face(h, sm)) seen[size_t(g)] = 1, rims.back().push_back(g);
+    }
+  }
+  if (rims.empty()) {
+    out.failure = "the bridge region's shell has no open rim on the exterior";
+    return out;
+  }
+  double rim_length = 0;
+  long rim_edges = 0;
+  for (const auto& rim : rims)
+    for (auto g : rim) rim_length += PMP::edge_length(g, sm), ++rim_edges;
+  const double target = rim_length / double(rim_edges);
+  const io::PolyData& E = *in.exterior;
+  std::vector<char> near_vertex(E.points.size(), 0), far_from_tops(E.points.size(), 0);
+  {
+    io::PolyData tops = tag_surface(in.tops, *in.position), rim_polyline;
+    std::vector<Vector3d> rim_points;
+    for (const auto& rim : rims)
+      for (auto g : rim) rim_points.push_back(to_eigen(sm.point(sm.source(g))));
+    const geometry::PointLocator rim_locator(rim_points);
+    const auto on_tops = geometry::closest_points(tops, E.points);
+    for (size_t v = 0; v < E.points.size(); ++v) {
+      double d = 0;
+      rim_locator.nearest(E.points[v], &d);
+      near_vertex[v] = d < 2 * target;
+      far_from_tops[v] = (on_tops[v] - E.points[v]).norm() > 0.5 * target;
+    }
+  }
+  for (const auto& rim : rims) {
+    // D: the kept triangles connected to this rim's nearest one, holes closed.
+    std::vector<size_t> kept;
+    for (size_t i = 0; i < E.triangles.size(); ++i) {
+      const auto& t = E.triangles[i];
+      bool any_near = false, all_far = true;
+      for (int v : t) any_near = any_near || near_vertex[size_t(v)], all_far = all_far && far_from_tops[size_t(v)];
+      if (any_near || all_far) kept.push_back(i);
+    }
+    Mesh disk;
+    std::unordered_map<int, VertexIndex> disk_vertex;
+    std::vector<int> exterior_index;
+    for (size_t i : kept) {
+      std::array<VertexIndex, 3> v;
+      for (int k = 0; k < 3; ++k) {
+        const int e = E.triangles[i][size_t(k)];
+        auto it = disk_vertex.find(e);
+        if (it == disk_vertex.end()) {
+          it = disk_vertex.emplace(e, disk.add_vertex(to_cgal(E.points[size_t(e)]))).first;
+          exterior_index.push_back(e);
+        }
+        v[size_t(k)] = it->second;
+      }
+      disk.add_face(v[0], v[1], v[2]);  // a pinched triangle is left out; D is checked below
+    }
+    const auto seed = nearest_face(disk, to_eigen(sm.point(sm.source(rim.front()))));
+    keep_component(disk, seed);
+    close_small_holes(disk);
+    if (!is_disk(disk)) {
+      out.failure = "the exterior around a wall bridge is not a disk";
+      return out;
+    }
+    // Tutte's map of D onto the unit circle: one-to-one, so the rim maps to a
+    // simple polygon, and the exterior's own vertices inside it, those more
+    // than half a rim edge from it, go into its constrained Delaunay triangulation.
+    auto uv = disk.add_property_map<VertexIndex, Point_2>("v:uv").first;
+    const auto border = PMP::longest_border(disk).first;
+    using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
+    using Tutte = SMP::Barycentric_mapping_parameterizer_3<Mesh, Border>;
+    if (SMP::parameterize(disk, Tutte(), border, uv) != SMP::OK) {
+      out.failure = "the exterior around a wall bridge could not be mapped to a plane";
+      return out;
+    }
+    const AabbTree tree(faces(disk).first, faces(disk).second, disk);
+    auto to_plane = [&](const Vector3d& x) {
+      const auto [p, location] = tree.closest_point_and_primitive(to_cgal(x));
+      const FaceIndex f = location;
+      std::array<Vector3d, 3> corner;
+      std::array<Point_2, 3> corner_uv;
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(disk.halfedge(f), disk))
+        corner[size_t(k)] = to_eigen(disk.point(v)), corner_uv[size_t(k)] = uv[v], ++k;
+      const Eigen::Vector3d w = barycentric(corner, to_eigen(p));
+      return Point_2(w[0] * corner_uv[0].x() + w[1] * corner_uv[1].x() + w[2] * corner_uv[2].x(),
+                     w[0] * corner_uv[0].y() + w[1] * corner_uv[1].y() + w[2] * corner_uv[2].y());
+    };
+    Cdt cdt;
+    std::vector<Cdt::Vertex_handle> rim_handles;
+    std::map<Cdt::Vertex_handle, VertexIndex> shell_vertex_of;
+    for (auto g : rim) {
+      const VertexIndex v = sm.source(g);
+      const auto h = cdt.insert(to_plane(to_eigen(sm.point(v))));
+      rim_handles.push_back(h);
+      shell_vertex_of[h] = v;
+    }
+    if (shell_vertex_of.size() != rim.size()) {
+      out.failure = "two rim vertices of a wall bridge map to one point";
+      return out;
+    }
+    for (size_t i = 0; i < rim_handles.size(); ++i)
+      cdt.insert_constraint(rim_handles[i], rim_handles[(i + 1) % rim_handles.size()]);
+    std::vector<Vector3d> rim_points;
+    for (auto g : rim) rim_points.push_back(to_eigen(sm.point(sm.source(g))));
+    const geometry::PointLocator rim_locator(rim_points);
+    std::map<Cdt::Vertex_handle, Vector3d> inner_xyz;
+    for (auto v : disk.vertices()) {
+      const Vector3d x = to_eigen(disk.point(v));
+      double d = 0;
+      rim_locator.nearest(x, &d);
+      if (d > 0.5 * target) {
+        const auto h = cdt.insert(uv[v]);
+        if (!shell_vertex_of.count(h)) inner_xyz[h] = x;
+      }
+    }
+    if (cdt.number_of_vertices() != shell_vertex_of.size() + inner_xyz.size()) {
+      out.failure = "the rim of a wall bridge crosses itself on the exterior";
+      return out;
+    }
+    // The faces inside the rim polygon (odd nesting from the unbounded face).
+    std::map<Cdt::Face_handle, int> depth;
+    mark_nesting(cdt, depth);
+    std::map<Cdt::Vertex_handle, VertexIndex> vertex_in_sm = shell_vertex_of;
+    std::vector<std::array<VertexIndex, 3>> patch;
+    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+      if (depth[f] % 2 != 1) continue;
+      std::array<VertexIndex, 3> t;
+      for (int k = 0; k < 3; ++k) {
+        const auto h = f->vertex(k);
+        auto it = vertex_in_sm.find(h);
+        if (it == vertex_in_sm.end()) it = vertex_in_sm.emplace(h, sm.add_vertex(to_cgal(inner_xyz.at(h)))).first;
+        t[size_t(k)] = it->second;
+      }
+      patch.push_back(t);
+    }
+    // Counter-clockwise in the plane; turned where that runs against the shell's rim.
+    bool flip = false;
+    {
+      const VertexIndex a = sm.source(rim.front()), b = sm.target(rim.front());
+      for (const auto& t : patch)
+        for (int k = 0; k < 3; ++k)
+          if (t[size_t(k)] == b && t[size_t((k + 1) % 3)] == a) flip = true;
+    }
+    for (auto t : patch) {
+      if (flip) std::swap(t[1], t[2]);
+      if (sm.add_face(t[0], t[1], t[2]) == Mesh::null_face()) {
+        out.failure = "the exterior patch of a wall bridge does not join its shell";
+        return out;
+      }
+    }
+  }
+  out.rims = int(rims.size());
+  if (!CGAL::is_closed(sm)) {
+    out.failure = "the bridge region's shell stays open after its rims were closed";
+    return out;
+  }
+
+  // Then the new faces evened out (the shell kept), projected back onto the exterior.
+  const geometry::SurfaceProjector projector(E);
+  auto edge_fixed = sm.add_property_map<Mesh::Edge_index, bool>("e:fixed", false).first;
+  for (auto e : sm.edges()) {
+    const auto h = sm.halfedge(e);
+    edge_fixed[e] = fixed_face[sm.face(h)] || fixed_face[sm.face(sm.opposite(h))];
+  }
+  auto project = [&] {
+    for (auto v : sm.vertices())
+      if (!fixed_vertex[v]) sm.point(v) = to_cgal(projector.closest(to_eigen(sm.point(v))));
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<FaceIndex> patch;
+    for (auto f : sm.faces())
+      if (!fixed_face[f]) patch.push_back(f);
+    PMP::isotropic_remeshing(patch, target, sm,
+                             PMP::parameters::number_of_iterations(3)
+                                 .protect_constraints(true)
+                                 .edge_is_constrained_map(edge_fixed)
+                                 .vertex_is_constrained_map(fixed_vertex));
+    project();
+  }
+
+  if (PMP::does_self_intersect(sm)) {
+    std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
+    PMP::self_intersections(sm, std::back_inserter(pairs));
+    out.failure = "the bridge region's shell intersects itself (" + std::to_string(pairs.size()) + " pairs of triangles)";
+    return out;
+  }
+  // 4. Tags for the patches' vertices; the shell for gmsh.
+  std::vector<long> tag(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
+  long next = in.first_tag;
+  for (auto v : sm.vertices()) {
+    if (fixed_vertex[v]) {
+      tag[size_t(v)] = tag_of_vertex[size_t(v)];
+    } else {
+      tag[size_t(v)] = next++;
+      out.new_tags.push_back(tag[size_t(v)]);
+      out.new_xyz.push_back(to_eigen(sm.point(v)));
+    }
+  }
+  std::vector<size_t> node_tags, connectivity;
+  std::vector<double> coords;
+  for (auto v : sm.vertices()) {
+    node_tags.push_back(size_t(tag[size_t(v)]));
+    const Vector3d x = to_eigen(sm.point(v));
+    coords.insert(coords.end(), {x.x(), x.y(), x.z()});
+  }
+  for (auto f : sm.faces()) {
+    std::array<long, 3> t{};
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) t[size_t(k++)] = tag[size_t(v)];
+    for (long x : t) connectivity.push_back(size_t(x));
+    if (!fixed_face[f]) out.exterior.push_back(t);
+  }
+
+  // 5. The volume, the shell's triangles kept: by HXT, else by gmsh's Delaunay
+  // (HXT's boundary recovery gives up on some valid shells).
+  std::string previous;
+  gmsh::model::getCurrent(previous);
+  double renumber = 1, algorithm = 10;
+  gmsh::option::getNumber("Mesh.Renumber", renumber);
+  gmsh::option::getNumber("Mesh.Algorithm3D", algorithm);
+  auto restore = [&] {
+    gmsh::model::mesh::removeSizeCallback();
+    gmsh::option::setNumber("Mesh.Renumber", renumber);
+    gmsh::option::setNumber("Mesh.Algorithm3D", algorithm);
+    gmsh::model::remove();
+    gmsh::model::setCurrent(previous);
+  };
+  for (const int mesher : {10, 1}) {
+    out.failure.clear();
+    try {
+      gmsh::model::add("tunica-bridge");
+      gmsh::model::addDiscreteEntity(2, 1);
+      gmsh::model::mesh::addNodes(2, 1, node_tags, coords);
+      gmsh::model::mesh::addElementsByType(1, 2, {}, connectivity);
+      // A volume of the built-in kernel over the discrete shell: gmsh meshes it
+      // (a discrete volume it would leave empty) and keeps the shell's triangles.
+      const int volume = gmsh::model::geo::addVolume({gmsh::model::geo::addSurfaceLoop({1})});
+      gmsh::model::geo::synchronize();
+      gmsh::model::mesh::setSizeCallback(
+          [&](int, int, double x, double y, double z) { return in.size(Vector3d(x, y, z)); });
+      gmsh::option::setNumber("Mesh.Algorithm3D", mesher);
+      gmsh::option::setNumber("Mesh.Renumber", 0);  // the shell's node tags are the caller's
+      generate_mesh(3);
+      gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.3);
+      gmsh::model::mesh::optimize("", false, 3, {{3, volume}});
+      {  // boundary recovery may insert Steiner points into the shell: not ours to keep
+        std::vector<size_t> shell_tags, etags, enodes;
+        std::vector<double> shell_xyz, params;
+        gmsh::model::mesh::getNodes(shell_tags, shell_xyz, params, 2, 1, false, false);
+        gmsh::model::mesh::getElementsByType(2, etags, enodes, 1);
+        if (shell_tags.size() != node_tags.size() || enodes.size() != connectivity.size())
+          throw std::string("the shell's mesh was changed");
+      }
+      std::vector<size_t> inner_tags, etags, enodes;
+      std::vector<double> inner_xyz, params;
+      gmsh::model::mesh::getNodes(inner_tags, inner_xyz, params, 3, volume, false, false);
+      gmsh::model::mesh::getElementsByType(4, etags, enodes, volume);
+      if (enodes.empty()) throw std::string("no tetrahedra");
+      BridgeFill volume_mesh = out;
+      std::unordered_map<size_t, long> renamed;
+      long inner = next;
+      for (size_t i = 0; i < inner_tags.size(); ++i) {
+        renamed[inner_tags[i]] = inner;
+        volume_mesh.new_tags.push_back(inner++);
+        volume_mesh.new_xyz.emplace_back(inner_xyz[3 * i], inner_xyz[3 * i + 1], inner_xyz[3 * i + 2]);
+      }
+      for (size_t e = 0; e + 3 < enodes.size(); e += 4) {
+        std::array<long, 4> t{};
+        for (size_t k = 0; k < 4; ++k) {
+          const auto it = renamed.find(enodes[e + k]);
+          t[k] = it != renamed.end() ? it->second : long(enodes[e + k]);
+        }
+        volume_mesh.tets.push_back(t);
+      }
+      restore();
+      return volume_mesh;
+    } catch (const std::string& e) {
+      restore();
+      out.failure = "gmsh could not mesh the bridge region: " + e;
+    }
+  }
+  if (out.failure.empty() && out.tets.empty()) out.failure = "gmsh left the bridge region empty";
+  return out;
+}
+
+}  // namespace tunica::mesh
