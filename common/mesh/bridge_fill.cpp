@@ -183,13 +183,9 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
   // 2. The exterior the columns leave, in a disk D of the input exterior's
   // triangles around each rim: those near a rim or far from every column top.
   std::vector<std::vector<Mesh::Halfedge_index>> rims;
-  {
-    std::vector<char> seen(sm.number_of_halfedges(), 0);
-    for (auto h : sm.halfedges()) {
-      if (!sm.is_border(h) || seen[size_t(h)]) continue;
-      rims.emplace_back();
-      for (auto g : CGAL::halfedges_around_face(h, sm)) seen[size_t(g)] = 1, rims.back().push_back(g);
-    }
+  for (auto h : border_cycles(sm)) {
+    rims.emplace_back();
+    for (auto g : CGAL::halfedges_around_face(h, sm)) rims.back().push_back(g);
   }
   if (rims.empty()) {
     out.failure = "the bridge region's shell has no open rim on the exterior";
@@ -203,7 +199,7 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
   const io::PolyData& E = *in.exterior;
   std::vector<char> near_vertex(E.points.size(), 0), far_from_tops(E.points.size(), 0);
   {
-    io::PolyData tops = tag_surface(in.tops, *in.position), rim_polyline;
+    const io::PolyData tops = tag_surface(in.tops, *in.position);
     std::vector<Vector3d> rim_points;
     for (const auto& rim : rims)
       for (auto g : rim) rim_points.push_back(to_eigen(sm.point(sm.source(g))));
@@ -216,27 +212,23 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
       far_from_tops[v] = (on_tops[v] - E.points[v]).norm() > 0.5 * target;
     }
   }
+  std::vector<size_t> kept;
+  for (size_t i = 0; i < E.triangles.size(); ++i) {
+    const auto& t = E.triangles[i];
+    bool any_near = false, all_far = true;
+    for (int v : t) any_near = any_near || near_vertex[size_t(v)], all_far = all_far && far_from_tops[size_t(v)];
+    if (any_near || all_far) kept.push_back(i);
+  }
   for (const auto& rim : rims) {
     // D: the kept triangles connected to this rim's nearest one, holes closed.
-    std::vector<size_t> kept;
-    for (size_t i = 0; i < E.triangles.size(); ++i) {
-      const auto& t = E.triangles[i];
-      bool any_near = false, all_far = true;
-      for (int v : t) any_near = any_near || near_vertex[size_t(v)], all_far = all_far && far_from_tops[size_t(v)];
-      if (any_near || all_far) kept.push_back(i);
-    }
     Mesh disk;
     std::unordered_map<int, VertexIndex> disk_vertex;
-    std::vector<int> exterior_index;
     for (size_t i : kept) {
       std::array<VertexIndex, 3> v;
       for (int k = 0; k < 3; ++k) {
         const int e = E.triangles[i][size_t(k)];
         auto it = disk_vertex.find(e);
-        if (it == disk_vertex.end()) {
-          it = disk_vertex.emplace(e, disk.add_vertex(to_cgal(E.points[size_t(e)]))).first;
-          exterior_index.push_back(e);
-        }
+        if (it == disk_vertex.end()) it = disk_vertex.emplace(e, disk.add_vertex(to_cgal(E.points[size_t(e)]))).first;
         v[size_t(k)] = it->second;
       }
       disk.add_face(v[0], v[1], v[2]);  // a pinched triangle is left out; D is checked below
@@ -342,7 +334,7 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
     return out;
   }
 
-  // Then the new faces evened out (the shell kept), projected back onto the exterior.
+  // 3. The new faces evened out (the shell kept), projected back onto the exterior.
   const geometry::SurfaceProjector projector(E);
   auto edge_fixed = sm.add_property_map<Mesh::Edge_index, bool>("e:fixed", false).first;
   for (auto e : sm.edges()) {
@@ -365,9 +357,9 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
     project();
   }
 
-  if (PMP::does_self_intersect(sm)) {
-    std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
-    PMP::self_intersections(sm, std::back_inserter(pairs));
+  std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
+  PMP::self_intersections(sm, std::back_inserter(pairs));
+  if (!pairs.empty()) {
     out.failure = "the bridge region's shell intersects itself (" + std::to_string(pairs.size()) + " pairs of triangles)";
     return out;
   }

@@ -167,17 +167,20 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   std::map<Edge, std::vector<size_t>> edge_triangles;
   for (size_t i = 0; i < T.size(); ++i)
     for (int k = 0; k < 3; ++k) edge_triangles[edge_key(T[i][size_t(k)], T[i][size_t((k + 1) % 3)])].push_back(i);
+  auto with_rings = [&](std::vector<char> set, int rings) {
+    for (int r = 0; r < rings; ++r) {
+      std::vector<char> next = set;
+      for (size_t v = 0; v < nv; ++v)
+        if (set[v])
+          for (int w : ring[v]) next[size_t(w)] = 1;
+      set.swap(next);
+    }
+    return set;
+  };
   // The region left to the bridge fill: the re-entering columns and rings
   // around them, so that the columns beside it do not lean into it.
   auto widen_bridge = [&](const std::vector<char>& seed, int rings) {
-    std::vector<char> front = seed;
-    for (int r = 0; r < rings; ++r) {
-      std::vector<char> next = front;
-      for (size_t v = 0; v < nv; ++v)
-        if (front[v])
-          for (int w : ring[v]) next[size_t(w)] = 1;
-      front.swap(next);
-    }
+    const auto front = with_rings(seed, rings);
     for (size_t v = 0; v < nv; ++v) bridge[v] = bridge[v] || front[v];
     // A column node where the region meets it in two fans (more than two of
     // its edges between a bridge and a column triangle) would pinch the
@@ -282,18 +285,11 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
       std::string where;
       const auto failed = build(false, &where, in.min_dihedral_deg);
       if (std::count(failed.begin(), failed.end(), 1) == 0) break;
-      // Only columns beside the bridge region join it: elsewhere (a crease of
-      // the exterior) the region would be a thin strip, all slivers.
-      // (each edge-connected group of failing columns must touch it).
+      // Only when every edge-connected group of them comes within two rings
+      // of the bridge region: elsewhere (along a crease of the exterior) the
+      // region would be a thin strip, its fill all slivers.
       bool beside = in.bridges && absorbed < kAbsorb;
-      std::vector<char> near = bridge;  // the region and two rings around it
-      for (int r = 0; r < 2; ++r) {
-        std::vector<char> next = near;
-        for (size_t v = 0; v < nv; ++v)
-          if (near[v])
-            for (int w : ring[v]) next[size_t(w)] = 1;
-        near.swap(next);
-      }
+      const auto near = with_rings(bridge, 2);
       std::vector<int> group(nv, -1);
       for (size_t v0 = 0; v0 < nv && beside; ++v0) {
         if (!failed[v0] || group[v0] >= 0) continue;
