@@ -20,6 +20,7 @@
 #include "mesh/bridge_fill.hpp"
 #include "mesh/gmsh_generate.hpp"
 #include "mesh/node_relocation.hpp"
+#include "mesh/wall_refinement.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/wall_extrusion.hpp"
 
@@ -123,6 +124,9 @@ Vector3d centroid_of(int dim, int tag) {
 
 // The acceptance floor of issue 4.
 constexpr double kMinDihedralDeg = 5;
+// The fluid's tets worked on by node relocation: only those near the floor,
+// so that a boundary layer of ordinary quality keeps its heights exactly.
+constexpr double kFluidRelocationDeg = 7;
 
 double smallest_dihedral(const FsiMesh& m) {
   double worst = 180;
@@ -132,34 +136,41 @@ double smallest_dihedral(const FsiMesh& m) {
   return worst;
 }
 
-// The wall's worst tets lifted by moving wall nodes (node_relocation.hpp):
-// nodes inside the wall freely, exterior nodes along the exterior; interface,
-// cap and fluid nodes stay, so the fluid, the shared lumen surface and the
-// planar caps are untouched.
-void relocate_wall_nodes(FsiMesh& m, const geometry::SurfaceProjector& exterior) {
+// The worst tets of a region lifted by moving its nodes (node_relocation.hpp):
+// nodes inside the region freely, exterior nodes along the exterior (the wall);
+// nodes on any other tagged face (interface, caps) and nodes the other region
+// uses stay, so the shared lumen surface and the planar caps are untouched.
+// The fluid's layer nodes move too: at a flow divider whose crest is about an
+// element wide the layer's columns lean (at parallel-branches' 60 deg from
+// the normal) and split into slivers; only tets under `target_deg` are worked on.
+void relocate_region_nodes(FsiMesh& m, int region, const geometry::SurfaceProjector* exterior, double target_deg) {
   std::vector<NodeFreedom> freedom(m.nodes.size(), NodeFreedom::fixed);
-  std::vector<std::array<int, 4>> wall_tets;
+  std::vector<std::array<int, 4>> tets;
   for (size_t t = 0; t < m.tets.size(); ++t)
-    if (m.region[t] == 2) {
-      wall_tets.push_back(m.tets[t]);
+    if (m.region[t] == region) {
+      tets.push_back(m.tets[t]);
       for (int v : m.tets[t]) freedom[size_t(v)] = NodeFreedom::free;
     }
-  if (wall_tets.empty()) return;
+  if (tets.empty()) return;
+  auto on_exterior = [&](size_t f) { return exterior && m.face_names[size_t(m.face_tag[f] - 1)] == "exterior"; };
   for (size_t f = 0; f < m.faces.size(); ++f)
-    if (m.face_names[size_t(m.face_tag[f] - 1)] == "exterior")
+    if (on_exterior(f))
       for (int v : m.faces[f])
         if (freedom[size_t(v)] == NodeFreedom::free) freedom[size_t(v)] = NodeFreedom::on_surface;
   for (size_t f = 0; f < m.faces.size(); ++f)
-    if (m.face_names[size_t(m.face_tag[f] - 1)] != "exterior")
+    if (!on_exterior(f))
       for (int v : m.faces[f]) freedom[size_t(v)] = NodeFreedom::fixed;
   for (size_t t = 0; t < m.tets.size(); ++t)
-    if (m.region[t] != 2)
+    if (m.region[t] != region)
       for (int v : m.tets[t]) freedom[size_t(v)] = NodeFreedom::fixed;
-  const auto r = relocate_nodes(m.nodes, wall_tets, freedom,
-                                [&](int, const Vector3d& x) { return exterior.closest(x); });
+  RelocationOptions options;
+  options.target_deg = target_deg;
+  const auto r = relocate_nodes(
+      m.nodes, tets, freedom, [&](int, const Vector3d& x) { return exterior->closest(x); }, options);
   if (r.bad_before > 0)
-    log_info("wall node relocation: smallest dihedral angle " + std::to_string(r.before_deg) + " -> " +
-             std::to_string(r.after_deg) + " deg; tets under " + std::to_string(int(RelocationOptions{}.target_deg)) + " deg " + std::to_string(r.bad_before) + " -> " +
+    log_info(std::string(region == 1 ? "fluid" : "wall") + " node relocation: smallest dihedral angle " +
+             std::to_string(r.before_deg) + " -> " + std::to_string(r.after_deg) + " deg; tets under " +
+             std::to_string(int(target_deg)) + " deg " + std::to_string(r.bad_before) + " -> " +
              std::to_string(r.bad_after) + " (" + std::to_string(r.moves) + " moves)");
 }
 
@@ -296,6 +307,10 @@ double min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c,
       best = std::min(best, std::acos(cosang) * 180.0 / M_PI);
     }
   return best;
+}
+
+double oriented_min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
+  return tet_volume(a, b, c, d) > 0 ? min_dihedral_deg(a, b, c, d) : -1;
 }
 
 std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& in) {
@@ -833,7 +848,21 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       // best. Again after that too (up to kQualityTries in all): gmsh's
       // Delaunay volumes differ from run to run (pointer-ordered sets), and
       // parallel-branches' wall crotch measured 4.59-6.07 deg over runs.
-      if (wall) relocate_wall_nodes(result, *exterior_projector);
+      // The count across the wall made good by bisection (wall_refinement.hpp),
+      // again after the relocation, whose moves can take a piece off a ray.
+      auto refine_across = [&] {
+        if (!wall || !(result.wall_elements > 1)) return;
+        const int across = int(std::ceil(result.wall_elements));
+        const auto cut = refine_wall_across(result, across);
+        if (cut.rays_under_before > 0)
+          log_info("wall: " + std::to_string(cut.rays_under_before) + " interface rays crossed fewer than " +
+                   std::to_string(across) + " tets; " + std::to_string(cut.bisections) + " edges bisected in " +
+                   std::to_string(cut.rounds) + " round(s), " + std::to_string(cut.rays_under_after) + " left");
+      };
+      refine_across();
+      if (wall) relocate_region_nodes(result, 2, exterior_projector.get(), RelocationOptions{}.target_deg);
+      refine_across();
+      relocate_region_nodes(result, 1, nullptr, kFluidRelocationDeg);
       const double worst = smallest_dihedral(result);
       if (!best || worst > smallest_dihedral(*best)) best = result;
       // A wall bridge's fill still under it with Frontal-Delaunay on the
@@ -943,14 +972,18 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   if (mesh.bl_scaled) j["boundary_layer"]["reference_radius"] = mesh.bl_reference_radius;
   j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
   if (mesh.wall_elements > 0) {
-    auto& across = j["wall_elements_across"];
-    across["requested"] = mesh.wall_elements;
-    // A Delaunay wall (at a wall bridge the extrusion gives up) is sized for the
-    // count but does not guarantee it: say so rather than let it pass unseen.
-    if (across.contains("min") && across["min"].get<double>() < mesh.wall_elements)
+    // A Delaunay wall (where the extrusion gives up) is sized for the count
+    // but does not guarantee it: say so rather than let it pass unseen.
+    const auto& across = j["wall_elements_across"];
+    if (across.contains("min") && across["min"].get<double>() < mesh.wall_elements) {
+      const auto at = across["min_at"].get<std::vector<double>>();
+      std::ostringstream where;
+      where << " (" << across["under_requested"].get<long>() << " of " << across["samples"].get<long>()
+            << " rays fewer, e.g. from (" << at[0] << ", " << at[1] << ", " << at[2] << "))";
       log_info("warning: " + std::to_string(int(mesh.wall_elements)) + " elements across the wall were asked; the " +
                mesh.wall_mesh + " wall has at least " + std::to_string(across["min"].get<int>()) +
-               " along the lumen normals (mean " + std::to_string(across["mean"].get<double>()) + ")");
+               " along the lumen normals, mean " + std::to_string(across["mean"].get<double>()) + where.str());
+    }
   }
   if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
   if (mesh.bridge_tets > 0) j["bridge_tetrahedra"] = mesh.bridge_tets;

@@ -95,6 +95,10 @@ double tet_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
 /// Smallest of the six dihedral angles of a tet, degrees.
 double min_dihedral_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                         const Eigen::Vector3d& d);
+/// min_dihedral_deg of tet (a, b, c, d) if its volume is positive, else -1:
+/// the quality a local mesh change may not lower.
+double oriented_min_dihedral_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                 const Eigen::Vector3d& d);
 
 /// Splits prism (a,b,c bottom; d,e,f top, d over a) into 3 tets whose quad
 /// faces are cut by the diagonal through their lowest node id.

@@ -20,9 +20,8 @@ struct Star {  // the tets around each node
 };
 
 double quality(const std::vector<Vector3d>& x, const std::array<int, 4>& t) {
-  const Vector3d &a = x[size_t(t[0])], &b = x[size_t(t[1])], &c = x[size_t(t[2])], &d = x[size_t(t[3])];
-  if (!(tet_volume(a, b, c, d) > 0)) return -1;  // inverted or flat: never accepted
-  return min_dihedral_deg(a, b, c, d);
+  // Inverted or flat: -1, never accepted.
+  return oriented_min_dihedral_deg(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]);
 }
 
 double worst_around(const std::vector<Vector3d>& x, const std::vector<std::array<int, 4>>& tets,

@@ -147,6 +147,7 @@ WallCrossing walk(const Topology& topo, int region, int start_node, const Vector
     // Counted when the middle of the piece is inside (not on a face plane of) the tet.
     if (inside_distance(mesh, best, p0 + 0.5 * (t + best_out) * d) > eps) ++w.elements;
     ++w.steps;
+    w.path.push_back(best), w.ends.push_back(best_out);
     last = best;
     t = best_out;
     // The exit point lies on a face of `best`: every tet that may continue the
@@ -258,23 +259,31 @@ WallCrossing walk_ray(const FsiMesh& mesh, int region, int start_node, const Vec
   return walk(Topology(mesh), region, start_node, origin, direction, max_steps);
 }
 
-WallAcross wall_elements_across(const FsiMesh& mesh, int stride) {
-  if (stride < 1) throw std::invalid_argument("wall_elements_across: stride must be >= 1");
-  WallAcross r;
+std::vector<WallRay> interface_rays(const FsiMesh& mesh, int stride) {
+  if (stride < 1) throw std::invalid_argument("interface_rays: stride must be >= 1");
   const Topology topo(mesh);
   const auto n = normals(topo);
   const auto nodes = interface_nodes(mesh);
+  std::vector<WallRay> rays;
+  for (size_t i = 0; i < nodes.size(); i += size_t(stride)) {
+    WallRay r;
+    r.node = nodes[i];
+    r.direction = n[size_t(r.node)];
+    if (r.direction.norm() > 0) r.crossing = walk(topo, 2, r.node, mesh.nodes[size_t(r.node)], r.direction, 100000);
+    rays.push_back(std::move(r));
+  }
+  return rays;
+}
+
+WallAcross wall_elements_across(const FsiMesh& mesh, int stride) {
+  WallAcross r;
   long total = 0;
   double length = 0;
   r.thickness_min = INFINITY;
   r.min = std::numeric_limits<int>::max();
-  for (size_t i = 0; i < nodes.size(); i += size_t(stride)) {
-    const int v = nodes[i];
-    if (!(n[size_t(v)].norm() > 0)) {
-      ++r.rejected;
-      continue;
-    }
-    const auto w = walk(topo, 2, v, mesh.nodes[size_t(v)], n[size_t(v)], 100000);
+  for (const WallRay& ray : interface_rays(mesh, stride)) {
+    const int v = ray.node;
+    const WallCrossing& w = ray.crossing;
     // Counted: the pieces the tets cut the ray into (a column of an extruded
     // wall runs along tet edges: its n pieces are n elements across).
     if (!w.reached || w.steps == 0) {
@@ -284,7 +293,11 @@ WallAcross wall_elements_across(const FsiMesh& mesh, int stride) {
     ++r.samples;
     total += w.steps;
     length += w.length;
-    r.min = std::min(r.min, w.steps);
+    if (w.steps < r.min) r.min = w.steps, r.min_at = mesh.nodes[size_t(v)];
+    if (w.steps < mesh.wall_elements) {
+      ++r.under_requested;
+      if (r.under_at.size() < 20) r.under_at.push_back(mesh.nodes[size_t(v)]);
+    }
     r.max = std::max(r.max, w.steps);
     r.thickness_min = std::min(r.thickness_min, w.length);
     r.thickness_max = std::max(r.thickness_max, w.length);
@@ -359,13 +372,16 @@ BoundaryLayerMeasure boundary_layer_measure(const FsiMesh& mesh, int stride, dou
       for (size_t k = 0; k < layers; ++k) total += steps[k], requested += mesh.heights[k];
       scale = total / requested;
     }
+    double worst = 0;
     for (size_t k = 0; k < layers; ++k) {
       r.mean_steps[k] += steps[k];
       if (k + 1 < layers) r.mean_ratios[k] += steps[k] / steps[k + 1];
       const double dev = std::abs(steps[k] / (scale * mesh.heights[k]) - 1);
       deviation_sum += dev;
-      r.max_relative_deviation = std::max(r.max_relative_deviation, dev);
+      worst = std::max(worst, dev);
     }
+    r.max_relative_deviation = std::max(r.max_relative_deviation, worst);
+    r.over_10_percent += worst > 0.1;
     if (r.steps.size() < keep) r.steps.push_back(steps);
   }
   if (r.samples > 0) {
@@ -456,6 +472,14 @@ nlohmann::json quality_report(const FsiMesh& mesh, const QualityOptions& options
                                  {"thickness_min", w.thickness_min},
                                  {"thickness_mean", w.thickness_mean},
                                  {"thickness_max", w.thickness_max}};
+    auto& across = j["wall_elements_across"];
+    if (w.samples > 0) across["min_at"] = {w.min_at.x(), w.min_at.y(), w.min_at.z()};
+    if (mesh.wall_elements > 0) {
+      across["requested"] = mesh.wall_elements;
+      across["under_requested"] = w.under_requested;
+      auto& at = across["under_requested_at"] = nlohmann::json::array();
+      for (const auto& x : w.under_at) at.push_back({x.x(), x.y(), x.z()});
+    }
   }
   const auto bl = boundary_layer_measure(mesh, options.bl_stride, options.bl_min_cos);
   j["boundary_layer"] = {{"layers", mesh.heights.size()},
@@ -469,7 +493,8 @@ nlohmann::json quality_report(const FsiMesh& mesh, const QualityOptions& options
                            {"mean_steps_wall_first", bl.mean_steps},
                            {"mean_ratios", bl.mean_ratios},
                            {"mean_relative_deviation", bl.mean_relative_deviation},
-                           {"max_relative_deviation", bl.max_relative_deviation}}}};
+                           {"max_relative_deviation", bl.max_relative_deviation},
+                           {"samples_over_10_percent", bl.over_10_percent}}}};
   j["size"] = mesh.size;
   auto& worst = j["worst_tetrahedra"] = nlohmann::json::array();
   for (const auto& w : worst_tetrahedra(mesh, options.worst))

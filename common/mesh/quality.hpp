@@ -73,13 +73,27 @@ struct WallCrossing {
   int steps = 0;         ///< tets walked through (elements plus those touched on their boundary)
   double length = 0;     ///< distance from the node to the exterior along the ray
   bool reached = false;  ///< left the wall through an exterior face
+  std::vector<int> path;     ///< the tets walked through, in order
+  std::vector<double> ends;  ///< per tet of `path`: the ray parameter (distance) where its piece ends
 };
+/// The ray of an interface node along the outward lumen normal, walked through
+/// the wall's tets as wall_elements_across() does.
+struct WallRay {
+  int node = -1;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< unit; zero: no normal (the ray is rejected)
+  WallCrossing crossing;
+};
+/// Every `stride`-th interface node's ray (in node order), one topology for all.
+std::vector<WallRay> interface_rays(const FsiMesh& mesh, int stride = 1);
 struct WallAcross {
   long samples = 0, rejected = 0;  ///< accepted rays, rejected rays
   int min = 0, max = 0;
   double mean = 0;
   double thickness_min = 0, thickness_mean = 0, thickness_max = 0;  ///< ray lengths, cm
   std::vector<long> histogram;  ///< histogram[k]: accepted rays crossing k tets
+  Eigen::Vector3d min_at = Eigen::Vector3d::Constant(NAN);  ///< the start of a ray crossing `min` tets
+  long under_requested = 0;              ///< rays crossing fewer than FsiMesh::wall_elements tets
+  std::vector<Eigen::Vector3d> under_at;  ///< the starts of the first 20 of them
 };
 /// Samples every `stride`-th interface node (in node order); stride >= 1.
 WallAcross wall_elements_across(const FsiMesh& mesh, int stride = 1);
@@ -103,6 +117,7 @@ struct BoundaryLayerMeasure {
   std::vector<double> mean_steps;    ///< per layer, over the samples
   std::vector<double> mean_ratios;   ///< step_k / step_{k+1}, compare with MeshOptions::ratio
   double mean_relative_deviation = 0, max_relative_deviation = 0;  ///< |step_k / h_k - 1| over samples and layers
+  long over_10_percent = 0;  ///< samples with a layer's deviation over 0.1 (the acceptance's bound)
   std::vector<std::vector<double>> steps;  ///< per accepted sample (first `keep` only, see below)
 };
 BoundaryLayerMeasure boundary_layer_measure(const FsiMesh& mesh, int stride = 1, double min_cos = 0.9,
