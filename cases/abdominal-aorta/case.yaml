@@ -39,5 +39,5 @@ mesh:
   # Elements across the wall: columns of 2 layers, a Delaunay fill where the
   # wall is a bridge between two lumens (the daughters' divider), edges
   # bisected where a ray along the lumen normal still crosses fewer
-  # (docs/mesh.md steps 5 and 7).
+  # (docs/mesh.md steps 5 and 8).
   wall_elements: 2

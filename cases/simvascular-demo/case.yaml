@@ -16,3 +16,8 @@ lumen:
   elements_per_circle: {coarse: 48, medium: 64, fine: 96}
 wall:
   delta: 0.1
+mesh:
+  # Elements across the wall: columns of 2 layers, a Delaunay fill at the
+  # bridge between the aorta and the iliac, edges bisected where a ray along
+  # the lumen normal still crosses fewer (docs/mesh.md steps 5 and 8).
+  wall_elements: 2
