@@ -13,7 +13,8 @@
 //  - at kappa = 1/3 (the paper's 0.333) the fibre term is isotropic: the
 //    curves of theta = 40 and 50 deg coincide to solver tolerance.
 // Each ordering is asserted at every step from the end of the prestretch to
-// the end of the pulse. The paper's fine mesh is a bench run
+// the end of the pulse; so are, for every variant, the interface's no-slip
+// and that no element inverts. The paper's fine mesh is a bench run
 // (bench/curved-tube-trends.sh, docs/fsi.md).
 #include <gtest/gtest.h>
 
@@ -90,12 +91,29 @@ std::map<std::string, Curve> run_variants(const std::string& name, const std::ve
     if (k.time.size() != kSteps) return {};
     EXPECT_NEAR(k.time[kPrestretchEnd], 0.2, 1e-12) << v;
     EXPECT_NEAR(k.time.back(), 1.2, 1e-12) << v;
+    // Every step: the fluid's velocity is the wall's at the interface, and no
+    // element inverts. The volume balance ((V_k - V_{k-1}) / dt against the
+    // step's mean net inflow) is printed, not asserted: at dt = 0.05 s it is
+    // the lag of generalized-alpha's kinematics (udot_{n+am} = v_{n+af}, a
+    // first-order difference from the flux), 0.5-2.9 % of the peak inflow
+    // here, 0.16 % at dt = 8 ms (bench/curved-tube-trends.sh; the wave test
+    // asserts it, 0.66 %).
+    const auto f = read_columns(level + "/variants/" + v + "/solve/fsi.csv");
+    double peak_inflow = 0, balance = 0;
+    for (double q : cols.at("inlet_flow")) peak_inflow = std::max(peak_inflow, std::abs(q));
+    const auto& Q = f.at("net_inflow");
+    for (size_t i = 1; i < f.at("time").size(); ++i) {
+      balance = std::max(balance, std::abs(f.at("volume_rate")[i] - 0.5 * (Q[i - 1] + Q[i])));
+      EXPECT_LT(f.at("interface_slip")[i], 1e-12) << v << " at t = " << f.at("time")[i];
+      EXPECT_GT(f.at("min_J_fluid")[i], 0) << v << " at t = " << f.at("time")[i];
+      EXPECT_GT(f.at("min_J_wall")[i], 0) << v << " at t = " << f.at("time")[i];
+    }
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = kPrestretchEnd; i < kSteps; ++i) lo = std::min(lo, k.change(i)), hi = std::max(hi, k.change(i));
     std::printf("%-15s outlet area %+.3f %% at t = 0.2 s, %+.3f %% at 0.55 s, %+.3f..%+.3f %% over the pulse; "
-                "%.2f mmHg at 0.2 s, %.2f at 0.55 s\n",
+                "%.2f mmHg at 0.2 s, %.2f at 0.55 s; volume balance %.2f %% of the peak inflow\n",
                 v.c_str(), 100 * k.change(kPrestretchEnd), 100 * k.change(kPeak), 100 * lo, 100 * hi,
-                k.mmHg(kPrestretchEnd), k.mmHg(kPeak));
+                k.mmHg(kPrestretchEnd), k.mmHg(kPeak), 100 * balance / peak_inflow);
   }
   // The same mesh for every variant.
   for (const auto& v : variants) EXPECT_EQ(c[v].area.front(), c[variants.front()].area.front()) << v;

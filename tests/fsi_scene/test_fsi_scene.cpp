@@ -42,47 +42,6 @@ namespace {
 constexpr double kE = kWaveE, kNu = kWaveNu, kRho = kWaveRho, kR = kWaveR, kH = kWaveH;
 
 
-// Time of the largest value, refined by the parabola through it and its neighbours.
-double peak_time(const std::vector<double>& t, const std::vector<double>& p) {
-  size_t k = 0;
-  for (size_t i = 1; i < p.size(); ++i)
-    if (p[i] > p[k]) k = i;
-  if (k == 0 || k + 1 >= p.size()) return t[k];
-  const double a = p[k - 1], b = p[k], c = p[k + 1], d = 0.5 * (a - c) / (a - 2 * b + c);
-  return t[k] + d * (t[k + 1] - t[k]);
-}
-
-// Per output step: its time, and the cross-section mean of the fluid
-// pressure over the slab |z - z_s| < 0.15 cm at each station z_s.
-struct StationSeries {
-  std::vector<double> times;
-  std::vector<std::vector<double>> p;  // per station
-};
-StationSeries station_pressures(const std::string& mesh_file, const std::string& out, const std::vector<double>& z) {
-  const io::MshMesh mesh = io::read_msh(mesh_file);
-  const int fluid = mesh.region_index("fluid");
-  std::vector<char> in_fluid(mesh.nodes.size(), 0);
-  for (size_t t = 0; t < mesh.tets.size(); ++t)
-    if (mesh.tet_region[t] == fluid)
-      for (int v : mesh.tets[t]) in_fluid[size_t(v)] = 1;
-  StationSeries s;
-  s.p.resize(z.size());
-  const auto steps = io::read_xdmf_steps(out + "/results.xdmf");
-  for (size_t k = 0; k < steps.size(); ++k) {
-    const auto p = io::read_h5_dataset(out + "/results.h5", "/pressure/" + std::to_string(k));
-    s.times.push_back(steps[k].time);
-    for (size_t i = 0; i < z.size(); ++i) {
-      double sum = 0;
-      int n = 0;
-      for (size_t v = 0; v < mesh.nodes.size(); ++v)  // the originals; twins (wall pressure) come after
-        if (in_fluid[v] && std::abs(mesh.nodes[v].z() - z[i]) < 0.15) sum += p[v], ++n;
-      EXPECT_GT(n, 10) << "station z = " << z[i];
-      s.p[i].push_back(n ? sum / n : 0.0);
-    }
-  }
-  return s;
-}
-
 // The WSS of wall_shear.h5's triangles at step k evaluated here from the
 // run's results.h5 (velocity; with `moved`, the displacement too): for each
 // triangle the fluid tetrahedron on it (found from the mesh), the velocity
@@ -209,8 +168,10 @@ TEST_F(FsiScene, PressureWaveThroughACompliantTube) {
   // h/R = 0.2 (Lame's thick wall: c_long = 507 cm/s, -8 %) and the pulse is
   // short, kR ~ 1-2, where the fluid's and the wall's inertia slow the
   // waves (Korteweg-Lamb's phase speed: 455 cm/s at kR = 1, 410 at 1.5).
-  // docs/verification.md "Pressure wave". What must hold whatever the
-  // dispersion: no peak outruns the long-wave speed of its wall.
+  // docs/verification.md "Pressure wave". In a tube MK describes (thinner,
+  // tethered, a long pulse) the solver meets it: test_long_wave.cpp. What
+  // must hold here whatever the dispersion: no peak outruns the long-wave
+  // speed of its wall.
   const double c_long = std::sqrt(lame_wall_stiffness() * kR / (2 * kRho));
   std::printf("wave: thick-wall long-wave speed %.1f cm/s (%+.1f %%)\n", c_long, 100 * (c / c_long - 1));
   EXPECT_LT(c, c_long);

@@ -40,16 +40,7 @@ double area(const io::PolyData& p) {
 
 // Area of the triangles that belong to one tet only.
 double boundary_area(const io::UnstructuredGrid& g) {
-  std::map<std::array<int, 3>, int> count;
-  for (const auto& t : g.tetrahedra)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f;
-      int n = 0;
-      for (int k = 0; k < 4; ++k)
-        if (k != skip) f[size_t(n++)] = t[size_t(k)];
-      std::sort(f.begin(), f.end());
-      ++count[f];
-    }
+  const auto count = face_counts(g.tetrahedra);
   double a = 0;
   for (const auto& [f, c] : count)
     if (c == 1)

@@ -95,16 +95,7 @@ TEST(WallRefinement, BisectionGivesEveryRayTheRequestedCountAndKeepsTheSurfaces)
     EXPECT_GT(mesh::tet_volume(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])], m.nodes[size_t(t[3])]), 0) << e;
   }
   // Conforming: a face is shared by two tets, or is one of the tagged triangles.
-  std::map<std::array<int, 3>, int> count;
-  for (const auto& t : m.tets)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f;
-      int k = 0;
-      for (int v = 0; v < 4; ++v)
-        if (v != skip) f[size_t(k++)] = t[size_t(v)];
-      std::sort(f.begin(), f.end());
-      ++count[f];
-    }
+  const auto count = face_counts(m.tets);
   std::set<std::array<int, 3>> tagged;
   for (const auto& name : m.face_names)
     for (const auto& f : sorted_faces(m, name)) tagged.insert(f);

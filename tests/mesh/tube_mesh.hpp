@@ -62,6 +62,21 @@ inline const TubeFixture& straight_tube() {
   return f;
 }
 
+/// Every triangle of the tets (sorted node ids) with the number of tets it bounds.
+inline std::map<std::array<int, 3>, int> face_counts(const std::vector<std::array<int, 4>>& tets) {
+  std::map<std::array<int, 3>, int> count;
+  for (const auto& t : tets)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      int n = 0;
+      for (int k = 0; k < 4; ++k)
+        if (k != skip) f[size_t(n++)] = t[size_t(k)];
+      std::sort(f.begin(), f.end());
+      ++count[f];
+    }
+  return count;
+}
+
 /// A block of (nx x ny) columns of boxes between the z levels, each box split
 /// into the 6 Kuhn tetrahedra around its main diagonal (conforming across
 /// boxes), node (i, j, k) at (i + shear_x z, j + shear_y z, z_k). Every tet
