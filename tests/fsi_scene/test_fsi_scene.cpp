@@ -207,7 +207,8 @@ TEST_F(FsiScene, PressureWaveThroughACompliantTube) {
   const double vm_plane = std::sqrt(0.5 * ((st + 1) * (st + 1) + (1 + sz) * (1 + sz) + (sz - st) * (sz - st)));
   double vm_peak = 0, p_inlet = 0;
   for (double s : rows.at("max_von_mises_wall")) vm_peak = std::max(vm_peak, s);
-  for (double p : read_columns(out + "/outlets.csv").at("inlet_pressure")) p_inlet = std::max(p_inlet, p);
+  const auto outlets = read_columns(out + "/outlets.csv");  // named: a temporary's column would dangle in the loop
+  for (double p : outlets.at("inlet_pressure")) p_inlet = std::max(p_inlet, p);
   const double p_first = *std::max_element(p_station[0].begin(), p_station[0].end());
   std::printf("wave: peak von Mises %.4g dyn/cm^2; Lame: %.4g (plane strain, first station's peak %.0f), "
               "%.4g (open ends, inlet's peak %.0f)\n", vm_peak, vm_plane * p_first, p_first,
