@@ -71,6 +71,7 @@ PetscMat Assembler::create_matrix() const {
   std::vector<PetscInt> d = mesh_.diagonal_counts(), o = mesh_.off_diagonal_counts();
   const PetscInt n_other = PetscInt(mesh_.n_nodes()) - mesh_.n_owned();
   for (const Coupled& c : coupled_) {
+    if (!coupled_tangent_) break;
     // An upper bound: every node of the face, whether a mesh neighbour already or not.
     PetscInt mine = 0;
     for (int node : c.nodes) mine += mesh_.owns(node) ? 1 : 0;
@@ -198,7 +199,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     cp.coupling->pressure(face_flux(cp.local_faces, U.data(), Y.data()), time, P, dP_dQ);
     const FollowerPressure load(P, [](double) { return 1.0; }, false);  // a fluid face: no geometric tangent
     assemble_faces(load, cp.local_faces, U.data(), Y.data(), c, time, R, K);
-    if (!K) continue;
+    if (!K || !coupled_tangent_) continue;
     // delta dP/dQ b b^T: the rows this rank owns, each against every node of the face.
     const size_t m = cp.nodes.size();
     row.resize(16 * m);

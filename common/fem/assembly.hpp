@@ -27,6 +27,10 @@
 // 1.4e6). With a moving face (FSI) b is the reference one: the residual is
 // exact, the rank-one tangent then approximate. Verified against central
 // differences of the assembled residual in tests/fem/test_coupled_face.cpp.
+// A solver whose Krylov operator is the full Jacobian (a Jacobian-free
+// Newton) may leave the block out of K (set_coupled_tangent(false)): the
+// residual keeps the coupling exact, K stays as sparse as the mesh graph,
+// and the Krylov solve makes up the rank-one terms (one iteration a face).
 #pragma once
 #include <functional>
 #include <string>
@@ -72,6 +76,10 @@ class Assembler {
   PetscVec create_vector() const;
   /// A matrix preallocated from the mesh graph (and the coupled faces' blocks).
   PetscMat create_matrix() const;
+
+  /// false: the flux-coupled faces' rank-one tangent is left out of K and of
+  /// its preallocation (see above; call before create_matrix()). true: the default.
+  void set_coupled_tangent(bool in_matrix) { coupled_tangent_ = in_matrix; }
 
   /// R (and K unless null) at the stage; `time` = t_{n+af} for the loads.
   /// Returns false on every rank if an element failed on any (J <= 0 or a
@@ -141,6 +149,7 @@ class Assembler {
     std::vector<double> b;                  // 4 per node: int N_A n dA in the node basis, constrained parts 0
   };
   std::vector<Coupled> coupled_;
+  bool coupled_tangent_ = true;
   mutable Stats stats_;
 };
 

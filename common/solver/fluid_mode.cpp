@@ -268,7 +268,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   UnifiedState state(assembler, /*lagrangian=*/false);
   for (LumpedState* l : outlets.lumped()) state.attach(l);
   if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
-  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
   WallShearOutput wss(pm, bc.walls, materials.fluid.viscosity(),
                       wss_window_start(time.steps * time.dt, time.period > 0 ? time.period : bc.inlet_value.period(),
                                        time.quasi_static));

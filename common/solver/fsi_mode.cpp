@@ -291,6 +291,11 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   fem::Assembler assembler(pm, kernels, loads, constraints, fibers.empty() ? nullptr : fibers.data(),
                            outlets.coupled());
   if (!prestress.empty()) assembler.set_prestress(prestress.data());
+  // The block preconditioner keeps K as sparse as the mesh (an outlet's dense
+  // block would dominate AMG's set-up); the Jacobian-free operator holds the
+  // outlets' coupling exactly.
+  const bool block = settings.linear == LinearSolverKind::kBlock;
+  if (block && settings.newton.jacobian_free) assembler.set_coupled_tangent(false);
 
   // 3. Kinematics: Lagrangian velocity nodes of the wall, ALE elsewhere.
   std::vector<char> lagrangian(sm.nodes.size(), 0);
@@ -323,7 +328,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
     for (int v : nodes)
       if (!interface.count(v)) motion_boundary.sliding.emplace_back(v, n);
   }
-  MeshMotion motion(pm, fluid, motion_boundary);
+  MeshMotion motion(pm, fluid, motion_boundary, block ? MeshSolver::kAmg : MeshSolver::kLu);
   fem::PetscVec uhat = motion.create_vector();
   long mesh_solves = 0, mesh_iterations = 0;
   auto move_mesh = [&] {
@@ -338,7 +343,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
       state.scale_prescribed(-1.0 / measure_face(pm, bc.inlet, uhat, state.prescribed_base()).flow);
   };
 
-  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
   for (size_t k = 0; k < outlets.lumped().size(); ++k) {
     LumpedState* l = outlets.lumped()[k];

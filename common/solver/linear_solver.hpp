@@ -18,6 +18,20 @@
 //               S_p = K_pp - K_pv diag(K_vv)^-1 K_vp (`selfp`), and one
 //               hypre BoomerAMG V-cycle on K_vv and on S_p: for large meshes,
 //               where the direct solve's memory and time grow too fast.
+//   block       the same field split one level down, for the Jacobian-free
+//               Newton of the FSI scene (docs/solver.md "Block
+//               preconditioner"): FGMRES over the full Jacobian, its
+//               preconditioner an inner GMRES (prefix `block_`, rtol 1e-2)
+//               on the assembled tangent, itself preconditioned by the Schur
+//               split with smoothed-aggregation AMG (GAMG, the rigid-body
+//               modes of the nodes as its near-null space) on the velocity
+//               block of both regions and BoomerAMG on the SIMPLE Schur
+//               complement. No factorization: memory linear in the mesh. The
+//               inner solve's matrix products are cheap (sparse), so the
+//               outer Krylov solve, each of whose products is a residual,
+//               needs about as many iterations as with an LU. Its set-up is
+//               kept while the outer solve needs at most
+//               solver.newton.refactor_after iterations, as an LU is.
 //
 // Every choice is a set of PETSc options given as defaults: solver.petsc_options
 // and the command line override any of them (e.g. -fieldsplit_v_ksp_type
@@ -28,18 +42,26 @@
 
 #include <string>
 
+#include "fem/partitioned_mesh.hpp"
 #include "fem/petsc.hpp"
 
 namespace tunica::solver {
 
-enum class LinearSolverKind { kDirect, kFieldSplit, kReusedLu };
+enum class LinearSolverKind { kDirect, kFieldSplit, kReusedLu, kBlock };
 
-/// "direct" | "fieldsplit" | "reused-lu" (the case.yaml names).
+/// "direct" | "fieldsplit" | "reused-lu" | "block" (the case.yaml names).
 LinearSolverKind linear_solver_kind(const std::string& name);
 const char* linear_solver_name(LinearSolverKind kind);
 
-/// A KSP configured for `kind`, then from the PETSc options database.
-fem::PetscKsp make_linear_solver(MPI_Comm comm, LinearSolverKind kind);
+/// A KSP over `pm`'s rows (the Assembler's layout) configured for `kind`,
+/// then from the PETSc options database. For `block`, the field split gets
+/// index sets (v = components 0-2, p = 3) and, on v, the rigid-body modes of
+/// the nodes' reference coordinates (GAMG's near-null space).
+fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind);
+
+/// Whether Newton keeps this kind's preconditioner while it serves
+/// (solver.newton.refactor_after applies).
+bool keeps_preconditioner(LinearSolverKind kind);
 
 /// Adds the `-name value` pairs of `options` to PETSc's options database,
 /// except those already set (the command line and -options_file win).

@@ -33,7 +33,8 @@ fem::NodalConstraints mesh_constraints(const fem::PartitionedMesh& pm, int regio
 
 }  // namespace
 
-MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBoundary& boundary)
+MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBoundary& boundary,
+                       MeshSolver solver)
     : constraints_(mesh_constraints(pm, region, boundary)),
       assembler_(pm, region_kernel(pm, region, &kernel_), {}, constraints_, nullptr) {
   K_ = assembler_.create_matrix();
@@ -68,14 +69,25 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
 
   TUNICA_PETSC(KSPCreate(pm.comm(), ksp_.out()));
   TUNICA_PETSC(KSPSetOptionsPrefix(ksp_, "mesh_"));
-  // The operator never changes: factored once, every extension (one per
-  // Newton correction, and one per Krylov iteration of a Jacobian-free
-  // Newton) is then two triangular solves.
-  TUNICA_PETSC(KSPSetType(ksp_, KSPPREONLY));
+  // The operator never changes: factored (or its AMG hierarchy built) once;
+  // every extension (one per Newton correction, and one per Krylov
+  // iteration of a Jacobian-free Newton) is then two triangular solves, or
+  // a few CG iterations.
   PC pc;
   TUNICA_PETSC(KSPGetPC(ksp_, &pc));
-  TUNICA_PETSC(PCSetType(pc, PCLU));
-  TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  if (solver == MeshSolver::kLu) {
+    TUNICA_PETSC(KSPSetType(ksp_, KSPPREONLY));
+    TUNICA_PETSC(PCSetType(pc, PCLU));
+    TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+  } else {
+    // The operator is symmetric positive definite: the constraints are
+    // eliminated symmetrically in each node's basis (unit rows and columns).
+    TUNICA_PETSC(KSPSetType(ksp_, KSPCG));
+    TUNICA_PETSC(KSPSetTolerances(ksp_, 1e-10, 1e-300, PETSC_DEFAULT, 500));
+    TUNICA_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
+    TUNICA_PETSC(PCSetType(pc, PCHYPRE));
+    TUNICA_PETSC(PCHYPRESetType(pc, "boomeramg"));
+  }
   TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
   TUNICA_PETSC(KSPSetFromOptions(ksp_));
   TUNICA_PETSC(KSPSetUp(ksp_));

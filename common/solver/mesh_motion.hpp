@@ -11,9 +11,12 @@
 // the pressure slot decoupled): u^ is read from and written into the
 // state's displacement vector, and the given directions are NodalConstraints
 // in their node basis, as the velocity constraints of the solid are.
-// Linear solver: a direct LU (MUMPS) of the constant operator, factored
-// once; options prefix `mesh_` (on a mesh too large for it, e.g.
-// -mesh_ksp_type cg -mesh_pc_type gamg -mesh_ksp_rtol 1e-12).
+// Linear solver, options prefix `mesh_`: a direct LU (MUMPS) of the
+// constant operator, factored once (MeshSolver::kLu); or conjugate gradients
+// with a BoomerAMG V-cycle set up once (kAmg, the `block` linear solver's:
+// memory linear in the mesh), to 1e-10 relative: each extension is a
+// correction from the current u^, so its error is 1e-10 of the change,
+// below the Jacobian-free products' sqrt(eps).
 #pragma once
 #include <Eigen/Core>
 
@@ -38,10 +41,13 @@ struct MeshBoundary {
   std::vector<std::pair<int, Eigen::Vector3d>> sliding;
 };
 
+enum class MeshSolver { kLu, kAmg };
+
 class MeshMotion {
  public:
   /// Moves the nodes of mesh region `region`. Collective; `pm` lent.
-  MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBoundary& boundary);
+  MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBoundary& boundary,
+             MeshSolver solver = MeshSolver::kLu);
 
   /// `u`: a ghosted vector of the Assembler layout holding, on entry, the
   /// given values (prescribed nodes whole, sliding nodes along their

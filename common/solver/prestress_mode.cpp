@@ -165,7 +165,7 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   // the ranks for the file).
   std::vector<Eigen::Matrix3d> sigma0(mesh.tets.size() * nq, Eigen::Matrix3d::Zero());
   assembler.set_prestress(sigma0.data());
-  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
   TimeSettings step;
   step.dt = ps.dt;
   step.steps = 1;

@@ -64,7 +64,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
   if (!prestress.empty()) assembler.set_prestress(prestress.data());
   UnifiedState state(assembler);
-  fem::PetscKsp ksp = make_linear_solver(comm, settings.linear);
+  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
   const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
   std::vector<int> tets_per_rank(size_t(pm.n_ranks()));

@@ -70,18 +70,19 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
   n.anderson = int(at_least(newton, "anderson", newton.integer("anderson", n.anderson), 0));
   n.stall_after = int(at_least(newton, "stall_after", newton.integer("stall_after", n.stall_after), 0));
   s.max_cutbacks = int(at_least(solver, "max_cutbacks", solver.integer("max_cutbacks", s.max_cutbacks), 0));
-  s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit", "reused-lu"}, "direct"));
-  if (s.linear == LinearSolverKind::kReusedLu)
+  s.linear = linear_solver_kind(solver.choice("linear", {"direct", "fieldsplit", "reused-lu", "block"}, "direct"));
+  if (keeps_preconditioner(s.linear))
     n.refactor_after = int(at_least(newton, "refactor_after", newton.integer("refactor_after", 10), 1));
   else if (newton.has("refactor_after"))
-    throw InputError(newton.file(), "key " + newton.key_path("refactor_after"), "only with solver.linear: reused-lu");
+    throw InputError(newton.file(), "key " + newton.key_path("refactor_after"),
+                     "only with solver.linear: reused-lu or block");
   n.jacobian_free = newton.flag("jacobian_free", n.jacobian_free);
   n.forcing = positive(newton, "forcing", newton.number("forcing", n.forcing));
   if (!(n.forcing < 1)) throw InputError(newton.file(), "key " + newton.key_path("forcing"), "must be below 1");
   if (n.jacobian_free && s.linear == LinearSolverKind::kDirect) {
     if (newton.has("jacobian_free"))
       throw InputError(newton.file(), "key " + newton.key_path("jacobian_free"),
-                       "needs a Krylov linear solver (solver.linear: reused-lu or fieldsplit), not direct");
+                       "needs a Krylov linear solver (solver.linear: reused-lu, block or fieldsplit), not direct");
     n.jacobian_free = false;  // a scene's default, where the user chose a direct solve
   }
   s.petsc_options = solver.text("petsc_options", "");
