@@ -343,7 +343,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
       state.scale_prescribed(-1.0 / measure_face(pm, bc.inlet, uhat, state.prescribed_base()).flow);
   };
 
-  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
+  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear, lagrangian);
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
   for (size_t k = 0; k < outlets.lumped().size(); ++k) {
     LumpedState* l = outlets.lumped()[k];
@@ -466,7 +466,11 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   }
   if (rank == 0)
     log_info("fsi: mesh motion " + std::to_string(mesh_solves) + " extensions, " +
-             std::to_string(mesh_iterations) + " linear iterations");
+             std::to_string(mesh_iterations) + " linear iterations, " + std::to_string(motion.seconds()) + " s");
+  log.set("mesh_motion", {{"solver", block ? "cg+gamg" : "mumps-lu"},
+                          {"extensions", mesh_solves},
+                          {"linear_iterations", mesh_iterations},
+                          {"seconds", motion.seconds()}});
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");

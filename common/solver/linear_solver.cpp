@@ -25,55 +25,103 @@ const char* kFieldSplitDefaults =
     "-fieldsplit_p_ksp_type preonly -fieldsplit_p_pc_type hypre -fieldsplit_p_pc_hypre_type boomeramg";
 
 // The block preconditioner (linear_solver.hpp; docs/solver.md "Block
-// preconditioner"): the inner solve's options under `block_`.
+// preconditioner"): the inner solve's options under `block_`. The velocity
+// block's own preconditioner is set in prepare_preconditioner (a split by
+// region where there are two, GAMG where there is one).
 const char* kBlockDefaults =
     "-ksp_type fgmres -ksp_gmres_restart 100 -ksp_max_it 200 "
-    "-block_ksp_type gmres -block_ksp_gmres_restart 100 -block_ksp_rtol 1e-2 -block_ksp_max_it 300 "
-    "-block_pc_type fieldsplit -block_pc_fieldsplit_type schur -block_pc_fieldsplit_schur_fact_type full "
+    "-block_ksp_type gmres -block_ksp_pc_side right -block_ksp_gmres_restart 100 -block_ksp_rtol 1e-4 "
+    "-block_ksp_max_it 300 "
+    "-block_pc_type fieldsplit -block_pc_fieldsplit_type schur -block_pc_fieldsplit_schur_fact_type upper "
     "-block_pc_fieldsplit_schur_precondition selfp "
-    "-block_fieldsplit_v_ksp_type preonly -block_fieldsplit_v_pc_type gamg "
+    "-block_fieldsplit_v_ksp_type preonly "
+    "-block_fieldsplit_v_pc_fieldsplit_type multiplicative "
+    "-block_fieldsplit_v_fieldsplit_fluid_ksp_type preonly -block_fieldsplit_v_fieldsplit_fluid_pc_type gamg "
+    "-block_fieldsplit_v_fieldsplit_wall_ksp_type preonly -block_fieldsplit_v_fieldsplit_wall_pc_type lu "
+    "-block_fieldsplit_v_fieldsplit_wall_pc_factor_mat_solver_type mumps "
     "-block_fieldsplit_p_ksp_type preonly -block_fieldsplit_p_pc_type hypre "
-    "-block_fieldsplit_p_pc_hypre_type boomeramg";
+    "-block_fieldsplit_p_pc_hypre_type boomeramg -block_fieldsplit_p_pc_hypre_boomeramg_coarsen_type HMIS "
+    "-block_fieldsplit_p_pc_hypre_boomeramg_interp_type ext+i -block_fieldsplit_p_pc_hypre_boomeramg_strong_threshold 0.5 "
+    "-block_fieldsplit_p_pc_hypre_boomeramg_P_max 4 -block_fieldsplit_p_pc_hypre_boomeramg_agg_nl 1";
 
-// The block preconditioner's field split over pm's rows (make_linear_solver).
-void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm) {
+// Names under which the layout rides on the KSP until prepare_preconditioner.
+constexpr const char* kFluidVelocity = "tunica_block_v_fluid";
+constexpr const char* kWallVelocity = "tunica_block_v_wall";
+
+// The inner field split of a `block` KSP, or null.
+PC block_field_split(KSP ksp) {
   PC pc;
   TUNICA_PETSC(KSPGetPC(ksp, &pc));
-  PetscBool nested = PETSC_FALSE;
+  PetscBool nested = PETSC_FALSE, split = PETSC_FALSE;
   TUNICA_PETSC(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCKSP, &nested));
-  if (nested) {
-    KSP inner;
-    TUNICA_PETSC(PCKSPGetKSP(pc, &inner));
-    TUNICA_PETSC(KSPGetPC(inner, &pc));
-  }
-  PetscBool split = PETSC_FALSE;
+  if (!nested) return nullptr;
+  KSP inner;
+  TUNICA_PETSC(PCKSPGetKSP(pc, &inner));
+  TUNICA_PETSC(KSPGetPC(inner, &pc));
   TUNICA_PETSC(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCFIELDSPLIT, &split));
-  if (!split) return;  // a user's -block_pc_type
-  const PetscInt n = pm.n_owned(), first = 4 * pm.first_owned();
-  std::vector<PetscInt> v(3 * static_cast<size_t>(n)), p(static_cast<size_t>(n));
-  for (PetscInt i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) v[size_t(3 * i + c)] = first + 4 * i + c;
-    p[size_t(i)] = first + 4 * i + 3;
-  }
-  fem::PetscIs is_v, is_p;
-  TUNICA_PETSC(ISCreateGeneral(pm.comm(), 3 * n, v.data(), PETSC_COPY_VALUES, is_v.out()));
-  TUNICA_PETSC(ISSetBlockSize(is_v, 3));
-  TUNICA_PETSC(ISCreateGeneral(pm.comm(), n, p.data(), PETSC_COPY_VALUES, is_p.out()));
-  // The rigid-body modes of the velocity block: the wall's elastic near-null
-  // space; for the fluid's mass-and-viscous rows the translations are the
-  // smooth modes AMG must keep, and the rotations do no harm.
+  return split ? pc : nullptr;  // null: a user's -block_pc_type
+}
+
+// An index set of `rows` (global), of block size `bs`.
+fem::PetscIs index_set(MPI_Comm comm, const std::vector<PetscInt>& rows, PetscInt bs) {
+  fem::PetscIs is;
+  TUNICA_PETSC(ISCreateGeneral(comm, PetscInt(rows.size()), rows.data(), PETSC_COPY_VALUES, is.out()));
+  TUNICA_PETSC(ISSetBlockSize(is, bs));
+  return is;
+}
+
+// The rigid-body modes of the owned nodes `local` (indices < n_owned) from
+// their reference coordinates, composed on `is` as the near-null space the
+// field split hands to its block's AMG. For the wall's velocity rows they
+// are the elastic near-null space; for the fluid's mass-and-viscous rows the
+// translations are the smooth modes AMG must keep, and the rotations do no harm.
+void attach_rigid_body_modes(IS is, const fem::PartitionedMesh& pm, const std::vector<PetscInt>& local) {
   fem::PetscVec coords;
-  TUNICA_PETSC(VecCreateMPI(pm.comm(), 3 * n, PETSC_DETERMINE, coords.out()));
+  TUNICA_PETSC(VecCreateMPI(pm.comm(), 3 * PetscInt(local.size()), PETSC_DETERMINE, coords.out()));
   TUNICA_PETSC(VecSetBlockSize(coords, 3));
   PetscScalar* x;
   TUNICA_PETSC(VecGetArray(coords, &x));
-  for (PetscInt i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) x[3 * i + c] = pm.mesh().nodes[size_t(pm.owned_nodes()[size_t(i)])][c];
+  for (size_t k = 0; k < local.size(); ++k)
+    for (int c = 0; c < 3; ++c) x[3 * k + size_t(c)] = pm.mesh().nodes[size_t(pm.owned_nodes()[size_t(local[k])])][c];
   TUNICA_PETSC(VecRestoreArray(coords, &x));
   fem::PetscHandle<MatNullSpace, MatNullSpaceDestroy> modes;
   TUNICA_PETSC(MatNullSpaceCreateRigidBody(coords, modes.out()));
-  TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(is_v.get()), "nearnullspace",
+  TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(is), "nearnullspace",
                                   reinterpret_cast<PetscObject>(modes.get())));
+}
+
+// The block preconditioner's split over pm's rows: v = components 0-2 and
+// p = 3 of every node; within v, the fluid's and the wall's velocity nodes
+// (`wall`, per mesh node; empty or one-sided: no region split). The region
+// split is kept on the KSP (composed) for prepare_preconditioner.
+void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::vector<char>& wall) {
+  PC pc = block_field_split(ksp);
+  if (!pc) return;
+  const PetscInt n = pm.n_owned(), first = pm.first_owned();
+  std::vector<PetscInt> v, p, v_local, rows[2], local[2];  // [0] fluid, [1] wall
+  for (PetscInt i = 0; i < n; ++i) {
+    const int side = wall.empty() ? 0 : wall[size_t(pm.owned_nodes()[size_t(i)])] ? 1 : 0;
+    for (int c = 0; c < 3; ++c) {
+      v.push_back(4 * (first + i) + c);
+      rows[side].push_back(3 * (first + i) + c);  // in the v block's numbering
+    }
+    p.push_back(4 * (first + i) + 3);
+    v_local.push_back(i);
+    local[side].push_back(i);
+  }
+  const fem::PetscIs is_v = index_set(pm.comm(), v, 3), is_p = index_set(pm.comm(), p, 1);
+  long counts[2] = {long(local[0].size()), long(local[1].size())}, total[2];
+  MPI_Allreduce(counts, total, 2, MPI_LONG, MPI_SUM, pm.comm());
+  if (total[0] > 0 && total[1] > 0) {
+    const fem::PetscIs fluid = index_set(pm.comm(), rows[0], 3), solid = index_set(pm.comm(), rows[1], 3);
+    attach_rigid_body_modes(fluid, pm, local[0]);
+    TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp), kFluidVelocity,
+                                    reinterpret_cast<PetscObject>(fluid.get())));
+    TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp), kWallVelocity,
+                                    reinterpret_cast<PetscObject>(solid.get())));
+  } else {
+    attach_rigid_body_modes(is_v, pm, v_local);
+  }
   TUNICA_PETSC(PCFieldSplitSetIS(pc, "v", is_v));
   TUNICA_PETSC(PCFieldSplitSetIS(pc, "p", is_p));
 }
@@ -116,7 +164,8 @@ bool keeps_preconditioner(LinearSolverKind kind) {
   return kind == LinearSolverKind::kReusedLu || kind == LinearSolverKind::kBlock;
 }
 
-fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind) {
+fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind,
+                                 const std::vector<char>& wall_velocity_nodes) {
   fem::PetscKsp ksp;
   TUNICA_PETSC(KSPCreate(pm.comm(), ksp.out()));
   PC pc;
@@ -148,8 +197,40 @@ fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKin
     TUNICA_PETSC(PCFieldSplitSetFields(pc, "p", 1, p, p));
   }
   TUNICA_PETSC(KSPSetFromOptions(ksp));
-  if (kind == LinearSolverKind::kBlock) set_field_split_layout(ksp, pm);
+  if (kind == LinearSolverKind::kBlock) set_field_split_layout(ksp, pm, wall_velocity_nodes);
   return ksp;
+}
+
+void prepare_preconditioner(KSP ksp) {
+  PC pc = block_field_split(ksp);
+  if (!pc) return;
+  PetscObject ready = nullptr, fluid = nullptr, wall = nullptr;
+  TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), "tunica_block_ready", &ready));
+  if (ready) return;
+  PetscInt n = 0;
+  KSP* subs = nullptr;
+  TUNICA_PETSC(PCFieldSplitGetSubKSP(pc, &n, &subs));  // [v, Schur complement]
+  PC v;
+  TUNICA_PETSC(KSPGetPC(subs[0], &v));
+  TUNICA_PETSC(PetscFree(subs));
+  TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kFluidVelocity, &fluid));
+  TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kWallVelocity, &wall));
+  if (fluid && wall) {
+    // A smoothed-aggregation V-cycle does not do for the wall's velocity
+    // rows (the thin wall's soft bending modes; measured on the curved tube:
+    // more than 100 GMRES iterations for 1e-6 with GAMG or BoomerAMG alone,
+    // 27 with its LU), so the velocity block is split by region: the
+    // fluid's by GAMG, then the wall's by its own LU (a shell two or three
+    // elements thick: its factor grows about as the wall's nodes do).
+    TUNICA_PETSC(PCSetType(v, PCFIELDSPLIT));
+    TUNICA_PETSC(PCFieldSplitSetIS(v, "fluid", reinterpret_cast<IS>(fluid)));
+    TUNICA_PETSC(PCFieldSplitSetIS(v, "wall", reinterpret_cast<IS>(wall)));
+  } else {
+    TUNICA_PETSC(PCSetType(v, PCGAMG));
+  }
+  TUNICA_PETSC(PCSetFromOptions(v));  // -block_fieldsplit_v_... win
+  TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp), "tunica_block_ready",
+                                  reinterpret_cast<PetscObject>(v)));
 }
 
 }  // namespace tunica::solver

@@ -41,6 +41,7 @@
 #include <mpi.h>
 
 #include <string>
+#include <vector>
 
 #include "fem/partitioned_mesh.hpp"
 #include "fem/petsc.hpp"
@@ -55,9 +56,18 @@ const char* linear_solver_name(LinearSolverKind kind);
 
 /// A KSP over `pm`'s rows (the Assembler's layout) configured for `kind`,
 /// then from the PETSc options database. For `block`, the field split gets
-/// index sets (v = components 0-2, p = 3) and, on v, the rigid-body modes of
-/// the nodes' reference coordinates (GAMG's near-null space).
-fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind);
+/// index sets (v = components 0-2, p = 3), the velocity block a split into
+/// the fluid's and the wall's velocity nodes where `wall_velocity_nodes`
+/// (per mesh node: 1 for the wall's, the interface included) has both, and
+/// GAMG's blocks the rigid-body modes of the nodes' reference coordinates.
+fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind,
+                                 const std::vector<char>& wall_velocity_nodes = {});
+
+/// Completes a `block` preconditioner once its field split exists (after the
+/// first KSPSetUp): the velocity block's own split or GAMG, then its PETSc
+/// options. Newton calls it after every set-up; a no-op after the first and
+/// for the other kinds.
+void prepare_preconditioner(KSP ksp);
 
 /// Whether Newton keeps this kind's preconditioner while it serves
 /// (solver.newton.refactor_after applies).

@@ -83,10 +83,9 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
     // The operator is symmetric positive definite: the constraints are
     // eliminated symmetrically in each node's basis (unit rows and columns).
     TUNICA_PETSC(KSPSetType(ksp_, KSPCG));
-    TUNICA_PETSC(KSPSetTolerances(ksp_, 1e-10, 1e-300, PETSC_DEFAULT, 500));
+    TUNICA_PETSC(KSPSetTolerances(ksp_, 1e-8, 1e-300, PETSC_DEFAULT, 500));
     TUNICA_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
-    TUNICA_PETSC(PCSetType(pc, PCHYPRE));
-    TUNICA_PETSC(PCHYPRESetType(pc, "boomeramg"));
+    TUNICA_PETSC(PCSetType(pc, PCGAMG));
   }
   TUNICA_PETSC(KSPSetOperators(ksp_, K_, K_));
   TUNICA_PETSC(KSPSetFromOptions(ksp_));
@@ -94,6 +93,7 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
 }
 
 int MeshMotion::extend(Vec u) {
+  const double start = MPI_Wtime();
   fem::StageCoefficients c;
   assembler_.assemble(u, zero_, zero_, c, 0.0, R_, nullptr);
   TUNICA_PETSC(VecScale(R_, -1.0));
@@ -113,6 +113,7 @@ int MeshMotion::extend(Vec u) {
   assembler_.to_cartesian(x_);
   TUNICA_PETSC(VecAXPY(u, 1.0, x_));
   fem::update_ghosts(u);
+  seconds_ += MPI_Wtime() - start;
   return int(its);
 }
 

@@ -13,10 +13,12 @@
 // in their node basis, as the velocity constraints of the solid are.
 // Linear solver, options prefix `mesh_`: a direct LU (MUMPS) of the
 // constant operator, factored once (MeshSolver::kLu); or conjugate gradients
-// with a BoomerAMG V-cycle set up once (kAmg, the `block` linear solver's:
-// memory linear in the mesh), to 1e-10 relative: each extension is a
-// correction from the current u^, so its error is 1e-10 of the change,
-// below the Jacobian-free products' sqrt(eps).
+// with a smoothed-aggregation V-cycle (GAMG) set up once (kAmg, the `block`
+// linear solver's: memory linear in the mesh), to 1e-8 relative: each
+// extension is a correction from the current u^, so its error is 1e-8 of the
+// change, the size of the Jacobian-free products' own (sqrt(eps)). On the
+// curved tube (coarse) GAMG took 15 iterations an extension and 0.22 s,
+// BoomerAMG 8 and 0.52 s.
 #pragma once
 #include <Eigen/Core>
 
@@ -56,6 +58,8 @@ class MeshMotion {
   int extend(Vec u);
 
   const fem::NodalConstraints& constraints() const { return constraints_; }
+  /// Wall time spent in extend() so far (its assembly and solve).
+  double seconds() const { return seconds_; }
   /// A vector of the layout `extend` takes (the unified continuum's).
   fem::PetscVec create_vector() const { return assembler_.create_vector(); }
 
@@ -66,6 +70,7 @@ class MeshMotion {
   fem::PetscMat K_;
   fem::PetscVec R_, x_, zero_;
   fem::PetscKsp ksp_;
+  double seconds_ = 0;
 };
 
 }  // namespace tunica::solver

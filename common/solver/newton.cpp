@@ -1,5 +1,7 @@
 #include "solver/newton.hpp"
 
+#include "solver/linear_solver.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -268,13 +270,14 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     };
     if (!factor_current_) fresh_tangent();
     if (reuse) TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, factor_current_ ? PETSC_TRUE : PETSC_FALSE));
+    TUNICA_PETSC(KSPSetUp(ksp_));  // the factor (or the block preconditioner) is set up here, once
+    prepare_preconditioner(ksp_);
     if (jfnk) {
       // A kept factor gets a few times the iterations that would keep it,
       // then a fresh one (the Jacobian-free iterations cost a residual each).
       TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0,
                                     factor_current_ ? std::min<PetscInt>(maxit0, 3 * s_.refactor_after) : maxit0));
-      // The difference step's scale: x0 = K^-1 R (the factor is set up here, once).
-      TUNICA_PETSC(KSPSetUp(ksp_));
+      // The difference step's scale: x0 = K^-1 R.
       PC pc;
       TUNICA_PETSC(KSPGetPC(ksp_, &pc));
       TUNICA_PETSC(PCApply(pc, R_, x_));

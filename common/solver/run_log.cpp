@@ -1,5 +1,7 @@
 #include "solver/run_log.hpp"
 
+#include <sys/resource.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -102,6 +104,11 @@ void RunLog::write(const std::string& status, const std::string& error, const fe
                       {"tangent_seconds", secs_max[0]},
                       {"residual_seconds", secs_max[1]}};
   log_["linear_solve_seconds"] = linear_seconds_;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  double peak = double(usage.ru_maxrss) / 1024, peak_max = 0;  // ru_maxrss: KiB on Linux
+  MPI_Allreduce(&peak, &peak_max, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  log_["peak_memory_mb"] = peak_max;
   if (!error.empty()) log_["error"] = error;
   if (rank != 0) return;
   OutputSet out;

@@ -32,8 +32,11 @@ class RunLog {
   /// Keeps the previous log's steps <= step (if that log exists).
   void resume(int step);
   void add(const StepRecord& r);
+  /// A top-level entry of the log (written with the next write()).
+  void set(const std::string& key, nlohmann::json value) { log_[key] = std::move(value); }
   /// Collective: sums the assembler's work over the ranks (times: the
-  /// slowest rank's); rank 0 writes the file atomically.
+  /// slowest rank's) and records the peak resident memory of the largest
+  /// rank (`peak_memory_mb`, getrusage); rank 0 writes the file atomically.
   void write(const std::string& status, const std::string& error, const fem::Assembler& assembler);
   const std::string& file() const { return file_; }
 
