@@ -105,8 +105,12 @@ class NewtonSolver::Anderson {
 // h = sqrt(eps) (|z| + |x0|) / |w|, x0 = K^-1 R the preconditioned residual:
 // the iterate's own size where it has one, the Newton step's where it has
 // not (a state at rest, a predictor at zero rate), so that h w is neither
-// lost in round-off nor large against the nonlinearity. The unit rows
-// (fixed components) act as the tangent's identity there.
+// lost in round-off nor large against the nonlinearity. |x0| is read off the
+// first product of the solve: right-preconditioned GMRES from a zero guess
+// first multiplies w = K^-1 (R / |R|), so |x0| = |R| |w| (a preconditioner
+// application saved per Newton iteration: with the block preconditioner
+// one inner Krylov solve). The unit rows (fixed components) act as the
+// tangent's identity there.
 class NewtonSolver::JacobianFree {
  public:
   JacobianFree(NonlinearSystem& system, Vec layout) : system_(system) {
@@ -121,10 +125,12 @@ class NewtonSolver::JacobianFree {
     TUNICA_PETSC(MatShellSetOperation(J_, MATOP_MULT, reinterpret_cast<void (*)(void)>(&JacobianFree::mult)));
   }
   Mat matrix() const { return J_; }
-  /// The base point: R(z) at the current iterate, and x0 (above).
-  void set_base(Vec R, double x0_norm) {
+  /// The base point: R(z) at the current iterate; h's scale comes with the
+  /// first product (above).
+  void set_base(Vec R) {
     TUNICA_PETSC(VecCopy(R, R0_));
-    scale_ = system_.iterate_norm() + x0_norm;
+    TUNICA_PETSC(VecNorm(R, NORM_2, &r0_norm_));
+    scale_pending_ = true;
   }
   int residuals() const { return residuals_; }
 
@@ -147,6 +153,7 @@ class NewtonSolver::JacobianFree {
       TUNICA_PETSC(VecSet(y, 0.0));
       return;
     }
+    if (scale_pending_) scale_ = system_.iterate_norm() + r0_norm_ * wn, scale_pending_ = false;
     const double h = std::sqrt(2.2e-16) * (scale_ > 0 ? scale_ : 1.0) / wn;
     // The free components of w, as an increment (Cartesian): z + h w and back.
     TUNICA_PETSC(VecCopy(w, w_));
@@ -171,6 +178,8 @@ class NewtonSolver::JacobianFree {
   fem::PetscVec R0_, Rh_, w_, unit_;
   fem::PetscMat J_;
   double scale_ = 0;
+  PetscReal r0_norm_ = 0;
+  bool scale_pending_ = false;
   int residuals_ = 0;
 };
 
@@ -277,13 +286,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       // then a fresh one (the Jacobian-free iterations cost a residual each).
       TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0,
                                     factor_current_ ? std::min<PetscInt>(maxit0, 3 * s_.refactor_after) : maxit0));
-      // The difference step's scale: x0 = K^-1 R.
-      PC pc;
-      TUNICA_PETSC(KSPGetPC(ksp_, &pc));
-      TUNICA_PETSC(PCApply(pc, R_, x_));
-      PetscReal x0;
-      TUNICA_PETSC(VecNorm(x_, NORM_2, &x0));
-      jfnk->set_base(R_, x0);
+      jfnk->set_base(R_);
     }
     TUNICA_PETSC(VecScale(R_, -1.0));
     TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
