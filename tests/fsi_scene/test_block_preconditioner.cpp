@@ -104,8 +104,8 @@ TEST(BlockPreconditioner, TheCurvedTubeAtCoarseTakesTheSameNewtonStepsAsTheLu) {
   const std::string solver_from = "solver: {linear: reused-lu";
   const size_t solver_at = text.find(solver_from);
   ASSERT_NE(solver_at, std::string::npos) << "cases/curved-tube/case.yaml changed";
-  write_file(dir / "block.yaml", text.replace(solver_at, solver_from.size(), "solver: {linear: block"));
-  const std::string cases[2] = {case_dir + "/case.yaml", dir / "block.yaml"};
+  write_file(case_dir + "/block.yaml", text.replace(solver_at, solver_from.size(), "solver: {linear: block"));
+  const std::string cases[2] = {case_dir + "/case.yaml", case_dir + "/block.yaml"};
   const std::string outs[2] = {dir / "reused-lu", dir / "block"};
   for (int i = 0; i < 2; ++i) {
     const RunResult r = run(bin("tunica-solve") + " --scene fsi --case " + cases[i] + " --mesh " + level +
