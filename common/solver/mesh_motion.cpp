@@ -49,6 +49,12 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
     TUNICA_PETSC(MatAssemblyBegin(K_, MAT_FLUSH_ASSEMBLY));
     TUNICA_PETSC(MatAssemblyEnd(K_, MAT_FLUSH_ASSEMBLY));
   }
+  // The element blocks are (int grad N_A . grad N_B) I: of a 4x4 node block
+  // only the three diagonal entries are not zero (all nine at a sliding
+  // node, rotated into its basis). Stored without the zeros the operator
+  // has about a quarter of the block pattern's entries, which its LU's
+  // fill, every CG product and the AMG hierarchy see.
+  TUNICA_PETSC(MatSetOption(K_, MAT_IGNORE_ZERO_ENTRIES, PETSC_TRUE));
   R_ = assembler_.create_vector();
   x_ = assembler_.create_vector();
   zero_ = assembler_.create_vector();

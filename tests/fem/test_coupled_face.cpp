@@ -206,5 +206,56 @@ TEST(fem_coupled_face, tangent_matches_finite_differences_through_the_assembly) 
   }
 }
 
+// Left out of the matrix (the block preconditioner's sparse tangent): the
+// residual is the same to the last bit, K is the dense-block K less exactly
+// the rank-one term delta dP/dQ b b^T, and no entry couples nodes that share
+// no element.
+TEST(fem_coupled_face, the_rank_one_tangent_can_be_left_out_of_the_matrix) {
+  PetscEnvironment::ensure();
+  const double L = 0.1;
+  const io::MshMesh mesh = cube_mesh(L);
+  const PartitionedMesh pm(mesh, PETSC_COMM_SELF);
+  NodalConstraints constraints(pm.n_nodes());
+  const CubicCoupling coupling;
+  const BackflowStabilization backflow(1.06, 0.2);
+  const std::vector<const VolumeKernel*> kernels(1, nullptr);
+  Assembler dense_tangent(pm, kernels, {{"outlet", &backflow}}, constraints, nullptr, {{"outlet", &coupling}});
+  Assembler sparse_tangent(pm, kernels, {{"outlet", &backflow}}, constraints, nullptr, {{"outlet", &coupling}});
+  sparse_tangent.set_coupled_tangent(false);
+  PetscVec u = dense_tangent.create_vector(), y = dense_tangent.create_vector(), ydot = dense_tangent.create_vector(),
+           R1 = dense_tangent.create_vector(), R2 = dense_tangent.create_vector();
+  PetscMat K1 = dense_tangent.create_matrix(), K2 = sparse_tangent.create_matrix();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> r(-1, 1);
+  std::vector<Vec3> v(size_t(pm.n_nodes()));
+  for (auto& w : v) w = Vec3(r(rng), r(rng), 2 + r(rng));
+  set_velocity(y, v);
+  const StageCoefficients c{1.5, 2e-3, 0, true, 2e-3};
+  ASSERT_TRUE(dense_tangent.assemble(u, y, ydot, c, 0.0, R1, K1));
+  const double Q = coupling.last_Q;
+  ASSERT_TRUE(sparse_tangent.assemble(u, y, ydot, c, 0.0, R2, K2));
+  EXPECT_EQ(values(R1), values(R2));
+  double P = 0, dP_dQ = 0;
+  coupling.pressure(Q, 0.0, P, dP_dQ);
+  const int n = 4 * pm.n_nodes();
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);  // int N_A n dA over the outlet (z = L: n = e_z)
+  for (const auto& t : mesh.faces.at("outlet")) {
+    const Vec3 an = (mesh.nodes[size_t(t[1])] - mesh.nodes[size_t(t[0])])
+                        .cross(mesh.nodes[size_t(t[2])] - mesh.nodes[size_t(t[0])]) / 6.0;
+    for (int node : t) b.segment<3>(4 * node) += an.z() > 0 ? an : Vec3(-an);
+  }
+  const Eigen::MatrixXd difference = dense(K1, n) - dense(K2, n) - c.delta * dP_dQ * b * b.transpose();
+  std::printf("coupled face left out: |K_dense - K_sparse - delta dP/dQ b b^T| = %.3e of |K_dense| = %.3e\n",
+              difference.cwiseAbs().maxCoeff(), dense(K1, n).cwiseAbs().maxCoeff());
+  EXPECT_LE(difference.cwiseAbs().maxCoeff(), 1e-12 * dense(K1, n).cwiseAbs().maxCoeff());
+  PetscInt nz_dense = 0, nz_sparse = 0;
+  MatInfo info;
+  MatGetInfo(K1, MAT_LOCAL, &info);
+  nz_dense = PetscInt(info.nz_allocated);
+  MatGetInfo(K2, MAT_LOCAL, &info);
+  nz_sparse = PetscInt(info.nz_allocated);
+  EXPECT_LT(nz_sparse, nz_dense) << "the dense block is not even preallocated";
+}
+
 }  // namespace
 }  // namespace tunica::fem

@@ -54,11 +54,28 @@ double compare_histories(const nlohmann::json& lu, const nlohmann::json& block, 
   return worst;
 }
 
-// The LU's factor and the block preconditioner's pieces: what the log says.
-void expect_block_layout(const nlohmann::json& block) {
+// tunica-solve --scene fsi with the case files `cases` (reused-lu, then
+// block) into `dir`/reused-lu and `dir`/block (`args`: mesh and fibres),
+// then the comparison above; the states of every output step within
+// Newton's tolerance (rtol 1e-6 per block), and the block run in less memory.
+void expect_same_newton_steps(const std::string& name, const TempDir& dir, const std::string (&cases)[2],
+                              const std::string& args, size_t output_steps, double first_tol) {
+  const std::string outs[2] = {dir / "reused-lu", dir / "block"};
+  for (int i = 0; i < 2; ++i) {
+    const RunResult r = run(bin("tunica-solve") + " --scene fsi --case " + cases[i] + " " + args + " --out " + outs[i]);
+    ASSERT_EQ(r.code, 0) << r.output;
+  }
+  const auto lu = solver_log(outs[0]), block = solver_log(outs[1]);
   EXPECT_EQ(block["linear_solver"], "block");
   EXPECT_EQ(block["mesh_motion"]["solver"], "cg+gamg");
   EXPECT_GT(block["mesh_motion"]["linear_iterations"].get<long>(), 0) << "the mesh motion is iterative";
+  const double first = compare_histories(lu, block, first_tol);
+  const double states = series_difference(outs[0], outs[1], "results", output_steps);
+  const double mem_lu = lu["peak_memory_mb"], mem_block = block["peak_memory_mb"];
+  std::printf("%s: first residuals within %.2e, states within %.2e relative; peak memory %.0f MB (reused-lu), "
+              "%.0f MB (block)\n", name.c_str(), first, states, mem_lu, mem_block);
+  EXPECT_LT(states, 1e-5);
+  EXPECT_LT(mem_block, mem_lu) << "the block preconditioner holds no factor of the whole system";
 }
 
 TEST(BlockPreconditioner, TheWaveTubeTakesTheSameNewtonStepsAsTheLu) {
@@ -67,22 +84,12 @@ TEST(BlockPreconditioner, TheWaveTubeTakesTheSameNewtonStepsAsTheLu) {
   ASSERT_FALSE(mesh.empty());
   WaveTube w;
   w.steps = 5;
-  const std::string outs[2] = {dir / "reused-lu", dir / "block"};
-  for (int i = 0; i < 2; ++i) {
-    w.solver = i == 0 ? "{linear: reused-lu, newton: {rtol: 1e-6}}" : "{linear: block, newton: {rtol: 1e-6}}";
-    write_file(dir / "case.yaml", wave_case(w));
-    const RunResult r = run(bin("tunica-solve") + " --scene fsi --case " + (dir / "case.yaml") + " --mesh " + mesh +
-                            " --out " + outs[i]);
-    ASSERT_EQ(r.code, 0) << r.output;
-  }
-  const auto lu = solver_log(outs[0]), block = solver_log(outs[1]);
-  expect_block_layout(block);
-  const double first = compare_histories(lu, block, 1e-5);
-  const double states = series_difference(outs[0], outs[1], "results", 6);
-  std::printf("wave tube: first residuals within %.2e, states within %.2e relative; peak memory %.0f MB "
-              "(reused-lu) and %.0f MB (block)\n",
-              first, states, lu["peak_memory_mb"].get<double>(), block["peak_memory_mb"].get<double>());
-  EXPECT_LT(states, 1e-5);  // Newton's rtol 1e-6 per block
+  const std::string cases[2] = {dir / "reused-lu.yaml", dir / "block.yaml"};
+  w.solver = "{linear: reused-lu, newton: {rtol: 1e-6}}";
+  write_file(cases[0], wave_case(w));
+  w.solver = "{linear: block, newton: {rtol: 1e-6}}";
+  write_file(cases[1], wave_case(w));
+  expect_same_newton_steps("wave tube", dir, cases, "--mesh " + mesh, 6, 1e-5);
 }
 
 TEST(BlockPreconditioner, TheCurvedTubeAtCoarseTakesTheSameNewtonStepsAsTheLu) {
@@ -106,22 +113,8 @@ TEST(BlockPreconditioner, TheCurvedTubeAtCoarseTakesTheSameNewtonStepsAsTheLu) {
   ASSERT_NE(solver_at, std::string::npos) << "cases/curved-tube/case.yaml changed";
   write_file(case_dir + "/block.yaml", text.replace(solver_at, solver_from.size(), "solver: {linear: block"));
   const std::string cases[2] = {case_dir + "/case.yaml", case_dir + "/block.yaml"};
-  const std::string outs[2] = {dir / "reused-lu", dir / "block"};
-  for (int i = 0; i < 2; ++i) {
-    const RunResult r = run(bin("tunica-solve") + " --scene fsi --case " + cases[i] + " --mesh " + level +
-                            "/mesh.msh --fibers " + level + "/fibers.h5 --out " + outs[i]);
-    ASSERT_EQ(r.code, 0) << r.output;
-  }
-  const auto lu = solver_log(outs[0]), block = solver_log(outs[1]);
-  expect_block_layout(block);
-  const double first = compare_histories(lu, block, 1e-4);
-  const double states = series_difference(outs[0], outs[1], "results", 4);
-  std::printf("curved tube (coarse): first residuals within %.2e, states within %.2e relative; peak memory %.0f MB "
-              "(reused-lu) and %.0f MB (block)\n",
-              first, states, lu["peak_memory_mb"].get<double>(), block["peak_memory_mb"].get<double>());
-  EXPECT_LT(states, 1e-5);
-  EXPECT_LT(block["peak_memory_mb"].get<double>(), lu["peak_memory_mb"].get<double>())
-      << "the block preconditioner holds no factor of the whole system";
+  expect_same_newton_steps("curved tube (coarse)", dir, cases,
+                           "--mesh " + level + "/mesh.msh --fibers " + level + "/fibers.h5", 4, 1e-4);
 }
 
 }  // namespace
