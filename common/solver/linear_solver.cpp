@@ -44,6 +44,19 @@ const char* kBlockDefaults =
     "-block_fieldsplit_p_pc_hypre_boomeramg_interp_type ext+i -block_fieldsplit_p_pc_hypre_boomeramg_strong_threshold 0.5 "
     "-block_fieldsplit_p_pc_hypre_boomeramg_P_max 4 -block_fieldsplit_p_pc_hypre_boomeramg_agg_nl 1";
 
+// The inner solve's iteration count, kept on the outer KSP.
+constexpr const char* kInnerIterations = "tunica_block_inner_iterations";
+
+PetscErrorCode count_iterations(KSP, PetscInt it, PetscReal, void* counter) {
+  if (it > 0) ++*static_cast<long*>(counter);
+  return 0;
+}
+
+PetscErrorCode delete_counter(void* counter) {
+  delete static_cast<long*>(counter);
+  return 0;
+}
+
 // Names under which the layout rides on the KSP until prepare_preconditioner.
 constexpr const char* kFluidVelocity = "tunica_block_v_fluid";
 constexpr const char* kWallVelocity = "tunica_block_v_wall";
@@ -187,6 +200,15 @@ fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKin
     KSP inner;
     TUNICA_PETSC(PCKSPGetKSP(pc, &inner));
     TUNICA_PETSC(KSPSetOptionsPrefix(inner, "block_"));
+    PetscContainer counter;
+    TUNICA_PETSC(PetscContainerCreate(pm.comm(), &counter));
+    long* count = new long(0);
+    TUNICA_PETSC(PetscContainerSetPointer(counter, count));
+    TUNICA_PETSC(PetscContainerSetUserDestroy(counter, delete_counter));
+    TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp.get()), kInnerIterations,
+                                    reinterpret_cast<PetscObject>(counter)));
+    TUNICA_PETSC(PetscContainerDestroy(&counter));  // the KSP holds it
+    TUNICA_PETSC(KSPMonitorSet(inner, count_iterations, count, nullptr));
   } else {
     add_default_petsc_options(kFieldSplitDefaults, "(built-in)", "solver.linear: fieldsplit");
     TUNICA_PETSC(KSPSetType(ksp, KSPFGMRES));
@@ -199,6 +221,15 @@ fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKin
   TUNICA_PETSC(KSPSetFromOptions(ksp));
   if (kind == LinearSolverKind::kBlock) set_field_split_layout(ksp, pm, wall_velocity_nodes);
   return ksp;
+}
+
+long inner_iterations(KSP ksp) {
+  PetscObject counter = nullptr;
+  TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kInnerIterations, &counter));
+  if (!counter) return 0;
+  void* count = nullptr;
+  TUNICA_PETSC(PetscContainerGetPointer(reinterpret_cast<PetscContainer>(counter), &count));
+  return *static_cast<long*>(count);
 }
 
 void prepare_preconditioner(KSP ksp) {

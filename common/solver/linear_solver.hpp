@@ -73,6 +73,9 @@ void prepare_preconditioner(KSP ksp);
 /// (solver.newton.refactor_after applies).
 bool keeps_preconditioner(LinearSolverKind kind);
 
+/// The inner Krylov iterations a `block` KSP has done so far (0 for the others).
+long inner_iterations(KSP ksp);
+
 /// Adds the `-name value` pairs of `options` to PETSc's options database,
 /// except those already set (the command line and -options_file win).
 /// InputError naming `file` and `key` for a token that is not an option.

@@ -289,6 +289,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       jfnk->set_base(R_);
     }
     TUNICA_PETSC(VecScale(R_, -1.0));
+    const long inner_before = inner_iterations(ksp_);
     TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
     KSPConvergedReason reason;
     PetscInt its;
@@ -305,6 +306,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       its += first;
     }
     if (reuse) factor_current_ = reason > 0 && its <= s_.refactor_after;
+    const int inner = int(inner_iterations(ksp_) - inner_before);
     report.linear_seconds += MPI_Wtime() - start;
     if (reason < 0) {
       std::ostringstream w;
@@ -358,6 +360,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     short_steps = alpha <= 0.125 ? short_steps + 1 : 0;
     if (s_.stall_after > 0 && short_steps >= s_.stall_after && !converged(trial, k + 1)) {
       report.history.back().linear_iterations = int(its);
+      report.history.back().inner_linear_iterations = inner;
       report.history.back().step_length = alpha;
       report.history.push_back(trial);
       report.failure = "the line search kept at most 1/8 of the step " + std::to_string(short_steps) +
@@ -369,6 +372,7 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
     ref_p = std::max(ref_p, trial.residual_p);
     trial.step_length = alpha;
     report.history.back().linear_iterations = int(its);
+    report.history.back().inner_linear_iterations = inner;
     report.history.back().step_length = alpha;
     current = trial;
     current.linear_iterations = 0;

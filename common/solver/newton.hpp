@@ -61,6 +61,8 @@ struct NewtonSettings {
 struct NewtonIteration {
   double residual = 0, residual_v = 0, residual_p = 0;
   int linear_iterations = 0;
+  /// The inner Krylov iterations of a nested preconditioner (`block`), 0 else.
+  int inner_linear_iterations = 0;
   double step_length = 1;  ///< accepted line-search step alpha
 };
 

@@ -37,7 +37,7 @@ nlohmann::json case_json(const CaseConfig& config) {
 nlohmann::json step_json(const StepRecord& r) {
   nlohmann::json s = {{"step", r.step},         {"time", r.time},         {"substeps", r.substeps},
                       {"cutbacks", r.cutbacks}, {"seconds", r.seconds}};
-  int newton = 0, linear = 0;
+  int newton = 0, linear = 0, inner = 0;
   for (const auto& n : r.newton) {
     nlohmann::json it = {{"iterations", n.iterations()}, {"linear_seconds", n.linear_seconds}};
     for (const auto& h : n.history) {
@@ -48,13 +48,18 @@ nlohmann::json step_json(const StepRecord& r) {
     for (size_t k = 0; k + 1 < n.history.size(); ++k) {
       it["linear_iterations"].push_back(n.history[k].linear_iterations);
       it["step_length"].push_back(n.history[k].step_length);
+      inner += n.history[k].inner_linear_iterations;
     }
+    if (inner > 0)
+      for (size_t k = 0; k + 1 < n.history.size(); ++k)
+        it["inner_linear_iterations"].push_back(n.history[k].inner_linear_iterations);
     newton += n.iterations();
     linear += n.linear_iterations();
     s["newton"].push_back(it);
   }
   s["newton_iterations"] = newton;
   s["linear_iterations"] = linear;
+  if (inner > 0) s["inner_linear_iterations"] = inner;
   return s;
 }
 

@@ -19,7 +19,8 @@ namespace tunica::solver {
 
 /// One step: {step, time, substeps, cutbacks, seconds, newton_iterations,
 /// linear_iterations (sums), newton: [{iterations, residual[], residual_v[],
-/// residual_p[], linear_iterations[], step_length[], linear_seconds}]}.
+/// residual_p[], linear_iterations[], step_length[], linear_seconds}]};
+/// with a nested preconditioner also inner_linear_iterations (sum, per iteration).
 nlohmann::json step_json(const StepRecord& r);
 
 /// What the log says of the case: {case, variant (if any), material: the
