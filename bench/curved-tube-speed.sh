@@ -12,16 +12,12 @@ OUT=${OUT:-/tmp/tunica-bench-curved-tube}
 STEPS=${STEPS:-3}
 LEVELS=${LEVELS:-"coarse medium"}
 CSV=bench/results/curved-tube-speed.csv
-mkdir -p bench/results "$OUT/curved-tube"
-cp cases/curved-tube/pulse-flow.csv "$OUT/curved-tube/"
-sed "s/^time: .*/time: {dt: 1e-3 s, steps: $STEPS, output_every: $STEPS}/" cases/curved-tube/case.yaml \
-  > "$OUT/curved-tube/case.yaml"
+source bench/lib/curved-tube-case.sh
+prepare_curved_tube
 echo "level,wall,ranks,nodes,twins,tets,steps,s_per_step,newton_per_step,linear_per_step,assembly_s,linear_s,wall_s" > "$CSV"
 for level in $LEVELS; do
   run="$OUT/runs/curved-tube/$level"
-  echo "[bench] curved-tube $level: the pipeline to the fibres"
-  make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs" \
-    CASE="$OUT/curved-tube" LEVEL="$level" fibers > "$OUT/pipeline-$level.log"
+  curved_tube_fibers "$level"
   echo "[bench] curved-tube $level: $STEPS FSI steps"
   "$BIN/tunica-solve" --scene fsi --case "$OUT/curved-tube/case.yaml" --level "$level" --mesh "$run/mesh.msh" \
     --fibers "$run/fibers.h5" --out "$OUT/solve-$level" > "$OUT/solve-$level.log" 2>&1

@@ -20,16 +20,12 @@ LINEARS=${LINEARS:-"reused-lu block"}
 RANKS=${RANKS:-"1"}
 CSV=bench/results/scaling.csv
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-mkdir -p bench/results "$OUT/curved-tube"
-cp cases/curved-tube/pulse-flow.csv "$OUT/curved-tube/"
-sed "s/^time: .*/time: {dt: 1e-3 s, steps: $STEPS, output_every: $STEPS}/" cases/curved-tube/case.yaml \
-  > "$OUT/curved-tube/case.yaml"
-echo "level,linear,ranks,fluid_tets,wall_tets,tets,steps,first_step_s,later_s_per_step,newton_per_step,linear_per_step,mesh_motion_s,peak_mb,wall_s" > "$CSV"
+source bench/lib/curved-tube-case.sh
+prepare_curved_tube
+echo "level,linear,ranks,fluid_tets,wall_tets,tets,steps,first_step_s,later_s_per_step,newton_per_step,linear_per_step,inner_per_newton,mesh_motion_s,peak_mb,wall_s" > "$CSV"
 for level in $LEVELS; do
   run="$OUT/runs/curved-tube/$level"
-  echo "[bench] curved-tube $level: the pipeline to the fibres"
-  make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs" \
-    CASE="$OUT/curved-tube" LEVEL="$level" fibers > "$OUT/pipeline-$level.log"
+  curved_tube_fibers "$level"
   for linear in $LINEARS; do
     sed "s/linear: [a-z-]*/linear: $linear/" "$OUT/curved-tube/case.yaml" > "$OUT/curved-tube/$linear.yaml"
     for ranks in $RANKS; do
@@ -49,7 +45,9 @@ later = [x["seconds"] for x in s[1:]] or [s[0]["seconds"]]
 f, w = q["fluid"]["tetrahedra"], q["wall"]["tetrahedra"]
 print(f'{sys.argv[3]},{sys.argv[4]},{sys.argv[5]},{f},{w},{f + w},{n},{s[0]["seconds"]:.2f},'
       f'{sum(later) / len(later):.2f},{sum(x["newton_iterations"] for x in s) / n:.2f},'
-      f'{sum(x["linear_iterations"] for x in s) / n:.2f},{log.get("mesh_motion", {}).get("seconds", 0):.2f},'
+      f'{sum(x["linear_iterations"] for x in s) / n:.2f},'
+      f'{sum(x.get("inner_linear_iterations", 0) for x in s) / sum(x["newton_iterations"] for x in s):.1f},'
+      f'{log.get("mesh_motion", {}).get("seconds", 0):.2f},'
       f'{log["peak_memory_mb"]:.0f},{log["wall_seconds"]:.1f}')
 PY
       tail -1 "$CSV"
@@ -94,19 +92,22 @@ fig.savefig(sys.argv[3], dpi=110)
 lines = ["<!-- scaling:begin -->", "## Scaling (curved tube, FSI)", "",
          f"Measured by `bench/scaling.sh` on {cpu}, 2 cores, {datetime.date.today()}, one run after the other: "
          "`--scene fsi` on cases/curved-tube (GOH case 3 with its fibres, the case's boundary conditions), the first "
-         "steps of the prestretch ramp at dt = 1 ms, Newton to 1e-6 relative per block. `reused-lu` = GMRES on the "
+         "steps of the prestretch ramp at dt = 1 ms, Newton to 1e-6 relative per block. Outer linear iterations: the "
+         "Krylov iterations over the Jacobian-free operator (a residual and a mesh extension each); inner: the block "
+         "preconditioner's GMRES iterations on the assembled tangent. `reused-lu` = GMRES on the "
          "Jacobian-free operator preconditioned by the MUMPS LU of the whole tangent, the mesh motion by its own LU; "
          "`block` = the block preconditioner (docs/solver.md \"Block preconditioner\": no factorization of the whole "
          "system, the mesh motion by CG + GAMG). The first step carries each set-up (the LU's factorization; the "
          "AMG hierarchies and the wall's factor). Peak memory: the largest rank's resident set (getrusage), the whole "
          "process. Plot: `bench/results/scaling.png`.", "",
-         "| level | linear | ranks | tets (fluid + wall) | steps | first step (s) | later (s/step) | Newton its/step | linear its/step | mesh motion (s) | peak memory (MB) | MB per M tets | wall (s) |",
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+         "| level | linear | ranks | tets (fluid + wall) | steps | first step (s) | later (s/step) | Newton its/step | outer linear its/step | inner its per Newton it | mesh motion (s) | peak memory (MB) | MB per M tets | wall (s) |",
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for r in rows:
     per_m = float(r["peak_mb"]) / (int(r["tets"]) / 1e6)
     lines.append(f'| {r["level"]} | {r["linear"]} | {r["ranks"]} | {r["tets"]} ({r["fluid_tets"]} + {r["wall_tets"]}) | '
                  f'{r["steps"]} | {r["first_step_s"]} | {r["later_s_per_step"]} | {r["newton_per_step"]} | '
-                 f'{r["linear_per_step"]} | {r["mesh_motion_s"]} | {r["peak_mb"]} | {per_m:.0f} | {r["wall_s"]} |')
+                 f'{r["linear_per_step"]} | {r["inner_per_newton"]} | {r["mesh_motion_s"]} | {r["peak_mb"]} | {per_m:.0f} | '
+                 f'{r["wall_s"]} |')
 lines += ["", "Fitted exponents (time or memory ~ tetrahedra^a, least squares over the levels):", ""]
 lines += [f"- {e}" for e in exponents]
 lines.append("<!-- scaling:end -->")
