@@ -1,7 +1,5 @@
 #include "solver/newton.hpp"
 
-#include "solver/linear_solver.hpp"
-
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -9,6 +7,8 @@
 #include <deque>
 #include <optional>
 #include <sstream>
+
+#include "solver/linear_solver.hpp"
 
 namespace tunica::solver {
 
