@@ -247,12 +247,13 @@ void prepare_preconditioner(KSP ksp) {
   TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kFluidVelocity, &fluid));
   TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kWallVelocity, &wall));
   if (fluid && wall) {
-    // A smoothed-aggregation V-cycle does not do for the wall's velocity
-    // rows (the thin wall's soft bending modes; measured on the curved tube:
-    // more than 100 GMRES iterations for 1e-6 with GAMG or BoomerAMG alone,
-    // 27 with its LU), so the velocity block is split by region: the
-    // fluid's by GAMG, then the wall's by its own LU (a shell two or three
-    // elements thick: its factor grows about as the wall's nodes do).
+    // An AMG V-cycle does not do for the wall's velocity rows (the thin
+    // fibre-reinforced wall's soft bending modes; measured on the curved
+    // tube, those rows alone: 80-142 GMRES iterations to 1e-6 with GAMG or
+    // BoomerAMG, the fluid's 5-6), so the velocity block is split by
+    // region: the fluid's rows by GAMG, then the wall's by their own LU (a
+    // shell two to seven elements thick: a surface's fill, about n log n;
+    // the whole system so preconditioned: 27 iterations to 1e-6).
     TUNICA_PETSC(PCSetType(v, PCFIELDSPLIT));
     TUNICA_PETSC(PCFieldSplitSetIS(v, "fluid", reinterpret_cast<IS>(fluid)));
     TUNICA_PETSC(PCFieldSplitSetIS(v, "wall", reinterpret_cast<IS>(wall)));
