@@ -57,6 +57,19 @@ PetscErrorCode delete_counter(void* counter) {
   return 0;
 }
 
+// A counter of `inner`'s iterations, composed on `outer` (inner_iterations()).
+void count_inner_iterations(KSP outer, KSP inner) {
+  PetscContainer counter;
+  TUNICA_PETSC(PetscContainerCreate(PetscObjectComm(reinterpret_cast<PetscObject>(outer)), &counter));
+  long* count = new long(0);
+  TUNICA_PETSC(PetscContainerSetPointer(counter, count));
+  TUNICA_PETSC(PetscContainerSetUserDestroy(counter, delete_counter));
+  TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(outer), kInnerIterations,
+                                  reinterpret_cast<PetscObject>(counter)));
+  TUNICA_PETSC(PetscContainerDestroy(&counter));  // the KSP holds it
+  TUNICA_PETSC(KSPMonitorSet(inner, count_iterations, count, nullptr));
+}
+
 // Names under which the layout rides on the KSP until prepare_preconditioner.
 constexpr const char* kFluidVelocity = "tunica_block_v_fluid";
 constexpr const char* kWallVelocity = "tunica_block_v_wall";
@@ -111,7 +124,7 @@ void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::
   PC pc = block_field_split(ksp);
   if (!pc) return;
   const PetscInt n = pm.n_owned(), first = pm.first_owned();
-  std::vector<PetscInt> v, p, v_local, rows[2], local[2];  // [0] fluid, [1] wall
+  std::vector<PetscInt> v, p, rows[2], local[2];  // [0] fluid, [1] wall
   for (PetscInt i = 0; i < n; ++i) {
     const int side = wall.empty() ? 0 : wall[size_t(pm.owned_nodes()[size_t(i)])] ? 1 : 0;
     for (int c = 0; c < 3; ++c) {
@@ -119,7 +132,6 @@ void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::
       rows[side].push_back(3 * (first + i) + c);  // in the v block's numbering
     }
     p.push_back(4 * (first + i) + 3);
-    v_local.push_back(i);
     local[side].push_back(i);
   }
   const fem::PetscIs is_v = index_set(pm.comm(), v, 3), is_p = index_set(pm.comm(), p, 1);
@@ -132,8 +144,8 @@ void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::
                                     reinterpret_cast<PetscObject>(fluid.get())));
     TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp), kWallVelocity,
                                     reinterpret_cast<PetscObject>(solid.get())));
-  } else {
-    attach_rigid_body_modes(is_v, pm, v_local);
+  } else {  // one region: every owned node is on its side
+    attach_rigid_body_modes(is_v, pm, total[1] > 0 ? local[1] : local[0]);
   }
   TUNICA_PETSC(PCFieldSplitSetIS(pc, "v", is_v));
   TUNICA_PETSC(PCFieldSplitSetIS(pc, "p", is_p));
@@ -200,15 +212,7 @@ fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKin
     KSP inner;
     TUNICA_PETSC(PCKSPGetKSP(pc, &inner));
     TUNICA_PETSC(KSPSetOptionsPrefix(inner, "block_"));
-    PetscContainer counter;
-    TUNICA_PETSC(PetscContainerCreate(pm.comm(), &counter));
-    long* count = new long(0);
-    TUNICA_PETSC(PetscContainerSetPointer(counter, count));
-    TUNICA_PETSC(PetscContainerSetUserDestroy(counter, delete_counter));
-    TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp.get()), kInnerIterations,
-                                    reinterpret_cast<PetscObject>(counter)));
-    TUNICA_PETSC(PetscContainerDestroy(&counter));  // the KSP holds it
-    TUNICA_PETSC(KSPMonitorSet(inner, count_iterations, count, nullptr));
+    count_inner_iterations(ksp, inner);
   } else {
     add_default_petsc_options(kFieldSplitDefaults, "(built-in)", "solver.linear: fieldsplit");
     TUNICA_PETSC(KSPSetType(ksp, KSPFGMRES));
