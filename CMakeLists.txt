@@ -73,7 +73,7 @@ foreach(dir ${TEST_DIRS})
     target_link_libraries(test_${module} PRIVATE tunica GTest::gtest GTest::gtest_main)
     target_compile_definitions(test_${module} PRIVATE
       TUNICA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-      TUNICA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+      TUNICA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     # Label: the module; the stability suite is `hard` (ctest -L hard).
     set(label ${module})
     if(module STREQUAL "stability")

@@ -77,9 +77,6 @@ PY
 fi
 
 for c in curved-tube simvascular-demo; do
-  if [ "$c" = simvascular-demo ] && [ ! -d ../shared/data/simvascular-demo ]; then
-    echo "[bench] skipping $c: ../shared/data/simvascular-demo is absent"; continue
-  fi
   for l in coarse medium fine; do
     d="$OUT/$c/$l"; rm -rf "$d"; mkdir -p "$d"
     "$BIN/tunica-case" --from-case "cases/$c/case.yaml" --out "$d/input" > /dev/null

@@ -1,11 +1,10 @@
 # SimVascular's demo project (aorta and right iliac), real segmentations:
-# the shared data folder, see ../../../shared/data/simvascular-demo/README.md.
+# Paths/ and Segmentations/ beside this file (their source: README.md).
 name: simvascular-demo
 description: SimVascular demo project, aorta with the right iliac artery
 scene:
   wall: goh
 geometry:
-  project: ../../../shared/data/simvascular-demo
   branches: [aorta, right_iliac]
 lumen:
   # SimVascular's default loft method, as this project's lofting_parameters;

@@ -381,7 +381,6 @@ TEST(Centerline, AbdominalAortaOneLinePerOutlet) {
 }
 
 TEST(Centerline, DemoProjectOneLinePerOutlet) {
-  if (!have_demo()) GTEST_SKIP() << "no SimVascular demo at " << demo_dir();
   TempDir dir("cl-demo");
   write_file(dir / "case.yaml", "name: demo\ngeometry:\n  project: " + demo_dir() +
                                     "\n  branches: [aorta, right_iliac]\n");

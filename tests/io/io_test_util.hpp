@@ -13,9 +13,8 @@ namespace tunica::io::test {
 
 namespace fs = std::filesystem;
 
-inline const std::string kDemo = TUNICA_SHARED_DIR "/data/simvascular-demo";
-
-inline bool have_demo() { return fs::is_directory(kDemo); }
+/// SimVascular's demo project, carried by the repository (cases/simvascular-demo/README.md).
+inline const std::string kDemo = TUNICA_SOURCE_DIR "/cases/simvascular-demo";
 
 inline std::string slurp(const std::string& file) {
   std::ifstream in(file);

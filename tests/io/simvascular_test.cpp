@@ -153,7 +153,6 @@ class SimVascularTest : public ScratchTest {};
 // ---- 1. The demo project --------------------------------------------------
 
 TEST(SimVascularDemo, CountsMatchTheFiles) {
-  if (!have_demo()) GTEST_SKIP() << "no demo data at " << kDemo;
   for (const char* name : {"aorta", "right_iliac"}) {
     const std::string file = kDemo + "/Paths/" + name + ".pth";
     const std::string text = slurp(file);
@@ -195,7 +194,6 @@ TEST(SimVascularDemo, CountsMatchTheFiles) {
 }
 
 TEST(SimVascularDemo, ReadProject) {
-  if (!have_demo()) GTEST_SKIP() << "no demo data at " << kDemo;
   const auto branches = read_project(kDemo + "/Paths", kDemo + "/Segmentations",
                                      {"right_iliac", "aorta.ctgr"});
   ASSERT_EQ(branches.size(), 2u);
@@ -217,7 +215,6 @@ TEST(SimVascularDemo, ReadProject) {
 // ---- 2. Round trips -------------------------------------------------------
 
 TEST_F(SimVascularTest, DemoFilesRoundTripExactly) {
-  if (!have_demo()) GTEST_SKIP() << "no demo data at " << kDemo;
   for (const auto& entry : fs::directory_iterator(kDemo + "/Paths")) {
     const Path a = read_pth(entry.path().string());
     const std::string out = at(entry.path().filename().string());
@@ -273,7 +270,6 @@ TEST_F(SimVascularTest, NewerHeaderWritesVersionAttribute) {
 // ---- 3. Contour types -----------------------------------------------------
 
 TEST(SimVascularDemo, EachContourTypeReads) {
-  if (!have_demo()) GTEST_SKIP() << "no demo data at " << kDemo;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"circle", "Circle"}, {"polygon", "Polygon"},   {"spline-poly", "SplinePolygon"},
       {"levelset", "Contour"}, {"threshold", "Contour"}};

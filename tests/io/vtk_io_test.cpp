@@ -167,7 +167,6 @@ TEST_F(VtkIoTest, OtherCellTypesThrowInputError) {
 
 TEST(VtkIoDemo, ReadsSimVascularLoftedSurface) {
   const std::string file = kDemo + "/Segmentations/lofted-aorta.vtp";
-  if (!fs::exists(file)) GTEST_SKIP() << "no demo data at " << kDemo;
   const PolyData p = read_vtp(file);
   EXPECT_EQ(p.points.size(), 28080u);
   EXPECT_EQ(p.triangles.size(), 56040u);

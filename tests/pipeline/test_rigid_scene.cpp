@@ -77,7 +77,6 @@ TEST(RigidScene, RunsLumenMeshSolveAndNothingElse) {
 // varies by the figure printed), meshed coarsely by the pipeline as a rigid
 // scene; the inflow construction is what is checked, not the flow.
 TEST(RigidScene, DemoProjectsNonCircularInletCarriesQExactly) {
-  if (!have_demo()) GTEST_SKIP() << "no SimVascular demo at " << demo_dir();
   const TempDir root("rigid-demo");
   const std::string case_dir = root / "demo", runs = root / "runs";
   const double Q = 5.0;  // mL/s

@@ -189,7 +189,6 @@ TEST(SplineLoft, TJunctionIsValidAndFaithful) {
 // ---- the SimVascular demo project -------------------------------------------
 
 TEST(DemoProject, AortaAndIliacLumenAndExterior) {
-  if (!have_demo()) GTEST_SKIP() << "no SimVascular demo at " << demo_dir();
   TempDir dir("demo");
   write_file(dir / "case.yaml", "name: demo\ngeometry:\n  project: " + demo_dir() +
                                     "\n  branches: [aorta, right_iliac]\n");
@@ -214,7 +213,6 @@ TEST(DemoProject, AortaAndIliacLumenAndExterior) {
 // (bench/simvascular-loft-reference.py), so it is compared with our loft by
 // the same method. SimVascular's NURBS method is 6.5 % of the radius from it.
 TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
-  if (!have_demo()) GTEST_SKIP() << "no SimVascular demo at " << demo_dir();
   const auto branches = io::read_project(demo_dir() + "/Paths", demo_dir() + "/Segmentations", {"aorta"});
   geometry::SurfaceSettings settings;
   settings.loft = "spline";

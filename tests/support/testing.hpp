@@ -13,8 +13,8 @@
 namespace tunica::testing {
 
 inline std::string bin(const std::string& tool) { return std::string(TUNICA_BIN_DIR) + "/" + tool; }
-inline std::string demo_dir() { return std::string(TUNICA_SHARED_DIR) + "/data/simvascular-demo"; }
-inline bool have_demo() { return std::filesystem::exists(demo_dir() + "/Paths/aorta.pth"); }
+/// SimVascular's demo project, carried by the repository (cases/simvascular-demo/README.md).
+inline std::string demo_dir() { return std::string(TUNICA_SOURCE_DIR) + "/cases/simvascular-demo"; }
 
 /// A fresh folder under the system temp dir, removed at the end of the test.
 class TempDir {
