@@ -153,8 +153,16 @@ ConfigNode::Length ConfigNode::length_or_relative(const std::string& key, Length
   if (!c.defined()) return fallback;
   Length out;
   if (c.yaml().IsMap()) {
-    c.allow_only({"relative"});
+    c.allow_only({"relative", "min", "max"});
     out.relative = c.number("relative", 0);
+    out.min = c.quantity("min", Dimension::kLength, 0);
+    out.max = c.quantity("max", Dimension::kLength, 0);
+    if (c.child("min").defined() && !(out.min > 0))
+      throw InputError(file_, "key " + c.key_path("min"), "must be a length > 0");
+    if (c.child("max").defined() && !(out.max > 0))
+      throw InputError(file_, "key " + c.key_path("max"), "must be a length > 0");
+    if (out.min > 0 && out.max > 0 && out.min > out.max)
+      throw InputError(file_, "key " + key_path(key), "min must not exceed max");
   } else {
     out.absolute = c.as_quantity(Dimension::kLength);
   }

@@ -56,11 +56,22 @@ class ConfigNode {
   /// This node read as a quantity (scalar or level map).
   double as_quantity(Dimension dim) const;
   /// A length given either absolute ("0.5 mm") or as `{relative: f}` (a
-  /// fraction of a length the reader defines). Absent: `fallback` unchanged.
-  /// Non-positive values are refused, naming the key.
+  /// fraction of a length the reader defines), the relative form optionally
+  /// clamped, `{relative: f, min: 0.2 mm, max: 2 mm}`. Absent: `fallback`
+  /// unchanged. Non-positive values and min > max are refused, naming the key.
   struct Length {
     double absolute = 0;  ///< > 0 when given absolute
     double relative = 0;  ///< used when absolute == 0
+    double min = 0;       ///< > 0: the relative length is at least this
+    double max = 0;       ///< > 0: and at most this
+    /// The length at a place where the reference length is `reference`.
+    double at(double reference) const {
+      if (absolute > 0) return absolute;
+      double l = relative * reference;
+      if (min > 0) l = l < min ? min : l;
+      if (max > 0) l = l > max ? max : l;
+      return l;
+    }
   };
   Length length_or_relative(const std::string& key, Length fallback) const;
 

@@ -215,6 +215,70 @@ std::vector<BranchSpec> parallel_branches(const Values& v) {
           {"small", small, constant(rs)}};
 }
 
+// A side branch: from the point at arc length `at` on its parent's axis, a
+// straight stem along `dir`, an arc of radius `bend` turning `angle` toward
+// `toward`, then straight to `length` in all.
+struct SideBranch {
+  std::string name, parent;
+  double at;
+  Vec3 dir;
+  double radius, stem, bend, angle;
+  Vec3 toward;
+  double length;
+};
+
+// A many-branch abdominal tree at patient scale (issue 24): radii from the
+// aorta's inlet to a lumbar artery span more than 10x, the renal origins lie
+// `renal_gap` apart, the splenic and hepatic arteries leave the celiac trunk
+// at one point (branches of a branch), the bends of the small arteries have
+// radii of `tight_bend` vessel radii, and the aorta turns into the right
+// common iliac at the bifurcation.
+std::vector<BranchSpec> visceral_aorta(const Values& v) {
+  const double L = v.at("aorta_length"), r0 = v.at("aorta_inlet_radius"), r1 = v.at("aorta_outlet_radius"),
+               ri = v.at("iliac_radius"), tight = v.at("tight_bend"), deg = kPi / 180;
+  if (r1 >= r0) throw bad("aorta_outlet_radius", "must be less than aorta_inlet_radius (the aorta tapers)");
+  if (ri >= r1) throw bad("iliac_radius", "must be less than aorta_outlet_radius");
+  if (tight <= 1.5) throw bad("tight_bend", "must exceed 1.5 vessel radii (the wall would fold inside the bend)");
+  // The aorta, then a 30-degree turn (radius 3 iliac radii) into the right
+  // common iliac; the radius tapers to the iliac's over the turn.
+  const double turn = 30 * deg, bend = 3 * ri, iliac = v.at("iliac_length");
+  const auto aorta_radius = [=](double s) {
+    if (s <= L) return r0 + (r1 - r0) * s / L;
+    const double t = std::clamp((s - L) / (bend * turn), 0.0, 1.0);
+    return r1 + (ri - r1) * t * t * (3 - 2 * t);
+  };
+  Curve aorta(Vec3::Zero(), -kZ);
+  aorta.line(L).arc(bend, turn, -kX).line(iliac - bend * turn);
+  std::vector<BranchSpec> out{{"aorta", aorta, aorta_radius}};
+  const Vec3 down = -kZ, left_iliac_dir(std::sin(turn), 0, -std::cos(turn));
+  const double renal = v.at("renal_position"), gap = v.at("renal_gap"), small = v.at("smallest_radius");
+  const double right_internal_at = L + bend * turn + 0.5 * (iliac - bend * turn);
+  const std::vector<SideBranch> sides = {
+      // name, parent, at, dir, radius, stem, bend, angle, toward, length
+      {"celiac", "aorta", 3.0, kY, 0.35, 2.8, 0, 0, down, 2.8},
+      {"splenic", "celiac", 2.2, kX, 0.25, 0.8, tight * 0.25, 90 * deg, down, 3.5},
+      {"hepatic", "celiac", 2.2, -kX, 0.22, 0.8, tight * 0.22, 60 * deg, down, 3.0},
+      {"sma", "aorta", 4.5, kY, 0.35, 1.8, 1.0, 90 * deg, down, 7.0},
+      {"left_renal", "aorta", renal, kX, 0.28, 1.8, 3.0, 20 * deg, down, 4.0},
+      {"right_renal", "aorta", renal + gap, -kX, 0.28, 1.8, 3.0, 20 * deg, down, 4.0},
+      {"lumbar", "aorta", 9.0, -kY, small, 1.6, 0, 0, down, 2.0},
+      {"ima", "aorta", 0.75 * L, kY, 0.15, 1.4, tight * 0.15, 60 * deg, down, 3.0},
+      {"left_iliac", "aorta", L, left_iliac_dir, ri, iliac, 0, 0, down, iliac},
+      {"left_internal_iliac", "left_iliac", 0.5 * iliac, -kY, 0.2, 0.8, tight * 0.2, 60 * deg, down, 2.5},
+      {"right_internal_iliac", "aorta", right_internal_at, -kY, 0.2, 0.8, tight * 0.2, 60 * deg, down, 2.5},
+  };
+  for (const SideBranch& b : sides) {
+    const auto parent = std::find_if(out.begin(), out.end(), [&](const BranchSpec& s) { return s.name == b.parent; });
+    // A bend inside the parent's lumen would fold the loft.
+    if (b.bend > 0 && b.stem <= parent->radius(b.at) + b.radius)
+      throw bad("tight_bend", "the " + b.name + " would bend inside the " + b.parent);
+    Curve c(parent->axis.point(b.at), b.dir);
+    c.line(b.stem).arc(b.bend, b.angle, b.toward).line(b.length - b.stem - b.bend * b.angle);
+    out.push_back({b.name, c, constant(b.radius)});
+  }
+  return out;
+}
+
 struct Kind {
   std::string name, description, wall;
   double delta;  // wall.delta of a new case (parallel-branches: its parameter)
@@ -278,6 +342,20 @@ const std::vector<Kind>& kinds() {
            {"renal_bend_radius", 3.0, L, "radius of the downward bend"},
            {"renal_angle", 20 * deg, A, "downward turn of the bend"}}),
        abdominal_aorta},
+      {"visceral-aorta",
+       "many-branch abdominal tree at patient scale: 12 branches, radii 0.12-1.4 cm, close renal origins, "
+       "branches of branches, tight bends (issue 24)",
+       "goh", 0.2,
+       with_sampling({{"aorta_length", 16.0, L, "aorta length, along -z from the inlet to the bifurcation"},
+                      {"aorta_inlet_radius", 1.4, L, "aorta lumen radius at the inlet (top)"},
+                      {"aorta_outlet_radius", 0.9, L, "aorta lumen radius at the bifurcation"},
+                      {"iliac_radius", 0.5, L, "common iliac lumen radius"},
+                      {"iliac_length", 5.0, L, "common iliac path length"},
+                      {"renal_position", 6.2, L, "left renal origin below the aorta inlet (+x side)"},
+                      {"renal_gap", 0.25, L, "the right renal origin lies this far below the left"},
+                      {"smallest_radius", 0.12, L, "lumbar artery lumen radius (the smallest branch)"},
+                      {"tight_bend", 2.5, N, "bend radius of the splenic, hepatic, IMA and internal iliac arteries, in their radii"}}),
+       visceral_aorta},
       {"parallel-branches",
        "parent splitting into a large and a small branch that run side by side (centerline "
        "misidentification test)",

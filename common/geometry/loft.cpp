@@ -276,7 +276,11 @@ UnitedSurface loft_and_unite(const std::vector<LoftBranch>& branches, const Loft
     gmsh::option::setNumber("Mesh.MeshSizeMin", options.max_size / 50);
     gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", options.elements_per_circle);
     gmsh::option::setNumber("Mesh.Algorithm", 6);
+    if (options.size_at)
+      gmsh::model::mesh::setSizeCallback(
+          [&](int, int, double x, double y, double z) { return options.size_at(Vec3(x, y, z)); });
     gmsh::model::mesh::generate(2);
+    if (options.size_at) gmsh::model::mesh::removeSizeCallback();
 
     std::map<std::size_t, Vec3> coords;  // every gmsh node, by tag
     {

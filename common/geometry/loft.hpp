@@ -5,6 +5,7 @@
 // on the first/last contour planes, and the junction curves between branches
 // are returned for the local smoothing (smoothing.hpp).
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct LoftBranch {
 
 struct LoftOptions {
   double max_size = 0.1;          // largest triangle edge (cm)
+  // Edge length at a point (cm; gmsh takes the smaller of it and the
+  // curvature size); empty: max_size everywhere.
+  std::function<double(const Vec3&)> size_at;
   int elements_per_circle = 32;   // size from curvature: edges per 2*pi*radius
   // Across the sections, as SimVascular's two loft methods: "nurbs" (degree
   // max_degree, centripetal parameters, end derivatives from the data) or

@@ -202,6 +202,17 @@ io::PolyData face_subset(const io::PolyData& surface, int id) {
     }
     out.triangles.push_back(tri);
   }
+  // Point data travel with their points (a LocalRadius the mesher sizes by).
+  for (const auto& [name, a] : surface.point_data) {
+    if (a.values.size() != surface.points.size() * size_t(a.components)) continue;
+    auto& b = out.point_data[name];
+    b.components = a.components, b.integer = a.integer;
+    b.values.resize(out.points.size() * size_t(a.components));
+    for (size_t v = 0; v < index.size(); ++v)
+      if (index[v] >= 0)
+        for (int c = 0; c < a.components; ++c)
+          b.values[size_t(index[v]) * size_t(a.components) + size_t(c)] = a.values[v * size_t(a.components) + size_t(c)];
+  }
   return out;
 }
 

@@ -17,8 +17,7 @@ SurfaceSettings read_surface_settings(const ConfigNode& lumen) {
     throw InputError(lumen.file(), "key " + lumen.key_path("contour_samples"),
                      "must be at least 8");
   s.loft = lumen.choice("loft", {"nurbs", "spline"}, s.loft);
-  const auto size = lumen.length_or_relative("surface_size", {s.size, s.relative_size});
-  s.size = size.absolute, s.relative_size = size.absolute > 0 ? s.relative_size : size.relative;
+  s.size = lumen.length_or_relative("surface_size", s.size);
   s.elements_per_circle = int(lumen.integer("elements_per_circle", s.elements_per_circle));
   const ConfigNode sm = lumen.child("smoothing");
   sm.allow_only({"method", "radius", "iterations"});
@@ -76,15 +75,17 @@ VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
                                    const SurfaceSettings& settings, const std::string& brep_file) {
   VesselSurface out;
   Progress progress("sections", long(branches.size()));
-  double smallest = INFINITY;
+  std::vector<std::vector<Section>> sections;
   for (const auto& b : branches) {
     out.branches.push_back({b.name, b.ctgr_file, prepare_sections(b, settings.contour_samples)});
-    for (const auto& s : out.branches.back().sections) smallest = std::min(smallest, s.radius);
+    sections.push_back(out.branches.back().sections);
     progress.step();
   }
   progress.done();
+  out.radius = std::make_shared<const RadiusField>(sections, kSurfaceRadiusSlope);
   LoftOptions lo;
-  lo.max_size = settings.size > 0 ? settings.size : settings.relative_size * smallest;
+  lo.max_size = settings.size.at(out.radius->largest());
+  lo.size_at = [radius = out.radius, size = settings.size](const Vec3& x) { return size.at((*radius)(x)); };
   lo.elements_per_circle = settings.elements_per_circle;
   lo.method = settings.loft;
   lo.brep_file = brep_file;
@@ -118,6 +119,8 @@ void write_vessel_surface(const VesselSurface& s, const std::string& vtp_file,
   auto& smoothed = poly.point_data["Smoothed"];
   smoothed.integer = true;
   for (bool m : s.smoothed) smoothed.values.push_back(m ? 1 : 0);
+  auto& radius = poly.point_data["LocalRadius"];
+  for (const auto& x : poly.points) radius.values.push_back((*s.radius)(x));
   poly.field_data["FaceNames"] = s.united.face_names;
   io::write_vtp(vtp_file, poly);
 

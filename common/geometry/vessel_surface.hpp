@@ -2,11 +2,13 @@
 // whole of paper Sec. 2.1.1 steps 1-5, shared by tunica-spline and
 // tunica-wall ("lofts, unites and smooths it exactly as the lumen").
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/config.hpp"
 #include "geometry/loft.hpp"
+#include "geometry/radius_field.hpp"
 #include "geometry/surface_ops.hpp"
 #include "io/simvascular.hpp"
 
@@ -16,8 +18,9 @@ namespace tunica::geometry {
 struct SurfaceSettings {
   int contour_samples = 64;
   std::string loft = "nurbs";    // across sections: SimVascular's "nurbs" or "spline" method
-  double size = 0;               // absolute max edge (cm), used when > 0
-  double relative_size = 0.25;   // else: this times the smallest contour radius
+  // Largest triangle edge: absolute, or relative x the local contour radius
+  // (RadiusField), optionally clamped.
+  ConfigNode::Length size{0, 0.25};
   int elements_per_circle = 48;
   SmoothingOptions smoothing;
   double smoothing_radius = 0.5;  // neighbourhood of junction curves, in local radii
@@ -29,6 +32,7 @@ struct VesselSurface {
   std::vector<bool> smoothed;        // per vertex: inside a smoothing neighbourhood
   std::vector<LoftBranch> branches;  // the prepared sections
   double max_move = 0;               // largest smoothing displacement (cm)
+  std::shared_ptr<const RadiusField> radius;  // the contours' local radius
 };
 
 /// Sections -> loft -> union -> tessellation -> local smoothing -> checks.
@@ -37,11 +41,17 @@ struct VesselSurface {
 VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
                                    const SurfaceSettings& settings, const std::string& brep_file);
 
-/// Writes `<stem>.vtp` (cell data ModelFaceID, point data Smoothed) and
+/// Writes `<stem>.vtp` (cell data ModelFaceID, point data Smoothed and
+/// LocalRadius: the contours' RadiusField at each vertex) and
 /// `<stem>.faces.json` (face ids, names, and for caps their branch, contour,
 /// centre and normal).
 void write_vessel_surface(const VesselSurface& s, const std::string& vtp_file,
                           const std::string& faces_file);
+
+/// Slope of the contour radius field off a branch's own tube (RadiusField):
+/// where a thin branch leaves a large vessel the sizes grow by at most this
+/// per unit length (the mesher's kRadiusSlope likewise).
+constexpr double kSurfaceRadiusSlope = 0.3;
 
 /// Radius of the section nearest to `x` (by centroid) among all branches
 /// (`branch` >= 0: among that branch's sections only).

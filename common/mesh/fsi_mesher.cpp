@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/step_log.hpp"
 #include "core/progress.hpp"
 #include "geometry/surface_ops.hpp"
 #include "mesh/bridge_fill.hpp"
@@ -261,10 +262,11 @@ std::vector<SurfaceFace> read_faces(const std::string& faces_json) {
 constexpr double kFirstLayerShare = 0.25;
 
 MeshOptions read_mesh_options(const ConfigNode& mesh) {
-  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements"});
+  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "max_memory"});
   MeshOptions o;
   const auto size = mesh.length_or_relative("size", {o.size, o.relative_size});
   o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
+  o.min_size = size.min, o.max_size = size.max;
   const auto bl = mesh.length_or_relative("bl_thickness", {o.bl_thickness, o.bl_relative});
   o.bl_thickness = bl.absolute, o.bl_relative = bl.absolute > 0 ? o.bl_relative : bl.relative;
   o.layers = int(mesh.integer("layers", o.layers));
@@ -273,6 +275,15 @@ MeshOptions read_mesh_options(const ConfigNode& mesh) {
   if (!(o.ratio > 0 && o.ratio <= 1)) throw InputError(mesh.file(), "key " + mesh.key_path("ratio"), "must be in (0, 1]");
   o.wall_elements = mesh.number("wall_elements", o.wall_elements);
   if (o.wall_elements < 0) throw InputError(mesh.file(), "key " + mesh.key_path("wall_elements"), "must be >= 0");
+  if (mesh.has("max_memory")) {
+    const std::string text = mesh.text("max_memory");
+    try {
+      o.max_memory = parse_bytes(text);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(mesh.file(), "key " + mesh.key_path("max_memory"),
+                       "'" + text + "': " + e.what() + " (e.g. 8 GB, 500 MB)");
+    }
+  }
   return o;
 }
 
@@ -359,6 +370,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
                        const MeshOptions& options) {
   const bool wall = !options.lumen_only;
   // 1. Check the input surfaces.
+  auto step = StepLog::mark("checks of the input surfaces");
   check_closed(lumen, lumen_file);
   check_valid(lumen, lumen_file);
   const auto lumen_ids = face_ids(lumen, lumen_faces, lumen_file);
@@ -431,8 +443,10 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       wall ? std::make_unique<const geometry::SurfaceProjector>(ext_wall_faces) : nullptr;
   auto size_field = [&] {
     return std::make_unique<const SizeField>(lumen_wall_faces, ext_wall_faces,
-                                             SizeRule{options.size, options.relative_size, result.wall_elements, extrude});
+                                             SizeRule{options.size, options.relative_size, options.min_size, options.max_size,
+                                                      result.wall_elements, extrude});
   };
+  step.then("size field (local radius, wall thickness)");
   auto sizes_ptr = size_field();
   const SizeField* sizes = sizes_ptr.get();
   result.size = sizes->max_size(), result.min_size = sizes->min_size();
@@ -466,6 +480,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   const size_t thinnest = size_t(std::min_element(radii.begin(), radii.end()) - radii.begin());
   result.min_local_radius = radii[thinnest];
   result.max_local_radius = *std::max_element(radii.begin(), radii.end());
+  result.radius_source = sizes->radius_from_contours() ? "contours" : "rays";
   if (!result.bl_scaled && result.bl_thickness >= 0.5 * result.min_local_radius) {
     const Vector3d& x = lumen_wall_faces.points[thinnest];
     std::ostringstream where;
@@ -477,6 +492,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
                          " cm)");
   }
 
+  step.close();
   GmshSession session;
   // A thick layer can cross itself where the wall is concave toward the lumen
   // (gmsh's 3D mesher then reports intersecting facets): retry with thinner ones.
@@ -511,6 +527,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       const std::vector<double> angles = {40, 20, 60, 80};
       std::string last_error;
       bool classified = false;
+      auto phase = StepLog::mark("surface classification (gmsh)");
       for (double angle : angles) {
         gmsh::clear();
         gmsh::model::add("tunica-mesh");
@@ -588,6 +605,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       if (gmsh_wall) ext_rims = rims(ext_surfaces, ext_caps, exterior_file);
 
       // 3. Boundary layer, inward (negative heights along outward normals).
+      phase.then("boundary layer, core and volume meshes (gmsh)");
       gmsh::vectorpair sources, extruded;
       for (int s : lumen_surfaces) sources.push_back({2, s});
       std::vector<double> cumulative;
@@ -721,6 +739,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       if (gmsh_wall) collect(wall_volume, 2);
       std::vector<std::pair<Tri, std::string>> extruded_faces;  // gmsh node tags, face name
       if (extrude) {
+        phase.then("wall columns");
         const auto layers = extrude_wall_layers(raw, lumen_surfaces, position, lumen_wall_faces, ext_wall_faces, caps,
                                                 sizes->wall_layers());
         std::string failure = layers.failure;
@@ -737,6 +756,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
             fill.exterior = &ext_wall_faces;
             fill.size = [&](const Vector3d& x) { return sizes->size(x, SizeRegion::bridge); };
             fill.first_tag = long(position.rbegin()->first) + 1;
+            phase.then("wall bridge fill");
             bridge = fill_bridge(fill);
             failure = bridge.failure;
           }
@@ -765,6 +785,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
                    std::to_string(bridge.tets.size()) + " tetrahedra)");
         }
       }
+      phase.then("tetrahedra and face tags");
       std::map<Tri, std::array<int, 2>> face_count;  // per sorted face: fluid and wall tets
       for (auto& [t, region, prism] : raw) {
         std::array<int, 4> ids;
@@ -859,6 +880,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
                    std::to_string(across) + " tets; " + std::to_string(cut.bisections) + " edges bisected in " +
                    std::to_string(cut.rounds) + " round(s), " + std::to_string(cut.rays_under_after) + " left");
       };
+      phase.then("elements across the wall, node relocation");
       refine_across();
       if (wall) relocate_region_nodes(result, 2, exterior_projector.get(), RelocationOptions{}.target_deg);
       refine_across();
@@ -970,7 +992,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   j["size_min"] = mesh.min_size;
   j["boundary_layer"]["scaled_with_local_radius"] = mesh.bl_scaled;
   if (mesh.bl_scaled) j["boundary_layer"]["reference_radius"] = mesh.bl_reference_radius;
-  j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}};
+  j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}, {"source", mesh.radius_source}};
   if (mesh.wall_elements > 0) {
     // A Delaunay wall (where the extrusion gives up) is sized for the count
     // but does not guarantee it: say so rather than let it pass unseen.

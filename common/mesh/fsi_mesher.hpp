@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,12 +35,14 @@ std::vector<SurfaceFace> read_faces(const std::string& faces_json);
 struct MeshOptions {
   double size = 0;            ///< element size, cm; <= 0: relative_size x the local radius
   double relative_size = 0.2; ///< fluid element size / local radius (when size <= 0)
+  double min_size = 0, max_size = 0;  ///< > 0: the relative size clamped to these (cm)
   double wall_elements = 0;   ///< > 0: elements across the wall thickness (extruded wall layers; 0: automatic)
   int layers = 3;           ///< boundary layers
   double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
   double bl_thickness = 0;  ///< total boundary-layer thickness, cm (uniform); <= 0: bl_relative x the local radius
   double bl_relative = 0;   ///< <= 0: max(0.15, enough for h_1 >= 0.2 x the element size)
   bool lumen_only = false;  ///< rigid wall: fluid only, no wall.* groups
+  std::int64_t max_memory = 0;  ///< bytes; past it the mesher stops, exit 2 (0: 80 % of the machine's)
 };
 
 /// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
@@ -66,6 +69,7 @@ struct FsiMesh {
   double size = 0, bl_thickness = 0;     ///< size: the largest element size asked for
   double min_size = 0;                   ///< the smallest
   double min_local_radius = 0, max_local_radius = 0;
+  std::string radius_source;  ///< "contours" (lumen.vtp's LocalRadius) or "rays"
   double wall_elements = 0;              ///< requested elements across the wall (0: not asked)
   std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "layers+bridge" (and a
                                          ///< Delaunay fill at a wall bridge, bridge_fill.hpp), "delaunay", "" (no wall)

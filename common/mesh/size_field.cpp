@@ -62,35 +62,7 @@ void limit_gradient(const io::PolyData& s, std::vector<double>& f, double slope)
 SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, const SizeRule& rule)
     : rule_(rule), locator_(std::make_unique<geometry::PointLocator>(lumen.points)) {
   const auto normals = vertex_normals(lumen);
-  std::vector<Vector3d> inward(normals.size());
-  for (size_t v = 0; v < normals.size(); ++v) inward[v] = -normals[v];
-  double extent = 0;
-  for (const auto& p : lumen.points) extent = std::max(extent, (p - lumen.points[0]).norm());
-  const double skip = 1e-6 * extent;
-  // An open wall (caps dropped) lets rays near a rim escape: those take the
-  // median radius, then the smoothing blends them in.
-  radius_ = geometry::ray_hit_distances(lumen, lumen.points, inward, skip);
-  std::vector<double> finite;
-  for (double& d : radius_)
-    if (std::isfinite(d)) finite.push_back(d *= 0.5);
-  std::nth_element(finite.begin(), finite.begin() + long(finite.size() / 2), finite.end());
-  const double median = finite.empty() ? extent : finite[finite.size() / 2];
-  for (double& d : radius_)
-    if (!std::isfinite(d)) d = median;
-  // The ray misreads a flow divider (its inward ray runs far up the parent
-  // vessel): the radius is also bounded by the smallest radius of curvature,
-  // |x_v - x_w| / |n_v - n_w| over the edges at v, which on a tube is r.
-  for (const auto& t : lumen.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const auto a = size_t(t[k]), b = size_t(t[(k + 1) % 3]);
-      const double turn = (normals[a] - normals[b]).norm();
-      if (!(turn > 0)) continue;
-      const double curvature_radius = (lumen.points[a] - lumen.points[b]).norm() / turn;
-      radius_[a] = std::min(radius_[a], curvature_radius);
-      radius_[b] = std::min(radius_[b], curvature_radius);
-    }
-  smooth_on_surface(lumen, radius_, 5);
-  limit_gradient(lumen, radius_, kRadiusSlope);
+  measure_radius(lumen, normals);
   thickness_.assign(lumen.points.size(), 0);
   if (!exterior.triangles.empty()) {
     thickness_ = geometry::ray_hit_distances(exterior, lumen.points, normals, 0);
@@ -125,8 +97,52 @@ SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, co
   }
 }
 
+void SizeField::measure_radius(const io::PolyData& lumen, const std::vector<Vector3d>& normals) {
+  // The contours' radius, when the surface stage wrote it (geometry::RadiusField):
+  // exact on a tube and at a flow divider, where a ray misreads.
+  if (const auto it = lumen.point_data.find("LocalRadius"); it != lumen.point_data.end()) {
+    radius_ = it->second.values;
+    if (radius_.size() == lumen.points.size() &&
+        std::all_of(radius_.begin(), radius_.end(), [](double r) { return r > 0 && std::isfinite(r); })) {
+      limit_gradient(lumen, radius_, kRadiusSlope);
+      radius_from_contours_ = true;
+      return;
+    }
+  }
+  std::vector<Vector3d> inward(normals.size());
+  for (size_t v = 0; v < normals.size(); ++v) inward[v] = -normals[v];
+  double extent = 0;
+  for (const auto& p : lumen.points) extent = std::max(extent, (p - lumen.points[0]).norm());
+  const double skip = 1e-6 * extent;
+  // An open wall (caps dropped) lets rays near a rim escape: those take the
+  // median radius, then the smoothing blends them in.
+  radius_ = geometry::ray_hit_distances(lumen, lumen.points, inward, skip);
+  std::vector<double> finite;
+  for (double& d : radius_)
+    if (std::isfinite(d)) finite.push_back(d *= 0.5);
+  std::nth_element(finite.begin(), finite.begin() + long(finite.size() / 2), finite.end());
+  const double median = finite.empty() ? extent : finite[finite.size() / 2];
+  for (double& d : radius_)
+    if (!std::isfinite(d)) d = median;
+  // The ray misreads a flow divider (its inward ray runs far up the parent
+  // vessel): the radius is also bounded by the smallest radius of curvature,
+  // |x_v - x_w| / |n_v - n_w| over the edges at v, which on a tube is r.
+  for (const auto& t : lumen.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto a = size_t(t[k]), b = size_t(t[(k + 1) % 3]);
+      const double turn = (normals[a] - normals[b]).norm();
+      if (!(turn > 0)) continue;
+      const double curvature_radius = (lumen.points[a] - lumen.points[b]).norm() / turn;
+      radius_[a] = std::min(radius_[a], curvature_radius);
+      radius_[b] = std::min(radius_[b], curvature_radius);
+    }
+  smooth_on_surface(lumen, radius_, 5);
+  limit_gradient(lumen, radius_, kRadiusSlope);
+}
+
 double SizeField::fluid_size(size_t v) const {
-  return rule_.absolute > 0 ? rule_.absolute : rule_.relative * radius_[v];
+  if (rule_.absolute > 0) return rule_.absolute;
+  return std::clamp(rule_.relative * radius_[v], rule_.min > 0 ? rule_.min : 0.0, rule_.max > 0 ? rule_.max : INFINITY);
 }
 
 double SizeField::wall_size(size_t v) const {

@@ -21,7 +21,8 @@ namespace tunica::mesh {
 
 struct SizeRule {
   double absolute = 0;       ///< cm; > 0: this size everywhere in the fluid (capped by the wall rule)
-  double relative = 0.2;     ///< else: relative x local radius
+  double relative = 0.2;     ///< else: relative x local radius,
+  double min = 0, max = 0;   ///< clamped to [min, max] where > 0 (cm)
   double wall_elements = 0;  ///< > 0: elements across the wall thickness (the wall size is t / this x kAcross)
   bool wall_layers = false;  ///< the wall is extruded in layers (wall_extrusion.hpp), wall_elements of them, or,
                              ///< when that is 0, about one fluid element size thick: the size only keeps
@@ -67,6 +68,9 @@ class SizeField {
   /// Layers of an extruded wall (SizeRule::wall_layers); 0 otherwise.
   int wall_layers() const { return rule_.wall_layers ? layers_ : 0; }
   double max_size() const { return max_size_; }
+  /// The radius came from the lumen's LocalRadius point data (the contours),
+  /// not from ray casting.
+  bool radius_from_contours() const { return radius_from_contours_; }
 
  private:
   SizeRule rule_;
@@ -74,6 +78,8 @@ class SizeField {
   std::vector<double> radius_, thickness_;
   double min_size_ = 0, max_size_ = 0;
   int layers_ = 0;
+  bool radius_from_contours_ = false;
+  void measure_radius(const io::PolyData& lumen, const std::vector<Eigen::Vector3d>& normals);
   double fluid_size(size_t v) const;
   double wall_size(size_t v) const;
 };

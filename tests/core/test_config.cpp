@@ -228,3 +228,23 @@ TEST_F(Config, MissingCaseFile) {
   EXPECT_EQ(e.file(), f);
   EXPECT_TRUE(has(e.what(), "case file not found")) << e.what();
 }
+
+TEST_F(Config, ARelativeLengthIsClampedByItsBounds) {
+  const auto f = write("name: a\nmesh:\n  size: {relative: 0.3, min: 1 mm, max: 0.5 cm}\n");
+  const auto size = CaseConfig::load(f).section("mesh").length_or_relative("size", {});
+  EXPECT_DOUBLE_EQ(size.relative, 0.3);
+  EXPECT_DOUBLE_EQ(size.at(1.0), 0.3);   // 0.3 cm: inside the bounds
+  EXPECT_DOUBLE_EQ(size.at(0.1), 0.1);   // 0.03 cm raised to 1 mm
+  EXPECT_DOUBLE_EQ(size.at(10.0), 0.5);  // 3 cm lowered to 0.5 cm
+  const auto absolute = tunica::ConfigNode::Length{0.2, 0.3, 0.01, 0.05};
+  EXPECT_DOUBLE_EQ(absolute.at(10.0), 0.2);  // an absolute length is not clamped
+}
+
+TEST_F(Config, LengthBoundsAreChecked) {
+  for (const std::string& bad : {"{relative: 0.3, min: 5 mm, max: 1 mm}", "{relative: 0.3, min: -1 mm}",
+                                 "{relative: 0.3, max: 0 mm}", "{relative: 0.3, size: 1 mm}"}) {
+    const auto f = write("name: a\nmesh:\n  size: " + bad + "\n");
+    const std::string what = refusal([&] { CaseConfig::load(f).section("mesh").length_or_relative("size", {}); }).what();
+    EXPECT_TRUE(has(what, "mesh.size")) << bad << ": " << what;
+  }
+}

@@ -278,8 +278,37 @@ TEST_F(StraightTube, RefusesBadInputWithoutOutput) {
   r = run(bin("tunica-mesh") + " --lumen " + (*dir_ / "out/lumen.vtp") + " --exterior " + (*dir_ / "out/exterior.vtp") +
           " --out " + thick + " --bl-thickness 0.2");
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("inlet"), std::string::npos) << r.output;
+  // The place and its cap (on a straight tube of one radius, any of the two).
+  EXPECT_NE(r.output.find("nearest cap "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("thicker than half the local radius"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(thick + "/mesh.msh"));
+}
+
+TEST_F(StraightTube, LogsEveryStepWithItsTimeAndPeakMemory) {
+  const auto log = nlohmann::json::parse(std::ifstream(*dir_ / "out/mesh-log.json"));
+  std::vector<std::string> names;
+  for (const auto& s : log["steps"]) {
+    names.push_back(s["step"]);
+    EXPECT_GE(s["seconds"].get<double>(), 0);
+    EXPECT_GT(s["peak_memory_mb"].get<double>(), 1);
+  }
+  for (const std::string step : {"read the surfaces", "checks of the input surfaces", "surface classification (gmsh)",
+                                 "boundary layer, core and volume meshes (gmsh)", "wall columns", "write the mesh"})
+    EXPECT_NE(std::find(names.begin(), names.end(), step), names.end()) << step;
+  EXPECT_GE(log["peak_memory_mb"].get<double>(), log["steps"][0]["peak_memory_mb"].get<double>());
+}
+
+TEST_F(StraightTube, StopsWithExit2PastTheMemoryBound) {
+  const std::string out = *dir_ / "bounded";
+  const auto r = run(bin("tunica-mesh") + " --lumen " + (*dir_ / "out/lumen.vtp") + " --exterior " +
+                     (*dir_ / "out/exterior.vtp") + " --out " + out + " --max-memory '40 MB'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("past the bound of 40 MB"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out + "/mesh.msh"));
+  const auto bad = run(bin("tunica-mesh") + " --lumen " + (*dir_ / "out/lumen.vtp") + " --lumen-only --out " + out +
+                       " --max-memory '40 TB'");
+  EXPECT_EQ(bad.code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("--max-memory"), std::string::npos) << bad.output;
 }
 
 namespace {

@@ -8,7 +8,8 @@
 //
 // Reads <surface>.faces.json next to each .vtp. Writes <out>/mesh.msh (gmsh
 // 4.1, physical groups), mesh.vtu (cell data Region: 1 fluid, 2 wall),
-// mesh-faces.vtp (cell data FaceTag) and mesh-quality.json, all or nothing.
+// mesh-faces.vtp (cell data FaceTag) and mesh-quality.json, all or nothing;
+// then mesh-log.json: each step's time and peak memory.
 #include <algorithm>
 #include <filesystem>
 
@@ -16,6 +17,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "core/step_log.hpp"
 #include "core/tool.hpp"
 #include "io/vtk_io.hpp"
 #include "mesh/export_simvascular.hpp"
@@ -28,7 +30,7 @@ std::string faces_file(const std::string& vtp) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse", simvascular_dir;
+  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse", simvascular_dir, max_memory;
   tunica::mesh::MeshOptions options, cli;
   CLI::Option *size_opt, *rel_opt, *layers_opt, *ratio_opt, *bl_opt, *wall_opt;
   return tunica::run_tool(
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
         app.add_option("--export-simvascular", simvascular_dir,
                        "also write SimVascular mesh-complete folders DIR/fluid, DIR/solid (svMultiPhysics)");
         app.add_flag("--lumen-only", cli.lumen_only, "rigid wall: mesh the lumen only");
+        app.add_option("--max-memory", max_memory,
+                       "stop (exit 2) when the mesher's memory passes this, e.g. \"8 GB\" (default: mesh.max_memory, else 80 % of the machine's)");
       },
       [&] {
         // Settings: the case's mesh section for the level, then explicit options.
@@ -63,9 +67,20 @@ int main(int argc, char** argv) {
         if (ratio_opt->count()) options.ratio = cli.ratio;
         if (bl_opt->count()) options.bl_thickness = cli.bl_thickness;
         if (wall_opt->count()) options.wall_elements = cli.wall_elements;
+        if (!max_memory.empty()) {
+          try {
+            options.max_memory = tunica::parse_bytes(max_memory);
+          } catch (const std::invalid_argument& e) {
+            throw tunica::InputError("--max-memory", max_memory, e.what());
+          }
+        }
         if (!options.lumen_only && exterior_file.empty())
           throw tunica::InputError("--exterior", "", "an exterior surface is needed unless --lumen-only");
+        // Every step logged with its time and peak memory; past the bound, exit 2.
+        tunica::StepLog steps("tunica-mesh", options.max_memory > 0 ? options.max_memory
+                                                                     : std::int64_t(0.8 * double(tunica::physical_memory_bytes())));
         tunica::Progress progress("meshing", 1);
+        auto step = steps.step("read the surfaces");
         const auto lumen = tunica::io::read_vtp(lumen_file);
         const auto lumen_faces = tunica::mesh::read_faces(faces_file(lumen_file));
         tunica::io::PolyData exterior;
@@ -74,10 +89,12 @@ int main(int argc, char** argv) {
           exterior = tunica::io::read_vtp(exterior_file);
           exterior_faces = tunica::mesh::read_faces(faces_file(exterior_file));
         }
+        step.close();
         const auto mesh = tunica::mesh::build_fsi_mesh(lumen, lumen_faces, lumen_file, exterior, exterior_faces,
                                                        exterior_file, options);
         progress.step();
         progress.done();
+        step.then("write the mesh");
         tunica::OutputSet out;
         tunica::mesh::write_msh(out.add(out_dir + "/mesh.msh"), mesh);
         tunica::mesh::write_vtu(out.add(out_dir + "/mesh.vtu"), mesh);
@@ -85,6 +102,8 @@ int main(int argc, char** argv) {
         tunica::mesh::write_quality_json(out.add(out_dir + "/mesh-quality.json"), mesh);
         if (!simvascular_dir.empty()) tunica::mesh::export_simvascular(mesh, simvascular_dir, out);
         out.commit();
+        step.close();
+        steps.write_json(out_dir + "/mesh-log.json");
         const long wall = std::count(mesh.region.begin(), mesh.region.end(), 2);
         tunica::log_info("wrote " + out_dir + "/mesh.msh: " + std::to_string(mesh.nodes.size()) + " nodes, " +
                          std::to_string(mesh.tets.size() - size_t(wall)) + " fluid and " + std::to_string(wall) +

@@ -1,0 +1,31 @@
+# Written by tunica-case --kind visceral-aorta (docs/idealized-cases.md)
+name: visceral-aorta
+description: "many-branch abdominal tree at patient scale: 12 branches, radii 0.12-1.4 cm, close renal origins, branches of branches, tight bends (issue 24)"
+scene:
+  wall: goh
+geometry:
+  generator: visceral-aorta
+  parameters:
+    aorta_length: 16 cm
+    aorta_inlet_radius: 1.4 cm
+    aorta_outlet_radius: 0.9 cm
+    iliac_radius: 0.5 cm
+    iliac_length: 5 cm
+    renal_position: 6.2 cm
+    renal_gap: 0.25 cm
+    smallest_radius: 0.12 cm
+    tight_bend: 2.5
+    contour_points: 64
+    contour_spacing: 1
+    path_spacing: 0.1
+  branches: [aorta, celiac, splenic, hepatic, sma, left_renal, right_renal, lumbar, ima, left_iliac, left_internal_iliac, right_internal_iliac]
+lumen: {}
+wall:
+  delta: 0.2
+mesh:
+  # Patient scale on 2 cores (issue 24): sizes from the local radius, 2
+  # elements across the wall at every level (columns of 2 layers; a Delaunay
+  # fill where the wall is a bridge between two lumens).
+  size: {coarse: {relative: 0.35}, medium: {relative: 0.25}, fine: {relative: 0.18}}
+  layers: {coarse: 2, medium: 3, fine: 3}
+  wall_elements: 2
