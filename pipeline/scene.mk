@@ -9,4 +9,4 @@
 FSI_SOLVE           = $(if $(filter true,$(SCENE_SOLVE)),$(if $(filter true,$(SCENE_PRESTRESS)),prestress-scene) solve-scene)
 STAGES_rigid       := lumen mesh-scene solve-scene
 STAGES_neo-hookean  = lumen wall mesh-scene $(FSI_SOLVE)
-STAGES_goh          = lumen wall mesh-scene centerlines fibers-scene $(FSI_SOLVE)
+STAGES_goh          = lumen wall mesh-scene centerlines-scene fibers-scene $(FSI_SOLVE)

@@ -22,7 +22,7 @@ CASE_FILES := $(wildcard $(CASE_DIR)/Paths/*.pth $(CASE_DIR)/Segmentations/*.ctg
 
 include pipeline/scene.mk
 
-.PHONY: check-case input lumen wall mesh mesh-scene centerlines fibers fibers-scene prestress prestress-scene solve solve-scene run-scene
+.PHONY: check-case input lumen wall mesh mesh-scene centerlines centerlines-scene fibers fibers-scene prestress prestress-scene solve solve-scene run-scene
 check-case:
 	@test -f "$(CASE_YAML)" || { echo "error: $(CASE): no such case (no case.yaml in '$(CASE_DIR)', nor in cases/$(CASE)/)" >&2; exit 1; }
 	@case "$(LEVEL)" in coarse|medium|fine) ;; *) echo "error: LEVEL=$(LEVEL): use coarse, medium or fine" >&2; exit 1;; esac
@@ -71,6 +71,9 @@ endif
 mesh: check-case $(RUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(RUN)/scene.mk mesh-scene
+centerlines: check-case $(RUN)/scene.mk
+	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
+	  SCENE_FILE=$(RUN)/scene.mk centerlines-scene
 fibers: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(VRUN)/scene.mk fibers-scene
@@ -188,12 +191,15 @@ render-scene: $(BIN)/tunica-render
 endif
 
 # ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
+# From the surface centerline.surface names (the scene's SCENE_CENTERLINE_SURFACE):
+# `centerline.surface: lumen` does not build the wall.
 CENTERLINES := $(RUN)/centerlines.vtp
-$(CENTERLINES): $(RUN)/exterior.vtp $(RUN)/exterior.faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline
-	$(BIN)/tunica-centerline --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
-centerlines: $(CENTERLINES)
-
 ifdef SCENE_FILE
+CL_SURFACE := $(or $(SCENE_CENTERLINE_SURFACE),exterior)
+$(CENTERLINES): $(RUN)/$(CL_SURFACE).vtp $(RUN)/$(CL_SURFACE).faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline
+	$(BIN)/tunica-centerline --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
+centerlines-scene: $(CENTERLINES)
+
 # ---- stage 5: fibre generator (paper Sec. 2.2, 2.3; docs/fiber.md) --------------
 # Reads the fiber section and, for theta/gamma, material.wall.
 FIBERS := $(VRUN)/fibers.h5 $(VRUN)/fibers.vtu

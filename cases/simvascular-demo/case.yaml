@@ -12,11 +12,16 @@ lumen:
   # (docs/verification.md).
   loft: nurbs
   # Edges per 2*pi*radius by level (curvature-based sizing, docs/case-format.md).
-  elements_per_circle: {coarse: 48, medium: 64, fine: 96}
+  elements_per_circle: {coarse: 32, medium: 64, fine: 96}
 wall:
   delta: 0.1
 mesh:
-  # Elements across the wall: columns of 2 layers, a Delaunay fill at the
-  # bridge between the aorta and the iliac, edges bisected where a ray along
-  # the lumen normal still crosses fewer (docs/mesh.md steps 5 and 8).
-  wall_elements: 2
+  # Sizes from the local radius (issue 24; docs/mesh.md "Patient scale"):
+  # at coarse, edges of 0.35 radii, 2 boundary layers and one element across
+  # the wall (about 0.2 M tetrahedra); from medium on, 2 across: columns of 2
+  # layers, a Delaunay fill at the bridge between the aorta and the iliac,
+  # edges bisected where a ray along the lumen normal still crosses fewer
+  # (docs/mesh.md steps 5 and 8).
+  size: {coarse: {relative: 0.35}, medium: {relative: 0.2}, fine: {relative: 0.15}}
+  layers: {coarse: 2, medium: 3, fine: 3}
+  wall_elements: {coarse: 1, medium: 2, fine: 2}

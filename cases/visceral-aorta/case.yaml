@@ -19,7 +19,10 @@ geometry:
     contour_spacing: 1
     path_spacing: 0.1
   branches: [aorta, celiac, splenic, hepatic, sma, left_renal, right_renal, lumbar, ima, left_iliac, left_internal_iliac, right_internal_iliac]
-lumen: {}
+lumen:
+  # Edges per circle by level (curvature sizing; the surface_size follows the
+  # local contour radius, docs/case-format.md).
+  elements_per_circle: {coarse: 32, medium: 48, fine: 64}
 wall:
   delta: 0.2
 mesh:

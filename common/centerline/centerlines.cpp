@@ -338,4 +338,16 @@ void add_branch_split(io::PolyData& poly, const BranchSplit& split) {
     }
 }
 
+CenterlineSettings read_centerline_settings(const ConfigNode& section, CenterlineSettings s) {
+  section.allow_only({"surface", "step", "smoothing", "split"});
+  s.surface = section.choice("surface", {"exterior", "lumen"}, s.surface);
+  s.options.step = section.number("step", s.options.step);
+  if (!(s.options.step > 0)) throw InputError(section.file(), "key " + section.key_path("step"), "must be > 0");
+  s.options.smoothing_passes = int(section.integer("smoothing", s.options.smoothing_passes));
+  if (s.options.smoothing_passes < 0)
+    throw InputError(section.file(), "key " + section.key_path("smoothing"), "must be >= 0");
+  s.split = section.flag("split", s.split);
+  return s;
+}
+
 }  // namespace tunica::centerline

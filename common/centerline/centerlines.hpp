@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
 #include "centerline/tube_function.hpp"
 #include "centerline/voronoi.hpp"
 #include "io/vtk_io.hpp"
@@ -38,6 +39,14 @@ struct CenterlineOptions {
   double step = 0.1;         // output spacing, fraction of the local radius
   int smoothing_passes = 10; // moving-average passes at a spacing of 0.05 R
 };
+
+/// case.yaml's `centerline` section (docs/case-format.md), over `defaults`.
+struct CenterlineSettings {
+  std::string surface = "exterior";  // exterior | lumen
+  CenterlineOptions options;
+  bool split = false;
+};
+CenterlineSettings read_centerline_settings(const ConfigNode& section, CenterlineSettings defaults = {});
 
 struct CenterlineResult {
   std::vector<Centerline> lines;    // one per outlet, inlet -> outlet

@@ -240,11 +240,12 @@ std::vector<BranchSpec> visceral_aorta(const Values& v) {
   if (ri >= r1) throw bad("iliac_radius", "must be less than aorta_outlet_radius");
   if (tight <= 1.5) throw bad("tight_bend", "must exceed 1.5 vessel radii (the wall would fold inside the bend)");
   // The aorta, then a 30-degree turn (radius 3 iliac radii) into the right
-  // common iliac; the radius tapers to the iliac's over the turn.
+  // common iliac; the radius tapers to the iliac's over the turn and the
+  // iliac's first half (a gentle taper: the wall stays delta r thick).
   const double turn = 30 * deg, bend = 3 * ri, iliac = v.at("iliac_length");
   const auto aorta_radius = [=](double s) {
     if (s <= L) return r0 + (r1 - r0) * s / L;
-    const double t = std::clamp((s - L) / (bend * turn), 0.0, 1.0);
+    const double t = std::clamp((s - L) / (bend * turn + 0.5 * (iliac - bend * turn)), 0.0, 1.0);
     return r1 + (ri - r1) * t * t * (3 - 2 * t);
   };
   Curve aorta(Vec3::Zero(), -kZ);

@@ -20,7 +20,7 @@ struct SurfaceSettings {
   std::string loft = "nurbs";    // across sections: SimVascular's "nurbs" or "spline" method
   // Largest triangle edge: absolute, or relative x the local contour radius
   // (RadiusField), optionally clamped.
-  ConfigNode::Length size{0, 0.25};
+  ConfigNode::Length size{0, 0.15};
   int elements_per_circle = 48;
   SmoothingOptions smoothing;
   double smoothing_radius = 0.5;  // neighbourhood of junction curves, in local radii

@@ -270,6 +270,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   std::vector<char> smoothed(nv, 0);
   long fewest = long(nv) + 1;
   int stalled = 0, absorbed = 0;
+  int creases = 0;
   constexpr int kAbsorb = 4;
   for (int round = 0;; ++round) {
     const auto bad = build(false, nullptr, in.target_dihedral_deg);
@@ -309,6 +310,15 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
       if (beside) {
         widen_bridge(failed, 1);
         ++absorbed, fewest = long(nv) + 1, stalled = 0, round = -1;
+        continue;
+      }
+      // Elsewhere (two branch origins close together, a tight crease) a
+      // region of their own, wider (kBridgeRings), so that its fill is not a
+      // thin strip: the Delaunay fill stays local instead of the whole wall
+      // being meshed again. Up to kAbsorb times too.
+      if (in.bridges && creases < kAbsorb) {
+        widen_bridge(failed, kBridgeRings);
+        ++creases, fewest = long(nv) + 1, stalled = 0, round = -1;
         continue;
       }
       out.failure = std::to_string(std::count(failed.begin(), failed.end(), 1)) + " of " + std::to_string(nv) + " wall columns stay invalid after " +

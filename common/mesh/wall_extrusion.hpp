@@ -20,6 +20,9 @@
 // and the region they leave (bridge_shell: its interface triangles and the
 // lateral faces of the columns around it) is for bridge_fill.hpp; without,
 // the extrusion reports failure and the caller meshes the wall by Delaunay.
+// With `bridges`, columns that stay invalid away from any bridge (a crease
+// between two close branch origins) are left to such a region too, two
+// rings wider, so that the Delaunay fill stays local (issue 24).
 #pragma once
 #include <Eigen/Core>
 

@@ -287,3 +287,25 @@ TEST(Idealized, ToolWritesCaseAndRegenerates) {
   EXPECT_FALSE(fs::exists(dir / "x"));
   fs::remove_all(dir);
 }
+
+// Issue 24, Deliver 5: the many-branch case has what patient anatomy has.
+TEST(Idealized, VisceralAortaSpansTheRadiiWithCloseOriginsAndBranchesOfBranches) {
+  const auto branches = make_idealized("visceral-aorta", {});
+  ASSERT_GE(branches.size(), 12u);
+  double r_min = 1e9, r_max = 0;
+  std::map<std::string, Vec3> origin;
+  for (const auto& b : branches) {
+    for (const auto& c : b.contours.contours) r_min = std::min(r_min, radius_of(c)), r_max = std::max(r_max, radius_of(c));
+    origin[b.name] = b.contours.contours.front().path_point.pos;
+  }
+  EXPECT_NEAR(r_min, 0.12, 1e-9);
+  EXPECT_NEAR(r_max, 1.4, 1e-9);
+  // The renal origins within 3 mm of each other.
+  EXPECT_LT((origin["left_renal"] - origin["right_renal"]).norm(), 0.3);
+  // Branches of branches: the splenic and hepatic arteries start on the
+  // celiac trunk's axis, an internal iliac on the left common iliac's.
+  for (const std::string& b : {"splenic", "hepatic"})
+    EXPECT_LT(distance_to_axis("visceral-aorta", {}, "celiac", origin[b]), 1e-12) << b;
+  EXPECT_LT(distance_to_axis("visceral-aorta", {}, "left_iliac", origin["left_internal_iliac"]), 1e-12);
+  EXPECT_THROW(make_idealized("visceral-aorta", {{"tight_bend", 1.2}}), tunica::InputError);
+}

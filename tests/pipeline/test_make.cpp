@@ -192,3 +192,45 @@ TEST(Make, BadCaseYamlKeyIsRefusedWithTheClosestKey) {
   EXPECT_NE(r.output.find("case.yaml"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(work / "scene.mk"));
 }
+
+// Issue 24, Deliver 6: every section a stage of the scene reads is checked
+// before the first stage runs: a bad wall.delta stops `make all` at once, with
+// nothing built.
+TEST(Make, ABadSectionOfALaterStageStopsMakeBeforeTheFirstStage) {
+  TempDir work("make-front");
+  const std::string case_dir = work / "tube", runs = work / "runs";
+  for (const auto& [key, bad] : std::vector<std::pair<std::string, std::string>>{
+           {"wall.delta", "wall:\n  delta: -0.1\n"},
+           {"mesh.layers", "mesh:\n  layers: 0\n"},
+           {"mesh.max_memory", "mesh:\n  max_memory: lots\n"},
+           {"lumen.surface_size", "lumen:\n  surface_size: {relative: 0.3, min: 2 mm, max: 1 mm}\n"}}) {
+    std::string text = straight_tube_case_with_wall("neo-hookean");
+    // Replace the section of the same name (the case's own, if any) by the bad one.
+    const std::string section = key.substr(0, key.find('.'));
+    const auto at = text.find("\n" + section + ":");
+    if (at != std::string::npos) {
+      auto end = text.find("\n", at + 1);
+      while (end != std::string::npos && end + 1 < text.size() && (text[end + 1] == ' ' || text[end + 1] == '#'))
+        end = text.find("\n", end + 1);
+      text.erase(at + 1, end == std::string::npos ? std::string::npos : end - at);
+    }
+    write_file(case_dir + "/case.yaml", text + "\n" + bad);
+    const auto r = run(make(runs, "CASE=" + case_dir + " all"));
+    EXPECT_NE(r.code, 0) << key << "\n" << r.output;
+    EXPECT_NE(r.output.find(key), std::string::npos) << key << "\n" << r.output;
+    EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << key << ": a stage ran\n" << r.output;
+    EXPECT_FALSE(fs::exists(runs + "/tube/coarse/lumen.vtp")) << key;
+  }
+}
+
+// `centerline.surface: lumen`: `make centerlines` builds the lumen, not the wall.
+TEST(Make, CenterlinesOfTheLumenDoNotBuildTheWall) {
+  TempDir work("make-cl-lumen");
+  const std::string case_dir = work / "tube", runs = work / "runs";
+  write_file(case_dir + "/case.yaml", straight_tube_case_with_wall("goh") + "\ncenterline:\n  surface: lumen\n");
+  const auto r = run(make(runs, "CASE=" + case_dir + " centerlines"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(runs + "/tube/coarse/centerlines.vtp")) << r.output;
+  EXPECT_FALSE(fs::exists(runs + "/tube/coarse/exterior.vtp")) << r.output;
+  EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << r.output;
+}

@@ -133,7 +133,7 @@ TEST_P(IdealizedCase, LumenAndExteriorAreValidFaithfulAndApart) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, IdealizedCase,
                          ::testing::Values("straight-tube", "curved-tube", "t-junction",
-                                           "abdominal-aorta", "parallel-branches"), param_name);
+                                           "abdominal-aorta", "parallel-branches", "visceral-aorta"), param_name);
 
 namespace {
 

@@ -45,12 +45,11 @@ int main(int argc, char** argv) {
         // 1. Settings: the case's centerline section, then explicit options.
         if (!case_file.empty()) {
           const auto config = tunica::CaseConfig::load(case_file, level);
-          const auto section = config.section("centerline");
-          section.allow_only({"surface", "step", "smoothing", "split"});
-          split = split || section.flag("split", false);
-          if (!surface_opt->count()) surface_name = section.choice("surface", {"exterior", "lumen"}, surface_name);
-          if (!step_opt->count()) options.step = section.number("step", options.step);
-          if (!smooth_opt->count()) options.smoothing_passes = int(section.integer("smoothing", options.smoothing_passes));
+          const auto settings = tunica::centerline::read_centerline_settings(config.section("centerline"));
+          split = split || settings.split;
+          if (!surface_opt->count()) surface_name = settings.surface;
+          if (!step_opt->count()) options.step = settings.options.step;
+          if (!smooth_opt->count()) options.smoothing_passes = settings.options.smoothing_passes;
         }
         const std::string vtp = input.empty() ? out_dir + "/" + surface_name + ".vtp" : input;
         const std::string faces = vtp.substr(0, vtp.size() - (vtp.size() > 4 && vtp.substr(vtp.size() - 4) == ".vtp" ? 4 : 0)) + ".faces.json";

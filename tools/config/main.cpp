@@ -14,6 +14,13 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
+#include "centerline/centerlines.hpp"
+#include "fiber/fiber_config.hpp"
+#include "geometry/tissue_wall.hpp"
+#include "geometry/vessel_surface.hpp"
+#include "material/material_config.hpp"
+#include "mesh/fsi_mesher.hpp"
+#include "solver/solver_settings.hpp"
 
 namespace {
 
@@ -45,6 +52,24 @@ std::string section_text(const tunica::CaseConfig& config, const std::string& na
          (config.variant().empty() ? "" : " (variant " + config.variant() + ")") + "\n" + e.c_str() + "\n";
 }
 
+// Every section a stage of the scene reads, read now with that stage's own
+// reader: a typo in wall.delta stops `make` before the first stage runs, not
+// when the wall stage starts minutes later. (fluid and boundary_conditions
+// name the mesh's faces: their stages check them against mesh.msh.)
+void check_stage_sections(const tunica::CaseConfig& config) {
+  const bool rigid = config.scene_wall() == "rigid";
+  tunica::geometry::read_surface_settings(config.section("lumen"));
+  if (!rigid) tunica::geometry::read_thickness_ratio(config.section("wall"));
+  tunica::mesh::read_mesh_options(config.section("mesh"));
+  if (config.scene_wall() == "goh") {
+    tunica::centerline::read_centerline_settings(config.section("centerline"));
+    tunica::fiber::read_fiber_settings(config);
+  }
+  if (config.section("material").defined()) tunica::material::read_materials(config.section("material"));
+  if (config.section("time").defined()) tunica::solver::read_time_settings(config.section("time"));
+  if (config.section("solver").defined()) tunica::solver::read_solver_settings(config.section("solver"));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,7 +85,8 @@ int main(int argc, char** argv) {
         app.add_option("--section", section, "top-level section to extract");
         app.add_option("--out", out, "file the section is written to (only if changed)");
         app.add_option("--scene-make", scene_make,
-                       "write the scene as make variables (SCENE_WALL, SCENE_PRESTRESS, SCENE_PRESTRESS_FLOW, SCENE_SOLVE, SCENE_OUTLETS)");
+                       "check every section the scene's stages read, then write the scene as make variables (SCENE_WALL, "
+                       "SCENE_PRESTRESS, SCENE_PRESTRESS_FLOW, SCENE_SOLVE, SCENE_OUTLETS, SCENE_CENTERLINE_SURFACE)");
       },
       [&] {
         const auto config = tunica::CaseConfig::load(case_file, level, variant);
@@ -69,6 +95,8 @@ int main(int argc, char** argv) {
           write_if_changed(out, section_text(config, section));
         }
         if (!scene_make.empty()) {
+          check_stage_sections(config);
+          const auto centerline = tunica::centerline::read_centerline_settings(config.section("centerline"));
           std::ostringstream s;
           s << "# scene of " << config.file() << "\n"
             << "SCENE_WALL := " << config.scene_wall() << "\n"
@@ -80,7 +108,9 @@ int main(int argc, char** argv) {
             << "SCENE_SOLVE := "
             << (config.section("fluid").defined() && config.section("time").defined() ? "true" : "false") << "\n"
             // the outlet faces (fluid.outlets), for the plots of `make compare`
-            << "SCENE_OUTLETS := " << join_words(config.section("fluid").child("outlets").keys()) << "\n";
+            << "SCENE_OUTLETS := " << join_words(config.section("fluid").child("outlets").keys()) << "\n"
+            // the surface the centerlines are extracted from (centerline.surface)
+            << "SCENE_CENTERLINE_SURFACE := " << centerline.surface << "\n";
           write_if_changed(scene_make, s.str());
         }
       });
