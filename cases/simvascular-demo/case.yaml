@@ -13,6 +13,9 @@ lumen:
   loft: nurbs
   # Edges per 2*pi*radius by level (curvature-based sizing, docs/case-format.md).
   elements_per_circle: {coarse: 32, medium: 64, fine: 96}
+  # Largest edge in local contour radii: coarser at coarse (fewer triangles for
+  # the mesher's surface classification), the default 0.15 from medium on.
+  surface_size: {coarse: {relative: 0.25}, medium: {relative: 0.15}, fine: {relative: 0.15}}
 wall:
   delta: 0.1
 mesh:

@@ -23,6 +23,9 @@ lumen:
   # Edges per circle by level (curvature sizing; the surface_size follows the
   # local contour radius, docs/case-format.md).
   elements_per_circle: {coarse: 32, medium: 48, fine: 64}
+  # Largest edge in local contour radii: coarser at coarse (fewer triangles for
+  # the mesher's surface classification), the default 0.15 from medium on.
+  surface_size: {coarse: {relative: 0.25}, medium: {relative: 0.15}, fine: {relative: 0.15}}
 wall:
   delta: 0.2
 mesh:

@@ -504,6 +504,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   // prisms at a sharp flow divider: 2.8 deg on parallel-branches, where
   // Frontal-Delaunay gives 6.3), the other mesher is tried and the better kept.
   constexpr int kMeshAdapt = 1, kFrontalDelaunay = 6;
+  constexpr double kReparamTriangles = 10000;
   int interface_algorithm = kMeshAdapt;
   std::optional<FsiMesh> best;
   constexpr int kQualityTries = 4;
@@ -555,6 +556,12 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         if (gmsh_wall)
           add_surface(2, exterior, exterior_ids, find_face(exterior_faces, "wall")->id, ext_offset, sign_ext);
         try {
+          // Patches of at most kReparamTriangles: gmsh parametrizes each
+          // patch by one map, whose cost grows faster than its size (the
+          // demo's 95k-triangle lumen at coarse: 46.6 s as one patch (gmsh's
+          // default bound 250k), 6.1 s at 20k, 2.9 s at 5k; the same mesh
+          // within 0.3 % of the tets, smallest angles 8.0 / 8.7 / 8.6 deg).
+          gmsh::option::setNumber("Mesh.ReparamMaxTriangles", kReparamTriangles);
           gmsh::model::mesh::classifySurfaces(angle * M_PI / 180.0, true, true, M_PI);
           gmsh::model::mesh::createGeometry();
           classified = true;

@@ -150,7 +150,13 @@ double SizeField::wall_size(size_t v) const {
   if (thickness_[v] <= 0) return fluid;
   if (rule_.wall_layers) return std::min(fluid, thickness_[v] / (layers_ * kWallLayerShare));
   if (rule_.wall_elements <= 0) return fluid;
-  return std::min(fluid, kAcross * thickness_[v] / rule_.wall_elements);
+  // A Delaunay wall is sized for one element across: the bisection of
+  // wall_refinement.hpp makes the count asked. Sized for n across instead
+  // (1.5 t / n), the interface and the layer on it took that size too:
+  // visceral-aorta at coarse, 2 asked, 1.28 M tetrahedra in 2 min 16 s
+  // (7.06 / 8.18 deg); sized for one, 0.49 M in 59 s (7.19 / 10.17 deg),
+  // 2 across at every ray either way.
+  return std::min(fluid, kAcross * thickness_[v]);
 }
 
 double SizeField::size(const Vector3d& x, SizeRegion region) const {
