@@ -138,7 +138,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(Cases, MakeCase,
                          ::testing::Values("straight-tube", "curved-tube", "t-junction",
-                                           "abdominal-aorta", "parallel-branches"), param_name);
+                                           "abdominal-aorta", "parallel-branches", "visceral-aorta"), param_name);
 
 TEST(Make, ASectionChangeReRunsOnlyTheStagesThatReadIt) {
   TempDir work("make-sections");
