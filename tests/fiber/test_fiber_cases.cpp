@@ -153,9 +153,13 @@ TEST_P(FiberBifurcation, Algorithm2KeepsParentPointsOnTheParent) {
     parent_junction_wrong.push_back(m.junction_wrong[0]);
     if (method != fiber::Method::kMorphology) continue;
     // The paper's point, measured inside the junction regions: Algorithm 2
-    // sends fewer parent points to a child than Algorithm 1 alone, which
-    // sends fewer than the absolute distance.
-    EXPECT_LT(parent_junction_wrong[2], parent_junction_wrong[1]);
+    // sends fewer parent points to a child than Algorithm 1 alone (none where
+    // Algorithm 1 sends none: t-junction's mesh with the contours' radius,
+    // issue 24), which sends fewer than the absolute distance.
+    if (parent_junction_wrong[1] > 0)
+      EXPECT_LT(parent_junction_wrong[2], parent_junction_wrong[1]);
+    else
+      EXPECT_EQ(parent_junction_wrong[2], 0);
     EXPECT_LT(parent_junction_wrong[1], parent_junction_wrong[0]);
     EXPECT_GT(m.points[0], 1000);
     EXPECT_EQ(m.wrong[0], 0) << "parent-branch points associated with a child centerline";
