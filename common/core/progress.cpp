@@ -10,6 +10,11 @@
 namespace tunica {
 namespace {
 
+// One write per line, so lines of concurrent processes do not interleave.
+void emit(const std::string& line) { std::cerr << ("[tunica] " + line + "\n") << std::flush; }
+
+}  // namespace
+
 std::string format_seconds(double s) {
   char buf[48];
   if (s < 60)
@@ -20,11 +25,6 @@ std::string format_seconds(double s) {
     std::snprintf(buf, sizeof buf, "%d h %02d min", int(s) / 3600, int(s) % 3600 / 60);
   return buf;
 }
-
-// One write per line, so lines of concurrent processes do not interleave.
-void emit(const std::string& line) { std::cerr << ("[tunica] " + line + "\n") << std::flush; }
-
-}  // namespace
 
 Progress::Progress(std::string label, long total)
     : label_(std::move(label)),

@@ -27,6 +27,9 @@ class Progress {
   bool finished_ = false;
 };
 
+/// "4.2 s", "3 min 07 s", "1 h 05 min".
+std::string format_seconds(double seconds);
+
 /// One-line log message on stderr prefixed with the tool name.
 void log_info(const std::string& message);
 

@@ -12,20 +12,12 @@
 #include <stdexcept>
 
 #include "core/atomic_output.hpp"
+#include "core/progress.hpp"
 
 namespace tunica {
 namespace {
 
 StepLog* g_current = nullptr;
-
-std::string format_seconds(double s) {
-  char buf[48];
-  if (s < 60)
-    std::snprintf(buf, sizeof buf, "%.1f s", s);
-  else
-    std::snprintf(buf, sizeof buf, "%d min %02d s", int(s) / 60, int(s) % 60);
-  return buf;
-}
 
 double mb(std::int64_t bytes) { return std::round(double(bytes) / 1048576.0 * 10) / 10; }
 
