@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
+#include <limits>
 
 #include "core/error.hpp"
 
@@ -396,6 +398,16 @@ bool CaseConfig::scene_prestress() const {
   const ConfigNode s = section("scene");
   s.allow_only({"wall", "prestress", "outputs"});
   return s.flag("prestress", false);
+}
+
+const Range kPositive{0, std::numeric_limits<double>::infinity(), true, true, "> 0"};
+const Range kNonNegative{0, std::numeric_limits<double>::infinity(), false, true, ">= 0"};
+
+double checked(const ConfigNode& n, const std::string& key, double v, const Range& r, const char* unit) {
+  if (r.contains(v)) return v;
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%g", v);
+  throw InputError(n.file(), "key " + n.key_path(key), key + " must be " + r.text + " (got " + shown + unit + ")");
 }
 
 }  // namespace tunica

@@ -142,4 +142,20 @@ const std::vector<std::string>& variant_sections();
 /// for messages) in `doc`, restricted to variant_sections().
 void apply_dotted_keys(YAML::Node doc, const std::string& file, const YAML::Node& entries, const std::string& at);
 
+/// Where a value must lie: lo..hi with the ends open where the flags say;
+/// `text` says it in the message ("> 0", "in (0, 1]"). NaN lies nowhere.
+struct Range {
+  double lo, hi;
+  bool lo_open = false, hi_open = false;
+  const char* text = "";
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi); }
+};
+/// (0, inf) and [0, inf): infinity is refused by both.
+extern const Range kPositive, kNonNegative;
+
+/// `v`, the value of `key` in `n`, or an InputError naming the file and the
+/// key ("theta must be in [0, 90] deg (got 2.1 rad)"); `unit` follows the
+/// value in the message.
+double checked(const ConfigNode& n, const std::string& key, double v, const Range& r, const char* unit = "");
+
 }  // namespace tunica

@@ -1,4 +1,5 @@
 #include "core/units.hpp"
+#include "core/constants.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace tunica {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMmHg = 1333.22387415;  // dyn/cm^2 (133.322387415 Pa)
 
 struct Unit {

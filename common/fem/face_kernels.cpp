@@ -1,4 +1,5 @@
 #include "fem/face_kernels.hpp"
+#include "core/constants.hpp"
 
 #include <cmath>
 
@@ -77,7 +78,7 @@ LoadHistory ramp(double duration, bool cosine) {
     if (t >= duration) return 1.0;
     if (t <= 0) return 0.0;
     const double s = t / duration;
-    return cosine ? 0.5 * (1.0 - std::cos(M_PI * s)) : s;
+    return cosine ? 0.5 * (1.0 - std::cos(kPi * s)) : s;
   };
 }
 

@@ -11,6 +11,7 @@
 // quadrature point and allocates nothing. Covered by tests/fem/test_tetrahedron.cpp.
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 namespace tunica::fem {
@@ -47,6 +48,10 @@ inline Mat3 tet_jacobian(const TetNodes& x) {
 /// Signed volume det(J)/6, positive when (x1-x0).((x2-x0)x(x3-x0)) > 0
 /// (the orientation the mesher writes).
 inline double tet_volume(const TetNodes& x) { return tet_jacobian(x).determinant() / 6.0; }
+/// The same of the tetrahedron (a, b, c, d), for code that holds points.
+inline double tet_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return (b - a).dot((c - a).cross(d - a)) / 6.0;
+}
 
 /// x(xi) = sum_a N_a(xi) x_a: the physical position of a reference point.
 inline Vec3 tet_map(const TetNodes& x, const Vec3& xi) { return x * tet_shape(xi); }

@@ -22,8 +22,4 @@ namespace tunica::fiber {
 /// Settings from `config` (the defaults of FiberSettings where absent).
 FiberSettings read_fiber_settings(const CaseConfig& config);
 
-/// Checks theta in [0, 90] deg and gamma in [-90, 90] deg; `where` names the
-/// source in the InputError ("--theta", "key fiber.theta").
-void check_fiber_angles(const material::FiberAngles& a, const std::string& file, const std::string& where);
-
 }  // namespace tunica::fiber

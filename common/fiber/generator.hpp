@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "centerline/tube_function.hpp"
+#include "core/constants.hpp"
 #include "fiber/association.hpp"
 #include "fiber/local_basis.hpp"
 #include "fiber/stress_basis.hpp"
@@ -40,7 +41,7 @@ const std::string& method_name(Method m);
 
 struct FiberSettings {
   Method method = Method::kMorphology;
-  material::FiberAngles angles{47.0 * 3.14159265358979323846 / 180.0, 0.0};  ///< the paper's theta = 47 deg
+  material::FiberAngles angles{47.0 * kPi / 180.0, 0.0};  ///< the paper's theta = 47 deg
   /// Per branch (the centerline of outlet_<branch> the point is associated with).
   std::map<std::string, material::FiberAngles> branch_angles;
   ScalingFunction phi;

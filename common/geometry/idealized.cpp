@@ -1,4 +1,5 @@
 #include "geometry/idealized.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Geometry>
 #include <yaml-cpp/yaml.h>
@@ -18,7 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using Vec3 = Eigen::Vector3d;
 using Values = std::map<std::string, double>;
-constexpr double kPi = 3.14159265358979323846;
 
 // ---- analytic centre curves: straight pieces and exact circular arcs ----------
 
@@ -235,7 +235,7 @@ struct SideBranch {
 // common iliac at the bifurcation.
 std::vector<BranchSpec> visceral_aorta(const Values& v) {
   const double L = v.at("aorta_length"), r0 = v.at("aorta_inlet_radius"), r1 = v.at("aorta_outlet_radius"),
-               ri = v.at("iliac_radius"), tight = v.at("tight_bend"), deg = kPi / 180;
+               ri = v.at("iliac_radius"), tight = v.at("tight_bend"), deg = kDegree;
   if (r1 >= r0) throw bad("aorta_outlet_radius", "must be less than aorta_inlet_radius (the aorta tapers)");
   if (ri >= r1) throw bad("iliac_radius", "must be less than aorta_outlet_radius");
   if (tight <= 1.5) throw bad("tight_bend", "must exceed 1.5 vessel radii (the wall would fold inside the bend)");
@@ -290,7 +290,7 @@ struct Kind {
 const std::vector<Kind>& kinds() {
   using D = Dimension;
   const D L = D::kLength, A = D::kAngle, N = D::kDimensionless;
-  const double deg = kPi / 180;
+  const double deg = kDegree;
   static const std::vector<IdealizedParameter> sampling{
       {"contour_points", 64, N, "points per contour"},
       {"contour_spacing", 1.0, N, "contour spacing along the path, in smallest branch radii"},

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/gmsh_session.hpp"
 #include "geometry/bspline.hpp"
 #include "geometry/surface_ops.hpp"
 
@@ -15,16 +16,6 @@ namespace tunica::geometry {
 namespace occ = gmsh::model::occ;
 
 namespace {
-
-// gmsh holds global state: one session per call, always finalized.
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::model::add("tunica");
-  }
-  ~GmshSession() { gmsh::finalize(); }
-};
 
 double perimeter(const Section& s) {
   double p = 0;
@@ -193,7 +184,7 @@ struct CapMatch {
 }  // namespace
 
 UnitedSurface loft_and_unite(const std::vector<LoftBranch>& branches, const LoftOptions& options) {
-  GmshSession session;
+  core::GmshSession session("tunica");
   try {
     // Step 2: loft each branch into a capped solid.
     std::vector<int> volumes;

@@ -8,20 +8,10 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/gmsh_session.hpp"
 
 namespace tunica::io {
 namespace {
-
-// gmsh holds global state: one session per read, always finalized.
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
-};
 
 constexpr int kTriangle = 2, kTetrahedron = 4;  // gmsh element types (linear)
 
@@ -262,7 +252,7 @@ int MshMesh::region_index(const std::string& name) const {
 
 MshMesh read_msh(const std::string& file, const MshReadOptions& options) {
   check_is_msh(file);
-  GmshSession session;
+  core::GmshSession session;
   MshMesh mesh;
   mesh.file = file;
   try {

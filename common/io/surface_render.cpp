@@ -1,4 +1,5 @@
 #include "io/surface_render.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -249,7 +250,7 @@ SurfaceScene results_scene(const ResultsView& view, double* step_time) {
       }
     }
     for (const auto& [e, normals] : edge_normals)
-      if (normals.size() != 2 || normals[0].dot(normals[1]) < std::cos(M_PI / 4))
+      if (normals.size() != 2 || normals[0].dot(normals[1]) < std::cos(kPi / 4))
         scene.outline.push_back({reference[size_t(e.first)], reference[size_t(e.second)]});
   }
   return scene;

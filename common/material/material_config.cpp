@@ -1,8 +1,10 @@
 #include "material/material_config.hpp"
+#include "core/constants.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 #include <string>
 
 #include "core/error.hpp"
@@ -11,36 +13,6 @@
 
 namespace tunica::material {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string show(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-// Where a value must lie (open ends where the flags say); `text` says it.
-struct Range {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-  const char* text;  // "> 0", "in [0, 1/3]", ...
-};
-
-// `v`, the value of `key`, or an InputError naming the key; `unit` is the CGS
-// unit the message shows `v` in.
-double checked(const ConfigNode& n, const std::string& key, double v, const Range& r,
-               const char* unit = "") {
-  const bool ok = (r.lo_open ? v > r.lo : v >= r.lo) && (r.hi_open ? v < r.hi : v <= r.hi);
-  if (!ok)
-    throw InputError(n.file(), "key " + n.key_path(key),
-                     key + " must be " + r.text + " (got " + show(v) + unit + ")");
-  return v;
-}
-
-const Range kPositive{0, kInf, true, true, "> 0"};
-const Range kNonNegative{0, kInf, false, true, ">= 0"};
 
 double positive(const ConfigNode& n, const std::string& key, Dimension dim, const char* unit) {
   return checked(n, key, n.quantity(key, dim), kPositive, unit);
@@ -104,13 +76,25 @@ MixedSolid read_wall_material(const ConfigNode& wall) {
   return MixedSolid(read_isochoric(wall, model), read_volumetric(wall));
 }
 
-FiberAngles read_fiber_angles(const ConfigNode& wall) {
+// theta beyond 90 deg only swaps the roles of a0 and b0 with e_a reversed;
+// the ends take a round-off margin (90 deg in degrees is not pi/2 to the bit).
+const Range kFiberTheta{0, kPi / 2 + 1e-12, false, false, "in [0, 90] deg"};
+const Range kFiberGamma{-kPi / 2 - 1e-12, kPi / 2 + 1e-12, false, false, "in [-90, 90] deg"};
+
+FiberAngles read_fiber_angles(const ConfigNode& wall, const FiberAngles* fallback) {
   FiberAngles a;
-  a.theta = checked(wall, "theta", wall.quantity("theta", Dimension::kAngle),
-                    {0, kPi, false, false, "in [0, 180] deg"}, " rad");
-  a.gamma = checked(wall, "gamma", wall.quantity("gamma", Dimension::kAngle, 0.0),
-                    {-kPi / 2, kPi / 2, false, false, "in [-90, 90] deg"}, " rad");
+  a.theta = fallback ? wall.quantity("theta", Dimension::kAngle, fallback->theta)
+                     : wall.quantity("theta", Dimension::kAngle);
+  a.gamma = wall.quantity("gamma", Dimension::kAngle, fallback ? fallback->gamma : 0.0);
+  checked(wall, "theta", a.theta, kFiberTheta, " rad");
+  checked(wall, "gamma", a.gamma, kFiberGamma, " rad");
   return a;
+}
+
+void check_fiber_angles(const FiberAngles& a, const std::string& source, const std::string& where) {
+  for (const auto& [name, v, r] : {std::tuple{"theta", a.theta, kFiberTheta}, std::tuple{"gamma", a.gamma, kFiberGamma}})
+    if (!r.contains(v))
+      throw InputError(source, where, std::string(name) + " must be " + r.text + " (got " + std::to_string(v / kDegree) + " deg)");
 }
 
 NewtonianFluid read_fluid_material(const ConfigNode& fluid) {
@@ -136,7 +120,7 @@ LinearElastic read_linear_elastic(const ConfigNode& node) {
   const double mu = positive(node, "mu", Dimension::kPressure, " dyn/cm^2");
   // Positive bulk modulus lambda + 2 mu/3 keeps the energy positive definite.
   const double lambda = checked(node, "lambda", node.quantity("lambda", Dimension::kPressure),
-                                {-2 * mu / 3, kInf, true, true, "> -2 mu/3"}, " dyn/cm^2");
+                                {-2 * mu / 3, std::numeric_limits<double>::infinity(), true, true, "> -2 mu/3"}, " dyn/cm^2");
   return {lambda, mu};
 }
 

@@ -19,15 +19,20 @@ namespace tunica::material {
 
 /// GOH fibre angles (rad), turned into a0, b0 per point by goh_fiber_pair.
 struct FiberAngles {
-  double theta = 0;  // from the axial direction, in [0, pi]
+  double theta = 0;  // from the axial direction, in [0, pi/2]
   double gamma = 0;  // out of the tangent plane, in [-pi/2, pi/2]
 };
 
 /// `material.wall`: model neo-hookean | goh, the volumetric law (Simo-Taylor
 /// with bulk_modulus, or incompressible: true) and density.
 MixedSolid read_wall_material(const ConfigNode& wall);
-/// theta and gamma of a goh wall section (theta required).
-FiberAngles read_fiber_angles(const ConfigNode& wall);
+/// theta and gamma of a goh wall or fibre section: theta required unless
+/// `fallback` gives it, gamma 0 by default; InputError naming the key out of
+/// range (theta in [0, 90] deg, gamma in [-90, 90] deg: the one check).
+FiberAngles read_fiber_angles(const ConfigNode& wall, const FiberAngles* fallback = nullptr);
+/// The same ranges for angles from elsewhere (a command line): InputError
+/// naming `source` and `where`.
+void check_fiber_angles(const FiberAngles& a, const std::string& source, const std::string& where);
 /// `material.fluid` (every key has a default: the paper's blood).
 NewtonianFluid read_fluid_material(const ConfigNode& fluid);
 /// A linear-elastic section: {lambda, mu} or {youngs_modulus, poisson_ratio}.

@@ -1,4 +1,5 @@
 #include "mesh/fsi_mesher.hpp"
+#include "core/constants.hpp"
 
 #include <gmsh.h>
 
@@ -15,6 +16,8 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "fem/tetrahedron.hpp"
+#include "core/gmsh_session.hpp"
 #include "core/step_log.hpp"
 #include "core/progress.hpp"
 #include "geometry/surface_ops.hpp"
@@ -30,15 +33,6 @@ namespace geo = gmsh::model::geo;
 using Eigen::Vector3d;
 
 namespace {
-
-// gmsh holds global state: one session per call, always finalized.
-struct GmshSession {
-  GmshSession() {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-  }
-  ~GmshSession() { gmsh::finalize(); }
-};
 
 Vector3d vec(const nlohmann::json& a) { return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()}; }
 
@@ -295,10 +289,6 @@ std::vector<double> layer_heights(int layers, double ratio, double thickness) {
   return h;
 }
 
-double tet_volume(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
-  return (b - a).dot((c - a).cross(d - a)) / 6.0;
-}
-
 double min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
   const std::array<Vector3d, 4> p = {a, b, c, d};
   // Face normals (outward up to sign) opposite each vertex.
@@ -315,13 +305,13 @@ double min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c,
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j) {
       const double cosang = std::clamp(-n[size_t(i)].dot(n[size_t(j)]), -1.0, 1.0);
-      best = std::min(best, std::acos(cosang) * 180.0 / M_PI);
+      best = std::min(best, std::acos(cosang) * 180.0 / kPi);
     }
   return best;
 }
 
 double oriented_min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
-  return tet_volume(a, b, c, d) > 0 ? min_dihedral_deg(a, b, c, d) : -1;
+  return fem::tet_volume(a, b, c, d) > 0 ? min_dihedral_deg(a, b, c, d) : -1;
 }
 
 std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& in) {
@@ -493,7 +483,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   }
 
   step.close();
-  GmshSession session;
+  core::GmshSession session;
   // A thick layer can cross itself where the wall is concave toward the lumen
   // (gmsh's 3D mesher then reports intersecting facets): retry with thinner ones.
   // The interface by MeshAdapt first: gmsh's default Frontal-Delaunay meshes
@@ -562,7 +552,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
           // default bound 250k), 6.1 s at 20k, 2.9 s at 5k; the same mesh
           // within 0.3 % of the tets, smallest angles 8.0 / 8.7 / 8.6 deg).
           gmsh::option::setNumber("Mesh.ReparamMaxTriangles", kReparamTriangles);
-          gmsh::model::mesh::classifySurfaces(angle * M_PI / 180.0, true, true, M_PI);
+          gmsh::model::mesh::classifySurfaces(angle * kPi / 180.0, true, true, kPi);
           gmsh::model::mesh::createGeometry();
           classified = true;
         } catch (const std::string& e) {
@@ -798,7 +788,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
         std::array<int, 4> ids;
         for (int k = 0; k < 4; ++k) ids[size_t(k)] = node(t[size_t(k)]);
         const auto& N = result.nodes;
-        double vol = tet_volume(N[size_t(ids[0])], N[size_t(ids[1])], N[size_t(ids[2])], N[size_t(ids[3])]);
+        double vol = fem::tet_volume(N[size_t(ids[0])], N[size_t(ids[1])], N[size_t(ids[2])], N[size_t(ids[3])]);
         if (vol < 0) std::swap(ids[2], ids[3]), vol = -vol;
         const double scale = std::pow(result.min_size, 3);
         if (!(vol > 1e-12 * scale))
@@ -929,7 +919,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
 }
 
 void write_msh(const std::string& file, const FsiMesh& mesh) {
-  GmshSession session;
+  core::GmshSession session;
   try {
     gmsh::model::add("tunica-mesh");
     const bool wall = std::count(mesh.region.begin(), mesh.region.end(), 2) > 0;

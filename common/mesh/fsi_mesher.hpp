@@ -93,9 +93,6 @@ void write_vtu(const std::string& file, const FsiMesh& mesh);
 void write_faces_vtp(const std::string& file, const FsiMesh& mesh);
 void write_quality_json(const std::string& file, const FsiMesh& mesh);
 
-/// Signed volume of tet (a, b, c, d).
-double tet_volume(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                  const Eigen::Vector3d& d);
 /// Smallest of the six dihedral angles of a tet, degrees.
 double min_dihedral_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                         const Eigen::Vector3d& d);

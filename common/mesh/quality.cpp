@@ -1,4 +1,6 @@
 #include "mesh/quality.hpp"
+#include "core/constants.hpp"
+#include "fem/tetrahedron.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -240,7 +242,7 @@ RegionQuality region_quality(const std::vector<Vector3d>& nodes, const std::vect
     const Vector3d &a = nodes[size_t(t[0])], &b = nodes[size_t(t[1])], &c = nodes[size_t(t[2])], &d = nodes[size_t(t[3])];
     ++q.tets;
     for (int v : t) used[size_t(v)] = 1;
-    q.volume += tet_volume(a, b, c, d);
+    q.volume += fem::tet_volume(a, b, c, d);
     const double angle = min_dihedral_deg(a, b, c, d);
     q.min_dihedral_deg = std::min(q.min_dihedral_deg, angle);
     q.dihedral.add(angle);
@@ -432,7 +434,7 @@ std::vector<WorstTet> worst_tetrahedra(const FsiMesh& mesh, size_t count) {
           if (b == a || c == a) continue;
           const Vector3d u = N[size_t(t[size_t(b)])] - N[size_t(t[size_t(a)])], v = N[size_t(t[size_t(c)])] - N[size_t(t[size_t(a)])];
           const double cosine = std::clamp(u.dot(v) / (u.norm() * v.norm()), -1.0, 1.0);
-          w.min_face_angle_deg = std::min(w.min_face_angle_deg, std::acos(cosine) * 180 / M_PI);
+          w.min_face_angle_deg = std::min(w.min_face_angle_deg, std::acos(cosine) * 180 / kPi);
         }
     w.part = w.region == 2 ? (prism ? "wall layer" : "wall") : prism ? "layer" : top ? "layer top" : "core";
     for (int t : tags) w.touches.push_back(mesh.face_names[size_t(t - 1)]);

@@ -9,6 +9,7 @@
 
 #include "geometry/surface_ops.hpp"
 #include "mesh/size_field.hpp"
+#include "fem/tetrahedron.hpp"
 
 namespace tunica::mesh {
 using Eigen::Vector3d;
@@ -229,8 +230,8 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
         auto slot = [&](long id) { return size_t(std::find(p.begin(), p.end(), id) - p.begin()); };
         for (auto tet : split_prism(p)) {
           const size_t a = slot(tet[0]), b = slot(tet[1]), c = slot(tet[2]), d = slot(tet[3]);
-          const double sign = tet_volume(ideal[a], ideal[b], ideal[c], ideal[d]) > 0 ? 1 : -1;
-          const double vol = sign * tet_volume(actual[a], actual[b], actual[c], actual[d]);
+          const double sign = fem::tet_volume(ideal[a], ideal[b], ideal[c], ideal[d]) > 0 ? 1 : -1;
+          const double vol = sign * fem::tet_volume(actual[a], actual[b], actual[c], actual[d]);
           const double angle = vol > 0 ? min_dihedral_deg(actual[a], actual[b], actual[c], actual[d]) : 0;
           worst = std::min(worst, angle);
           if (angle < threshold) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 
 #include "core/atomic_output.hpp"
@@ -46,22 +47,12 @@ PrestressSettings read_prestress_settings(const ConfigNode& n, bool from_flow) {
     throw InputError(n.file(), "key " + n.key_path("pressure"),
                      from_flow ? "--flow gives the lumen's pressure: leave prestress.pressure out"
                                : "missing (the lumen's diastolic pressure, or --flow with a rigid-wall flow)");
-  s.pressure = from_flow ? 1.0 : n.quantity("pressure", Dimension::kPressure);
-  s.tolerance = n.quantity("tolerance", Dimension::kLength, s.tolerance);
-  s.dt = n.quantity("dt", Dimension::kTime, s.dt);
-  s.max_iterations = int(n.integer("max_iterations", s.max_iterations));
-  s.relaxation = n.number("relaxation", s.relaxation);
-  const std::pair<const char*, bool> checks[] = {{"pressure", s.pressure > 0 && std::isfinite(s.pressure)},
-                                                 {"tolerance", s.tolerance > 0 && std::isfinite(s.tolerance)},
-                                                 {"dt", s.dt > 0 && std::isfinite(s.dt)},
-                                                 {"max_iterations", s.max_iterations >= 1},
-                                                 {"relaxation", s.relaxation > 0 && s.relaxation <= 1}};
-  for (const auto& [key, ok] : checks)
-    if (!ok)
-      throw InputError(n.file(), "key " + n.key_path(key),
-                       key == std::string("max_iterations") ? "must be >= 1"
-                       : key == std::string("relaxation")   ? "must be in (0, 1]"
-                                                            : "must be > 0");
+  s.pressure = from_flow ? 1.0 : checked(n, "pressure", n.quantity("pressure", Dimension::kPressure), kPositive, " dyn/cm^2");
+  s.tolerance = checked(n, "tolerance", n.quantity("tolerance", Dimension::kLength, s.tolerance), kPositive, " cm");
+  s.dt = checked(n, "dt", n.quantity("dt", Dimension::kTime, s.dt), kPositive, " s");
+  s.max_iterations = int(checked(n, "max_iterations", double(n.integer("max_iterations", s.max_iterations)),
+                                 {1, std::numeric_limits<double>::infinity(), false, true, ">= 1"}));
+  s.relaxation = checked(n, "relaxation", n.number("relaxation", s.relaxation), {0, 1, true, false, "in (0, 1]"});
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "solver/waveform.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -47,7 +48,7 @@ class Fourier : public Waveform::Shape {
   Fourier(double a0, std::vector<double> a, std::vector<double> b, double period)
       : a0_(a0), a_(std::move(a)), b_(std::move(b)), T_(period) {}
   double value(double t) const override {
-    const double w = 2 * M_PI / T_;
+    const double w = 2 * kPi / T_;
     double s = a0_;
     for (size_t k = 0; k < a_.size(); ++k) s += a_[k] * std::cos(w * double(k + 1) * t) + b_[k] * std::sin(w * double(k + 1) * t);
     return s;
@@ -122,7 +123,7 @@ class Ramped : public Waveform::Shape {
   double value(double t) const override {
     if (t < r_.duration) {
       const double s = std::max(t, 0.0) / r_.duration;
-      return r_.to * (r_.cosine ? 0.5 * (1 - std::cos(M_PI * s)) : s);
+      return r_.to * (r_.cosine ? 0.5 * (1 - std::cos(kPi * s)) : s);
     }
     if (t < r_.duration + r_.hold) return r_.to;
     return w_(t - r_.duration - r_.hold);

@@ -21,6 +21,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "fem/tetrahedron.hpp"
 #include "mesh/export_simvascular.hpp"
 #include "tube_mesh.hpp"
 
@@ -144,7 +145,7 @@ TEST(ExportSimVascular, StraightTubeFoldersReadBack) {
     std::vector<char> used(grid.points.size(), 0);
     for (const auto& t : grid.tetrahedra) {
       for (int v : t) used[size_t(v)] = 1;
-      EXPECT_GT(mesh::tet_volume(grid.points[size_t(t[0])], grid.points[size_t(t[1])], grid.points[size_t(t[2])],
+      EXPECT_GT(fem::tet_volume(grid.points[size_t(t[0])], grid.points[size_t(t[1])], grid.points[size_t(t[2])],
                                  grid.points[size_t(t[3])]), 0);
     }
     EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);

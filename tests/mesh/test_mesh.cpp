@@ -13,6 +13,7 @@
 #include <set>
 
 #include "../support/testing.hpp"
+#include "fem/tetrahedron.hpp"
 #include "io/vtk_io.hpp"
 #include "mesh/fsi_mesher.hpp"
 
@@ -67,7 +68,7 @@ Msh read_msh(const std::string& file) {
 }
 
 double volume(const Msh& m, const std::array<size_t, 4>& t) {
-  return mesh::tet_volume(m.nodes.at(t[0]), m.nodes.at(t[1]), m.nodes.at(t[2]), m.nodes.at(t[3]));
+  return fem::tet_volume(m.nodes.at(t[0]), m.nodes.at(t[1]), m.nodes.at(t[2]), m.nodes.at(t[3]));
 }
 
 class StraightTube : public ::testing::Test {
@@ -124,7 +125,7 @@ TEST_F(StraightTube, EveryTetrahedronHasPositiveVolume) {
   long fluid = 0;
   for (size_t e = 0; e < grid.tetrahedra.size(); ++e) {
     const auto& t = grid.tetrahedra[e];
-    EXPECT_GT(mesh::tet_volume(grid.points[size_t(t[0])], grid.points[size_t(t[1])], grid.points[size_t(t[2])],
+    EXPECT_GT(fem::tet_volume(grid.points[size_t(t[0])], grid.points[size_t(t[1])], grid.points[size_t(t[2])],
                                grid.points[size_t(t[3])]), 0);
     fluid += region[e] == 1;
   }
@@ -230,7 +231,7 @@ TEST(PrismSplit, NeighboursCutTheirSharedQuadAlikeAndFillThePrism) {
   for (const auto& perm : std::vector<std::array<long, 6>>{{0, 1, 2, 3, 4, 5}, {4, 5, 3, 1, 2, 0}, {5, 3, 4, 2, 0, 1}}) {
     double sum = 0;
     for (const auto& t : mesh::split_prism(perm))
-      sum += std::abs(mesh::tet_volume(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]));
+      sum += std::abs(fem::tet_volume(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]));
     EXPECT_NEAR(sum, 0.5, 1e-12);
   }
 }

@@ -7,8 +7,10 @@
 
 #include "mesh/fsi_mesher.hpp"
 #include "mesh/node_relocation.hpp"
+#include "fem/tetrahedron.hpp"
 
 using namespace tunica::mesh;
+namespace fem = tunica::fem;
 using Eigen::Vector3d;
 
 namespace {
@@ -19,7 +21,7 @@ double smallest(const std::vector<Vector3d>& x, const std::vector<std::array<int
   for (const auto& t : tets) {
     const auto &a = x[size_t(t[0])], &b = x[size_t(t[1])], &c = x[size_t(t[2])], &d = x[size_t(t[3])];
     q = std::min(q, min_dihedral_deg(a, b, c, d));
-    *min_volume = std::min(*min_volume, tet_volume(a, b, c, d));
+    *min_volume = std::min(*min_volume, fem::tet_volume(a, b, c, d));
   }
   return q;
 }
@@ -27,7 +29,7 @@ double smallest(const std::vector<Vector3d>& x, const std::vector<std::array<int
 // Orients the tets positively; returns the mesh's smallest dihedral angle.
 double orient(const std::vector<Vector3d>& x, std::vector<std::array<int, 4>>& tets) {
   for (auto& t : tets)
-    if (tet_volume(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]) < 0) std::swap(t[2], t[3]);
+    if (fem::tet_volume(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]) < 0) std::swap(t[2], t[3]);
   double vol = 0;
   const double q = smallest(x, tets, &vol);
   EXPECT_GT(vol, 0);

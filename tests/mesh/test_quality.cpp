@@ -12,6 +12,7 @@
 #include <set>
 
 #include "mesh/quality.hpp"
+#include "fem/tetrahedron.hpp"
 #include "tube_mesh.hpp"
 
 using namespace tunica;
@@ -30,7 +31,7 @@ long sum(const std::vector<long>& v) { return std::accumulate(v.begin(), v.end()
 }  // namespace
 
 TEST(ScaledJacobian, RegularTetIsOne) {
-  ASSERT_GT(mesh::tet_volume(R0, R1, R2, R3), 0);
+  ASSERT_GT(fem::tet_volume(R0, R1, R2, R3), 0);
   EXPECT_NEAR(mesh::scaled_jacobian(R0, R1, R2, R3), 1.0, 1e-12);
   // Any size, any even permutation.
   EXPECT_NEAR(mesh::scaled_jacobian(3 * R1, 3 * R2, 3 * R0, 3 * R3), 1.0, 1e-12);

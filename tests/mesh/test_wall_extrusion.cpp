@@ -15,6 +15,7 @@
 #include <gmsh.h>
 
 #include "mesh/bridge_fill.hpp"
+#include "fem/tetrahedron.hpp"
 #include "mesh/quality.hpp"
 #include "mesh/wall_extrusion.hpp"
 #include "tube_mesh.hpp"
@@ -98,7 +99,7 @@ TEST(WallExtrusion, FlatSlabUnderATiltedExterior) {
   // Positive tets filling the slab: volume = integral of the top height.
   double volume = 0;
   for (const auto& t : r.tets) {
-    const double v = mesh::tet_volume(x[t[0]], x[t[1]], x[t[2]], x[t[3]]);
+    const double v = fem::tet_volume(x[t[0]], x[t[1]], x[t[2]], x[t[3]]);
     EXPECT_GT(v, 0);
     volume += v;
   }
@@ -201,7 +202,7 @@ TEST(WallExtrusion, LeavesAWallBridgeToADelaunayFill) {
   std::map<std::array<long, 3>, int> faces;
   for (const auto& t : tets) {
     const auto& a = x.at(size_t(t[0])), &b = x.at(size_t(t[1])), &c = x.at(size_t(t[2])), &d = x.at(size_t(t[3]));
-    const double v = std::abs(mesh::tet_volume(a, b, c, d));
+    const double v = std::abs(fem::tet_volume(a, b, c, d));
     EXPECT_GT(v, 1e-9);
     volume += v;
     worst = std::min(worst, mesh::min_dihedral_deg(a, b, c, d));
@@ -256,7 +257,7 @@ TEST(WallExtrusion, StraightTubeWithThreeElementsAcross) {
     if (m.region[e] != 2) continue;
     const auto& t = m.tets[e];
     const auto& N = m.nodes;
-    wall += mesh::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
+    wall += fem::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
     worst = std::min(worst, mesh::min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]));
     ++wall_tets, prisms += m.from_prism[e];
   }

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "mesh/quality.hpp"
+#include "fem/tetrahedron.hpp"
 #include "mesh/wall_refinement.hpp"
 #include "tube_mesh.hpp"
 
@@ -27,7 +28,7 @@ auto slab_tags = [](const std::string& side) {
 
 double volume(const mesh::FsiMesh& m) {
   double v = 0;
-  for (const auto& t : m.tets) v += mesh::tet_volume(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])], m.nodes[size_t(t[3])]);
+  for (const auto& t : m.tets) v += fem::tet_volume(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])], m.nodes[size_t(t[3])]);
   return v;
 }
 
@@ -92,7 +93,7 @@ TEST(WallRefinement, BisectionGivesEveryRayTheRequestedCountAndKeepsTheSurfaces)
   EXPECT_EQ(m.from_prism.size(), m.tets.size());
   for (size_t e = 0; e < m.tets.size(); ++e) {
     const auto& t = m.tets[e];
-    EXPECT_GT(mesh::tet_volume(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])], m.nodes[size_t(t[3])]), 0) << e;
+    EXPECT_GT(fem::tet_volume(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])], m.nodes[size_t(t[3])]), 0) << e;
   }
   // Conforming: a face is shared by two tets, or is one of the tagged triangles.
   const auto count = face_counts(m.tets);

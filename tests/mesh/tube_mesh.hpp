@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../support/testing.hpp"
+#include "fem/tetrahedron.hpp"
 #include "io/vtk_io.hpp"
 #include "mesh/fsi_mesher.hpp"
 
@@ -104,7 +105,7 @@ inline mesh::FsiMesh kuhn_block(int nx, int ny, const std::vector<double>& z, in
             t[size_t(s) + 1] = id(i + c[0], j + c[1], k + c[2]);
           }
           const auto& N = m.nodes;
-          if (mesh::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]) < 0)
+          if (fem::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]) < 0)
             std::swap(t[2], t[3]);
           m.tets.push_back(t);
           m.region.push_back(region);

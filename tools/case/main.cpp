@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "core/atomic_output.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/tool.hpp"
 #include "geometry/idealized.hpp"
@@ -45,7 +46,7 @@ void list_kinds() {
     for (const auto& p : g::idealized_parameters(kind)) {
       const bool angle = p.dimension == tunica::Dimension::kAngle;
       const std::string unit = p.dimension == tunica::Dimension::kLength ? " cm" : angle ? " deg" : "";
-      std::cout << "  " << p.name << " = " << (angle ? p.value * 180 / 3.14159265358979323846 : p.value)
+      std::cout << "  " << p.name << " = " << (angle ? p.value * 180 / tunica::kPi : p.value)
                 << unit << "  (" << tunica::dimension_name(p.dimension) << ") " << p.help << "\n";
     }
   }

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "centerline/tube_function.hpp"
+#include "core/constants.hpp"
 #include "core/atomic_output.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -28,7 +29,6 @@
 #include "io/vtk_io.hpp"
 
 namespace {
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 double median_radius(const std::vector<tunica::centerline::Centerline>& lines) {
   std::vector<double> r;
@@ -65,9 +65,9 @@ int main(int argc, char** argv) {
         tunica::fiber::FiberSettings settings;
         if (!case_file.empty()) settings = tunica::fiber::read_fiber_settings(tunica::CaseConfig::load(case_file, level, variant));
         if (!method.empty()) settings.method = tunica::fiber::method_from_name(method);
-        if (theta_opt->count()) settings.angles.theta = theta_deg * kDeg;
-        if (gamma_opt->count()) settings.angles.gamma = gamma_deg * kDeg;
-        tunica::fiber::check_fiber_angles(settings.angles, "command line", "--theta / --gamma");
+        if (theta_opt->count()) settings.angles.theta = theta_deg * tunica::kDegree;
+        if (gamma_opt->count()) settings.angles.gamma = gamma_deg * tunica::kDegree;
+        tunica::material::check_fiber_angles(settings.angles, "command line", "--theta / --gamma");
         settings.threads = threads;
         if (mesh_file.empty()) mesh_file = out_dir + "/mesh.msh";
         if (centerlines_file.empty()) centerlines_file = out_dir + "/centerlines.vtp";
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
                       "theta %.4g deg, gamma %.4g deg, %.3g points/s, %zu fallbacks, max relative distance %.3g",
                       h5.c_str(), vtu.c_str(), tunica::fiber::method_name(settings.method).c_str(),
                       size_t(fibers.field.signature.n_wall_tets), tunica::fem::kWallQuadraturePoints, lines.size(),
-                      settings.angles.theta / kDeg, settings.angles.gamma / kDeg,
+                      settings.angles.theta / tunica::kDegree, settings.angles.gamma / tunica::kDegree,
                       double(fibers.n_points()) / std::max(fibers.seconds, 1e-9), fibers.fallbacks, fibers.max_ratio);
         tunica::log_info(buf);
       });
