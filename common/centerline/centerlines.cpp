@@ -38,7 +38,7 @@ int find_root(std::vector<int>& parent, int i) {
 }
 
 // Connected component (by shared vertices) of every point.
-std::vector<int> point_components(const io::PolyData& s) {
+std::vector<int> point_components(const data::PolyData& s) {
   std::vector<int> parent(s.points.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (const auto& t : s.triangles)
@@ -80,7 +80,7 @@ void resample(std::vector<Eigen::Vector3d>& p, std::vector<double>& r, double fr
 
 }  // namespace
 
-void check_closed(const io::PolyData& surface, const std::string& file) {
+void check_closed(const data::PolyData& surface, const std::string& file) {
   if (surface.triangles.empty()) throw InputError(file, "triangles", "the surface has no triangles");
   std::map<std::pair<int, int>, int> uses;
   for (const auto& t : surface.triangles)
@@ -113,7 +113,7 @@ std::vector<std::string> outlet_names(const std::string& faces_json) {
   return names;
 }
 
-std::vector<Cap> read_caps(const std::string& faces_json, const io::PolyData& surface,
+std::vector<Cap> read_caps(const std::string& faces_json, const data::PolyData& surface,
                            const std::vector<std::string>& names) {
   const auto faces = load_faces(faces_json)["faces"];
   const auto ids = surface.cell_data.find("ModelFaceID");
@@ -212,7 +212,7 @@ EikonalSolution solve_eikonal(const VoronoiDiagram& v, int source) {
   return s;
 }
 
-CenterlineResult extract_centerlines(const io::PolyData& surface, const Cap& inlet,
+CenterlineResult extract_centerlines(const data::PolyData& surface, const Cap& inlet,
                                      const std::vector<Cap>& outlets, const CenterlineOptions& options,
                                      const std::string& file) {
   if (outlets.empty()) throw InputError(file, "caps", "no outlet cap to extract a centerline to");
@@ -295,8 +295,8 @@ CenterlineResult extract_centerlines(const io::PolyData& surface, const Cap& inl
   return result;
 }
 
-io::PolyData centerlines_polydata(const std::vector<Centerline>& lines) {
-  io::PolyData poly;
+data::PolyData centerlines_polydata(const std::vector<Centerline>& lines) {
+  data::PolyData poly;
   auto& radius = poly.point_data["MaximumInscribedSphereRadius"];
   auto& s = poly.point_data["Abscissa"];
   auto& tangent = poly.point_data["Tangent"];
@@ -325,7 +325,7 @@ io::PolyData centerlines_polydata(const std::vector<Centerline>& lines) {
   return poly;
 }
 
-void add_branch_split(io::PolyData& poly, const BranchSplit& split) {
+void add_branch_split(data::PolyData& poly, const BranchSplit& split) {
   auto& group = poly.point_data["GroupIds"];
   auto& blank = poly.point_data["Blanking"];
   auto& tract = poly.point_data["TractIds"];

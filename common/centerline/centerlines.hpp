@@ -11,7 +11,7 @@
 #include "core/config.hpp"
 #include "centerline/tube_function.hpp"
 #include "centerline/voronoi.hpp"
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::centerline {
 
@@ -25,12 +25,12 @@ struct Cap {
 
 /// Throws InputError naming `file` when the triangles do not form a closed
 /// 2-manifold (an edge used once: open; more than twice: non-manifold).
-void check_closed(const io::PolyData& surface, const std::string& file);
+void check_closed(const data::PolyData& surface, const std::string& file);
 
 /// The faces named in `names` from `faces_json`; centre, normal and radius are
 /// taken from the file, or computed from the cap's triangles when absent.
 /// An unknown name, or a face without triangles, is an InputError naming the file.
-std::vector<Cap> read_caps(const std::string& faces_json, const io::PolyData& surface,
+std::vector<Cap> read_caps(const std::string& faces_json, const data::PolyData& surface,
                            const std::vector<std::string>& names);
 /// Every face name of `faces_json` starting with "outlet", in file order.
 std::vector<std::string> outlet_names(const std::string& faces_json);
@@ -71,17 +71,17 @@ EikonalSolution solve_eikonal(const VoronoiDiagram& v, int source);
 /// Centerlines from `inlet` to each of `outlets`. `file` names the surface in
 /// messages. Throws InputError (cap on a part of the surface not connected to
 /// the inlet) or NumericalError (no seed, unreachable outlet), naming the cap.
-CenterlineResult extract_centerlines(const io::PolyData& surface, const Cap& inlet,
+CenterlineResult extract_centerlines(const data::PolyData& surface, const Cap& inlet,
                                      const std::vector<Cap>& outlets, const CenterlineOptions& options,
                                      const std::string& file);
 
 /// centerlines.vtp content: one polyline per line (own points), point data
 /// MaximumInscribedSphereRadius, Abscissa (arc length from the inlet),
 /// Tangent (unit, flow direction); cell data CenterlineId; field data OutletNames.
-io::PolyData centerlines_polydata(const std::vector<Centerline>& lines);
+data::PolyData centerlines_polydata(const std::vector<Centerline>& lines);
 
 /// Adds the point data GroupIds, Blanking, TractIds of `split` (same line and
 /// point order as centerlines_polydata wrote).
-void add_branch_split(io::PolyData& poly, const BranchSplit& split);
+void add_branch_split(data::PolyData& poly, const BranchSplit& split);
 
 }  // namespace tunica::centerline

@@ -73,7 +73,7 @@ BranchSplit split_branches(const std::vector<Centerline>& lines, double toleranc
   return out;
 }
 
-std::vector<Centerline> centerlines_from_polydata(const io::PolyData& poly) {
+std::vector<Centerline> centerlines_from_polydata(const data::PolyData& poly) {
   const auto radius = poly.point_data.find("MaximumInscribedSphereRadius");
   if (radius == poly.point_data.end())
     throw InputError("centerlines", "point data", "no MaximumInscribedSphereRadius array");

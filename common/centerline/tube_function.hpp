@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::centerline {
 
@@ -40,6 +40,6 @@ BranchSplit split_branches(const std::vector<Centerline>& lines, double toleranc
 
 /// The lines of a centerlines.vtp (polylines, point data
 /// MaximumInscribedSphereRadius, field data OutletNames when present).
-std::vector<Centerline> centerlines_from_polydata(const io::PolyData& poly);
+std::vector<Centerline> centerlines_from_polydata(const data::PolyData& poly);
 
 }  // namespace tunica::centerline

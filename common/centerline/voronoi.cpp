@@ -20,7 +20,7 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, CGAL::Triangulation_data
 using Mesh = CGAL::Surface_mesh<Point>;
 }  // namespace
 
-VoronoiDiagram internal_voronoi(const io::PolyData& surface) {
+VoronoiDiagram internal_voronoi(const data::PolyData& surface) {
   Mesh mesh;
   std::vector<Point> points;
   for (const auto& p : surface.points) points.emplace_back(p.x(), p.y(), p.z()), mesh.add_vertex(points.back());

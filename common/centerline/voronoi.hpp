@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::centerline {
 
@@ -21,6 +21,6 @@ struct VoronoiDiagram {
 };
 
 /// `surface` must be a closed triangle mesh (checked by the caller).
-VoronoiDiagram internal_voronoi(const io::PolyData& surface);
+VoronoiDiagram internal_voronoi(const data::PolyData& surface);
 
 }  // namespace tunica::centerline

@@ -66,7 +66,7 @@ struct CoupledFace {
 class Assembler {
  public:
   /// All arguments are lent and must outlive the assembler. `kernels` has one
-  /// entry per mesh region (MshMesh::region_names); `fibers`, if not null,
+  /// entry per mesh region (TetMesh::region_names); `fibers`, if not null,
   /// holds kWallQuadraturePoints pairs per tetrahedron (mesh order).
   Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel*> kernels,
             std::vector<FaceLoad> loads, const NodalConstraints& constraints,

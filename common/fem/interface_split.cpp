@@ -18,7 +18,7 @@ std::array<Triangle, 4> tet_faces(const std::array<int, 4>& t) {
 }
 }  // namespace
 
-InterfaceSplit split_interface_pressure(const io::MshMesh& mesh, const std::string& solid) {
+InterfaceSplit split_interface_pressure(const data::TetMesh& mesh, const std::string& solid) {
   InterfaceSplit out;
   out.mesh = mesh;
   const int n = int(mesh.nodes.size());

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 
 namespace tunica::fem {
 
 struct InterfaceSplit {
-  io::MshMesh mesh;                  ///< the twins appended; solid tets and faces renumbered
+  data::TetMesh mesh;                  ///< the twins appended; solid tets and faces renumbered
   std::vector<int> velocity_node;    ///< per node of `mesh`: itself, or a twin's original
   int n_twins = 0;
   bool is_twin(int node) const { return velocity_node[size_t(node)] != node; }
@@ -28,6 +28,6 @@ struct InterfaceSplit {
 /// that are faces of solid tetrahedra only move to the twins; those shared
 /// by both sides (the interface itself) keep the fluid-side nodes. A mesh
 /// with no shared nodes comes back unchanged (every node its own velocity node).
-InterfaceSplit split_interface_pressure(const io::MshMesh& mesh, const std::string& solid = "wall");
+InterfaceSplit split_interface_pressure(const data::TetMesh& mesh, const std::string& solid = "wall");
 
 }  // namespace tunica::fem

@@ -32,7 +32,7 @@ struct TetFace {
 
 // With `through` (per node), faces are keyed by those nodes instead: tied
 // twins then join the elements of both sides of the interface.
-std::vector<TetFace> tet_faces(const io::MshMesh& mesh, const std::vector<int>* through = nullptr) {
+std::vector<TetFace> tet_faces(const data::TetMesh& mesh, const std::vector<int>* through = nullptr) {
   std::vector<TetFace> f;
   f.reserve(4 * mesh.tets.size());
   for (size_t e = 0; e < mesh.tets.size(); ++e) {
@@ -52,7 +52,7 @@ std::vector<TetFace> tet_faces(const io::MshMesh& mesh, const std::vector<int>* 
 
 }  // namespace
 
-PartitionedMesh::PartitionedMesh(const io::MshMesh& mesh, MPI_Comm comm, std::vector<int> velocity_node)
+PartitionedMesh::PartitionedMesh(const data::TetMesh& mesh, MPI_Comm comm, std::vector<int> velocity_node)
     : mesh_(&mesh), comm_(comm), velocity_node_(std::move(velocity_node)) {
   if (velocity_node_.empty()) {
     velocity_node_.resize(mesh.nodes.size());

@@ -1,7 +1,7 @@
 // The mesh distributed over MPI ranks for assembly (DESIGN 4: an existing
 // partitioner, never by hand).
 //
-// Every rank holds the whole MshMesh. The elements are split by PETSc's
+// Every rank holds the whole TetMesh. The elements are split by PETSc's
 // MatPartitioning (PT-Scotch by default; -mat_partitioning_type overrides) of
 // the dual graph (tetrahedra adjacent through a face, MatCreateMPIAdj). A
 // node belongs to the lowest rank among its elements; nodes are renumbered
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 
 namespace tunica::fem {
 
@@ -37,9 +37,9 @@ class PartitionedMesh {
   /// displacement a node shares (an interface twin's fluid-side original,
   /// fem/interface_split.hpp; itself otherwise). Tied nodes count as
   /// neighbours for the partition, the ghosts and the preallocation.
-  PartitionedMesh(const io::MshMesh& mesh, MPI_Comm comm, std::vector<int> velocity_node = {});
+  PartitionedMesh(const data::TetMesh& mesh, MPI_Comm comm, std::vector<int> velocity_node = {});
 
-  const io::MshMesh& mesh() const { return *mesh_; }
+  const data::TetMesh& mesh() const { return *mesh_; }
   MPI_Comm comm() const { return comm_; }
   int rank() const { return rank_; }
   int n_ranks() const { return n_ranks_; }
@@ -83,7 +83,7 @@ class PartitionedMesh {
   void count_neighbours();
   void orient_faces();
 
-  const io::MshMesh* mesh_;
+  const data::TetMesh* mesh_;
   MPI_Comm comm_;
   int rank_ = 0, n_ranks_ = 1;
   std::vector<int> tet_owner_, local_tets_, node_owner_, owned_nodes_, local_index_, velocity_node_;

@@ -62,7 +62,7 @@ std::string branch_of(const std::string& outlet) {
 
 }  // namespace
 
-MorphologyBasis::MorphologyBasis(const io::MshMesh& mesh, const std::vector<centerline::Centerline>& lines,
+MorphologyBasis::MorphologyBasis(const data::TetMesh& mesh, const std::vector<centerline::Centerline>& lines,
                                  Method method, const ScalingFunction& phi, RadialOptions radial)
     : metric_(method == Method::kAbsoluteDistance ? Metric::kAbsolute : Metric::kRelative), radial_(mesh, radial) {
   std::vector<std::vector<double>> radii;
@@ -92,7 +92,7 @@ MorphologyBasis::Result MorphologyBasis::at(const Vec3& x, RadialField::Seed& se
   return r;
 }
 
-WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline::Centerline>& lines,
+WallFibers generate_fibers(const data::TetMesh& mesh, const std::vector<centerline::Centerline>& lines,
                            const FiberSettings& s, const std::string& centerlines_file,
                            const std::vector<Mat3>* tet_stress) {
   if (lines.empty()) throw InputError(centerlines_file, "lines", "no centerline");
@@ -207,15 +207,15 @@ WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline
   return out;
 }
 
-io::UnstructuredGrid fibers_grid(const io::MshMesh& mesh, const WallFibers& f) {
-  io::UnstructuredGrid g;
+data::UnstructuredGrid fibers_grid(const data::TetMesh& mesh, const WallFibers& f) {
+  data::UnstructuredGrid g;
   g.points = mesh.nodes;
   const int wall = mesh.region_index("wall");
   std::vector<size_t> cells;  // first quadrature point (the centroid) of each wall tet
   for (size_t e = 0, k = 0; e < mesh.tets.size(); ++e)
     if (mesh.tet_region[e] == wall) g.tetrahedra.push_back(mesh.tets[e]), cells.push_back(k++ * fem::kWallQuadraturePoints);
   auto vectors = [](size_t n, const auto& get) {
-    io::DataArray a;
+    data::DataArray a;
     a.components = 3;
     a.values.reserve(3 * n);
     for (size_t i = 0; i < n; ++i) {
@@ -225,7 +225,7 @@ io::UnstructuredGrid fibers_grid(const io::MshMesh& mesh, const WallFibers& f) {
     return a;
   };
   auto scalars = [](size_t n, const auto& get, bool integer) {
-    io::DataArray a;
+    data::DataArray a;
     a.integer = integer;
     for (size_t i = 0; i < n; ++i) a.values.push_back(get(i));
     return a;

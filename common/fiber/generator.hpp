@@ -29,7 +29,7 @@
 #include "fiber/local_basis.hpp"
 #include "fiber/stress_basis.hpp"
 #include "io/fiber_file.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 #include "material/material_config.hpp"
 
 namespace tunica::fiber {
@@ -55,7 +55,7 @@ struct FiberSettings {
 class MorphologyBasis {
  public:
   /// `mesh`: the wall region with faces interface and exterior.
-  MorphologyBasis(const io::MshMesh& mesh, const std::vector<centerline::Centerline>& lines, Method method,
+  MorphologyBasis(const data::TetMesh& mesh, const std::vector<centerline::Centerline>& lines, Method method,
                   const ScalingFunction& phi, RadialOptions radial = {});
   struct Result {
     LocalBasis basis;
@@ -101,7 +101,7 @@ struct WallFibers {
 /// (stress_basis.hpp). InputError naming `centerlines_file` when the
 /// centerlines do not reach the wall (a wall point more than
 /// kMaxRelativeDistance local radii from every centerline).
-WallFibers generate_fibers(const io::MshMesh& mesh, const std::vector<centerline::Centerline>& lines,
+WallFibers generate_fibers(const data::TetMesh& mesh, const std::vector<centerline::Centerline>& lines,
                            const FiberSettings& settings, const std::string& centerlines_file,
                            const std::vector<Mat3>* tet_stress = nullptr);
 
@@ -112,6 +112,6 @@ inline constexpr double kMaxRelativeDistance = 3.0;
 /// fibers.vtu: the wall mesh with point data and cell data e_r, e_c, e_a,
 /// fiber_a0, fiber_b0, CenterlineId, RelativeDistance (cell values: at the
 /// centroid, the rule's first point).
-io::UnstructuredGrid fibers_grid(const io::MshMesh& mesh, const WallFibers& fibers);
+data::UnstructuredGrid fibers_grid(const data::TetMesh& mesh, const WallFibers& fibers);
 
 }  // namespace tunica::fiber

@@ -116,7 +116,7 @@ WallSurface::WallSurface(const std::vector<Vec3>& nodes, const std::vector<std::
       opposite.push_back({sorted({t[size_t((k + 1) % 4)], t[size_t((k + 2) % 4)], t[size_t((k + 3) % 4)]}), t[size_t(k)]});
   std::sort(opposite.begin(), opposite.end());
   std::vector<int> local(nodes.size(), -1);
-  io::PolyData surface;
+  data::PolyData surface;
   for (Face tri : triangles) {
     const Face key = sorted(tri);
     const auto it = std::lower_bound(opposite.begin(), opposite.end(), std::make_pair(key, -1));
@@ -203,7 +203,7 @@ WallSurface::Hit WallSurface::closest(const Vec3& x, ClosestOnSurface mode, int 
   return hit;
 }
 
-RadialField::RadialField(const io::MshMesh& mesh, RadialOptions options) : options_(options) {
+RadialField::RadialField(const data::TetMesh& mesh, RadialOptions options) : options_(options) {
   const int wall = mesh.region_index("wall");
   if (wall < 0) throw InputError(mesh.file, "physical volumes", "no volume 'wall' (fibres live in the wall)");
   std::vector<std::array<int, 4>> tets;

@@ -35,7 +35,7 @@
 #include <vector>
 
 #include "geometry/surface_ops.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 
 namespace tunica::fiber {
 
@@ -102,7 +102,7 @@ class RadialField {
  public:
   /// `mesh` must hold the `wall` region and the `interface` and `exterior`
   /// faces (InputError naming the mesh file otherwise).
-  RadialField(const io::MshMesh& mesh, RadialOptions options = {});
+  RadialField(const data::TetMesh& mesh, RadialOptions options = {});
   Vec3 at(const Vec3& x) const;
   /// Search seeds for points near `x` (their closest nodes on both surfaces,
   /// then the triangles of the last point searched from it).

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "io/simvascular.hpp"
 
 namespace tunica::geometry {
 namespace {
@@ -441,7 +442,7 @@ Vec3 transport(const Vec3& u, const Vec3& t0, const Vec3& t1) {
   return r.normalized();
 }
 
-io::Branch sample(const BranchSpec& spec, int path_id, const Values& v) {
+data::Branch sample(const BranchSpec& spec, int path_id, const Values& v) {
   const double length = spec.axis.length();
   double r_min = std::numeric_limits<double>::max(), r_max = 0;
   for (int k = 0; k <= 200; ++k) {
@@ -452,13 +453,13 @@ io::Branch sample(const BranchSpec& spec, int path_id, const Values& v) {
   const int n = std::max(2, static_cast<int>(std::ceil(length / (v.at("path_spacing") * r_min))) + 1);
   const double h = length / (n - 1);
 
-  io::Branch b;
+  data::Branch b;
   b.name = spec.name;
   b.path_file = "Paths/" + spec.name + ".pth";
   b.ctgr_file = "Segmentations/" + spec.name + ".ctgr";
-  io::Path& path = b.path;
+  data::Path& path = b.path;
   path.name = spec.name;
-  path.header = io::HeaderStyle::kFormatElement;
+  path.header = data::HeaderStyle::kFormatElement;
   path.attributes = {{"id", std::to_string(path_id)}, {"method", "2"}, {"calculation_number", "0"},
                      {"spacing", fmt(h)}, {"reslice_size", "5"}};
   path.element_attributes = {{"id", "0"}, {"method", "2"}, {"calculation_number", "0"},
@@ -466,7 +467,7 @@ io::Branch sample(const BranchSpec& spec, int path_id, const Values& v) {
   path.control_points = spec.axis.control_points();
   for (size_t i = 0; i < path.control_points.size(); ++i) path.control_ids.push_back(static_cast<int>(i));
   for (int i = 0; i < n; ++i) {
-    io::PathPoint p;
+    data::PathPoint p;
     p.id = i;
     p.pos = spec.axis.point(i * h);
     p.tangent = spec.axis.tangent(i * h);
@@ -475,9 +476,9 @@ io::Branch sample(const BranchSpec& spec, int path_id, const Values& v) {
     path.points.push_back(p);
   }
 
-  io::ContourGroup& group = b.contours;
+  data::ContourGroup& group = b.contours;
   group.name = spec.name;
-  group.header = io::HeaderStyle::kFormatElement;
+  group.header = data::HeaderStyle::kFormatElement;
   group.attributes = {{"path_name", spec.name}, {"path_id", std::to_string(path_id)},
                       {"reslice_size", "5"}, {"point_2D_display_size", ""}, {"point_size", ""}};
   // As SimVascular writes them (Segmentations/circle.ctgr of the demo project).
@@ -490,9 +491,9 @@ io::Branch sample(const BranchSpec& spec, int path_id, const Values& v) {
   const int m = std::clamp(static_cast<int>(std::lround(length / (v.at("contour_spacing") * r_min))) + 1, 2, n);
   for (int j = 0; j < m; ++j) {
     const int at = static_cast<int>(std::lround(static_cast<double>(j) * (n - 1) / (m - 1)));
-    const io::PathPoint& pp = path.points[at];
+    const data::PathPoint& pp = path.points[at];
     const double r = spec.radius(at * h);
-    io::Contour c;
+    data::Contour c;
     c.id = j;
     c.attributes = {{"id", std::to_string(j)}, {"type", "Circle"}, {"method", "Manual"},
                     {"closed", "true"}, {"min_control_number", "2"}, {"max_control_number", "2"},
@@ -539,11 +540,11 @@ std::map<std::string, double> idealized_values(const std::string& kind,
   return values_of(find_kind(kind), overrides, "", "parameter ");
 }
 
-std::vector<io::Branch> make_idealized(const std::string& kind,
+std::vector<data::Branch> make_idealized(const std::string& kind,
                                        const std::map<std::string, double>& overrides) {
   const Kind& k = find_kind(kind);
   const Values v = values_of(k, overrides, "", "parameter ");
-  std::vector<io::Branch> out;
+  std::vector<data::Branch> out;
   int id = 1;
   for (const BranchSpec& spec : k.build(v)) out.push_back(sample(spec, id++, v));
   return out;
@@ -609,7 +610,7 @@ std::map<std::string, double> case_parameters(const ConfigNode& geometry, const 
   return overrides;
 }
 
-std::vector<io::Branch> load_case_branches(const CaseConfig& config) {
+std::vector<data::Branch> load_case_branches(const CaseConfig& config) {
   const ConfigNode g = config.section("geometry");
   g.allow_only({"project", "paths", "segmentations", "branches", "generator", "parameters"});
   const std::vector<std::string> names = g.has("branches") ? g.texts("branches") : std::vector<std::string>{};
@@ -625,16 +626,16 @@ std::vector<io::Branch> load_case_branches(const CaseConfig& config) {
     throw InputError(config.file(), "key geometry.generator", e.what());
   }
   const Values overrides = case_parameters(g, kind);
-  std::vector<io::Branch> all;
+  std::vector<data::Branch> all;
   try {
     all = make_idealized(kind, overrides);
   } catch (const InputError& e) {
     throw InputError(config.file(), "key geometry.parameters", e.what());
   }
   if (names.empty()) return all;
-  std::vector<io::Branch> out;
+  std::vector<data::Branch> out;
   for (const auto& n : names) {
-    auto it = std::find_if(all.begin(), all.end(), [&](const io::Branch& b) { return b.name == n; });
+    auto it = std::find_if(all.begin(), all.end(), [&](const data::Branch& b) { return b.name == n; });
     if (it == all.end()) {
       std::string have;
       for (const auto& b : all) have += (have.empty() ? "" : ", ") + b.name;
@@ -646,9 +647,9 @@ std::vector<io::Branch> load_case_branches(const CaseConfig& config) {
   return out;
 }
 
-void write_branches(const std::string& folder, const std::vector<io::Branch>& branches,
+void write_branches(const std::string& folder, const std::vector<data::Branch>& branches,
                     OutputSet& out) {
-  for (const io::Branch& b : branches) {
+  for (const data::Branch& b : branches) {
     io::write_pth(out.add((fs::path(folder) / "Paths" / (b.path.name + ".pth")).string()), b.path);
     io::write_ctgr(out.add((fs::path(folder) / "Segmentations" / (b.contours.name + ".ctgr")).string()),
                    b.contours);

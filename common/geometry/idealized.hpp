@@ -12,7 +12,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/config.hpp"
-#include "io/simvascular.hpp"
+#include "data/segmentation.hpp"
 
 namespace tunica::geometry {
 
@@ -37,7 +37,7 @@ std::map<std::string, double> idealized_values(const std::string& kind,
 /// Builds the branches of `kind`; `overrides` (name -> CGS value) replace
 /// defaults; an unknown name is an InputError. The first branch is the
 /// inlet branch; every other branch starts on its axis (inside it).
-std::vector<io::Branch> make_idealized(const std::string& kind,
+std::vector<data::Branch> make_idealized(const std::string& kind,
                                        const std::map<std::string, double>& overrides);
 
 /// The analytic centre curve (lines and exact circular arcs) of `branch` of
@@ -62,10 +62,10 @@ std::map<std::string, double> case_parameters(const ConfigNode& geometry, const 
 /// The branches a case brings: generated when geometry.generator is set, else
 /// read from its SimVascular project (geometry.project/paths/segmentations),
 /// restricted to and ordered as geometry.branches when given.
-std::vector<io::Branch> load_case_branches(const CaseConfig& config);
+std::vector<data::Branch> load_case_branches(const CaseConfig& config);
 /// Registers <folder>/Paths/<branch>.pth and <folder>/Segmentations/<branch>.ctgr
 /// of every branch in `out` and writes them (committed by the caller).
-void write_branches(const std::string& folder, const std::vector<io::Branch>& branches,
+void write_branches(const std::string& folder, const std::vector<data::Branch>& branches,
                     OutputSet& out);
 
 }  // namespace tunica::geometry

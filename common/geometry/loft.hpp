@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "geometry/section.hpp"
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::geometry {
 
@@ -36,7 +36,7 @@ struct LoftOptions {
 
 /// A closed triangulated surface with named faces.
 struct UnitedSurface {
-  io::PolyData surface;                 // cell data "ModelFaceID" (1-based)
+  data::PolyData surface;                 // cell data "ModelFaceID" (1-based)
   std::vector<std::string> face_names;  // face_names[id - 1]: "wall", "inlet", "outlet_<branch>"
   std::vector<int> junction_vertices;   // vertices on curves where branches meet
   double cad_area = 0;                  // area of the B-Rep union's faces

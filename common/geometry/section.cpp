@@ -54,11 +54,11 @@ double misfit(const std::vector<Vec3>& a, const Vec3& ca, double ra, const std::
   return e;
 }
 
-std::string contour_record(const io::Contour& c) { return "contour " + std::to_string(c.id); }
+std::string contour_record(const data::Contour& c) { return "contour " + std::to_string(c.id); }
 
 }  // namespace
 
-std::vector<Section> prepare_sections(const io::Branch& branch, int samples,
+std::vector<Section> prepare_sections(const data::Branch& branch, int samples,
                                       const SectionChecks& checks) {
   const auto& contours = branch.contours.contours;
   const std::string& file = branch.ctgr_file.empty() ? branch.name : branch.ctgr_file;

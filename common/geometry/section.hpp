@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "io/simvascular.hpp"
+#include "data/segmentation.hpp"
 
 namespace tunica::geometry {
 
@@ -39,7 +39,7 @@ std::vector<Vec3> resample_closed(const std::vector<Vec3>& polygon, int n);
 
 /// Prepares every contour of `branch` (checks first: an InputError names the
 /// .ctgr file and the contour). Needs at least two contours.
-std::vector<Section> prepare_sections(const io::Branch& branch, int samples,
+std::vector<Section> prepare_sections(const data::Branch& branch, int samples,
                                       const SectionChecks& checks = {});
 
 /// Cyclic shift of `next` that best matches `prev` point by point once both are

@@ -31,7 +31,7 @@ using Mesh = CGAL::Surface_mesh<Point>;
 
 namespace {
 
-Mesh to_mesh(const io::PolyData& s) {
+Mesh to_mesh(const data::PolyData& s) {
   std::vector<Point> points;
   for (const auto& p : s.points) points.emplace_back(p.x(), p.y(), p.z());
   std::vector<std::vector<std::size_t>> polygons;
@@ -52,7 +52,7 @@ Eigen::Vector3d to_eigen(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
 }  // namespace
 
-void orient_outward(io::PolyData& surface) {
+void orient_outward(data::PolyData& surface) {
   std::vector<Point> points;
   for (const auto& p : surface.points) points.emplace_back(p.x(), p.y(), p.z());
   std::vector<std::vector<std::size_t>> polygons;
@@ -84,7 +84,7 @@ std::string SurfaceReport::problems() const {
   return m.str();
 }
 
-SurfaceReport check_surface(const io::PolyData& surface) {
+SurfaceReport check_surface(const data::PolyData& surface) {
   SurfaceReport r;
   Mesh mesh;
   try {
@@ -108,7 +108,7 @@ SurfaceReport check_surface(const io::PolyData& surface) {
   return r;
 }
 
-void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
+void smooth_vertices(data::PolyData& surface, const std::vector<bool>& movable,
                      const SmoothingOptions& o) {
   if (o.method == "none" || o.iterations <= 0) return;
   if (o.method == "laplacian") {
@@ -149,7 +149,7 @@ void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
   }
 }
 
-std::vector<double> distances_to_surface(const io::PolyData& surface,
+std::vector<double> distances_to_surface(const data::PolyData& surface,
                                          const std::vector<Eigen::Vector3d>& queries) {
   Mesh mesh = to_mesh(surface);
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
@@ -165,14 +165,14 @@ std::vector<double> distances_to_surface(const io::PolyData& surface,
 struct SurfaceProjector::Tree {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
   using Aabb = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  explicit Tree(const io::PolyData& surface) : mesh(to_mesh(surface)), aabb(faces(mesh).first, faces(mesh).second, mesh) {
+  explicit Tree(const data::PolyData& surface) : mesh(to_mesh(surface)), aabb(faces(mesh).first, faces(mesh).second, mesh) {
     aabb.accelerate_distance_queries();
   }
   Mesh mesh;
   Aabb aabb;
 };
 
-SurfaceProjector::SurfaceProjector(const io::PolyData& surface) : tree_(std::make_unique<Tree>(surface)) {}
+SurfaceProjector::SurfaceProjector(const data::PolyData& surface) : tree_(std::make_unique<Tree>(surface)) {}
 SurfaceProjector::~SurfaceProjector() = default;
 SurfaceProjector::SurfaceProjector(SurfaceProjector&&) noexcept = default;
 
@@ -180,7 +180,7 @@ Eigen::Vector3d SurfaceProjector::closest(const Eigen::Vector3d& x) const {
   return to_eigen(tree_->aabb.closest_point(Point(x.x(), x.y(), x.z())));
 }
 
-std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries) {
+std::vector<Eigen::Vector3d> closest_points(const data::PolyData& surface, const std::vector<Eigen::Vector3d>& queries) {
   const SurfaceProjector projector(surface);
   std::vector<Eigen::Vector3d> out;
   out.reserve(queries.size());
@@ -188,8 +188,8 @@ std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const s
   return out;
 }
 
-io::PolyData face_subset(const io::PolyData& surface, int id) {
-  io::PolyData out;
+data::PolyData face_subset(const data::PolyData& surface, int id) {
+  data::PolyData out;
   std::vector<int> index(surface.points.size(), -1);  // compacted: only the face's points
   const auto& ids = surface.cell_data.at("ModelFaceID").values;
   for (size_t t = 0; t < ids.size(); ++t) {
@@ -216,14 +216,14 @@ io::PolyData face_subset(const io::PolyData& surface, int id) {
   return out;
 }
 
-bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b) {
+bool surfaces_intersect(const data::PolyData& a, const data::PolyData& b) {
   Mesh ma = to_mesh(a), mb = to_mesh(b);
   // Surfaces only: the lumen lies inside the exterior, which is no intersection.
   return PMP::do_intersect(ma, mb, PMP::parameters::do_overlap_test_of_bounded_sides(false),
                            PMP::parameters::do_overlap_test_of_bounded_sides(false));
 }
 
-double hausdorff_distance(const io::PolyData& a, const io::PolyData& b) {
+double hausdorff_distance(const data::PolyData& a, const data::PolyData& b) {
   Mesh ma = to_mesh(a), mb = to_mesh(b);
   return PMP::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
       ma, mb, PMP::parameters::number_of_points_per_area_unit(4000),
@@ -265,7 +265,7 @@ int PointLocator::nearest(const Eigen::Vector3d& q, double* distance) const {
   return int(index);
 }
 
-std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
+std::vector<double> ray_hit_distances(const data::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
                                       const std::vector<Eigen::Vector3d>& directions, double skip) {
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
@@ -283,7 +283,7 @@ std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::ve
   return out;
 }
 
-std::vector<size_t> points_outside(const io::PolyData& closed, const std::vector<Eigen::Vector3d>& points) {
+std::vector<size_t> points_outside(const data::PolyData& closed, const std::vector<Eigen::Vector3d>& points) {
   const Mesh mesh = to_mesh(closed);
   const CGAL::Side_of_triangle_mesh<Mesh, Kernel> side(mesh);
   std::vector<size_t> out;

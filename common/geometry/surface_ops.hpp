@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::geometry {
 
 /// Makes the triangles consistently oriented with outward normals (the
 /// surface must be closed). The order of triangles, hence cell data, is kept.
-void orient_outward(io::PolyData& surface);
+void orient_outward(data::PolyData& surface);
 
 /// What a valid lumen or exterior surface must be.
 struct SurfaceReport {
@@ -27,7 +27,7 @@ struct SurfaceReport {
   /// Empty when closed, manifold, outward, one component, no self-intersection.
   std::string problems() const;
 };
-SurfaceReport check_surface(const io::PolyData& surface);
+SurfaceReport check_surface(const data::PolyData& surface);
 
 struct SmoothingOptions {
   std::string method = "taubin";  // taubin | laplacian | none
@@ -39,21 +39,21 @@ struct SmoothingOptions {
 /// junction curves); every other vertex stays exactly where it is.
 /// Taubin: alternating umbrella steps lambda, mu; laplacian: CGAL's
 /// smooth_shape (mean curvature flow) with the other vertices constrained.
-void smooth_vertices(io::PolyData& surface, const std::vector<bool>& movable,
+void smooth_vertices(data::PolyData& surface, const std::vector<bool>& movable,
                      const SmoothingOptions& options);
 
 /// Unsigned distance from each query point to the surface (AABB tree).
-std::vector<double> distances_to_surface(const io::PolyData& surface,
+std::vector<double> distances_to_surface(const data::PolyData& surface,
                                          const std::vector<Eigen::Vector3d>& queries);
 
 /// The nearest point of the surface to each query point (AABB tree).
-std::vector<Eigen::Vector3d> closest_points(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& queries);
+std::vector<Eigen::Vector3d> closest_points(const data::PolyData& surface, const std::vector<Eigen::Vector3d>& queries);
 
 /// The nearest point of one surface, for many queries one at a time (the AABB
 /// tree is built once).
 class SurfaceProjector {
  public:
-  explicit SurfaceProjector(const io::PolyData& surface);
+  explicit SurfaceProjector(const data::PolyData& surface);
   ~SurfaceProjector();
   SurfaceProjector(SurfaceProjector&&) noexcept;
   Eigen::Vector3d closest(const Eigen::Vector3d& x) const;
@@ -64,14 +64,14 @@ class SurfaceProjector {
 };
 
 /// The triangles of one face (cell data ModelFaceID == id) with their points only.
-io::PolyData face_subset(const io::PolyData& surface, int id);
+data::PolyData face_subset(const data::PolyData& surface, int id);
 
 /// True when the two surfaces intersect or touch (surfaces only: a closed
 /// surface lying inside another does not count).
-bool surfaces_intersect(const io::PolyData& a, const io::PolyData& b);
+bool surfaces_intersect(const data::PolyData& a, const data::PolyData& b);
 
 /// Symmetric Hausdorff distance, approximated by sampling both surfaces.
-double hausdorff_distance(const io::PolyData& a, const io::PolyData& b);
+double hausdorff_distance(const data::PolyData& a, const data::PolyData& b);
 
 /// A kd-tree over fixed points, queried many times (e.g. from a mesh-size
 /// callback). Queries are const and may run concurrently.
@@ -92,12 +92,12 @@ class PointLocator {
 /// For each ray (origin, unit direction), the distance to the first hit of
 /// the surface beyond `skip` (so a ray leaving a surface vertex ignores that
 /// vertex's own triangles); +infinity when it hits nothing (AABB tree).
-std::vector<double> ray_hit_distances(const io::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
+std::vector<double> ray_hit_distances(const data::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
                                       const std::vector<Eigen::Vector3d>& directions, double skip);
 
 /// Indices of the points strictly outside the closed surface (CGAL
 /// Side_of_triangle_mesh); points on the surface count as inside.
-std::vector<size_t> points_outside(const io::PolyData& closed, const std::vector<Eigen::Vector3d>& points);
+std::vector<size_t> points_outside(const data::PolyData& closed, const std::vector<Eigen::Vector3d>& points);
 
 /// For each point, the distance to the nearest of `targets` (kd-tree).
 std::vector<double> nearest_distances(const std::vector<Eigen::Vector3d>& targets,

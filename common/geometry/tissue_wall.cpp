@@ -13,9 +13,9 @@ double ThicknessRatio::of(const std::string& branch_name, int contour_id) const 
   return global;
 }
 
-void ThicknessRatio::check_names(const std::vector<io::Branch>& branches,
+void ThicknessRatio::check_names(const std::vector<data::Branch>& branches,
                                  const std::string& case_file) const {
-  auto find = [&](const std::string& name, const std::string& key) -> const io::Branch& {
+  auto find = [&](const std::string& name, const std::string& key) -> const data::Branch& {
     std::string known;
     for (const auto& b : branches) {
       if (b.name == name) return b;
@@ -64,9 +64,9 @@ ThicknessRatio read_thickness_ratio(const ConfigNode& wall) {
   return t;
 }
 
-std::vector<io::Branch> exterior_branches(const std::vector<io::Branch>& lumen,
+std::vector<data::Branch> exterior_branches(const std::vector<data::Branch>& lumen,
                                           const ThicknessRatio& delta) {
-  std::vector<io::Branch> out = lumen;
+  std::vector<data::Branch> out = lumen;
   for (auto& b : out) {
     for (auto& c : b.contours.contours) {
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/config.hpp"
-#include "io/simvascular.hpp"
+#include "data/segmentation.hpp"
 
 namespace tunica::geometry {
 
@@ -21,7 +21,7 @@ struct ThicknessRatio {
   double of(const std::string& branch_name, int contour_id) const;
   /// InputError (naming `case_file` and the key) for a branch or contour that
   /// the case does not have: a typo must not fall back to the global delta.
-  void check_names(const std::vector<io::Branch>& branches, const std::string& case_file) const;
+  void check_names(const std::vector<data::Branch>& branches, const std::string& case_file) const;
 };
 
 /// Reads case.yaml's `wall` section; every delta must be > 0 (InputError
@@ -31,7 +31,7 @@ ThicknessRatio read_thickness_ratio(const ConfigNode& wall);
 /// The exterior contours: same paths, same planes, same contour ids and
 /// attributes; points scaled from the centroid by (1 + delta). The groups are
 /// named after the lumen ones.
-std::vector<io::Branch> exterior_branches(const std::vector<io::Branch>& lumen,
+std::vector<data::Branch> exterior_branches(const std::vector<data::Branch>& lumen,
                                           const ThicknessRatio& delta);
 
 }  // namespace tunica::geometry

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "io/vtk_io.hpp"
 
 namespace tunica::geometry {
 
@@ -71,7 +72,7 @@ std::vector<bool> smoothing_neighbourhood(const UnitedSurface& u,
 
 }  // namespace
 
-VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
+VesselSurface build_vessel_surface(const std::vector<data::Branch>& branches,
                                    const SurfaceSettings& settings, const std::string& brep_file) {
   VesselSurface out;
   Progress progress("sections", long(branches.size()));
@@ -115,7 +116,7 @@ VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
 
 void write_vessel_surface(const VesselSurface& s, const std::string& vtp_file,
                           const std::string& faces_file) {
-  io::PolyData poly = s.united.surface;
+  data::PolyData poly = s.united.surface;
   auto& smoothed = poly.point_data["Smoothed"];
   smoothed.integer = true;
   for (bool m : s.smoothed) smoothed.values.push_back(m ? 1 : 0);

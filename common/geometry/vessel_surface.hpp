@@ -10,7 +10,7 @@
 #include "geometry/loft.hpp"
 #include "geometry/radius_field.hpp"
 #include "geometry/surface_ops.hpp"
-#include "io/simvascular.hpp"
+#include "data/segmentation.hpp"
 
 namespace tunica::geometry {
 
@@ -38,7 +38,7 @@ struct VesselSurface {
 /// Sections -> loft -> union -> tessellation -> local smoothing -> checks.
 /// The result is checked (closed, manifold, outward, one piece, no
 /// self-intersection): a failure is a NumericalError, never a silent output.
-VesselSurface build_vessel_surface(const std::vector<io::Branch>& branches,
+VesselSurface build_vessel_surface(const std::vector<data::Branch>& branches,
                                    const SurfaceSettings& settings, const std::string& brep_file);
 
 /// Writes `<stem>.vtp` (cell data ModelFaceID, point data Smoothed and

@@ -6,6 +6,8 @@
 
 namespace tunica::io {
 
+using data::Branch;
+
 const std::vector<std::string>& geometry_keys() {
   static const std::vector<std::string> keys = {"project",  "paths",      "segmentations",
                                                 "branches", "generator", "parameters"};

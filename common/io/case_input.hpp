@@ -11,7 +11,7 @@ namespace tunica::io {
 /// Reads the branches named by case.yaml's `geometry` section. `input_dir`
 /// (when not empty) replaces the project folder: the pipeline passes the run's
 /// input/ folder, where tunica-case put the generated or checked files.
-std::vector<Branch> read_case_branches(const CaseConfig& config, const std::string& input_dir = "");
+std::vector<data::Branch> read_case_branches(const CaseConfig& config, const std::string& input_dir = "");
 
 /// Valid keys of the geometry section (docs/case-format.md).
 const std::vector<std::string>& geometry_keys();

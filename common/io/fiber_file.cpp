@@ -7,6 +7,8 @@
 
 namespace tunica::io {
 
+using data::TetMesh;
+
 namespace {
 
 constexpr const char* kFormat = "tunica-fibers";
@@ -40,7 +42,7 @@ void write_fiber_file(const std::string& file, const FiberField& field) {
   write_wall_quadrature_file(file, kFormat, field.signature, sets);
 }
 
-std::vector<material::FiberPair> read_fiber_file(const std::string& file, const MshMesh& mesh) {
+std::vector<material::FiberPair> read_fiber_file(const std::string& file, const TetMesh& mesh) {
   const WallQuadratureFile f(file, kFormat, "fibre", mesh);
   const auto a = vectors(f.read("/fiber_a0", 3));
   const auto b = vectors(f.read("/fiber_b0", 3));

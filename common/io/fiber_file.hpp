@@ -24,7 +24,7 @@
 namespace tunica::io {
 
 /// fiber_mesh_signature is wall_mesh_signature (io/wall_quadrature_file.hpp).
-inline MeshSignature fiber_mesh_signature(const MshMesh& mesh) { return wall_mesh_signature(mesh); }
+inline MeshSignature fiber_mesh_signature(const data::TetMesh& mesh) { return wall_mesh_signature(mesh); }
 
 struct FiberField {
   MeshSignature signature;
@@ -41,6 +41,6 @@ void write_fiber_file(const std::string& file, const FiberField& field);
 /// naming the file for: not a fibers.h5, another quadrature rule, a
 /// signature that differs from the mesh's ("fibres written for another
 /// mesh"), wrong dataset shapes, directions that are not unit vectors.
-std::vector<material::FiberPair> read_fiber_file(const std::string& file, const MshMesh& mesh);
+std::vector<material::FiberPair> read_fiber_file(const std::string& file, const data::TetMesh& mesh);
 
 }  // namespace tunica::io

@@ -11,6 +11,8 @@
 #include "core/gmsh_session.hpp"
 
 namespace tunica::io {
+
+using data::TetMesh;
 namespace {
 
 constexpr int kTriangle = 2, kTetrahedron = 4;  // gmsh element types (linear)
@@ -104,7 +106,7 @@ struct RawTets {
 };
 
 RawTets read_tets(const std::vector<Group>& volumes, const std::vector<const Group*>& kept,
-                  const std::string& file, MshMesh& mesh) {
+                  const std::string& file, TetMesh& mesh) {
   // An entity in two physical volumes would make a tet both fluid and wall.
   std::map<int, std::string> owner;
   for (const auto& g : volumes)
@@ -172,7 +174,7 @@ std::vector<std::size_t> all_tet_node_tags(const std::vector<Group>& volumes, co
 }
 
 void build_nodes(const RawTets& raw, const std::vector<Group>& volumes, const std::string& file,
-                 MshMesh& mesh) {
+                 TetMesh& mesh) {
   const NodeTable table = node_table();
   const auto original = all_tet_node_tags(volumes, file);
   mesh.n_original_nodes = original.size();
@@ -199,7 +201,7 @@ void build_nodes(const RawTets& raw, const std::vector<Group>& volumes, const st
 // Surfaces: kept if their triangles are faces of kept tets (all or, unless
 // requested, none: then silently dropped).
 void read_faces(const std::vector<Group>& surfaces, const MshReadOptions& options, const std::string& file,
-                MshMesh& mesh) {
+                TetMesh& mesh) {
   const auto wanted = select(surfaces, options.faces, file, "physical surface");
   std::vector<Face> tet_faces;
   tet_faces.reserve(4 * mesh.tets.size());
@@ -245,15 +247,11 @@ void read_faces(const std::vector<Group>& surfaces, const MshReadOptions& option
 
 }  // namespace
 
-int MshMesh::region_index(const std::string& name) const {
-  const auto it = std::find(region_names.begin(), region_names.end(), name);
-  return it == region_names.end() ? -1 : int(it - region_names.begin());
-}
 
-MshMesh read_msh(const std::string& file, const MshReadOptions& options) {
+TetMesh read_msh(const std::string& file, const MshReadOptions& options) {
   check_is_msh(file);
   core::GmshSession session;
-  MshMesh mesh;
+  TetMesh mesh;
   mesh.file = file;
   try {
     gmsh::open(file);

@@ -8,6 +8,8 @@
 
 namespace tunica::io {
 
+using data::TetMesh;
+
 namespace {
 
 constexpr const char* kFormat = "tunica-prestress";
@@ -28,7 +30,7 @@ void write_prestress_file(const std::string& file, const MeshSignature& signatur
   write_wall_quadrature_file(file, kFormat, signature, {d});
 }
 
-std::vector<Eigen::Matrix3d> read_prestress_file(const std::string& file, const MshMesh& mesh) {
+std::vector<Eigen::Matrix3d> read_prestress_file(const std::string& file, const TetMesh& mesh) {
   const WallQuadratureFile f(file, kFormat, "prestress", mesh);
   const std::vector<double> v = f.read("/sigma0", 6);
   std::vector<Eigen::Matrix3d> sigma0(v.size() / 6);

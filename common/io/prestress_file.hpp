@@ -27,6 +27,6 @@ void write_prestress_file(const std::string& file, const MeshSignature& signatur
 /// Reads sigma0 for `mesh` (read with its `wall` region). InputError naming
 /// the file for what WallQuadratureFile refuses and for a value that is not
 /// finite (naming the tetrahedron and point).
-std::vector<Eigen::Matrix3d> read_prestress_file(const std::string& file, const MshMesh& mesh);
+std::vector<Eigen::Matrix3d> read_prestress_file(const std::string& file, const data::TetMesh& mesh);
 
 }  // namespace tunica::io

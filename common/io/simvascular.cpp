@@ -15,20 +15,17 @@
 
 namespace tunica::io {
 
-std::string attribute(const Attributes& a, const std::string& name, const std::string& fallback) {
-  for (const auto& [key, value] : a)
-    if (key == name) return value;
-  return fallback;
-}
+using data::PathPoint;
+using data::ContourGroup;
+using data::Contour;
+using data::Branch;
+using data::HeaderStyle;
+using data::Attributes;
+using data::Path;
+using data::Vec3;
+using data::attribute;
+using data::set_attribute;
 
-void set_attribute(Attributes& a, const std::string& name, const std::string& value) {
-  for (auto& [key, old] : a)
-    if (key == name) {
-      old = value;
-      return;
-    }
-  a.emplace_back(name, value);
-}
 
 namespace {
 

@@ -10,88 +10,26 @@
 // Contour. The geometry Tunica uses is <contour_points> (the sampled closed
 // contour in 3D); control points and the attributes are kept for writing.
 #pragma once
-#include <Eigen/Core>
-
 #include <string>
-#include <utility>
 #include <vector>
+
+#include "data/segmentation.hpp"
 
 namespace tunica::io {
 
-using Vec3 = Eigen::Vector3d;
-/// Attributes of an XML element, in file order, values verbatim.
-using Attributes = std::vector<std::pair<std::string, std::string>>;
-
-/// Value of attribute `name`, or `fallback`.
-std::string attribute(const Attributes& a, const std::string& name,
-                      const std::string& fallback = "");
-void set_attribute(Attributes& a, const std::string& name, const std::string& value);
-
-enum class HeaderStyle { kFormatElement, kVersionAttribute };
-
-struct PathPoint {
-  int id = 0;
-  Vec3 pos = Vec3::Zero();
-  Vec3 tangent = Vec3::Zero();
-  Vec3 rotation = Vec3::Zero();  // a perpendicular to tangent; not transported, may flip
-};
-
-struct Path {
-  std::string name;               // from the file name (aorta.pth -> "aorta")
-  HeaderStyle header = HeaderStyle::kFormatElement;
-  Attributes attributes;          // of <path> (id, method, spacing, ...; "version" excluded)
-  int timestep = 0;
-  Attributes element_attributes;  // of <path_element>
-  std::vector<Vec3> control_points;
-  std::vector<int> control_ids;
-  std::vector<PathPoint> points;  // <path_points>
-};
-
-struct Contour {
-  int id = 0;
-  Attributes attributes;        // of <contour> (id, type, method, closed, ...)
-  PathPoint path_point;         // the path point whose plane it lies on
-  std::vector<Vec3> control_points;
-  std::vector<int> control_ids;
-  std::vector<Vec3> contour_points;  // the sampled closed contour (no repeated end point)
-  std::vector<int> contour_ids;
-  // Some SimVascular files repeat contour_points[0] at the end; the reader drops
-  // that point and keeps its id here so the writer restores it (-1: none).
-  int closing_point_id = -1;
-  std::string type() const { return attribute(attributes, "type"); }
-};
-
-struct ContourGroup {
-  std::string name;                   // from the file name
-  HeaderStyle header = HeaderStyle::kFormatElement;
-  Attributes attributes;              // of <contourgroup> (path_name, path_id, ...)
-  int timestep = 0;
-  Attributes lofting_parameters;      // of <lofting_parameters>
-  std::vector<Contour> contours;
-  std::string path_name() const { return attribute(attributes, "path_name"); }
-};
-
 /// Readers throw InputError (file + line or record) on malformed XML, missing
 /// elements, non-numeric coordinates, a contour with fewer than 3 points.
-Path read_pth(const std::string& file);
-ContourGroup read_ctgr(const std::string& file);
+data::Path read_pth(const std::string& file);
+data::ContourGroup read_ctgr(const std::string& file);
 /// Writers use 17 significant digits so reading back is exact.
-void write_pth(const std::string& file, const Path& path);
-void write_ctgr(const std::string& file, const ContourGroup& group);
-
-/// One vessel branch: a path and its contours.
-struct Branch {
-  std::string name;
-  Path path;
-  ContourGroup contours;
-  std::string path_file, ctgr_file;
-};
+void write_pth(const std::string& file, const data::Path& path);
+void write_ctgr(const std::string& file, const data::ContourGroup& group);
 
 /// Reads a SimVascular-style project: every .ctgr in `segmentations_dir`
 /// (or only `names`, in that order), each matched with the .pth of
 /// `paths_dir` whose name equals its path_name attribute. A ctgr whose
 /// path_name matches no path is an InputError naming the ctgr file.
-std::vector<Branch> read_project(const std::string& paths_dir,
+std::vector<data::Branch> read_project(const std::string& paths_dir,
                                  const std::string& segmentations_dir,
                                  const std::vector<std::string>& names = {});
 

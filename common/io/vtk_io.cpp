@@ -27,6 +27,11 @@
 #include "core/error.hpp"
 
 namespace tunica::io {
+
+using data::DataArrays;
+using data::DataArray;
+using data::PolyData;
+using data::UnstructuredGrid;
 namespace {
 
 template <class T>

@@ -1,48 +1,18 @@
 // VTK XML files ParaView opens: .vtp (surfaces, polylines) and .vtu
 // (tetrahedral meshes), always with double-precision points.
 #pragma once
-#include <Eigen/Core>
-
-#include <array>
-#include <map>
 #include <string>
-#include <vector>
+
+#include "data/poly_data.hpp"
 
 namespace tunica::io {
-
-/// Named data arrays attached to points or cells. Each array has
-/// `components` values per tuple, stored flat.
-struct DataArray {
-  int components = 1;
-  std::vector<double> values;
-  bool integer = false;  // written as Int32 (e.g. ModelFaceID, Region)
-};
-using DataArrays = std::map<std::string, DataArray>;
-
-/// A triangulated surface (and optional polylines, for centerlines).
-struct PolyData {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 3>> triangles;
-  std::vector<std::vector<int>> lines;  // polylines
-  // Cell data tuples: lines first, then triangles (VTK's order: vtkPolyData
-  // numbers its cells verts, lines, polys, strips).
-  DataArrays point_data, cell_data;
-  std::map<std::string, std::vector<std::string>> field_data;  // string arrays
-};
-
-/// A tetrahedral volume mesh.
-struct UnstructuredGrid {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<int, 4>> tetrahedra;
-  DataArrays point_data, cell_data;
-};
 
 /// Writers produce binary-appended VTK XML. Readers throw InputError naming
 /// the file when it is missing or unreadable, or holds cells other than
 /// triangles / polylines (vtp) or tetrahedra (vtu).
-void write_vtp(const std::string& file, const PolyData& poly);
-PolyData read_vtp(const std::string& file);
-void write_vtu(const std::string& file, const UnstructuredGrid& grid);
-UnstructuredGrid read_vtu(const std::string& file);
+void write_vtp(const std::string& file, const data::PolyData& poly);
+data::PolyData read_vtp(const std::string& file);
+void write_vtu(const std::string& file, const data::UnstructuredGrid& grid);
+data::UnstructuredGrid read_vtu(const std::string& file);
 
 }  // namespace tunica::io

@@ -13,6 +13,8 @@
 
 namespace tunica::io {
 
+using data::TetMesh;
+
 namespace {
 
 constexpr const char* kRule = "tet5-degree3";
@@ -82,7 +84,7 @@ bool read_int_attribute(hid_t loc, const char* name, std::int64_t& value) {
 
 }  // namespace
 
-MeshSignature wall_mesh_signature(const MshMesh& mesh) {
+MeshSignature wall_mesh_signature(const TetMesh& mesh) {
   const int wall = mesh.region_index("wall");
   if (wall < 0) throw InputError(mesh.file, "", "no physical volume 'wall' (fibres live on the wall)");
   MeshSignature s;
@@ -138,7 +140,7 @@ void write_wall_quadrature_file(const std::string& file, const std::string& form
 }
 
 WallQuadratureFile::WallQuadratureFile(const std::string& file, const std::string& format, const std::string& noun,
-                                       const MshMesh& mesh)
+                                       const TetMesh& mesh)
     : file_(file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "", noun + " file not found");
   Quiet quiet;

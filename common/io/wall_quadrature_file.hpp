@@ -34,7 +34,7 @@ struct MeshSignature {
 
 /// The signature of `mesh`'s `wall` region, read whole or wall only (the
 /// same value either way). InputError if the mesh has no `wall` region.
-MeshSignature wall_mesh_signature(const MshMesh& mesh);
+MeshSignature wall_mesh_signature(const data::TetMesh& mesh);
 
 /// One dataset: `components` values per point, tetrahedron-major
 /// (values.size() = n_wall_tets * 5 * components).
@@ -55,7 +55,7 @@ void write_wall_quadrature_file(const std::string& file, const std::string& form
 /// rule, another mesh ("<noun> written for another mesh").
 class WallQuadratureFile {
  public:
-  WallQuadratureFile(const std::string& file, const std::string& format, const std::string& noun, const MshMesh& mesh);
+  WallQuadratureFile(const std::string& file, const std::string& format, const std::string& noun, const data::TetMesh& mesh);
   ~WallQuadratureFile();
   WallQuadratureFile(const WallQuadratureFile&) = delete;
   WallQuadratureFile& operator=(const WallQuadratureFile&) = delete;

@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 
 namespace tunica::io {
+
 namespace fs = std::filesystem;
 
 namespace {

@@ -50,8 +50,8 @@ using Cdt = CGAL::Constrained_Delaunay_triangulation_2<
 Vector3d to_eigen(const Kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 Kernel::Point_3 to_cgal(const Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
-io::PolyData tag_surface(const std::vector<std::array<long, 3>>& triangles, const std::map<size_t, Vector3d>& position) {
-  io::PolyData s;
+data::PolyData tag_surface(const std::vector<std::array<long, 3>>& triangles, const std::map<size_t, Vector3d>& position) {
+  data::PolyData s;
   std::unordered_map<long, int> index;
   for (const auto& t : triangles) {
     std::array<int, 3> local{};
@@ -196,10 +196,10 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
   for (const auto& rim : rims)
     for (auto g : rim) rim_length += PMP::edge_length(g, sm), ++rim_edges;
   const double target = rim_length / double(rim_edges);
-  const io::PolyData& E = *in.exterior;
+  const data::PolyData& E = *in.exterior;
   std::vector<char> near_vertex(E.points.size(), 0), far_from_tops(E.points.size(), 0);
   {
-    const io::PolyData tops = tag_surface(in.tops, *in.position);
+    const data::PolyData tops = tag_surface(in.tops, *in.position);
     std::vector<Vector3d> rim_points;
     for (const auto& rim : rims)
       for (auto g : rim) rim_points.push_back(to_eigen(sm.point(sm.source(g))));

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::mesh {
 
@@ -28,7 +28,7 @@ struct BridgeFillInput {
   std::vector<std::array<long, 3>> shell;      ///< node tags; normals into the region; open along the exterior
   const std::map<size_t, Eigen::Vector3d>* position = nullptr;  ///< xyz of every shell node tag
   std::vector<std::array<long, 3>> tops;       ///< the columns' top triangles (on the exterior)
-  const io::PolyData* exterior = nullptr;      ///< exterior wall faces, normals out of the wall
+  const data::PolyData* exterior = nullptr;      ///< exterior wall faces, normals out of the wall
   std::function<double(const Eigen::Vector3d&)> size;  ///< element size in the region
   long first_tag = 0;                          ///< ids of new nodes start here
 };

@@ -29,16 +29,16 @@ struct BoundaryTri {
   int element = 0, tag = 0;
 };
 
-io::DataArray int_array(std::vector<double> values) {
-  io::DataArray a;
+data::DataArray int_array(std::vector<double> values) {
+  data::DataArray a;
   a.integer = true;
   a.values = std::move(values);
   return a;
 }
 
 // A surface of the volume holding only its own points.
-io::PolyData surface(const std::vector<Vector3d>& points, const std::vector<const BoundaryTri*>& tris) {
-  io::PolyData p;
+data::PolyData surface(const std::vector<Vector3d>& points, const std::vector<const BoundaryTri*>& tris) {
+  data::PolyData p;
   std::map<int, int> local;
   for (const auto* t : tris)
     for (int v : t->nodes) local.emplace(v, 0);
@@ -84,7 +84,7 @@ std::vector<std::string> export_simvascular(const FsiMesh& mesh, const std::stri
     std::vector<int> local(mesh.nodes.size(), -1);
     for (int e : elements)
       for (int v : mesh.tets[size_t(e)]) local[size_t(v)] = 0;
-    io::UnstructuredGrid grid;
+    data::UnstructuredGrid grid;
     std::vector<double> node_ids;
     for (size_t v = 0; v < mesh.nodes.size(); ++v)
       if (local[v] == 0) {

@@ -43,7 +43,7 @@ Tri sorted(Tri t) {
 }
 
 // Every edge of a closed surface is shared by exactly two triangles.
-void check_closed(const io::PolyData& s, const std::string& file) {
+void check_closed(const data::PolyData& s, const std::string& file) {
   std::map<std::pair<int, int>, int> edges;
   for (const auto& t : s.triangles)
     for (int k = 0; k < 3; ++k) {
@@ -61,7 +61,7 @@ void check_closed(const io::PolyData& s, const std::string& file) {
 
 // Manifold, one piece, no self-intersection (CGAL): gmsh would fail on such a
 // surface later with a message that names neither the file nor the problem.
-void check_valid(const io::PolyData& s, const std::string& file) {
+void check_valid(const data::PolyData& s, const std::string& file) {
   std::string problems;
   try {
     problems = geometry::check_surface(s).problems();
@@ -71,7 +71,7 @@ void check_valid(const io::PolyData& s, const std::string& file) {
   if (!problems.empty()) throw InputError(file, "surface", problems);
 }
 
-double enclosed_volume(const io::PolyData& s) {
+double enclosed_volume(const data::PolyData& s) {
   double v = 0;
   for (const auto& t : s.triangles)
     v += s.points[size_t(t[0])].dot(s.points[size_t(t[1])].cross(s.points[size_t(t[2])])) / 6.0;
@@ -79,7 +79,7 @@ double enclosed_volume(const io::PolyData& s) {
 }
 
 // ModelFaceID of every triangle, each one named in the faces file.
-std::vector<int> face_ids(const io::PolyData& s, const std::vector<SurfaceFace>& faces, const std::string& file) {
+std::vector<int> face_ids(const data::PolyData& s, const std::vector<SurfaceFace>& faces, const std::string& file) {
   const auto it = s.cell_data.find("ModelFaceID");
   if (it == s.cell_data.end()) throw InputError(file, "cell data", "no ModelFaceID array");
   const size_t skip = s.lines.size();
@@ -178,8 +178,8 @@ struct RawTet {
 // The wall in `layers` layers over the triangles of the lumen surfaces (the
 // interface), each turned away from the fluid tet it bounds.
 WallExtrusion extrude_wall_layers(const std::vector<RawTet>& raw, const std::vector<int>& lumen_surfaces,
-                                  const std::map<size_t, Vector3d>& position, const io::PolyData& lumen_wall,
-                                  const io::PolyData& exterior_wall, const std::vector<SurfaceFace>& caps, int layers) {
+                                  const std::map<size_t, Vector3d>& position, const data::PolyData& lumen_wall,
+                                  const data::PolyData& exterior_wall, const std::vector<SurfaceFace>& caps, int layers) {
   WallExtrusionInput in;
   std::map<Tri, long> opposite;  // interface triangle -> the fluid node opposite it
   for (int s : lumen_surfaces) {
@@ -354,8 +354,8 @@ std::array<std::array<long, 3>, 2> split_quad(const std::array<long, 4>& q) {
   return {{{a, b, c}, {a, c, d}}};
 }
 
-FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
-                       const std::string& lumen_file, const io::PolyData& exterior,
+FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
+                       const std::string& lumen_file, const data::PolyData& exterior,
                        const std::vector<SurfaceFace>& exterior_faces, const std::string& exterior_file,
                        const MeshOptions& options) {
   const bool wall = !options.lumen_only;
@@ -417,15 +417,15 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
   const double sign_lumen = enclosed_volume(lumen) > 0 ? 1 : -1;  // outward normals wanted
   const double sign_ext = wall && enclosed_volume(exterior) < 0 ? -1 : 1;
   // The size field: local radius and wall thickness measured on the wall faces.
-  auto wall_faces = [](const io::PolyData& s, int id, double sign) {
-    io::PolyData w = geometry::face_subset(s, id);
+  auto wall_faces = [](const data::PolyData& s, int id, double sign) {
+    data::PolyData w = geometry::face_subset(s, id);
     if (sign < 0)
       for (auto& t : w.triangles) std::swap(t[1], t[2]);
     return w;
   };
-  const io::PolyData lumen_wall_faces = wall_faces(lumen, lumen_wall->id, sign_lumen);
-  const io::PolyData ext_wall_faces =
-      wall ? wall_faces(exterior, find_face(exterior_faces, "wall")->id, sign_ext) : io::PolyData{};
+  const data::PolyData lumen_wall_faces = wall_faces(lumen, lumen_wall->id, sign_lumen);
+  const data::PolyData ext_wall_faces =
+      wall ? wall_faces(exterior, find_face(exterior_faces, "wall")->id, sign_ext) : data::PolyData{};
   // Elements across the wall: n extruded layers (wall_extrusion.hpp), or,
   // where the extrusion fails, a Delaunay wall at the size that gives them.
   bool extrude = wall;
@@ -522,7 +522,7 @@ FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>
       for (double angle : angles) {
         gmsh::clear();
         gmsh::model::add("tunica-mesh");
-        auto add_surface = [&](int tag, const io::PolyData& s, const std::vector<int>& ids, int wall_id,
+        auto add_surface = [&](int tag, const data::PolyData& s, const std::vector<int>& ids, int wall_id,
                                size_t offset, double sign) {
           gmsh::model::addDiscreteEntity(2, tag);
           std::vector<size_t> node_tags, tri_nodes, tri_tags;
@@ -964,7 +964,7 @@ void write_msh(const std::string& file, const FsiMesh& mesh) {
 }
 
 void write_vtu(const std::string& file, const FsiMesh& mesh) {
-  io::UnstructuredGrid g;
+  data::UnstructuredGrid g;
   g.points = mesh.nodes;
   g.tetrahedra = mesh.tets;
   auto& r = g.cell_data["Region"];
@@ -974,7 +974,7 @@ void write_vtu(const std::string& file, const FsiMesh& mesh) {
 }
 
 void write_faces_vtp(const std::string& file, const FsiMesh& mesh) {
-  io::PolyData p;
+  data::PolyData p;
   p.points = mesh.nodes;
   p.triangles = mesh.faces;
   auto& t = p.cell_data["FaceTag"];

@@ -80,8 +80,8 @@ struct FsiMesh {
 /// Runs the mesher. `exterior` is ignored with options.lumen_only.
 /// Throws InputError (bad surfaces, naming the file and face) or
 /// NumericalError (gmsh failure, inverted element).
-FsiMesh build_fsi_mesh(const io::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
-                       const std::string& lumen_file, const io::PolyData& exterior,
+FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
+                       const std::string& lumen_file, const data::PolyData& exterior,
                        const std::vector<SurfaceFace>& exterior_faces,
                        const std::string& exterior_file, const MeshOptions& options);
 

@@ -7,7 +7,7 @@
 namespace tunica::mesh {
 using Eigen::Vector3d;
 
-std::vector<Vector3d> vertex_normals(const io::PolyData& s) {
+std::vector<Vector3d> vertex_normals(const data::PolyData& s) {
   std::vector<Vector3d> n(s.points.size(), Vector3d::Zero());
   for (const auto& t : s.triangles) {
     const Vector3d a = (s.points[size_t(t[1])] - s.points[size_t(t[0])])
@@ -23,7 +23,7 @@ namespace {
 
 // A few Jacobi passes of neighbour averaging: the ray lengths are noisy where a
 // ray grazes a junction, the size they give should not be.
-void smooth_on_surface(const io::PolyData& s, std::vector<double>& f, int passes) {
+void smooth_on_surface(const data::PolyData& s, std::vector<double>& f, int passes) {
   std::vector<std::vector<int>> ring(s.points.size());
   for (const auto& t : s.triangles)
     for (int k = 0; k < 3; ++k) ring[size_t(t[k])].push_back(t[(k + 1) % 3]);
@@ -43,7 +43,7 @@ void smooth_on_surface(const io::PolyData& s, std::vector<double>& f, int passes
 // neighbours, by relaxation. A branch joining a much larger vessel then gets a
 // size and a layer thickness that change gradually, not within one element
 // (the layer's prisms shear into slivers where its thickness jumps).
-void limit_gradient(const io::PolyData& s, std::vector<double>& f, double slope) {
+void limit_gradient(const data::PolyData& s, std::vector<double>& f, double slope) {
   for (int pass = 0; pass < 200; ++pass) {
     bool changed = false;
     for (const auto& t : s.triangles)
@@ -59,7 +59,7 @@ void limit_gradient(const io::PolyData& s, std::vector<double>& f, double slope)
 
 }  // namespace
 
-SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, const SizeRule& rule)
+SizeField::SizeField(const data::PolyData& lumen, const data::PolyData& exterior, const SizeRule& rule)
     : rule_(rule), locator_(std::make_unique<geometry::PointLocator>(lumen.points)) {
   const auto normals = vertex_normals(lumen);
   measure_radius(lumen, normals);
@@ -97,7 +97,7 @@ SizeField::SizeField(const io::PolyData& lumen, const io::PolyData& exterior, co
   }
 }
 
-void SizeField::measure_radius(const io::PolyData& lumen, const std::vector<Vector3d>& normals) {
+void SizeField::measure_radius(const data::PolyData& lumen, const std::vector<Vector3d>& normals) {
   // The contours' radius, when the surface stage wrote it (geometry::RadiusField):
   // exact on a tube and at a flow divider, where a ray misreads.
   if (const auto it = lumen.point_data.find("LocalRadius"); it != lumen.point_data.end()) {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "geometry/surface_ops.hpp"
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::mesh {
 
@@ -54,7 +54,7 @@ class SizeField {
  public:
   /// `lumen_wall`, `exterior_wall`: the wall faces only, oriented outward;
   /// `exterior_wall` may be empty (rigid wall).
-  SizeField(const io::PolyData& lumen_wall, const io::PolyData& exterior_wall, const SizeRule& rule);
+  SizeField(const data::PolyData& lumen_wall, const data::PolyData& exterior_wall, const SizeRule& rule);
 
   double local_radius(const Eigen::Vector3d& x) const { return radius_[size_t(locator_->nearest(x))]; }
   double wall_thickness(const Eigen::Vector3d& x) const { return thickness_[size_t(locator_->nearest(x))]; }
@@ -79,12 +79,12 @@ class SizeField {
   double min_size_ = 0, max_size_ = 0;
   int layers_ = 0;
   bool radius_from_contours_ = false;
-  void measure_radius(const io::PolyData& lumen, const std::vector<Eigen::Vector3d>& normals);
+  void measure_radius(const data::PolyData& lumen, const std::vector<Eigen::Vector3d>& normals);
   double fluid_size(size_t v) const;
   double wall_size(size_t v) const;
 };
 
 /// Area-weighted vertex normals of a triangulated surface.
-std::vector<Eigen::Vector3d> vertex_normals(const io::PolyData& surface);
+std::vector<Eigen::Vector3d> vertex_normals(const data::PolyData& surface);
 
 }  // namespace tunica::mesh

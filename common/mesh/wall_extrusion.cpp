@@ -55,7 +55,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   const size_t nv = in.node_tags.size();
   std::unordered_map<long, int> local;
   for (size_t i = 0; i < nv; ++i) local[in.node_tags[i]] = int(i);
-  io::PolyData surface;
+  data::PolyData surface;
   surface.points = in.node_xyz;
   for (const auto& t : in.triangles) surface.triangles.push_back({local.at(t[0]), local.at(t[1]), local.at(t[2])});
   const auto& X = surface.points;
@@ -121,7 +121,7 @@ WallExtrusion extrude_wall(const WallExtrusionInput& in) {
   // the column to the nearest exterior point instead.
   constexpr double kRunOff = 2.0;
   constexpr int kStall = 8;
-  const io::PolyData& lumen = *in.lumen;
+  const data::PolyData& lumen = *in.lumen;
   const auto nearest = geometry::closest_points(*in.exterior, X);
   long reentries = 0;
   std::vector<char> bridge(nv, 0);  // no column here (WallExtrusionInput::bridges)

@@ -30,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "io/vtk_io.hpp"
+#include "data/poly_data.hpp"
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::mesh {
@@ -39,8 +39,8 @@ struct WallExtrusionInput {
   std::vector<long> node_tags;                 ///< the interface nodes (any ids, all distinct)
   std::vector<Eigen::Vector3d> node_xyz;       ///< their positions
   std::vector<std::array<long, 3>> triangles;  ///< interface triangles, normal away from the fluid
-  const io::PolyData* exterior = nullptr;      ///< exterior wall faces (caps dropped)
-  const io::PolyData* lumen = nullptr;         ///< lumen wall faces (caps dropped): a column may not re-enter it
+  const data::PolyData* exterior = nullptr;      ///< exterior wall faces (caps dropped)
+  const data::PolyData* lumen = nullptr;         ///< lumen wall faces (caps dropped): a column may not re-enter it
   std::vector<SurfaceFace> caps;               ///< the exterior caps (planes), in cap order
   int layers = 1;
   long first_tag = 0;                          ///< ids of new nodes start here

@@ -47,7 +47,7 @@ Vector3d read_axis(const ConfigNode& n) {
 // The plane of a face: its area centroid and unit normal (the direction of
 // least spread of its triangles, so the orientation of the triangles does
 // not matter). InputError if the face is not planar.
-void face_plane(const ConfigNode& n, const io::MshMesh& mesh, const std::string& face, Vector3d& centroid,
+void face_plane(const ConfigNode& n, const data::TetMesh& mesh, const std::string& face, Vector3d& centroid,
                 Vector3d& normal) {
   double area = 0;
   centroid.setZero();
@@ -75,7 +75,7 @@ void face_plane(const ConfigNode& n, const io::MshMesh& mesh, const std::string&
 // The face's nodes on the ray from `centroid` along radial_line (made
 // normal to the axis): those within half the face's mean edge length of
 // the half-plane the axis and the ray span, one or two per layer of nodes.
-std::vector<int> radial_line_nodes(const ConfigNode& n, const io::MshMesh& mesh, const std::string& face,
+std::vector<int> radial_line_nodes(const ConfigNode& n, const data::TetMesh& mesh, const std::string& face,
                                    const Vector3d& centroid, const Vector3d& axis) {
   const Vector3d given = read_vector(n, "radial_line");
   const Vector3d s = given - given.dot(axis) * axis;
@@ -102,7 +102,7 @@ std::vector<int> radial_line_nodes(const ConfigNode& n, const io::MshMesh& mesh,
   return line;
 }
 
-BoundaryCondition read_one(const ConfigNode& n, const io::MshMesh& mesh, const std::string& face) {
+BoundaryCondition read_one(const ConfigNode& n, const data::TetMesh& mesh, const std::string& face) {
   BoundaryCondition bc;
   bc.face = face;
   if (!n.yaml().IsMap())
@@ -157,7 +157,7 @@ BoundaryCondition read_one(const ConfigNode& n, const io::MshMesh& mesh, const s
 
 }  // namespace
 
-std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& section, const io::MshMesh& mesh) {
+std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& section, const data::TetMesh& mesh) {
   std::vector<BoundaryCondition> bcs;
   if (!section.defined()) return bcs;
   if (!section.yaml().IsMap())
@@ -176,7 +176,7 @@ std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& sectio
   return bcs;
 }
 
-fem::NodalConstraints build_constraints(const std::vector<BoundaryCondition>& bcs, const io::MshMesh& mesh) {
+fem::NodalConstraints build_constraints(const std::vector<BoundaryCondition>& bcs, const data::TetMesh& mesh) {
   fem::NodalConstraints c(int(mesh.nodes.size()));
   for (const auto& bc : bcs) {
     std::vector<int> nodes;

@@ -32,7 +32,7 @@
 #include "fem/assembly.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/nodal_constraints.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 
 namespace tunica::solver {
 
@@ -52,10 +52,10 @@ struct BoundaryCondition {
 
 /// Reads and checks every entry against the faces of `mesh` (axes and
 /// origins not given are taken from the face geometry).
-std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& section, const io::MshMesh& mesh);
+std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& section, const data::TetMesh& mesh);
 
 /// The nodal constraints of the fixed, fixed_axial and radial_only faces.
-fem::NodalConstraints build_constraints(const std::vector<BoundaryCondition>& bcs, const io::MshMesh& mesh);
+fem::NodalConstraints build_constraints(const std::vector<BoundaryCondition>& bcs, const data::TetMesh& mesh);
 
 /// The face kernels of the pressure and robin faces.
 struct FaceLoads {

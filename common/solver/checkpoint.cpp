@@ -26,7 +26,7 @@ constexpr int kB = fem::kDofsPerNode;
 
 // The tetrahedra of the mesh, hashed (FNV-1a 64 over the node ids, as
 // io::fiber_mesh_signature does for the wall), as two exact 32-bit halves.
-std::vector<double> mesh_signature(const io::MshMesh& mesh) {
+std::vector<double> mesh_signature(const data::TetMesh& mesh) {
   std::uint64_t h = 14695981039346656037ull;
   for (const auto& t : mesh.tets)
     for (int v : t)

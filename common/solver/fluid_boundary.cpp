@@ -6,7 +6,7 @@
 
 namespace tunica::solver {
 
-FluidBoundary read_fluid_boundary(const ConfigNode& fl, const io::MshMesh& mesh) {
+FluidBoundary read_fluid_boundary(const ConfigNode& fl, const data::TetMesh& mesh) {
   auto need_face = [&](const ConfigNode& n, const std::string& key, const std::string& face) {
     if (mesh.faces.count(face)) return;
     std::vector<std::string> names;

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/config.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 #include "solver/outlets.hpp"
 #include "solver/waveform.hpp"
 
@@ -32,6 +32,6 @@ struct FluidBoundary {
 /// Reads the keys inlet, walls, outlets of `fluid` (the caller checks the
 /// section's other keys); every face must exist in `mesh` (InputError
 /// naming the key and listing the mesh's faces), at least one outlet.
-FluidBoundary read_fluid_boundary(const ConfigNode& fluid, const io::MshMesh& mesh);
+FluidBoundary read_fluid_boundary(const ConfigNode& fluid, const data::TetMesh& mesh);
 
 }  // namespace tunica::solver

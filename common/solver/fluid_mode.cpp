@@ -28,13 +28,14 @@
 #include "solver/solver_settings.hpp"
 #include "solver/wall_shear.hpp"
 #include "io/vtk_io.hpp"
+#include "io/msh_reader.hpp"
 
 namespace tunica::solver {
 
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& faces) {
+std::vector<double> inflow_profile(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& faces) {
   // Rim: inlet nodes on any other face.
   std::set<int> inlet_nodes, rim;
   for (const auto& t : faces) inlet_nodes.insert(t.begin(), t.end());
@@ -134,7 +135,7 @@ nlohmann::json outlet_physics(const std::vector<OutletSpec>& faces) {
 void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
                       const std::set<int>& nodes) {
   const fem::PartitionedMesh& pm = assembler.mesh();
-  const io::MshMesh& mesh = pm.mesh();
+  const data::TetMesh& mesh = pm.mesh();
   const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(bc.inlet));
   Vector3d n_out = Vector3d::Zero();  // from the oriented faces
   for (const auto& f : pm.faces(bc.inlet)) {
@@ -207,7 +208,7 @@ void write_wall_traction(const std::string& file, const fem::PartitionedMesh& pm
     Eigen::SparseMatrix<double> M(long(nodes.size()), long(nodes.size()));
     M.setFromTriplets(m.begin(), m.end());
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
-    io::PolyData poly;
+    data::PolyData poly;
     for (int v : nodes) poly.points.push_back(X[size_t(v)]);
     poly.triangles = surface.triangles();
     std::vector<double> traction(F.size());
@@ -235,7 +236,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   if (in.initialization) config.apply_overrides("prestress", "flow");
   const material::Materials materials = material::read_materials(config.section("material"));
-  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
+  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the fluid scene needs `fluid: {inlet: ...}`");
   fl.allow_only({"inlet", "walls", "outlets", "stabilization"});

@@ -30,7 +30,7 @@
 
 #include "core/config.hpp"
 #include "fem/fluid_kernel.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 #include "solver/fluid_boundary.hpp"
 #include "solver/time_stepper.hpp"
 
@@ -57,7 +57,7 @@ FluidRunSummary run_fluid(const FluidRunInputs& inputs, MPI_Comm comm);
 /// per mesh node w / int w (n . n_t) dA (zero off the inlet and on its rim;
 /// n the face's mean normal, n_t a triangle's), so that the velocity
 /// profile * n passes a unit flux exactly (P1), planar face or not.
-std::vector<double> inflow_profile(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& faces);
+std::vector<double> inflow_profile(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& faces);
 
 // Pieces of the fluid scene that the FSI scene shares.
 

@@ -51,7 +51,7 @@ void add_at_velocity_nodes(const fem::NodalConstraints& wall, const fem::Interfa
       for (int k = 0; k < b->n_constrained; ++k) into.constrain(split.velocity_node[size_t(v)], b->Q.col(k));
 }
 
-Vector3d mean_normal(const io::MshMesh& mesh, const std::vector<std::array<int, 3>>& tris) {
+Vector3d mean_normal(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& tris) {
   Vector3d n = Vector3d::Zero();
   for (const auto& t : tris) {
     const Vector3d a = (mesh.nodes[size_t(t[1])] - mesh.nodes[size_t(t[0])])
@@ -65,7 +65,7 @@ Vector3d mean_normal(const io::MshMesh& mesh, const std::vector<std::array<int, 
 // deformed lumen volume, the smallest J per region, the interface slip.
 FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState& state, int fluid,
                              const std::vector<int>& interface_nodes) {
-  const io::MshMesh& mesh = pm.mesh();
+  const data::TetMesh& mesh = pm.mesh();
   FsiStepMeasure m;
   double local[4] = {0, std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
   {
@@ -183,13 +183,13 @@ class FsiHistory {
 // (v, p) per node of `mesh` (4 each; 0 off the fluid) from the last step of
 // the rigid-wall flow `xdmf` (the fluid scene on the fluid region of
 // `mesh_file`); empty for "".
-std::vector<double> read_initial_flow(const std::string& xdmf, const std::string& mesh_file, const io::MshMesh& mesh) {
+std::vector<double> read_initial_flow(const std::string& xdmf, const std::string& mesh_file, const data::TetMesh& mesh) {
   if (xdmf.empty()) return {};
   const std::vector<io::XdmfStep> steps = io::read_xdmf_steps(xdmf);
   const io::XdmfStep& step = steps[io::xdmf_step_at(steps, -1, xdmf)];
   const std::vector<double> v = io::read_xdmf_field(xdmf, step, "velocity");
   const std::vector<double> p = io::read_xdmf_field(xdmf, step, "pressure");
-  const io::MshMesh flow_mesh = io::read_msh(mesh_file, {{"fluid"}, {}});
+  const data::TetMesh flow_mesh = io::read_msh(mesh_file, {{"fluid"}, {}});
   if (p.size() != flow_mesh.nodes.size() || v.size() != 3 * p.size())
     throw InputError(xdmf, "step at t = " + std::to_string(step.time),
                      std::to_string(p.size()) + " nodes, the fluid region of " + mesh_file + " has " +
@@ -215,7 +215,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   const material::Materials materials = material::read_materials(config.section("material"));
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the FSI scene needs the wall's material");
-  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the FSI scene couples across it");
   const std::vector<material::FiberPair> wall_fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
@@ -261,7 +261,7 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const fem::InterfaceSplit split = fem::split_interface_pressure(mesh, "wall");
-  const io::MshMesh& sm = split.mesh;
+  const data::TetMesh& sm = split.mesh;
   const fem::PartitionedMesh pm(sm, comm, split.velocity_node);
   const int fluid = sm.region_index("fluid"), wall = sm.region_index("wall");
   std::set<int> interface;

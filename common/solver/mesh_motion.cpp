@@ -18,7 +18,7 @@ std::vector<const fem::VolumeKernel*> region_kernel(const fem::PartitionedMesh& 
 }
 
 fem::NodalConstraints mesh_constraints(const fem::PartitionedMesh& pm, int region, const MeshBoundary& b) {
-  const io::MshMesh& mesh = pm.mesh();
+  const data::TetMesh& mesh = pm.mesh();
   fem::NodalConstraints c(int(mesh.nodes.size()));
   std::vector<char> moving(mesh.nodes.size(), 0);
   for (size_t t = 0; t < mesh.tets.size(); ++t)

@@ -71,17 +71,17 @@ std::vector<BoundaryCondition> without_pressure_loads(std::vector<BoundaryCondit
 // no-slip rows, as a P1 traction), at the interface nodes of `wall` (the
 // wall region of `mesh_file`; the flow ran on its fluid region), 3 per node
 // of `wall`, 0 elsewhere; nodes matched by their ids in the file.
-std::vector<double> flow_traction(const std::string& xdmf, const std::string& mesh_file, const io::MshMesh& wall) {
+std::vector<double> flow_traction(const std::string& xdmf, const std::string& mesh_file, const data::TetMesh& wall) {
   const std::string file = (std::filesystem::path(xdmf).parent_path() / "wall_traction.vtp").string();
   if (!std::filesystem::exists(file))
     throw InputError(xdmf, "", "no wall_traction.vtp beside it: the flow's traction on the wall (tunica-solve "
                                "--scene fluid writes it at the end of its run)");
-  const io::PolyData p = io::read_vtp(file);
+  const data::PolyData p = io::read_vtp(file);
   const auto t = p.point_data.find("traction"), id = p.point_data.find("mesh_node");
   if (t == p.point_data.end() || id == p.point_data.end() || t->second.components != 3 ||
       t->second.values.size() != 3 * id->second.values.size())
     throw InputError(file, "", "expected point arrays traction (3 components) and mesh_node");
-  const io::MshMesh fluid = io::read_msh(mesh_file, {{"fluid"}, {}});
+  const data::TetMesh fluid = io::read_msh(mesh_file, {{"fluid"}, {}});
   std::vector<int> wall_index(size_t(wall.n_original_nodes), -1);
   for (size_t v = 0; v < wall.nodes.size(); ++v) wall_index[size_t(wall.original_node[v])] = int(v);
   std::vector<char> on_interface(wall.nodes.size(), 0);
@@ -125,7 +125,7 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the prestress is the wall's");
   const PrestressSettings ps = read_prestress_settings(config.section("prestress"), !in.flow_file.empty());
-  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the lumen's pressure loads it");
   const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());

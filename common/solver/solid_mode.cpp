@@ -24,7 +24,7 @@ namespace tunica::solver {
 namespace fs = std::filesystem;
 
 std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
-                                                  const io::MshMesh& mesh, const std::string& case_file) {
+                                                  const data::TetMesh& mesh, const std::string& case_file) {
   if (!materials.wall || !materials.wall->uses_fibers()) return {};
   if (fibers_file.empty())
     throw InputError(case_file, "key material.wall.model",
@@ -32,7 +32,7 @@ std::vector<material::FiberPair> read_wall_fibers(const material::Materials& mat
   return io::read_fiber_file(fibers_file, mesh);
 }
 
-std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const io::MshMesh& mesh) {
+std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const data::TetMesh& mesh) {
   if (prestress_file.empty()) return {};
   return io::read_prestress_file(prestress_file, mesh);
 }
@@ -43,7 +43,7 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   const material::Materials materials = material::read_materials(config.section("material"));
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the solid scene needs the wall's material");
-  const io::MshMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
   const std::vector<Eigen::Matrix3d> prestress = read_wall_prestress(in.prestress_file, mesh);
   const std::vector<BoundaryCondition> bcs = read_boundary_conditions(config.section("boundary_conditions"), mesh);

@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 
 #include "fem/quadrature.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 #include "material/material_config.hpp"
 #include "solver/linear_solver.hpp"  // add_default_petsc_options
 #include "solver/time_stepper.hpp"
@@ -36,17 +36,17 @@ using SolidRunSummary = RunSummary;
 /// from `fibers_file` if its law needs them, else none; InputError if the
 /// file is needed and not given, or written for another mesh.
 std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
-                                                  const io::MshMesh& mesh, const std::string& case_file);
+                                                  const data::TetMesh& mesh, const std::string& case_file);
 
 /// sigma0 from `prestress_file` (kWallQuadraturePoints per wall tetrahedron
 /// of `mesh`), none if the name is empty; InputError as read_prestress_file.
-std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const io::MshMesh& mesh);
+std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const data::TetMesh& mesh);
 
 /// Values at the wall's quadrature points (kWallQuadraturePoints per wall
 /// tetrahedron, mesh order) spread over every tetrahedron of `mesh`, T{}
 /// off the wall: the layout the Assembler takes. Empty stays empty.
 template <class T>
-std::vector<T> on_every_tet(const io::MshMesh& mesh, const std::vector<T>& wall_values) {
+std::vector<T> on_every_tet(const data::TetMesh& mesh, const std::vector<T>& wall_values) {
   if (wall_values.empty()) return {};
   constexpr size_t n = fem::kWallQuadraturePoints;
   const int wall = mesh.region_index("wall");

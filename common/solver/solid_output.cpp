@@ -46,7 +46,7 @@ SolidResults::SolidResults(const std::string& stem, const fem::Assembler& assemb
     : assembler_(assembler), fibers_(fibers), writer_(stem, assembler.mesh().comm(), resume) {
   if (resume.enabled) return;
   const PartitionedMesh& pm = assembler.mesh();
-  const io::MshMesh& m = pm.mesh();
+  const data::TetMesh& m = pm.mesh();
   const auto [n0, n1] = io::row_block(m.nodes.size(), pm.rank(), pm.n_ranks());
   const auto [t0, t1] = io::row_block(m.tets.size(), pm.rank(), pm.n_ranks());
   std::vector<double> xyz;

@@ -12,7 +12,7 @@
 
 namespace tunica::solver {
 
-RunSummary begin_run(const io::MshMesh& mesh, const fem::PartitionedMesh& pm, const std::string& out_dir) {
+RunSummary begin_run(const data::TetMesh& mesh, const fem::PartitionedMesh& pm, const std::string& out_dir) {
   RunSummary s;
   s.n_nodes = long(mesh.nodes.size());
   s.n_tets = long(mesh.tets.size());

@@ -47,7 +47,7 @@ struct RunSummary {
 
 /// The sizes of a run on `mesh` over `pm`'s ranks; creates `out_dir` (rank
 /// 0) and waits until every rank sees it. Collective.
-RunSummary begin_run(const io::MshMesh& mesh, const fem::PartitionedMesh& pm, const std::string& out_dir);
+RunSummary begin_run(const data::TetMesh& mesh, const fem::PartitionedMesh& pm, const std::string& out_dir);
 
 /// Where a run starts: step 0 at t = 0, or the end of a checkpointed step.
 struct ResumePoint {

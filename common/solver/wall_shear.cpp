@@ -222,7 +222,7 @@ void WallShearOutput::write(double t) {
 void WallShearOutput::finish(const std::string& vtp_file) const {
   const fem::PartitionedMesh& pm = wss_.mesh();
   if (pm.rank() == 0) {
-    io::PolyData poly;
+    data::PolyData poly;
     for (int node : wss_.nodes()) poly.points.push_back(pm.mesh().nodes[size_t(node)]);
     poly.triangles = wss_.triangles();
     poly.point_data["TAWSS"] = {1, nodes_.tawss(), false};

@@ -28,7 +28,7 @@ struct Case {
   std::string kind;
   std::map<std::string, double> parameters;
   double delta = 0;
-  io::PolyData exterior, centerlines;
+  data::PolyData exterior, centerlines;
 };
 
 // tunica-case, -spline, -wall, -centerline into <dir>/out.
@@ -74,7 +74,7 @@ Errors measure(const Case& c, size_t k, const std::string& branch, double r_ext,
   return e;
 }
 
-void expect_well_formed(const io::PolyData& p) {
+void expect_well_formed(const data::PolyData& p) {
   ASSERT_TRUE(p.point_data.count("MaximumInscribedSphereRadius") && p.point_data.count("Abscissa") &&
               p.point_data.count("Tangent") && p.cell_data.count("CenterlineId") && p.field_data.count("OutletNames"));
   EXPECT_EQ(p.field_data.at("OutletNames").size(), p.lines.size());
@@ -239,7 +239,7 @@ TEST(Centerline, RefusesBadInput) {
   // An open surface: the exterior without its outlet cap.
   auto open = io::read_vtp(dir / "out/exterior.vtp");
   auto& ids = open.cell_data.at("ModelFaceID");
-  io::PolyData cut = open;
+  data::PolyData cut = open;
   cut.triangles.clear();
   cut.cell_data.clear();  // only ModelFaceID is rebuilt: other cell arrays would no longer fit
   auto& cut_ids = cut.cell_data["ModelFaceID"];
@@ -256,7 +256,7 @@ TEST(Centerline, RefusesBadInput) {
   EXPECT_FALSE(fs::exists(dir / "open/centerlines.vtp"));
   // Two disconnected tubes: the outlet of the second is unreachable.
   const auto closed = io::read_vtp(dir / "out/exterior.vtp");
-  io::PolyData two = closed;
+  data::PolyData two = closed;
   const size_t offset = two.points.size();
   for (size_t i = 0; i < offset; ++i) two.points.push_back(closed.points[i] + Eigen::Vector3d(0, 5, 0));
   for (size_t t = 0; t < closed.triangles.size(); ++t) {
@@ -298,7 +298,7 @@ TEST(Centerline, ScaleAndNoise) {
   const centerline::CenterlineOptions options;
   const auto base = centerline::extract_centerlines(c.exterior, caps[0], {caps[1]}, options, faces);
 
-  io::PolyData scaled = c.exterior;
+  data::PolyData scaled = c.exterior;
   for (auto& p : scaled.points) p *= 10;
   auto scaled_caps = caps;
   for (auto& cap : scaled_caps) cap.center *= 10, cap.radius *= 10;
@@ -321,7 +321,7 @@ TEST(Centerline, ScaleAndNoise) {
 
   // Noise along area-weighted vertex normals, wall vertices only (the caps
   // stay planar, as a segmentation's caps would).
-  io::PolyData noisy = c.exterior;
+  data::PolyData noisy = c.exterior;
   std::vector<Eigen::Vector3d> normal(noisy.points.size(), Eigen::Vector3d::Zero());
   std::vector<bool> on_cap(noisy.points.size(), false);
   const auto& ids = noisy.cell_data.at("ModelFaceID").values;

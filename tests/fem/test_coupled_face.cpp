@@ -101,9 +101,9 @@ class CubicCoupling : public FluxCoupling {
 };
 
 // The cube [0, L]^3 of 2x2x2 cells, 6 Kuhn tetrahedra each; face `outlet` at z = L.
-io::MshMesh cube_mesh(double L) {
+data::TetMesh cube_mesh(double L) {
   const testing::KuhnBox b{2, 2, 2};
-  io::MshMesh m = testing::kuhn_box(b, 0.5 * L, {"fluid"}, [](int) { return 0; });
+  data::TetMesh m = testing::kuhn_box(b, 0.5 * L, {"fluid"}, [](int) { return 0; });
   m.file = "cube";
   for (int j = 0; j < 2; ++j)
     for (int i = 0; i < 2; ++i) {
@@ -125,7 +125,7 @@ void set_velocity(Vec y, const std::vector<Vec3>& v) {
 TEST(fem_coupled_face, tangent_matches_finite_differences_through_the_assembly) {
   PetscEnvironment::ensure();
   const double L = 0.1;
-  const io::MshMesh mesh = cube_mesh(L);
+  const data::TetMesh mesh = cube_mesh(L);
   const PartitionedMesh pm(mesh, PETSC_COMM_SELF);
   ASSERT_EQ(pm.faces("outlet").size(), 8u);
   NodalConstraints constraints(pm.n_nodes());
@@ -213,7 +213,7 @@ TEST(fem_coupled_face, tangent_matches_finite_differences_through_the_assembly) 
 TEST(fem_coupled_face, the_rank_one_tangent_can_be_left_out_of_the_matrix) {
   PetscEnvironment::ensure();
   const double L = 0.1;
-  const io::MshMesh mesh = cube_mesh(L);
+  const data::TetMesh mesh = cube_mesh(L);
   const PartitionedMesh pm(mesh, PETSC_COMM_SELF);
   NodalConstraints constraints(pm.n_nodes());
   const CubicCoupling coupling;

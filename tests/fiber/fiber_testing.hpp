@@ -37,7 +37,7 @@ struct FiberCase {
   std::string kind, error;  // error: non-empty when a stage failed
   std::unique_ptr<TempDir> dir;
   std::string mesh_file, centerlines_file, case_file;
-  io::MshMesh mesh;  // wall region, faces interface and exterior
+  data::TetMesh mesh;  // wall region, faces interface and exterior
   std::vector<centerline::Centerline> lines;
 };
 

@@ -28,8 +28,8 @@ double angle_deg(const Vec& a, const Vec& b) { return std::atan2(a.cross(b).norm
 // A structured wall: the unit cube [0,1]^3 in (u, v, w) cut into n^3 hexes of
 // 6 Kuhn tetrahedra each, mapped by `map`; faces w = 0 -> interface, w = 1 ->
 // exterior. `periodic_u` glues u = 1 to u = 0 (a closed tube).
-io::MshMesh structured_wall(int nu, int nv, int nw, bool periodic_u, const std::function<Vec(double, double, double)>& map) {
-  io::MshMesh m;
+data::TetMesh structured_wall(int nu, int nv, int nw, bool periodic_u, const std::function<Vec(double, double, double)>& map) {
+  data::TetMesh m;
   m.file = "structured";
   const int mu = periodic_u ? nu : nu + 1;
   auto id = [&](int i, int j, int k) { return ((k * (nv + 1)) + j) * mu + (i % mu); };

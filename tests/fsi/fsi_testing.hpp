@@ -10,7 +10,7 @@
 #include "../support/box_mesh.hpp"
 #include "../support/petsc_testing.hpp"
 #include "fem/petsc.hpp"
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 
 namespace tunica::testing {
 
@@ -28,9 +28,9 @@ inline const auto* const kFsiPetsc = ::testing::AddGlobalTestEnvironment(new Fsi
 
 // n x n x 2 cubes of side h (Kuhn tetrahedra); layer k = 0 fluid, k = 1 wall.
 // Faces: interface (z = h), wall_side (x = 0 in the wall layer), inlet (z = 0).
-inline io::MshMesh two_layer_box(int n, double h) {
+inline data::TetMesh two_layer_box(int n, double h) {
   const KuhnBox b{n, n, 2};
-  io::MshMesh m = kuhn_box(b, h, {"fluid", "wall"}, [](int k) { return k; });
+  data::TetMesh m = kuhn_box(b, h, {"fluid", "wall"}, [](int k) { return k; });
   m.file = "two-layer-box";
   auto id = [&](int i, int j, int k) { return b.id(i, j, k); };
   for (int a = 0; a < n; ++a)

@@ -12,6 +12,7 @@
 
 #include "../support/testing.hpp"
 #include "fem/interface_split.hpp"
+#include "io/msh_reader.hpp"
 
 namespace tunica::testing {
 namespace {
@@ -75,7 +76,7 @@ Tri sorted(Tri t) {
   std::sort(t.begin(), t.end());
   return t;
 }
-std::set<Tri> region_faces(const io::MshMesh& m, int region) {
+std::set<Tri> region_faces(const data::TetMesh& m, int region) {
   std::set<Tri> s;
   for (size_t t = 0; t < m.tets.size(); ++t) {
     if (m.tet_region[t] != region) continue;
@@ -85,7 +86,7 @@ std::set<Tri> region_faces(const io::MshMesh& m, int region) {
   }
   return s;
 }
-std::set<int> nodes_of(const io::MshMesh& m, int region) {
+std::set<int> nodes_of(const data::TetMesh& m, int region) {
   std::set<int> s;
   for (size_t t = 0; t < m.tets.size(); ++t)
     if (m.tet_region[t] == region) s.insert(m.tets[t].begin(), m.tets[t].end());
@@ -94,13 +95,13 @@ std::set<int> nodes_of(const io::MshMesh& m, int region) {
 
 TEST(InterfaceSplit, TwinsEveryInterfaceNodeAndKeepsTheFacesOnTheirSide) {
   const TempDir dir("interface-split");
-  const io::MshMesh mesh = io::read_msh(write_fsi_tube(dir));
+  const data::TetMesh mesh = io::read_msh(write_fsi_tube(dir));
   const int fluid = mesh.region_index("fluid"), wall = mesh.region_index("wall");
   std::set<int> interface_nodes;
   for (const auto& t : mesh.faces.at("interface")) interface_nodes.insert(t.begin(), t.end());
 
   const fem::InterfaceSplit split = fem::split_interface_pressure(mesh);
-  const io::MshMesh& m = split.mesh;
+  const data::TetMesh& m = split.mesh;
   EXPECT_EQ(split.n_twins, int(interface_nodes.size()));
   EXPECT_EQ(m.nodes.size(), mesh.nodes.size() + interface_nodes.size());
   ASSERT_EQ(split.velocity_node.size(), m.nodes.size());
@@ -139,7 +140,7 @@ TEST(InterfaceSplit, TwinsEveryInterfaceNodeAndKeepsTheFacesOnTheirSide) {
 
 TEST(InterfaceSplit, OneRegionIsUnchanged) {
   const TempDir dir("interface-split-one");
-  const io::MshMesh mesh = io::read_msh(write_fsi_tube(dir), {{"fluid"}, {}});
+  const data::TetMesh mesh = io::read_msh(write_fsi_tube(dir), {{"fluid"}, {}});
   const fem::InterfaceSplit split = fem::split_interface_pressure(mesh);
   EXPECT_EQ(split.n_twins, 0);
   EXPECT_EQ(split.mesh.nodes.size(), mesh.nodes.size());

@@ -24,7 +24,7 @@ using Eigen::Vector3d;
 constexpr double kR = 0.3, kL = 1.0;
 
 // A fluid tube r = 0.3, 0 <= z <= 1 with faces inlet, outlet, interface.
-io::MshMesh tube(const TempDir& dir, double h) {
+data::TetMesh tube(const TempDir& dir, double h) {
   const std::string file = dir / "tube.msh";
   gmsh::initialize();
   gmsh::option::setNumber("General.Terminal", 0);
@@ -56,7 +56,7 @@ io::MshMesh tube(const TempDir& dir, double h) {
   return io::read_msh(file, {{"fluid"}, {}});
 }
 
-std::set<int> face_nodes(const io::MshMesh& m, const std::string& face) {
+std::set<int> face_nodes(const data::TetMesh& m, const std::string& face) {
   std::set<int> s;
   for (const auto& t : m.faces.at(face)) s.insert(t.begin(), t.end());
   return s;
@@ -94,7 +94,7 @@ double max_error(const fem::PartitionedMesh& pm, Vec u, const std::function<Vect
 
 TEST(MeshMotion, ReproducesAnAffineDisplacementGivenOnTheWholeBoundary) {
   const TempDir dir("mesh-motion-affine");
-  const io::MshMesh mesh = tube(dir, 0.08);
+  const data::TetMesh mesh = tube(dir, 0.08);
   const fem::PartitionedMesh pm(mesh, PETSC_COMM_WORLD);
   std::set<int> boundary;
   for (const auto& [name, tris] : mesh.faces)
@@ -124,7 +124,7 @@ TEST(MeshMotion, CapsSlideInTheirPlanes) {
   // slide in z = 0 and z = L (u_z = 0 given there). The extension is the
   // affine field itself, so the free in-plane cap components must find it.
   const TempDir dir("mesh-motion-sliding");
-  const io::MshMesh mesh = tube(dir, 0.08);
+  const data::TetMesh mesh = tube(dir, 0.08);
   const fem::PartitionedMesh pm(mesh, PETSC_COMM_WORLD);
   const std::set<int> wall = face_nodes(mesh, "interface");
   solver::MeshBoundary b;
@@ -150,7 +150,7 @@ TEST(MeshMotion, FixedCapsGiveABoundedExtension) {
   // the P1 discrete maximum principle's tolerance on this acute-ish mesh),
   // and the given nodes keep their values.
   const TempDir dir("mesh-motion-bulge");
-  const io::MshMesh mesh = tube(dir, 0.08);
+  const data::TetMesh mesh = tube(dir, 0.08);
   const fem::PartitionedMesh pm(mesh, PETSC_COMM_WORLD);
   const std::set<int> wall = face_nodes(mesh, "interface");
   solver::MeshBoundary b;

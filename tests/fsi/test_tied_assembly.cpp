@@ -28,7 +28,7 @@ using namespace tunica::fem;
 
 TEST(TiedAssembly, SplitSystemWithContinuousPressureIsTheUnsplitOne) {
   const double h = 0.1;
-  const io::MshMesh mesh = two_layer_box(3, h);
+  const data::TetMesh mesh = two_layer_box(3, h);
   const InterfaceSplit split = split_interface_pressure(mesh);
   ASSERT_EQ(split.n_twins, 16);
   const PartitionedMesh whole(mesh, PETSC_COMM_SELF), tied(split.mesh, PETSC_COMM_SELF, split.velocity_node);

@@ -49,7 +49,7 @@ constexpr double kE = kWaveE, kNu = kWaveNu, kRho = kWaveRho, kR = kWaveR, kH = 
 // n out of the fluid. Returns the largest |tau_here - tau_file| and |tau_file|.
 std::pair<double, double> wss_against_results(const std::string& mesh_file, const std::string& out, size_t k,
                                               double mu, bool moved) {
-  const io::MshMesh mesh = io::read_msh(mesh_file);
+  const data::TetMesh mesh = io::read_msh(mesh_file);
   const int fluid = mesh.region_index("fluid");
   std::map<std::array<int, 3>, size_t> fluid_tet;  // sorted face -> fluid tet
   for (size_t t = 0; t < mesh.tets.size(); ++t) {
@@ -387,7 +387,7 @@ TEST_F(FsiScene, TheFlowInitializedRunGoesOnFromTheSteadyRigidWallFlow) {
   EXPECT_NE(m.output.find("--flow " + dir + "initial-flow/results.xdmf"), std::string::npos) << m.output;
   EXPECT_NE(m.output.find("--initial-flow " + dir + "initial-flow/results.xdmf"), std::string::npos) << m.output;
 
-  const io::MshMesh fluid = io::read_msh(mesh_file(), {{"fluid"}, {}}), all = io::read_msh(mesh_file());
+  const data::TetMesh fluid = io::read_msh(mesh_file(), {{"fluid"}, {}}), all = io::read_msh(mesh_file());
   const auto flow_steps = io::read_xdmf_steps(dir + "initial-flow/results.xdmf");
   ASSERT_NEAR(flow_steps.back().time, 0.2, 1e-12);
   const std::string flow_xdmf = dir + "initial-flow/results.xdmf";
@@ -458,7 +458,7 @@ TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
   std::printf("prestress from the flow: %zu iterations, |u|_inf %.2e cm\n", log["iterations"].size(),
               log["iterations"].back()["displacement_inf"].get<double>());
 
-  const io::MshMesh all = io::read_msh(mesh_file()), wall = io::read_msh(mesh_file(), {{"wall"}, {}}),
+  const data::TetMesh all = io::read_msh(mesh_file()), wall = io::read_msh(mesh_file(), {{"wall"}, {}}),
                     fluid = io::read_msh(mesh_file(), {{"fluid"}, {}});
   const auto steps = io::read_xdmf_steps(flow + "/results.xdmf");
   const auto p = io::read_h5_dataset(flow + "/results.h5", "/pressure/" + std::to_string(steps.size() - 1));
@@ -495,7 +495,7 @@ TEST_F(FsiScene, APrestressBalancesTheLumenPressureOfARigidWallFlow) {
     tau_of[fluid.original_node[size_t(surface_node[j])]] = Eigen::Vector3d(&wss[3 * j]);
   // The load the prestress got: the flow's consistent force per node
   // (wall_traction.vtp: the momentum residual at the no-slip rows).
-  const io::PolyData wt = io::read_vtp(flow + "/wall_traction.vtp");
+  const data::PolyData wt = io::read_vtp(flow + "/wall_traction.vtp");
   std::map<int, Eigen::Vector3d> force_of;  // by the file's node id
   for (size_t j = 0; j < wt.points.size(); ++j)
     force_of[fluid.original_node[size_t(wt.point_data.at("mesh_node").values[j])]] =

@@ -90,7 +90,7 @@ struct StationSeries {
 };
 inline StationSeries station_pressures(const std::string& mesh_file, const std::string& out,
                                        const std::vector<double>& z) {
-  const io::MshMesh mesh = io::read_msh(mesh_file);
+  const data::TetMesh mesh = io::read_msh(mesh_file);
   const int fluid = mesh.region_index("fluid");
   std::vector<char> in_fluid(mesh.nodes.size(), 0);
   for (size_t t = 0; t < mesh.tets.size(); ++t)

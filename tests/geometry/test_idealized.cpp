@@ -14,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "geometry/idealized.hpp"
+#include "io/simvascular.hpp"
 
 namespace fs = std::filesystem;
 using tunica::geometry::distance_to_axis;
@@ -24,7 +25,7 @@ using Vec3 = Eigen::Vector3d;
 
 namespace {
 
-double radius_of(const tunica::io::Contour& c) { return (c.control_points[1] - c.control_points[0]).norm(); }
+double radius_of(const tunica::data::Contour& c) { return (c.control_points[1] - c.control_points[0]).norm(); }
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("tunica_idealized_" + name + "_" + std::to_string(::getpid()));

@@ -29,12 +29,12 @@ std::vector<Vector3d> wobbly(int n, double z0, double phase = 0) {
   return p;
 }
 
-io::Branch tube_branch(int n_contours, double spacing, int n_points = 60) {
-  io::Branch b;
+data::Branch tube_branch(int n_contours, double spacing, int n_points = 60) {
+  data::Branch b;
   b.name = "tube";
   b.ctgr_file = "tube.ctgr";
   for (int k = 0; k < n_contours; ++k) {
-    io::Contour c;
+    data::Contour c;
     c.id = k;
     c.path_point.pos = Vector3d(0, 0, k * spacing);
     c.path_point.tangent = Vector3d(0, 0, 1);
@@ -121,7 +121,7 @@ TEST(Sections, OrientedResampledAligned) {
 }
 
 namespace {
-void expect_input_error(const io::Branch& b, const std::string& fragment) {
+void expect_input_error(const data::Branch& b, const std::string& fragment) {
   try {
     prepare_sections(b, 40);
     FAIL() << "no error for: " << fragment;

@@ -13,11 +13,11 @@ using namespace tunica;
 using Eigen::Vector3d;
 
 namespace {
-io::Branch irregular_branch() {
-  io::Branch b;
+data::Branch irregular_branch() {
+  data::Branch b;
   b.name = "v";
   for (int k = 0; k < 3; ++k) {
-    io::Contour c;
+    data::Contour c;
     c.id = 10 + k;
     for (int i = 0; i < 7; ++i) {
       const double t = 2 * M_PI * i / 7;

@@ -6,6 +6,7 @@
 #include "io_test_util.hpp"
 
 namespace tunica::io::test {
+using namespace tunica::data;  // the types these files read and write
 namespace {
 
 // ---- Independent counts from the raw text ---------------------------------

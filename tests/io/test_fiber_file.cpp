@@ -13,9 +13,10 @@
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::io::test {
+using namespace tunica::data;  // the types these files read and write
 namespace {
 
-FiberField field_for(const MshMesh& wall) {
+FiberField field_for(const TetMesh& wall) {
   FiberField f;
   f.signature = fiber_mesh_signature(wall);
   for (size_t e = 0; e < wall.tets.size() * fem::kWallQuadraturePoints; ++e)
@@ -27,7 +28,7 @@ class io_fiber_file : public ScratchTest {};
 
 TEST_F(io_fiber_file, RoundTripAndSignature) {
   mesh::write_msh(at("mesh.msh"), small_mesh());
-  const MshMesh all = read_msh(at("mesh.msh")), wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  const TetMesh all = read_msh(at("mesh.msh")), wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
   const MeshSignature s = fiber_mesh_signature(wall);
   EXPECT_EQ(s, fiber_mesh_signature(all));
   EXPECT_EQ(s.n_nodes, 6);
@@ -50,13 +51,13 @@ TEST_F(io_fiber_file, RoundTripAndSignature) {
 
 TEST_F(io_fiber_file, RefusesFibresOfAnotherMesh) {
   mesh::write_msh(at("mesh.msh"), small_mesh());
-  const MshMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  const TetMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
   write_fiber_file(at("fibers.h5"), field_for(wall));
   // Same counts, other connectivity: the hash tells them apart.
   mesh::FsiMesh other = small_mesh();
   other.tets[2] = {2, 1, 5, 4};  // the same tetrahedron, nodes in another (even) order
   mesh::write_msh(at("other.msh"), other);
-  const MshMesh other_wall = read_msh(at("other.msh"), {{"wall"}, {}});
+  const TetMesh other_wall = read_msh(at("other.msh"), {{"wall"}, {}});
   EXPECT_NE(fiber_mesh_signature(other_wall).wall_connectivity_hash, fiber_mesh_signature(wall).wall_connectivity_hash);
   const std::string e = input_error([&] { read_fiber_file(at("fibers.h5"), other_wall); });
   EXPECT_NE(e.find("fibre file written for another mesh"), std::string::npos) << e;
@@ -65,7 +66,7 @@ TEST_F(io_fiber_file, RefusesFibresOfAnotherMesh) {
 
 TEST_F(io_fiber_file, RefusesBadFiles) {
   mesh::write_msh(at("mesh.msh"), small_mesh());
-  const MshMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  const TetMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
   EXPECT_NE(input_error([&] { read_fiber_file(at("absent.h5"), wall); }).find("not found"), std::string::npos);
   spit(at("text.h5"), "not hdf5");
   EXPECT_NE(input_error([&] { read_fiber_file(at("text.h5"), wall); }).find("not an HDF5 file"), std::string::npos);

@@ -17,6 +17,7 @@
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::io::test {
+using namespace tunica::data;  // the types these files read and write
 namespace {
 
 using Eigen::Vector3d;
@@ -53,7 +54,7 @@ std::vector<int> identity(size_t n) {
 }
 
 // Checks `r`, read with every region kept, against the mesh written.
-void expect_same_mesh(const mesh::FsiMesh& m, const MshMesh& r) {
+void expect_same_mesh(const mesh::FsiMesh& m, const TetMesh& r) {
   ASSERT_EQ(r.nodes.size(), m.nodes.size());
   EXPECT_FALSE(r.compacted());
   for (size_t i = 0; i < m.nodes.size(); ++i) {

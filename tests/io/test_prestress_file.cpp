@@ -16,6 +16,7 @@
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::io::test {
+using namespace tunica::data;  // the types these files read and write
 namespace {
 
 std::vector<Eigen::Matrix3d> tensors(size_t n) {
@@ -33,7 +34,7 @@ class io_prestress_file : public ScratchTest {};
 
 TEST_F(io_prestress_file, RoundTripInVoigtOrder) {
   mesh::write_msh(at("mesh.msh"), small_mesh());
-  const MshMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  const TetMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
   const auto sigma0 = tensors(wall.tets.size() * fem::kWallQuadraturePoints);
   write_prestress_file(at("prestress.h5"), wall_mesh_signature(wall), sigma0);
   const auto back = read_prestress_file(at("prestress.h5"), read_msh(at("mesh.msh")));
@@ -46,7 +47,7 @@ TEST_F(io_prestress_file, RoundTripInVoigtOrder) {
 
 TEST_F(io_prestress_file, RefusalsNameTheFile) {
   mesh::write_msh(at("mesh.msh"), small_mesh());
-  const MshMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
+  const TetMesh wall = read_msh(at("mesh.msh"), {{"wall"}, {}});
   const size_t n = wall.tets.size() * fem::kWallQuadraturePoints;
   write_prestress_file(at("prestress.h5"), wall_mesh_signature(wall), tensors(n));
   // A third wall tet (the fluid tet relabelled) is another mesh.

@@ -17,6 +17,7 @@
 #include "io_test_util.hpp"
 
 namespace tunica::io::test {
+using namespace tunica::data;  // the types these files read and write
 namespace {
 
 using Eigen::Vector3d;

@@ -8,6 +8,7 @@
 #include "mesh/fsi_mesher.hpp"
 
 namespace tunica::io::test {
+using namespace tunica::data;  // the types these files read and write
 
 // Fluid tet 0123, wall tets 1234 and 1245 (as in test_msh_reader.cpp, plus one).
 inline mesh::FsiMesh small_mesh() {

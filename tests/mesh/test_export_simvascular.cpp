@@ -32,7 +32,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-double area(const io::PolyData& p) {
+double area(const data::PolyData& p) {
   double a = 0;
   for (const auto& t : p.triangles)
     a += 0.5 * (p.points[size_t(t[1])] - p.points[size_t(t[0])]).cross(p.points[size_t(t[2])] - p.points[size_t(t[0])]).norm();
@@ -40,7 +40,7 @@ double area(const io::PolyData& p) {
 }
 
 // Area of the triangles that belong to one tet only.
-double boundary_area(const io::UnstructuredGrid& g) {
+double boundary_area(const data::UnstructuredGrid& g) {
   const auto count = face_counts(g.tetrahedra);
   double a = 0;
   for (const auto& [f, c] : count)
@@ -50,7 +50,7 @@ double boundary_area(const io::UnstructuredGrid& g) {
 }
 
 // Checks one surface against its volume; returns the number of problems.
-long check_surface(const io::PolyData& s, const io::UnstructuredGrid& g, const std::string& name) {
+long check_surface(const data::PolyData& s, const data::UnstructuredGrid& g, const std::string& name) {
   long bad = 0;
   const auto& gn = s.point_data.at("GlobalNodeID");
   const auto& ge = s.cell_data.at("GlobalElementID");
@@ -96,7 +96,7 @@ bool int32(const std::string& file, bool point, const char* name) {
   return vtkIntArray::SafeDownCast(a) != nullptr;
 }
 
-std::vector<Vector3d> sorted_points(const io::PolyData& p) {
+std::vector<Vector3d> sorted_points(const data::PolyData& p) {
   auto v = p.points;
   std::sort(v.begin(), v.end(), [](const Vector3d& a, const Vector3d& b) {
     return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
@@ -127,7 +127,7 @@ TEST(ExportSimVascular, StraightTubeFoldersReadBack) {
       {"fluid", {"inlet", "outlet_tube", "wall"}},
       {"solid", {"wall_inner", "wall_outer", "wall_inlet", "wall_outlet_tube"}}};
   std::set<std::string> all_names;
-  std::map<std::string, io::PolyData> interface;
+  std::map<std::string, data::PolyData> interface;
   for (const auto& [folder, names] : expected) {
     SCOPED_TRACE(folder);
     const std::string base = dir + "/" + folder;

@@ -314,8 +314,8 @@ TEST_F(StraightTube, StopsWithExit2PastTheMemoryBound) {
 
 namespace {
 // Runs tunica-mesh on (lumen, exterior) written into `dir`; returns the result.
-RunResult mesh_bad(const std::string& dir, const io::PolyData& lumen, const nlohmann::json& lumen_faces,
-                   const io::PolyData& exterior, const nlohmann::json& exterior_faces) {
+RunResult mesh_bad(const std::string& dir, const data::PolyData& lumen, const nlohmann::json& lumen_faces,
+                   const data::PolyData& exterior, const nlohmann::json& exterior_faces) {
   fs::create_directories(dir);
   io::write_vtp(dir + "/lumen.vtp", lumen);
   io::write_vtp(dir + "/exterior.vtp", exterior);

@@ -28,8 +28,8 @@ namespace {
 
 // A grid of n x n squares on [0, L]^2 at height z(x, y), each cut along a
 // diagonal, triangles turned so their normals point to +z (or -z when `down`).
-io::PolyData grid(int n, double L, const std::function<double(double, double)>& z, bool down = false, double margin = 0) {
-  io::PolyData s;
+data::PolyData grid(int n, double L, const std::function<double(double, double)>& z, bool down = false, double margin = 0) {
+  data::PolyData s;
   const double h = (L + 2 * margin) / n;
   for (int j = 0; j <= n; ++j)
     for (int i = 0; i <= n; ++i) {
@@ -59,8 +59,8 @@ std::vector<mesh::SurfaceFace> square_caps(double L) {
   return caps;
 }
 
-mesh::WallExtrusionInput slab_input(const io::PolyData& interface, const io::PolyData* exterior,
-                                    const io::PolyData* lumen, int layers) {
+mesh::WallExtrusionInput slab_input(const data::PolyData& interface, const data::PolyData* exterior,
+                                    const data::PolyData* lumen, int layers) {
   mesh::WallExtrusionInput in;
   for (size_t v = 0; v < interface.points.size(); ++v) in.node_tags.push_back(long(v) + 1), in.node_xyz.push_back(interface.points[v]);
   for (const auto& t : interface.triangles) in.triangles.push_back({long(t[0]) + 1, long(t[1]) + 1, long(t[2]) + 1});
@@ -155,8 +155,8 @@ TEST(WallExtrusion, LeavesAWallBridgeToADelaunayFill) {
   const int n = 16, layers = 2;
   const double H = 0.3;
   const auto interface = grid(n, 1.0, [](double, double) { return 0.0; });
-  io::PolyData lumen = interface;
-  io::PolyData sheet = grid(2, 0.2, [](double, double) { return 0.15; }, true);
+  data::PolyData lumen = interface;
+  data::PolyData sheet = grid(2, 0.2, [](double, double) { return 0.15; }, true);
   for (auto& p : sheet.points) p += Vector3d(0.4, 0.4, 0);
   const int offset = int(lumen.points.size());
   for (const auto& t : sheet.triangles) lumen.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});

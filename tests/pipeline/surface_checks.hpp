@@ -9,13 +9,13 @@
 
 #include "geometry/section.hpp"
 #include "geometry/surface_ops.hpp"
-#include "io/simvascular.hpp"
-#include "io/vtk_io.hpp"
+#include "data/segmentation.hpp"
+#include "data/poly_data.hpp"
 
 namespace tunica::testing {
 
 /// Closed, manifold, outward-oriented, one connected component, no self-intersection.
-inline void expect_valid_surface(const io::PolyData& s, const std::string& what) {
+inline void expect_valid_surface(const data::PolyData& s, const std::string& what) {
   const auto r = geometry::check_surface(s);
   EXPECT_TRUE(r.closed) << what;
   EXPECT_TRUE(r.manifold) << what;
@@ -39,7 +39,7 @@ struct SectionInfo {
   std::string branch;
   int contour;
 };
-inline std::vector<SectionInfo> contour_sections(const std::vector<io::Branch>& branches) {
+inline std::vector<SectionInfo> contour_sections(const std::vector<data::Branch>& branches) {
   std::vector<SectionInfo> out;
   for (const auto& b : branches)
     for (const auto& c : b.contours.contours) {
@@ -55,7 +55,7 @@ inline std::vector<SectionInfo> contour_sections(const std::vector<io::Branch>& 
   return out;
 }
 /// Every contour point with the mean radius of its contour.
-inline std::vector<ContourPoint> contour_points(const std::vector<io::Branch>& branches) {
+inline std::vector<ContourPoint> contour_points(const std::vector<data::Branch>& branches) {
   std::vector<ContourPoint> out;
   const auto sections = contour_sections(branches);
   size_t k = 0;
@@ -70,7 +70,7 @@ inline std::vector<ContourPoint> contour_points(const std::vector<io::Branch>& b
 /// Is x within the tube of another branch than `own`, enlarged by
 /// `margin` times its radius plus `extra` cm? The tube: within the radius
 /// (interpolated) of the polyline through the contour centroids.
-inline bool near_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
+inline bool near_other_branch(const std::vector<data::Branch>& branches, const std::string& own,
                               const Eigen::Vector3d& x, double extra, double margin = 0) {
   for (const auto& b : branches) {
     if (b.name == own) continue;
@@ -86,7 +86,7 @@ inline bool near_other_branch(const std::vector<io::Branch>& branches, const std
 }
 
 /// Is x inside another branch's tube (swallowed by the union)?
-inline bool inside_other_branch(const std::vector<io::Branch>& branches, const std::string& own,
+inline bool inside_other_branch(const std::vector<data::Branch>& branches, const std::string& own,
                                 const Eigen::Vector3d& x, double margin) {
   return near_other_branch(branches, own, x, 0.0, margin);
 }
@@ -129,7 +129,7 @@ inline LocalWall local_wall(const std::vector<SectionInfo>& s, const Eigen::Vect
 }
 
 /// Vertices of the wall face (ModelFaceID 1).
-inline std::vector<Eigen::Vector3d> wall_vertices(const io::PolyData& s) {
+inline std::vector<Eigen::Vector3d> wall_vertices(const data::PolyData& s) {
   std::vector<bool> on(s.points.size(), false);
   const auto& ids = s.cell_data.at("ModelFaceID").values;
   for (size_t t = 0; t < ids.size(); ++t)
@@ -173,7 +173,7 @@ inline std::vector<double> distances_to_brep_walls(const std::string& brep,
 }
 
 /// Smoothed vertices of a surface written by tunica-spline/wall.
-inline std::vector<Eigen::Vector3d> smoothed_vertices(const io::PolyData& s) {
+inline std::vector<Eigen::Vector3d> smoothed_vertices(const data::PolyData& s) {
   std::vector<Eigen::Vector3d> out;
   const auto& m = s.point_data.at("Smoothed").values;
   for (size_t i = 0; i < s.points.size(); ++i)
@@ -184,7 +184,7 @@ inline std::vector<Eigen::Vector3d> smoothed_vertices(const io::PolyData& s) {
 /// Fidelity: contour points on the surface within `tolerance` local radii,
 /// outside the smoothing neighbourhoods (and not swallowed by another branch).
 /// Returns the worst relative distance among the points checked.
-inline double worst_fidelity(const io::PolyData& surface, const std::vector<io::Branch>& branches,
+inline double worst_fidelity(const data::PolyData& surface, const std::vector<data::Branch>& branches,
                              size_t* n_checked = nullptr) {
   const auto pts = contour_points(branches);
   const auto smoothed = smoothed_vertices(surface);

@@ -23,8 +23,8 @@ class BadInput : public ::testing::Test {
   }
   virtual std::string kind() const { return "straight-tube"; }
   std::string ctgr(const std::string& branch) const { return *dir_ / ("Segmentations/" + branch + ".ctgr"); }
-  io::ContourGroup group(const std::string& branch) const { return io::read_ctgr(ctgr(branch)); }
-  void save(const std::string& branch, const io::ContourGroup& g) const { io::write_ctgr(ctgr(branch), g); }
+  data::ContourGroup group(const std::string& branch) const { return io::read_ctgr(ctgr(branch)); }
+  void save(const std::string& branch, const data::ContourGroup& g) const { io::write_ctgr(ctgr(branch), g); }
 
   // Runs `tool`; expects exit 1, every fragment in the message, and no output.
   void expect_refused(const std::string& tool, const std::vector<std::string>& fragments) {

@@ -34,7 +34,7 @@ class MakeCase : public ::testing::TestWithParam<std::string> {};
 
 // Every interface triangle is a face of exactly one fluid and one wall tet,
 // every other boundary triangle of its region is tagged, and no tet is flat.
-void expect_conforming_mesh(const tunica::io::MshMesh& m, bool rigid) {
+void expect_conforming_mesh(const tunica::data::TetMesh& m, bool rigid) {
   using Face = std::array<int, 3>;
   std::map<Face, std::array<int, 2>> count;  // fluid, wall tets per face
   const int fluid = int(std::find(m.region_names.begin(), m.region_names.end(), "fluid") - m.region_names.begin());

@@ -12,6 +12,8 @@
 #include "geometry/vessel_surface.hpp"
 #include "io/case_input.hpp"
 #include "surface_checks.hpp"
+#include "io/vtk_io.hpp"
+#include "io/simvascular.hpp"
 
 using namespace tunica;
 using namespace tunica::testing;
@@ -20,8 +22,8 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Built {
-  std::vector<io::Branch> lumen_branches, exterior_branches;
-  io::PolyData lumen, exterior;
+  std::vector<data::Branch> lumen_branches, exterior_branches;
+  data::PolyData lumen, exterior;
   nlohmann::json lumen_faces;
 };
 
@@ -139,7 +141,7 @@ namespace {
 
 // The t-junction case's branches and lumen settings, generated in `dir`.
 struct TJunction {
-  std::vector<io::Branch> branches;
+  std::vector<data::Branch> branches;
   geometry::SurfaceSettings settings;
   explicit TJunction(const TempDir& dir) {
     generate("t-junction", dir.str());
@@ -218,7 +220,7 @@ TEST(DemoProject, AortaLoftMatchesSimVascularsLoft) {
   settings.loft = "spline";
   const auto ours = geometry::build_vessel_surface(branches, settings, "");
   // SimVascular's loft has no caps: compare against our wall face only.
-  const io::PolyData wall = geometry::face_subset(ours.united.surface, 1);
+  const data::PolyData wall = geometry::face_subset(ours.united.surface, 1);
   const auto sv = io::read_vtp(demo_dir() + "/Segmentations/lofted-aorta.vtp");
   double mean_r = 0;
   size_t n = 0;

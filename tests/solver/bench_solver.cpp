@@ -39,7 +39,7 @@ TEST(solver_bench, DISABLED_prepare) {
     const std::string stem = bench_dir() + "/" + mesh_name(h);
     write_quarter_tube(stem + ".msh", TubeWall{}, h);
     write_tube_fibers(stem + "-fibers.h5", stem + ".msh", 47 * M_PI / 180);
-    const io::MshMesh m = io::read_msh(stem + ".msh", {{"wall"}, {}});
+    const data::TetMesh m = io::read_msh(stem + ".msh", {{"wall"}, {}});
     std::printf("mesh %s %zu nodes %zu tets\n", (stem + ".msh").c_str(), m.nodes.size(), m.tets.size());
   }
 }
@@ -96,7 +96,7 @@ TEST(solver_bench, DISABLED_inflation_convergence) {
     ASSERT_EQ(r.code, 0) << r.output;
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Inflation inf = inner_radius(stem + "-nh", stem + ".msh", "interface");
-    const io::MshMesh m = io::read_msh(stem + ".msh", {{"wall"}, {}});
+    const data::TetMesh m = io::read_msh(stem + ".msh", {{"wall"}, {}});
     h.push_back(size);
     err.push_back(std::abs(inf.mean_radius.back() - exact) / (exact - tube.Ri));
     std::printf("convergence h %.4f: %zu nodes %zu tets, r_i %.6f exact %.6f, error of u_r %.3f%%, %.1f s\n", size,

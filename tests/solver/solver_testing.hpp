@@ -80,7 +80,7 @@ inline void write_quarter_tube(const std::string& file, const TubeWall& t, doubl
 /// Analytic fibres of a straight tube along z: at each wall quadrature point
 /// e_r radial, e_c = e_z x e_r, e_a = e_z, then goh_fiber_pair at +-theta.
 inline void write_tube_fibers(const std::string& fibers_file, const std::string& mesh_file, double theta) {
-  const io::MshMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
   io::FiberField f;
   f.signature = io::fiber_mesh_signature(mesh);
   const fem::TetQuadrature& quad = fem::wall_quadrature();
@@ -131,7 +131,7 @@ struct Inflation {
   std::vector<double> time, mean_radius, min_radius, max_radius;
 };
 inline Inflation inner_radius(const std::string& out, const std::string& mesh_file, const std::string& face) {
-  const io::MshMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
   std::vector<int> nodes;
   for (const auto& t : mesh.faces.at(face)) nodes.insert(nodes.end(), t.begin(), t.end());
   std::sort(nodes.begin(), nodes.end());

@@ -68,7 +68,7 @@ Measures measure(const BentRun& r, const std::string& mesh_file) {
     ++m.steps;
     for (const auto& n : s["newton_iterations"]) m.newton += n.get<int>(), ++m.substeps;
   }
-  const io::MshMesh mesh = io::read_msh(mesh_file, {{"fluid"}, {}});
+  const data::TetMesh mesh = io::read_msh(mesh_file, {{"fluid"}, {}});
   std::set<int> outlet;
   for (const auto& t : mesh.faces.at("outlet")) outlet.insert(t.begin(), t.end());
   const auto steps = io::read_xdmf_steps(r.out + "/results.xdmf");

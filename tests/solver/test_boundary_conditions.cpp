@@ -21,8 +21,8 @@ constexpr int kAround = 24, kRings = 3;
 // Node k of ring j at angle 2 pi k / 24 (ring j shifted by half a step when
 // odd, so that one ring has no node on the x axis: the line takes the
 // nearest within half an edge).
-tunica::io::MshMesh annulus() {
-  tunica::io::MshMesh m;
+tunica::data::TetMesh annulus() {
+  tunica::data::TetMesh m;
   m.file = "annulus.msh";
   for (int j = 0; j < kRings; ++j)
     for (int k = 0; k < kAround; ++k) {
@@ -84,7 +84,7 @@ TEST(BoundaryConditions, ARadialLineAlongTheAxisOrMissingTheFaceIsRefused) {
   }
   // A ray from the centroid that no node of the face lies on: half the
   // annulus (y > 0), the ray toward -y crosses its hole only.
-  tunica::io::MshMesh half = mesh;  // the half y > 0.05 only
+  tunica::data::TetMesh half = mesh;  // the half y > 0.05 only
   auto& tris = half.faces["wall_inlet"];
   tris.erase(std::remove_if(tris.begin(), tris.end(),
                             [&](const std::array<int, 3>& t) {

@@ -63,7 +63,7 @@ const Runs& runs() {
 void expect_same_run(const std::string& a, const std::string& b, double tolerance) {
   const double fields = series_difference(a, b, "results", 7);
   const double wss = series_difference(a, b, "wall_shear", 7);
-  const io::PolyData ca = io::read_vtp(a + "/wall_shear_cycle.vtp"), cb = io::read_vtp(b + "/wall_shear_cycle.vtp");
+  const data::PolyData ca = io::read_vtp(a + "/wall_shear_cycle.vtp"), cb = io::read_vtp(b + "/wall_shear_cycle.vtp");
   double tawss = 0, scale = 0;
   for (size_t i = 0; i < ca.points.size(); ++i) {
     scale = std::max(scale, ca.point_data.at("TAWSS").values[i]);

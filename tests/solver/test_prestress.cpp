@@ -40,7 +40,7 @@ RunResult prestress(const std::string& case_file, const std::string& mesh, const
 }
 
 struct Wall {
-  io::MshMesh mesh;
+  data::TetMesh mesh;
   std::vector<Eigen::Vector3d> points;  // quadrature points, tetrahedron-major
   std::vector<double> weights;          // their volume weights
 };
@@ -220,7 +220,7 @@ TEST_F(solver_prestress, relaxation_keeps_the_balance) {
   print_iterations(log["iterations"]);
   EXPECT_GT(log["iterations"].size(), plain["iterations"].size());
   expect_balance(d / "tube.msh", d / "relaxed.h5", kP, 1e-6);
-  const io::MshMesh mesh = io::read_msh(d / "tube.msh", {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(d / "tube.msh", {{"wall"}, {}});
   const auto a = io::read_prestress_file(d / "prestress.h5", mesh), b = io::read_prestress_file(d / "relaxed.h5", mesh);
   double diff = 0, scale = 0;
   for (size_t i = 0; i < a.size(); ++i) diff = std::max(diff, (a[i] - b[i]).norm()), scale = std::max(scale, a[i].norm());
@@ -233,7 +233,7 @@ TEST_F(solver_prestress, two_ranks_give_the_same_prestress) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
   const RunResult r = prestress(*dir_ / "case.yaml", *dir_ / "tube.msh", *dir_ / "two.h5", "", 2);
   ASSERT_EQ(r.code, 0) << r.output;
-  const io::MshMesh mesh = io::read_msh(*dir_ / "tube.msh", {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(*dir_ / "tube.msh", {{"wall"}, {}});
   const auto a = io::read_prestress_file(*dir_ / "prestress.h5", mesh), b = io::read_prestress_file(*dir_ / "two.h5", mesh);
   double diff = 0, scale = 0;
   for (size_t i = 0; i < a.size(); ++i) diff = std::max(diff, (a[i] - b[i]).norm()), scale = std::max(scale, a[i].norm());

@@ -89,7 +89,7 @@ TEST(solver_tool, xdmf_outputs) {
                            "max_principal_strain", "J", "fiber_invariant_a0", "fiber_invariant_b0"})
     EXPECT_TRUE(steps[2].attributes.count(name)) << name;
 
-  const io::MshMesh mesh = io::read_msh(f.mesh, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(f.mesh, {{"wall"}, {}});
   const Inflation inf = inner_radius(dir / "out", f.mesh, "interface");
   const double c = inf.mean_radius[2] * inf.mean_radius[2] - kTube.Ri * kTube.Ri;
   std::vector<size_t> dims;
@@ -296,7 +296,7 @@ TEST(solver_tool, radial_only_ends) {
   const double u_sym = sym.mean_radius.back() - kTube.Ri, u_radial = radial.mean_radius.back() - kTube.Ri;
   std::printf("u_r: symmetry planes %.6f, radial_only ends %.6f cm\n", u_sym, u_radial);
   EXPECT_NEAR(u_radial, u_sym, 0.005 * u_sym);
-  const io::MshMesh mesh = io::read_msh(f.mesh, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(f.mesh, {{"wall"}, {}});
   const auto u = io::read_h5_dataset(dir / "radial/results.h5", "/displacement/4");
   double off = 0, along = 0;
   for (const char* face : {"wall_inlet", "wall_outlet"})
@@ -431,7 +431,7 @@ TEST(solver_tool, pipeline_straight_tube_mesh) {
   const std::string mesh_file = d + "/out/mesh.msh";
   const RunResult r = solve(dir / "solid.yaml", mesh_file, dir / "res");
   ASSERT_EQ(r.code, 0) << r.output;
-  const io::MshMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
+  const data::TetMesh mesh = io::read_msh(mesh_file, {{"wall"}, {}});
   const auto u = io::read_h5_dataset(dir / "res/results.h5", "/displacement/5");
   std::vector<int> nodes;
   for (const auto& t : mesh.faces.at("interface")) nodes.insert(nodes.end(), t.begin(), t.end());

@@ -122,7 +122,7 @@ WallShearError poiseuille_wss(const TempDir& dir, double first_layer) {
   std::printf("first layer %.4f cm: WSS over %d wall nodes of the middle third: mean error %.2f %% of 4 mu Q/(pi r^3) "
               "= %.5f, worst node %.2f %%, largest transverse part %.4f\n",
               first_layer, n, 100 * e.mean, exact, 100 * e.worst, e.transverse);
-  const io::PolyData cycle = io::read_vtp(dir / (tag + "/wall_shear_cycle.vtp"));
+  const data::PolyData cycle = io::read_vtp(dir / (tag + "/wall_shear_cycle.vtp"));
   EXPECT_EQ(cycle.points.size(), s.dims[0]);
   for (size_t k = 0; k < std::min(s.dims[0], cycle.points.size()); ++k) {
     EXPECT_NEAR(cycle.point_data.at("TAWSS").values[k], magnitude(s.wss, k), 1e-12 * exact);
@@ -155,7 +155,7 @@ TEST(wall_shear, accelerating_flow_has_zero_osi) {
                                         "time: {dt: 1, steps: 1, quasi_static: true}", "time: {dt: 0.01, steps: 5}"));
   const RunResult r = solve_fluid(dir / "case.yaml", dir / "tube.msh", dir / "out");
   ASSERT_EQ(r.code, 0) << r.output;
-  const io::PolyData cycle = io::read_vtp(dir / "out/wall_shear_cycle.vtp");
+  const data::PolyData cycle = io::read_vtp(dir / "out/wall_shear_cycle.vtp");
   const auto& osi = cycle.point_data.at("OSI").values;
   const auto& tawss = cycle.point_data.at("TAWSS").values;
   std::vector<SurfaceSeries> series;

@@ -220,7 +220,7 @@ double largest_error(const TempDir& dir, const Tube& tube, const std::string& ta
 
   const StartedWomersley ref(kT, {Q1, -Q1 / 2});
   const double peak = ref.peak(kT);
-  const io::MshMesh m = io::read_msh(mesh, {{"fluid"}, {}});
+  const data::TetMesh m = io::read_msh(mesh, {{"fluid"}, {}});
   std::printf("%s: %zu nodes, %zu tetrahedra; alpha = %.2f, peak velocity %.4f cm/s\n", tag.c_str(), m.nodes.size(),
               m.tets.size(), kR * std::sqrt(ref.harmonics[0].omega * kRho / kMu), peak);
   const auto out_steps = io::read_xdmf_steps(out + "/results.xdmf");

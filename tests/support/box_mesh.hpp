@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/msh_reader.hpp"
+#include "data/tet_mesh.hpp"
 
 namespace tunica::testing {
 
@@ -16,9 +16,9 @@ struct KuhnBox {
   int id(int i, int j, int k) const { return i + (nx + 1) * (j + (ny + 1) * k); }
 };
 
-inline io::MshMesh kuhn_box(const KuhnBox& b, double h, const std::vector<std::string>& regions,
+inline data::TetMesh kuhn_box(const KuhnBox& b, double h, const std::vector<std::string>& regions,
                             const std::function<int(int k)>& region_of_layer) {
-  io::MshMesh m;
+  data::TetMesh m;
   m.file = "kuhn-box";
   for (int k = 0; k <= b.nz; ++k)
     for (int j = 0; j <= b.ny; ++j)

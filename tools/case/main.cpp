@@ -52,7 +52,7 @@ void list_kinds() {
   }
 }
 
-std::string summary(const std::vector<tunica::io::Branch>& branches) {
+std::string summary(const std::vector<tunica::data::Branch>& branches) {
   std::string names;
   size_t contours = 0;
   for (const auto& b : branches) {
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
         if (kind.empty() == from_case.empty())
           throw tunica::InputError("", "", "give exactly one of --kind and --from-case");
         tunica::OutputSet files;
-        std::vector<tunica::io::Branch> branches;
+        std::vector<tunica::data::Branch> branches;
         if (!from_case.empty()) {
           branches = g::load_case_branches(tunica::CaseConfig::load(from_case));
         } else {

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
         auto step = steps.step("read the surfaces");
         const auto lumen = tunica::io::read_vtp(lumen_file);
         const auto lumen_faces = tunica::mesh::read_faces(faces_file(lumen_file));
-        tunica::io::PolyData exterior;
+        tunica::data::PolyData exterior;
         std::vector<tunica::mesh::SurfaceFace> exterior_faces;
         if (!options.lumen_only) {
           exterior = tunica::io::read_vtp(exterior_file);
