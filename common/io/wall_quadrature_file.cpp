@@ -10,6 +10,7 @@
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "fem/quadrature.hpp"
+#include "io/hdf5_untimed.hpp"
 
 namespace tunica::io {
 
@@ -130,7 +131,8 @@ void write_wall_quadrature_file(const std::string& file, const std::string& form
     for (const WallDataset& d : datasets) {
       const hsize_t dims[3] = {hsize_t(n), hsize_t(kPoints), hsize_t(d.components)};
       H5 space{H5Screate_simple(3, dims, nullptr), H5Sclose};
-      H5 set{H5Dcreate2(f.id, d.name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      const UntimedDatasetPlist dcpl;
+      H5 set{H5Dcreate2(f.id, d.name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
              H5Dclose};
       if (set.id < 0 || H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.values.data()) < 0)
         throw std::runtime_error("HDF5: cannot write " + d.name);

@@ -15,6 +15,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "io/hdf5_untimed.hpp"
 
 namespace tunica::io {
 
@@ -251,7 +252,8 @@ std::size_t XdmfWriter::write_rows(const std::string& path, int components, cons
   Handle space{H5Screate_simple(rank, dims, nullptr), H5Sclose};
   Handle lcpl{H5Pcreate(H5P_LINK_CREATE), H5Pclose};
   H5Pset_create_intermediate_group(lcpl.id, 1);
-  Handle set{H5Dcreate2(file_, path.c_str(), H5Types<T>::file(), space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT),
+  const UntimedDatasetPlist dcpl;
+  Handle set{H5Dcreate2(file_, path.c_str(), H5Types<T>::file(), space.id, lcpl.id, dcpl.id, H5P_DEFAULT),
              H5Dclose};
   if (set.id < 0) fail("cannot create " + path + " in " + h5_file());
   const hsize_t start[2] = {hsize_t(rows.row_offset), 0};

@@ -15,6 +15,7 @@
 #include "fem/element_kernel.hpp"
 #include "fem/petsc.hpp"
 #include "io/xdmf.hpp"
+#include "io/hdf5_untimed.hpp"
 
 namespace tunica::solver {
 
@@ -43,7 +44,8 @@ void write_dataset(hid_t file, const std::string& path, const std::vector<double
   hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
   hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
-  hid_t set = H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  const io::UntimedDatasetPlist dcpl;
+  hid_t set = H5Dcreate2(file, path.c_str(), H5T_IEEE_F64LE, space, lcpl, dcpl.id, H5P_DEFAULT);
   const bool ok = set >= 0 && (v.empty() || H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
   if (set >= 0) H5Dclose(set);
   H5Pclose(lcpl);

@@ -12,12 +12,9 @@
 // and cell centres), both or neither.
 #include <petscsys.h>
 
-#include <filesystem>
-#include <unistd.h>
-
 #include "centerline/tube_function.hpp"
-#include "core/constants.hpp"
 #include "core/atomic_output.hpp"
+#include "core/constants.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -27,6 +24,7 @@
 #include "fiber/generator.hpp"
 #include "io/fiber_file.hpp"
 #include "io/vtk_io.hpp"
+#include "scene/stress_baseline.hpp"
 
 namespace {
 
@@ -81,13 +79,7 @@ int main(int argc, char** argv) {
           PetscBool initialized = PETSC_FALSE;
           PetscInitialized(&initialized);
           if (!initialized && PetscInitializeNoArguments()) throw std::runtime_error("PETSc initialization failed");
-          const std::string work = (std::filesystem::temp_directory_path() /
-                                    ("tunica-fiber-stress-" + std::to_string(::getpid()))).string();
-          struct Cleanup {
-            std::string dir;
-            ~Cleanup() { std::filesystem::remove_all(dir); }
-          } cleanup{work};
-          stress = tunica::fiber::wall_stress(mesh_file, settings.stress, median_radius(lines), work);
+          stress = tunica::scene::wall_stress(mesh, settings.stress, median_radius(lines));
         }
         tunica::Progress progress("fibres", 1);
         const auto fibers = tunica::fiber::generate_fibers(mesh, lines, settings, centerlines_file,

@@ -21,12 +21,12 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
-#include "solver/prestress_mode.hpp"
+#include "scene/prestress_scene.hpp"
 
 int main(int argc, char** argv) {
   std::vector<char*> args = tunica::without_petsc_options(argc, argv);
   if (PetscInitialize(&argc, &argv, nullptr, nullptr)) return tunica::kExitInternal;
-  tunica::solver::PrestressInputs in;
+  tunica::scene::PrestressInputs in;
   const int code = tunica::run_tool(
       "tunica-prestress",
       "Prestress initializer (paper Algorithm 3): fixed-point iteration on sigma0 until the wall, loaded\n"
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       [&] {
         int rank = 0;
         MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
-        const auto s = tunica::solver::run_prestress(in, PETSC_COMM_WORLD);
+        const auto s = tunica::scene::run_prestress(in, PETSC_COMM_WORLD);
         if (rank == 0) {
           char buf[200];
           std::snprintf(buf, sizeof buf, "wrote %s (%zu iterations, |u|_inf %.3e cm) and %s", in.out_file.c_str(),

@@ -26,16 +26,15 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
-#include "solver/fluid_mode.hpp"
-#include "solver/fsi_mode.hpp"
-#include "solver/solid_mode.hpp"
+#include "scene/fluid_scene.hpp"
+#include "scene/fsi_scene.hpp"
+#include "scene/solid_scene.hpp"
 
 int main(int argc, char** argv) {
   std::vector<char*> args = tunica::without_petsc_options(argc, argv);
   if (PetscInitialize(&argc, &argv, nullptr, nullptr)) return tunica::kExitInternal;
-  tunica::solver::SolidRunInputs in;
-  std::string scene = "solid", initial_flow;
-  bool initialization = false;
+  tunica::scene::SceneInputs in;
+  std::string scene = "solid";
   const int code = tunica::run_tool(
       "tunica-solve",
       "Unified-continuum solver (Liu & Marsden 2018). Scenes: solid (the wall region alone), fluid\n"
@@ -55,43 +54,38 @@ int main(int argc, char** argv) {
         app.add_option("--scene", scene, "what to solve: solid, fluid (rigid walls) or fsi")
             ->check(CLI::IsMember({"solid", "fluid", "fsi"}))
             ->capture_default_str();
-        app.add_option("--initial-flow", initial_flow,
+        app.add_option("--initial-flow", in.initial_flow,
                        "scene fsi: results.xdmf of a rigid-wall flow on this mesh.msh (the paper's "
                        "initialization): the fluid's velocity and pressure at t = 0 are its last step's");
-        app.add_flag("--initialization", initialization,
+        app.add_flag("--initialization", in.initialization,
                      "scene fluid: the rigid-wall flow of the prestress initialization, the case with the "
                      "dotted keys of prestress.flow applied (its time, inflow, ...)");
         app.add_flag("--restart", in.restart,
                      "continue from <out>/checkpoint.h5 (time.checkpoint_every), appending to the outputs there");
       },
       [&] {
-        if (initialization && scene != "fluid")
+        if (in.initialization && scene != "fluid")
           throw tunica::InputError("--initialization", "", "is the fluid scene's (--scene fluid)");
-        if (!initial_flow.empty() && scene != "fsi")
+        if (!in.initial_flow.empty() && scene != "fsi")
           throw tunica::InputError("--initial-flow", "", "is the FSI scene's (--scene fsi)");
         int rank = 0;
         MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
         if (scene == "fluid") {
-          const auto f = tunica::solver::run_fluid(
-              {in.case_file, in.level, in.mesh_file, in.out_dir, in.restart, in.variant, initialization},
-              PETSC_COMM_WORLD);
+          const auto f = tunica::scene::run_fluid(in, PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
                              std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + " and " + f.log_file);
           return;
         }
         if (scene == "fsi") {
-          const auto f = tunica::solver::run_fsi(
-              {in.case_file, in.level, in.mesh_file, in.fibers_file, in.out_dir, in.restart, in.variant,
-               in.prestress_file, initial_flow},
-              PETSC_COMM_WORLD);
+          const auto f = tunica::scene::run_fsi(in, PETSC_COMM_WORLD);
           if (rank == 0)
             tunica::log_info("wrote " + f.results_file + " (" + std::to_string(f.steps.size()) + " steps, " +
                              std::to_string(f.n_nodes) + " nodes), " + f.outlets_file + ", " + f.fsi_file +
                              " and " + f.log_file);
           return;
         }
-        const auto summary = tunica::solver::run_solid(in, PETSC_COMM_WORLD);
+        const auto summary = tunica::scene::run_solid(in, PETSC_COMM_WORLD);
         if (rank == 0)
           tunica::log_info("wrote " + summary.results_file + " (" + std::to_string(summary.steps.size()) +
                            " steps, " + std::to_string(summary.n_nodes) + " nodes, " +

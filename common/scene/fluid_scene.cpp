@@ -1,4 +1,4 @@
-#include "solver/fluid_mode.hpp"
+#include "scene/fluid_scene.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -23,144 +23,21 @@
 #include "solver/linear_solver.hpp"
 #include "solver/run_log.hpp"
 #include "solver/fluid_boundary.hpp"
-#include "solver/solid_mode.hpp"
+#include "solver/fluid_setup.hpp"
+#include "solver/wall_fields.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/wall_shear.hpp"
 #include "io/vtk_io.hpp"
 #include "io/msh_reader.hpp"
 
-namespace tunica::solver {
+namespace tunica::scene {
+
+using namespace tunica::solver;  // the library a scene composes
 
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-std::vector<double> inflow_profile(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& faces) {
-  // Rim: inlet nodes on any other face.
-  std::set<int> inlet_nodes, rim;
-  for (const auto& t : faces) inlet_nodes.insert(t.begin(), t.end());
-  for (const auto& [name, tris] : mesh.faces) {
-    if (&tris == &faces) continue;
-    for (const auto& t : tris)
-      for (int v : t)
-        if (inlet_nodes.count(v)) rim.insert(v);
-  }
-  std::vector<int> index(mesh.nodes.size(), -1);
-  int n = 0;
-  for (int v : inlet_nodes)
-    if (!rim.count(v)) index[size_t(v)] = n++;
-  // P1 Poisson -lap w = 1, w = 0 on the rim, on the triangles.
-  std::vector<Eigen::Triplet<double>> trip;
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
-  for (const auto& t : faces) {
-    const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
-    const Vector3d nrm = (x1 - x0).cross(x2 - x0);
-    const double A = 0.5 * nrm.norm();
-    const Vector3d e[3] = {x2 - x1, x0 - x2, x1 - x0};  // opposite edges
-    const Vector3d u = nrm.normalized();
-    Vector3d g[3];
-    for (int a = 0; a < 3; ++a) g[a] = u.cross(e[a]) / (2 * A);  // grad N_a (up to a common sign)
-    for (int a = 0; a < 3; ++a) {
-      const int ia = index[size_t(t[size_t(a)])];
-      if (ia < 0) continue;
-      f[ia] += A / 3;
-      for (int b = 0; b < 3; ++b) {
-        const int ib = index[size_t(t[size_t(b)])];
-        if (ib >= 0) trip.emplace_back(ia, ib, A * g[a].dot(g[b]));
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(trip.begin(), trip.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
-  const Eigen::VectorXd w = n > 0 ? Eigen::VectorXd(ldlt.solve(f)) : Eigen::VectorXd();
-  // The velocity is w along the face's mean normal n; an inlet that is not
-  // exactly planar (the boundary layer's side ring tilts its rim triangles)
-  // passes int w (n . n_t) dA through it, the projected area, exact for P1.
-  Vector3d mean_normal = Vector3d::Zero();
-  for (const auto& t : faces) {
-    const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
-    const Vector3d a = (x1 - x0).cross(x2 - x0);  // the triangles need not be oriented alike
-    mean_normal += mean_normal.dot(a) < 0 ? Vector3d(-a) : a;
-  }
-  mean_normal.normalize();
-  double flux = 0;
-  for (const auto& t : faces) {
-    const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
-    const double A = 0.5 * std::abs((x1 - x0).cross(x2 - x0).dot(mean_normal));
-    for (int v : t)
-      if (index[size_t(v)] >= 0) flux += A / 3 * w[index[size_t(v)]];
-  }
-  std::vector<double> profile(mesh.nodes.size(), 0.0);
-  if (!(flux > 0)) return profile;
-  for (int v : inlet_nodes)
-    if (index[size_t(v)] >= 0) profile[size_t(v)] = w[index[size_t(v)]] / flux;
-  return profile;
-}
-
-
-fem::FluidStabilization read_stabilization(const ConfigNode& fluid) {
-  fem::FluidStabilization stab;
-  if (!fluid.has("stabilization")) return stab;
-  const ConfigNode s = fluid.child("stabilization");
-  s.allow_only({"c_t", "c_i", "c_tauc"});
-  stab.c_t = s.number("c_t", 4), stab.c_i = s.number("c_i", 36), stab.c_tauc = s.number("c_tauc", 1);
-  if (!(stab.c_t >= 0 && stab.c_i >= 0 && stab.c_tauc >= 0))
-    throw InputError(s.file(), "key " + s.path(), "constants must be >= 0");
-  return stab;
-}
-
-std::vector<OutletSpec> outlet_faces(const FluidBoundary& bc) {
-  std::vector<OutletSpec> faces = bc.outlets;
-  if (bc.inlet_pressure) {  // a traction inlet: a pressure face, no backflow term
-    faces.emplace_back();
-    faces.back().face = bc.inlet;
-    faces.back().pressure = bc.inlet_value;
-    faces.back().backflow = 0;
-  }
-  return faces;
-}
-
-nlohmann::json outlet_physics(const std::vector<OutletSpec>& faces) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& o : faces) {
-    const char* type = o.type == OutletSpec::Type::kPressure     ? "pressure"
-                       : o.type == OutletSpec::Type::kResistance ? "resistance"
-                                                                 : "rcr";
-    j[o.face] = {{"type", type}, {"backflow", o.backflow}};
-  }
-  return j;
-}
-
-void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
-                      const std::set<int>& nodes) {
-  const fem::PartitionedMesh& pm = assembler.mesh();
-  const data::TetMesh& mesh = pm.mesh();
-  const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(bc.inlet));
-  Vector3d n_out = Vector3d::Zero();  // from the oriented faces
-  for (const auto& f : pm.faces(bc.inlet)) {
-    const Vector3d &x0 = mesh.nodes[size_t(f.nodes[0])], &x1 = mesh.nodes[size_t(f.nodes[1])],
-                   &x2 = mesh.nodes[size_t(f.nodes[2])];
-    n_out += (x1 - x0).cross(x2 - x0);
-  }
-  n_out.normalize();
-  fem::PetscVec base = assembler.create_vector(), mask = assembler.create_vector();
-  PetscScalar *b, *m;
-  TUNICA_PETSC(VecGetArray(base, &b));
-  TUNICA_PETSC(VecGetArray(mask, &m));
-  for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
-    const int node = pm.owned_nodes()[i];
-    if (!nodes.count(node)) continue;
-    for (int c = 0; c < 3; ++c) {
-      b[4 * i + c] = -profile[size_t(node)] * n_out[c];  // unit flux along n_out (inflow_profile)
-      m[4 * i + c] = 1;
-    }
-  }
-  TUNICA_PETSC(VecRestoreArray(base, &b));
-  TUNICA_PETSC(VecRestoreArray(mask, &m));
-  const Waveform Q = bc.inlet_value;
-  state.prescribe(base, mask, [Q](double t) { return Q(t); });
-}
 
 namespace {
 
@@ -231,7 +108,7 @@ void write_wall_traction(const std::string& file, const fem::PartitionedMesh& pm
 
 }  // namespace
 
-FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
+FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
   CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   if (in.initialization) config.apply_overrides("prestress", "flow");
@@ -342,4 +219,4 @@ FluidRunSummary run_fluid(const FluidRunInputs& in, MPI_Comm comm) {
   return summary;
 }
 
-}  // namespace tunica::solver
+}  // namespace tunica::scene

@@ -1,4 +1,4 @@
-#include "solver/prestress_mode.hpp"
+#include "scene/prestress_scene.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -24,11 +24,13 @@
 #include "material/material_config.hpp"
 #include "solver/boundary_conditions.hpp"
 #include "solver/run_log.hpp"
-#include "solver/solid_mode.hpp"
+#include "solver/wall_fields.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/time_stepper.hpp"
 
-namespace tunica::solver {
+namespace tunica::scene {
+
+using namespace tunica::solver;  // the library a scene composes
 
 namespace {
 
@@ -244,4 +246,4 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   return summary;
 }
 
-}  // namespace tunica::solver
+}  // namespace tunica::scene

@@ -41,7 +41,7 @@
 #include <string>
 #include <vector>
 
-namespace tunica::solver {
+namespace tunica::scene {
 
 struct PrestressInputs {
   std::string case_file, level = "coarse", variant;
@@ -65,4 +65,4 @@ struct PrestressSummary {
 /// PETSc must be initialized. Collective over `comm`.
 PrestressSummary run_prestress(const PrestressInputs& inputs, MPI_Comm comm);
 
-}  // namespace tunica::solver
+}  // namespace tunica::scene

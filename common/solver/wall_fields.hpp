@@ -1,36 +1,19 @@
-// The `solid` scene of tunica-solve (DESIGN 3 "solid only (inflation tests)"):
-// the wall region of mesh.msh alone, with the case's material, boundary
-// conditions, time stepping and solver settings. Reads and checks every
-// input before writing anything (bad input: InputError, exit 1, no output);
-// then writes <out>/results.xdmf + results.h5 step by step (the last
-// complete step stays readable if the run stops) and <out>/solver-log.json
-// (also after a numerical failure, which is then rethrown: exit 2), and
-// checkpoint.h5 with time.checkpoint_every (restart: solver/checkpoint.hpp).
+// The wall's per-quadrature-point inputs of a solid or FSI problem: the
+// fibre directions (when its law needs them) and the prestress sigma0, read
+// for the wall tetrahedra and laid out over every tetrahedron as the
+// Assembler takes them.
 #pragma once
-#include <mpi.h>
+#include <Eigen/Core>
 
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "fem/quadrature.hpp"
 #include "data/tet_mesh.hpp"
+#include "fem/quadrature.hpp"
+#include "material/fibers.hpp"
 #include "material/material_config.hpp"
-#include "solver/linear_solver.hpp"  // add_default_petsc_options
-#include "solver/time_stepper.hpp"
 
 namespace tunica::solver {
-
-struct SolidRunInputs {
-  std::string case_file, level = "coarse";
-  std::string mesh_file, fibers_file, out_dir;
-  std::string prestress_file;  ///< prestress.h5 of tunica-prestress ("" for none)
-  bool restart = false;  ///< continue from <out_dir>/checkpoint.h5 (solver/checkpoint.hpp)
-  std::string variant;   ///< an entry of case.yaml's variants ("" for none)
-};
-
-using SolidRunSummary = RunSummary;
 
 /// The wall's fibres (kWallQuadraturePoints per wall tetrahedron of `mesh`)
 /// from `fibers_file` if its law needs them, else none; InputError if the
@@ -57,8 +40,5 @@ std::vector<T> on_every_tet(const data::TetMesh& mesh, const std::vector<T>& wal
       for (size_t q = 0; q < n; ++q) all[t * n + q] = wall_values[k++];
   return all;
 }
-
-/// PETSc must be initialized. Collective over `comm`.
-SolidRunSummary run_solid(const SolidRunInputs& inputs, MPI_Comm comm);
 
 }  // namespace tunica::solver

@@ -1,4 +1,4 @@
-#include "solver/fsi_mode.hpp"
+#include "scene/fsi_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,16 +26,18 @@
 #include "solver/checkpoint.hpp"
 #include "solver/face_history.hpp"
 #include "solver/fluid_boundary.hpp"
-#include "solver/fluid_mode.hpp"
+#include "solver/fluid_setup.hpp"
 #include "solver/linear_solver.hpp"
 #include "solver/mesh_motion.hpp"
 #include "solver/run_log.hpp"
-#include "solver/solid_mode.hpp"
+#include "solver/wall_fields.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
 #include "solver/wall_shear.hpp"
 
-namespace tunica::solver {
+namespace tunica::scene {
+
+using namespace tunica::solver;  // the library a scene composes
 
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
@@ -209,7 +211,7 @@ std::vector<double> read_initial_flow(const std::string& xdmf, const std::string
 
 }  // namespace
 
-FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
+FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   // 1. Read and check every input; nothing is written before this is done.
   const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   const material::Materials materials = material::read_materials(config.section("material"));
@@ -477,4 +479,4 @@ FsiRunSummary run_fsi(const FsiRunInputs& in, MPI_Comm comm) {
   return summary;
 }
 
-}  // namespace tunica::solver
+}  // namespace tunica::scene

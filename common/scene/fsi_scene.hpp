@@ -29,20 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene_inputs.hpp"
 #include "solver/time_stepper.hpp"
 
-namespace tunica::solver {
-
-struct FsiRunInputs {
-  std::string case_file, level = "coarse";
-  std::string mesh_file, fibers_file, out_dir;
-  bool restart = false;
-  std::string variant;   ///< an entry of case.yaml's variants ("" for none)
-  std::string prestress_file;  ///< prestress.h5 of tunica-prestress ("" for none)
-  /// results.xdmf of the rigid-wall flow on this mesh ("" for none): the
-  /// fluid's velocity and pressure at t = 0 are its last step's.
-  std::string initial_flow;
-};
+namespace tunica::scene {
 
 /// One row of fsi.csv (at the end of a step).
 struct FsiStepMeasure {
@@ -55,13 +45,13 @@ struct FsiStepMeasure {
   double p99_von_mises_wall = 0;  ///< the von Mises stress exceeded in 1 % of the wall's volume
 };
 
-struct FsiRunSummary : RunSummary {
+struct FsiRunSummary : solver::RunSummary {
   long n_twins = 0;                      ///< interface pressure twins (nodes of the split mesh beyond n_nodes)
   std::vector<FsiStepMeasure> measures;  ///< the start first
   std::string outlets_file, fsi_file;
 };
 
 /// PETSc must be initialized. Collective over `comm`.
-FsiRunSummary run_fsi(const FsiRunInputs& inputs, MPI_Comm comm);
+FsiRunSummary run_fsi(const SceneInputs& inputs, MPI_Comm comm);
 
-}  // namespace tunica::solver
+}  // namespace tunica::scene

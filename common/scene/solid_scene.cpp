@@ -1,4 +1,4 @@
-#include "solver/solid_mode.hpp"
+#include "scene/solid_scene.hpp"
 
 #include <filesystem>
 
@@ -18,53 +18,76 @@
 #include "solver/run_log.hpp"
 #include "solver/solid_output.hpp"
 #include "solver/solver_settings.hpp"
+#include "solver/wall_fields.hpp"
 
-namespace tunica::solver {
+namespace tunica::scene {
+
+using namespace tunica::solver;  // the library a scene composes
 
 namespace fs = std::filesystem;
 
-std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
-                                                  const data::TetMesh& mesh, const std::string& case_file) {
-  if (!materials.wall || !materials.wall->uses_fibers()) return {};
-  if (fibers_file.empty())
-    throw InputError(case_file, "key material.wall.model",
-                     "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
-  return io::read_fiber_file(fibers_file, mesh);
-}
-
-std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const data::TetMesh& mesh) {
-  if (prestress_file.empty()) return {};
-  return io::read_prestress_file(prestress_file, mesh);
-}
-
-SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
-  // 1. Read and check every input; nothing is written before this is done.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
-  const material::Materials materials = material::read_materials(config.section("material"));
+SolidProblem read_solid_problem(const SceneInputs& in, const CaseConfig& config) {
+  material::Materials materials = material::read_materials(config.section("material"));
   if (!materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the solid scene needs the wall's material");
-  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
-  const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
-  const std::vector<Eigen::Matrix3d> prestress = read_wall_prestress(in.prestress_file, mesh);
-  const std::vector<BoundaryCondition> bcs = read_boundary_conditions(config.section("boundary_conditions"), mesh);
-  const TimeSettings time = read_time_settings(config.section("time"));
-  const SolverSettings settings = read_solver_settings(config.section("solver"));
-  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
+  SolidProblem p;
+  p.mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
+  p.fibers = read_wall_fibers(materials, in.fibers_file, p.mesh, config.file());
+  p.prestress = read_wall_prestress(in.prestress_file, p.mesh);
+  p.wall = std::move(materials.wall);
+  p.bcs = read_boundary_conditions(config.section("boundary_conditions"), p.mesh);
+  p.time = read_time_settings(config.section("time"));
+  p.settings = read_solver_settings(config.section("solver"));
+  add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
+  return p;
+}
+
+namespace {
+
+std::vector<const fem::VolumeKernel*> wall_kernel(const data::TetMesh& mesh, const fem::VolumeKernel& kernel) {
+  std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
+  kernels[size_t(mesh.region_index("wall"))] = &kernel;
+  return kernels;
+}
+
+}  // namespace
+
+SolidSystem::SolidSystem(const SolidProblem& p, MPI_Comm comm)
+    : pm(p.mesh, comm),
+      constraints(build_constraints(p.bcs, p.mesh)),
+      loads(build_face_loads(p.bcs)),
+      kernel(*p.wall, p.settings.stabilization),
+      kernels_(wall_kernel(p.mesh, kernel)),
+      assembler(pm, kernels_, loads.loads, constraints, p.fibers.empty() ? nullptr : p.fibers.data()),
+      state(assembler),
+      ksp(make_linear_solver(pm, p.settings.linear)) {
+  if (!p.prestress.empty()) assembler.set_prestress(p.prestress.data());
+}
+
+std::vector<std::pair<int, Eigen::Matrix3d>> cauchy_stress(SolidSystem& system) {
+  std::vector<std::pair<int, Eigen::Matrix3d>> sigma;
+  system.assembler.visit_elements(system.state.u(), system.state.y(), system.state.ydot(),
+                                  [&](int tet, const fem::ElementState& s, const fem::VolumeKernel& kernel) {
+                                    sigma.emplace_back(tet, kernel.output(s).cauchy_stress);
+                                  });
+  return sigma;
+}
+
+SolidRunSummary run_solid(const SceneInputs& in, MPI_Comm comm) {
+  // 1. Read and check every input; nothing is written before this is done.
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
+  const SolidProblem problem = read_solid_problem(in, config);
   if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
+  const data::TetMesh& mesh = problem.mesh;
+  const TimeSettings& time = problem.time;
 
   // 2. The discrete problem: partition, constraints, loads, kernels.
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const fem::PartitionedMesh pm(mesh, comm);
-  const fem::NodalConstraints constraints = build_constraints(bcs, mesh);
-  const FaceLoads loads = build_face_loads(bcs);
-  const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
-  std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
-  kernels[size_t(mesh.region_index("wall"))] = &kernel;
-  fem::Assembler assembler(pm, kernels, loads.loads, constraints, fibers.empty() ? nullptr : fibers.data());
-  if (!prestress.empty()) assembler.set_prestress(prestress.data());
-  UnifiedState state(assembler);
-  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
+  SolidSystem system(problem, comm);
+  const fem::PartitionedMesh& pm = system.pm;
+  fem::Assembler& assembler = system.assembler;
+  UnifiedState& state = system.state;
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
   const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
   std::vector<int> tets_per_rank(size_t(pm.n_ranks()));
@@ -72,17 +95,17 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   MPI_Gather(&mine, 1, MPI_INT, tets_per_rank.data(), 1, MPI_INT, 0, comm);
   std::string split;
   for (int n : tets_per_rank) split += (split.empty() ? "" : "+") + std::to_string(n);
+  const std::string law = problem.wall->isochoric().name() + " + " + problem.wall->volumetric().name();
   if (rank == 0)
     log_info("solid: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
              " tetrahedra on " + std::to_string(pm.n_ranks()) + " rank(s) (" + split + "), " +
-             std::to_string(constraints.n_constrained()) +
-             " constrained directions, " + materials.wall->isochoric().name() + " + " +
-             materials.wall->volumetric().name() + (time.quasi_static ? ", quasi-static" : ", dynamic"));
+             std::to_string(system.constraints.n_constrained()) + " constrained directions, " + law +
+             (time.quasi_static ? ", quasi-static" : ", dynamic"));
 
   // 3. Run, writing each output step as it completes (after a restart:
   // continuing the outputs of the run up to the checkpoint).
   SolidRunSummary summary = begin_run(mesh, pm, in.out_dir);
-  SolidResults results(in.out_dir + "/results", assembler, !fibers.empty(), {in.restart, start.time});
+  SolidResults results(in.out_dir + "/results", assembler, !problem.fibers.empty(), {in.restart, start.time});
   summary.results_file = results.writer().xdmf_file();
   summary.log_file = in.out_dir + "/solver-log.json";
   // Every named face's area (and flow, mean pressure) on the deformed wall.
@@ -104,15 +127,15 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
               {"quasi_static", time.quasi_static},
               {"dt", time.dt},
               {"physics",
-               {{"regions", {{"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
+               {{"regions", {{"wall", law}}},
                 {"mesh_motion", false},
-                {"fibres", !fibers.empty()},
-                {"prestress", !prestress.empty()},
+                {"fibres", !problem.fibers.empty()},
+                {"prestress", !problem.prestress.empty()},
                 {"inertia", !time.quasi_static}}}};
   header.update(case_json(config));
   RunLog log(summary.log_file, header, comm);
   if (in.restart) log.resume(start.step);
-  TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
+  TimeStepper stepper(assembler, state, time, problem.settings.newton, problem.settings.max_cutbacks, system.ksp);
   try {
     stepper.run(
         [&](const StepRecord& r) {
@@ -130,4 +153,4 @@ SolidRunSummary run_solid(const SolidRunInputs& in, MPI_Comm comm) {
   return summary;
 }
 
-}  // namespace tunica::solver
+}  // namespace tunica::scene

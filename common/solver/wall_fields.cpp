@@ -1,0 +1,23 @@
+#include "solver/wall_fields.hpp"
+
+#include "core/error.hpp"
+#include "io/fiber_file.hpp"
+#include "io/prestress_file.hpp"
+
+namespace tunica::solver {
+
+std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
+                                                  const data::TetMesh& mesh, const std::string& case_file) {
+  if (!materials.wall || !materials.wall->uses_fibers()) return {};
+  if (fibers_file.empty())
+    throw InputError(case_file, "key material.wall.model",
+                     "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
+  return io::read_fiber_file(fibers_file, mesh);
+}
+
+std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const data::TetMesh& mesh) {
+  if (prestress_file.empty()) return {};
+  return io::read_prestress_file(prestress_file, mesh);
+}
+
+}  // namespace tunica::solver
