@@ -37,19 +37,58 @@ find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 
-# ---- The library: one folder per concept of the paper under common/ ----
-file(GLOB_RECURSE TUNICA_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/*.cpp)
-add_library(tunica STATIC ${TUNICA_SOURCES})
-target_include_directories(tunica PUBLIC ${CMAKE_SOURCE_DIR}/common ${TINYXML2_INCLUDE_DIR}
-                                         ${CLI11_INCLUDE_DIR})
-target_compile_definitions(tunica PUBLIC TUNICA_VERSION="${PROJECT_VERSION}"
-                                         TUNICA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_compile_options(tunica PRIVATE -Wall -Wextra -Wno-unused-parameter)
-target_link_libraries(tunica PUBLIC Eigen3::Eigen yaml-cpp CGAL::CGAL gmsh::gmsh
-                      nlohmann_json::nlohmann_json ${TINYXML2_LIBRARY} ${VTK_LIBRARIES}
-                      PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES})
-target_include_directories(tunica PUBLIC ${HDF5_C_INCLUDE_DIRS})
-vtk_module_autoinit(TARGETS tunica MODULES ${VTK_LIBRARIES})
+# ---- The library: one folder per concept under common/, one target each ----
+# The layers, lowest first (docs/architecture.md). A folder's target sees only
+# its own headers and those of the folders it may use (a view of symlinks in
+# the build tree), so an include from a higher layer fails to build; the
+# targets link in the same order.
+set(TUNICA_LAYERS core data material fem io geometry mesh centerline solver fiber scene)
+set(TUNICA_USES_core)
+set(TUNICA_USES_data)
+set(TUNICA_USES_material core)
+set(TUNICA_USES_fem core data material)
+set(TUNICA_USES_io core data material fem)
+set(TUNICA_USES_geometry core data io)
+set(TUNICA_USES_mesh core data fem geometry io)
+set(TUNICA_USES_centerline core data)
+set(TUNICA_USES_solver core data material fem io)
+set(TUNICA_USES_fiber core data material fem io geometry mesh centerline)
+set(TUNICA_USES_scene core data material fem io solver fiber geometry mesh centerline)
+set(TUNICA_EXTERNAL Eigen3::Eigen yaml-cpp CGAL::CGAL gmsh::gmsh nlohmann_json::nlohmann_json ${TINYXML2_LIBRARY}
+    ${VTK_LIBRARIES} PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES})
+foreach(folder ${TUNICA_LAYERS})
+  # A layer may use only what lies below it: the list is checked here.
+  list(FIND TUNICA_LAYERS ${folder} level)
+  foreach(used ${TUNICA_USES_${folder}})
+    list(FIND TUNICA_LAYERS ${used} used_level)
+    if(NOT used_level LESS level)
+      message(FATAL_ERROR "common/${folder} may not use common/${used}: it is not a lower layer")
+    endif()
+  endforeach()
+  set(view ${CMAKE_BINARY_DIR}/layers/${folder})
+  file(REMOVE_RECURSE ${view})
+  file(MAKE_DIRECTORY ${view})
+  foreach(visible ${folder} ${TUNICA_USES_${folder}})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/common/${visible} ${view}/${visible} SYMBOLIC)
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/${folder}/*.cpp)
+  add_library(tunica_${folder} STATIC ${sources})
+  target_include_directories(tunica_${folder} PRIVATE ${view} PUBLIC ${TINYXML2_INCLUDE_DIR} ${CLI11_INCLUDE_DIR}
+                             ${HDF5_C_INCLUDE_DIRS})
+  target_compile_definitions(tunica_${folder} PUBLIC TUNICA_VERSION="${PROJECT_VERSION}"
+                                                     TUNICA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(tunica_${folder} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  set(used_targets)
+  foreach(used ${TUNICA_USES_${folder}})
+    list(APPEND used_targets tunica_${used})
+  endforeach()
+  target_link_libraries(tunica_${folder} PUBLIC ${used_targets} ${TUNICA_EXTERNAL})
+  vtk_module_autoinit(TARGETS tunica_${folder} MODULES ${VTK_LIBRARIES})
+endforeach()
+# Tools and tests see the whole library.
+add_library(tunica INTERFACE)
+target_include_directories(tunica INTERFACE ${CMAKE_SOURCE_DIR}/common)
+target_link_libraries(tunica INTERFACE tunica_scene)
 
 # ---- Executables: tools/<stage>/main.cpp -> bin/tunica-<stage> ----
 file(GLOB TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tools/*)

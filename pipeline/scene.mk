@@ -1,4 +1,4 @@
-# The scene decides the stages (DESIGN.md section 3), from the stages that
+# The scene decides the stages (architecture.md 3), from the stages that
 # exist so far. Centerlines serve the fibres: only a GOH (fibre) wall needs them,
 # and its fibres (fibers.h5: t-junction's fibres-only comparison too). SCENE_WALL comes from case.yaml's scene.wall (runs/.../scene.mk).
 # A wall scene ends with the FSI solve when case.yaml has the sections fluid

@@ -410,4 +410,9 @@ double checked(const ConfigNode& n, const std::string& key, double v, const Rang
   throw InputError(n.file(), "key " + n.key_path(key), key + " must be " + r.text + " (got " + shown + unit + ")");
 }
 
+long at_least(const ConfigNode& n, const std::string& key, long v, long lo) {
+  if (v < lo) throw InputError(n.file(), "key " + n.key_path(key), key + " must be >= " + std::to_string(lo) + " (got " + std::to_string(v) + ")");
+  return v;
+}
+
 }  // namespace tunica

@@ -157,5 +157,7 @@ extern const Range kPositive, kNonNegative;
 /// key ("theta must be in [0, 90] deg (got 2.1 rad)"); `unit` follows the
 /// value in the message.
 double checked(const ConfigNode& n, const std::string& key, double v, const Range& r, const char* unit = "");
+/// A count: `v` if v >= lo, else an InputError naming the key ("must be >= 1").
+long at_least(const ConfigNode& n, const std::string& key, long v, long lo);
 
 }  // namespace tunica

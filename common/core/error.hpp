@@ -1,4 +1,4 @@
-// Errors and exit codes of every Tunica executable (DESIGN.md section 5).
+// Errors and exit codes of every Tunica executable (architecture.md 5).
 //
 // Bad input     -> InputError     -> exit 1: names the file and the record.
 // Numerical     -> NumericalError -> exit 2: names the step, residual and a hint.

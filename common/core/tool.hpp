@@ -1,6 +1,6 @@
 // The frame every executable runs in: CLI11 options (--help lists each with
 // unit and default, --version), --case and --level, and the translation of
-// exceptions into exit codes and one clear message (DESIGN.md section 5).
+// exceptions into exit codes and one clear message (architecture.md 5).
 #pragma once
 #include <CLI/CLI.hpp>
 

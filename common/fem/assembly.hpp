@@ -1,4 +1,4 @@
-// The one assembly loop of the unified continuum (FORMULATION 3.4): every
+// The one assembly loop of the unified continuum (formulation.md 3.4): every
 // element of this rank with the kernel of its region, every loaded face with
 // its face kernel, into a PETSc MPI matrix and vector of block size 4
 // (v_x, v_y, v_z, p per node, solver numbering of PartitionedMesh). Nodal
@@ -15,7 +15,7 @@
 // u = u_{n+af} in slots 0-2 of each block, y = (v, p)_{n+af},
 // ydot = (vdot, pdot)_{n+am}. Collective over the mesh's communicator.
 //
-// Flux-coupled faces (lumped-parameter outlets, FORMULATION 5): the traction
+// Flux-coupled faces (lumped-parameter outlets, formulation.md 5): the traction
 // h = -P(Q) n depends on the flux of the whole face, Q = int v_{n+af} . n da,
 // so every velocity of the face enters every row of it:
 //   R_A += P int N_A n da  (the follower-pressure kernel with that P),

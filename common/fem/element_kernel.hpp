@@ -1,5 +1,5 @@
 // The interface between the one assembly loop and the continuum law of a
-// region (FORMULATION 2, 3.4): unknowns velocity v and pressure p at every
+// region (formulation.md 2, 3.4): unknowns velocity v and pressure p at every
 // node, 4 per node in the order (v_x, v_y, v_z, p); element vectors and
 // matrices use row 4a + c for node a, component c.
 //
@@ -8,7 +8,7 @@
 // these interfaces, the kernels know nothing of PETSc, partitions or the
 // global numbering.
 //
-// Tangent convention (FORMULATION 3.3-3.4): the Newton unknown is the rate
+// Tangent convention (formulation.md 3.3-3.4): the Newton unknown is the rate
 // ydot_{n+1}; through the generalized-alpha relations and the eliminated
 // displacement,
 //   K = alpha_m dR/d(ydot_{n+am}) + delta dR/d(y_{n+af}) + delta_u dR/d(u_{n+af}),
@@ -52,7 +52,7 @@ struct ElementState {
   /// Fibre pairs at the wall quadrature points (kWallQuadraturePoints), or null.
   const material::FiberPair* fibers = nullptr;
   /// The prestress sigma0 (Cauchy, reference configuration) at the wall
-  /// quadrature points, or null (none; paper Sec. 2.4, FORMULATION 2.3).
+  /// quadrature points, or null (none; paper Sec. 2.4, formulation.md 2.3).
   const Mat3* prestress = nullptr;
 };
 

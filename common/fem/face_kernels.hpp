@@ -1,5 +1,5 @@
-// Boundary-face kernels of the solid (FORMULATION 2.3, the -int w . h term;
-// DESIGN 4 "traction-free (or Robin) exterior wall"). Faces are P1
+// Boundary-face kernels of the solid (formulation.md 2.3, the -int w . h term;
+// architecture.md 4 "traction-free (or Robin) exterior wall"). Faces are P1
 // triangles whose node order makes the normal point out of the body.
 // Checked against finite differences in tests/fem/test_solid_kernel.cpp.
 #pragma once
@@ -20,7 +20,7 @@ using LoadHistory = std::function<double(double t)>;
 ///   da/dx_B = -[d_B]_x / 2,  d_0 = x1 - x2, d_1 = x2 - x0, d_2 = x0 - x1,
 /// times delta_u; it is not symmetric (a follower load). A fluid face (an
 /// outlet) takes `geometric_tangent` false: its nodes move with the mesh
-/// motion, not with the velocity unknowns (FORMULATION 6: no shape
+/// motion, not with the velocity unknowns (formulation.md 6: no shape
 /// derivatives in the tangent), so the term would be spurious there, and
 /// it grows with P dt^2 (the FSI Newton stalled under outlet pressure).
 ///
@@ -61,7 +61,7 @@ class RobinSupport : public FaceKernel {
   double k_, c_;
 };
 
-/// Backflow stabilization of an outlet (FORMULATION 5; Esmaily Moghadam et
+/// Backflow stabilization of an outlet (formulation.md 5; Esmaily Moghadam et
 /// al. 2011): where the flow enters through the outlet, the traction
 /// h = beta rho (v.n)_- v, (x)_- = min(x, 0), removes the kinetic energy
 /// carried in, which the convective term would otherwise add:
@@ -69,7 +69,7 @@ class RobinSupport : public FaceKernel {
 /// on the current face (x = X + u_{n+af}, v = v_{n+af}; rigid walls: the
 /// mesh velocity is zero; with mesh motion c = v - vhat would replace v.n,
 /// which FaceState does not carry yet). Tangent delta dR/dv, with the
-/// switch's derivative (PERIGEE drops it, FORMULATION 5):
+/// switch's derivative (PERIGEE drops it, formulation.md 5):
 ///   K_Ai,Bj = -delta beta rho int N_A N_B ((v.n)_- delta_ij + H(-v.n) v_i n_j) da,
 /// not symmetric; the geometry's derivative (delta_u) is left out.
 /// 3-point rule (degree 2). Checked by central differences in

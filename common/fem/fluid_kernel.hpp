@@ -1,10 +1,10 @@
-// The fluid element of the unified continuum (FORMULATION 2.2 and 3.4):
+// The fluid element of the unified continuum (formulation.md 2.2 and 3.4):
 // ALE-VMS for the incompressible Navier-Stokes equations on P1 tetrahedra,
 // the shared 5-point volume rule. The element lives on the moving
 // configuration x = X + u_{n+af} (u the mesh displacement) and convects
 // with c = v - vhat (vhat the mesh velocity at n+am); a mesh at rest
 // (u = vhat = 0) is the rigid-wall fluid. The tangent freezes the mesh
-// (no shape derivatives, FORMULATION 6): the mesh coupling is a
+// (no shape derivatives, formulation.md 6): the mesh coupling is a
 // block-Gauss-Seidel inside Newton.
 //
 // With r_M = rho (vdot + (grad_x v) c) + grad_x p (no body force; the viscous
@@ -19,9 +19,9 @@
 //
 //   tau_M = 1 / (rho sqrt(C_T/dt^2 + c.G c + C_I nu^2 G:G)),  tau_C = c_tauc / (tau_M tr G),
 //
-// G the element metric (tet_metric, FORMULATION 2.1), evaluated per
+// G the element metric (tet_metric, formulation.md 2.1), evaluated per
 // quadrature point. Without inertia (steady) the vdot and C_T terms drop.
-// The tangent follows FORMULATION 3.4's rule: every v, vdot, p is
+// The tangent follows formulation.md 3.4's rule: every v, vdot, p is
 // differentiated (inside r_M and c too), tau_M and tau_C are frozen,
 //   K = alpha_m dR/dvdot_{n+am} + delta dR/d(v, p)_{n+af}.
 // Checked against central differences in tests/fem/test_fluid_kernel.cpp
@@ -32,7 +32,7 @@
 
 namespace tunica::fem {
 
-/// The constants of tau (FORMULATION 2.2, PERIGEE's defaults).
+/// The constants of tau (formulation.md 2.2, PERIGEE's defaults).
 struct FluidStabilization {
   double c_t = 4;      ///< C_T, the time term of tau_M
   double c_i = 36;     ///< C_I, the viscous term of tau_M

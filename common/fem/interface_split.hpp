@@ -1,5 +1,5 @@
 // The pressure is discontinuous across the fluid-solid interface while the
-// velocity and displacement are continuous (FORMULATION 1, "Interface";
+// velocity and displacement are continuous (formulation.md 1, "Interface";
 // PERIGEE renumbers the interface nodes of the solid elements in the
 // pressure connectivity). Here the split is made on the mesh: every
 // interface node gets a twin, the solid's tetrahedra and boundary faces use

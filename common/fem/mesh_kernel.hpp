@@ -1,4 +1,4 @@
-// The mesh-motion element (FORMULATION 6): each component of the fluid mesh
+// The mesh-motion element (formulation.md 6): each component of the fluid mesh
 // displacement u^ is harmonic on the reference mesh,
 //   R_A,i = int_X grad N_A . grad u^_i dX,   K_AB = (int_X grad N_A . grad N_B dX) I,
 // a constant operator (no dependence on u^). It lives in the same block-4

@@ -1,4 +1,4 @@
-// The mesh distributed over MPI ranks for assembly (DESIGN 4: an existing
+// The mesh distributed over MPI ranks for assembly (architecture.md 4: an existing
 // partitioner, never by hand).
 //
 // Every rank holds the whole TetMesh. The elements are split by PETSc's

@@ -1,7 +1,7 @@
 // Quadrature rules on the reference tetrahedron and triangle.
 //
 // Weights sum to the reference measure (1/6 for the tetrahedron, 1/2 for the
-// triangle), as in PERIGEE's QuadPts_Gauss_Tet (FORMULATION 2.1 quotes its
+// triangle), as in PERIGEE's QuadPts_Gauss_Tet (formulation.md 2.1 quotes its
 // centroid weight -0.8/6). On a P1 element
 //   int_T f dx = sum_q w_q f(x(xi_q)) |det J| = 6 |V| sum_q w_q f(x(xi_q)).
 // The shape values N_a(xi_q) are stored with each rule, so element loops
@@ -30,8 +30,8 @@ enum class TetRule {
 /// The rule of the wall volume integrals, and therefore the points at which
 /// tunica-fiber writes the fibre directions and tunica-prestress sigma0
 /// (paper Sec. 2.2 remark: the local basis is generated at the quadrature
-/// points directly; FORMULATION 7.1: sigma0 per quadrature point per solid
-/// element). It is the solver's volume rule (FORMULATION 2.1, 5 points,
+/// points directly; formulation.md 7.1: sigma0 per quadrature point per solid
+/// element). It is the solver's volume rule (formulation.md 2.1, 5 points,
 /// degree 3) so that those per-point fields are used at the very points
 /// they were computed: fibers.h5, prestress.h5 and the solid assembly must
 /// agree on it, point for point, in the order of TetQuadrature::xi.

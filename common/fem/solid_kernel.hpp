@@ -1,4 +1,4 @@
-// The solid element of the unified continuum (FORMULATION 2.3 and 4; paper
+// The solid element of the unified continuum (formulation.md 2.3 and 4; paper
 // Sec. 2.3): mixed u-v-p VMS on the reference configuration (total
 // Lagrangian), P1 tetrahedra, the shared wall quadrature.
 //
@@ -12,7 +12,7 @@
 //
 // and the traction faces add their terms (face_kernels.hpp). The pressure
 // stabilization stab_A has two forms:
-// - dynamic (PERIGEE's VMS, FORMULATION 2.3): the fine-scale velocity
+// - dynamic (PERIGEE's VMS, formulation.md 2.3): the fine-scale velocity
 //   v' = -tau_M R_M, R_M = J (rho vdot + grad_x p), enters the mass balance:
 //   stab_A = tau_M g_A . R_M, tau_M = c_m (h_e/c) (J/rho0), c the wave speed
 //   (MixedSolid::wave_speed), h_e the reference circumdiameter.
@@ -21,7 +21,7 @@
 //   and the mass balance sees their rate: stab_A = tau_u J g_A . grad_x pdot.
 //   Unlike tau_M R_M, this does not depend on the (arbitrary) pseudo-time
 //   scale: integrated over the load history it is the Brezzi-Pitkaranta term.
-// tau_C (grad-div) is zero, as in PERIGEE (FORMULATION 10.3). No body force.
+// tau_C (grad-div) is zero, as in PERIGEE (formulation.md 10.3). No body force.
 //
 // The tangent is consistent (section 4) and includes what PERIGEE omits there:
 // dJ/du and drho/dp in the inertia term, the J-dependence of tau_M and the

@@ -1,4 +1,4 @@
-// The P1 (linear, 4-node) tetrahedron of FORMULATION 2.1: one interpolation
+// The P1 (linear, 4-node) tetrahedron of formulation.md 2.1: one interpolation
 // for displacement, velocity and pressure on every element.
 //
 // Reference element: the unit right tetrahedron, nodes
@@ -77,7 +77,7 @@ inline TetGeometry tet_geometry(const TetNodes& x) {
 /// grad_x N_a, column a (see tet_geometry).
 inline TetGradients tet_gradients(const TetNodes& x) { return tet_geometry(x).grad; }
 
-/// Element metric tensor of the fluid's tau_M (FORMULATION 2.1, PERIGEE's
+/// Element metric tensor of the fluid's tau_M (formulation.md 2.1, PERIGEE's
 /// get_metric): G = 2^{-2/3} (dxi/dx)^T M (dxi/dx), M = [[2,1,1],[1,2,1],[1,1,2]].
 /// M = I + 1 1^T turns the plain sum_k grad xi_k grad xi_k^T of the right
 /// reference tet into 2^{-2/3} sum_{a=0..3} grad N_a grad N_a^T: the same for
@@ -91,7 +91,7 @@ inline Mat3 tet_metric(const Mat3& dxi_dx) {
 inline Mat3 tet_metric(const TetNodes& x) { return tet_metric(Mat3(tet_jacobian(x).inverse())); }
 
 /// Diameter of the circumscribed sphere: the solid's element length h_e
-/// (FORMULATION 2.1), on reference coordinates. The centre c solves
+/// (formulation.md 2.1), on reference coordinates. The centre c solves
 /// 2 (x_a - x_0) . c = |x_a|^2 - |x_0|^2, a = 1..3.
 inline double tet_circumdiameter(const TetNodes& x) {
   const Mat3 j = tet_jacobian(x);

@@ -1,4 +1,4 @@
-// PNG plots of curves (DESIGN 1: "curves come as CSV plus a PNG plot"),
+// PNG plots of curves (architecture.md 1: "curves come as CSV plus a PNG plot"),
 // drawn without a display: lines are rasterized here (anti-aliased, by the
 // distance of each pixel to the segment), text comes from VTK's FreeType
 // text renderer (no OpenGL context), the file from vtkPNGWriter. VTK's

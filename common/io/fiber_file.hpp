@@ -1,4 +1,4 @@
-// fibers.h5: the GOH fibre directions per wall quadrature point (DESIGN 1,
+// fibers.h5: the GOH fibre directions per wall quadrature point (architecture.md 1,
 // stage 5 `tunica-fiber` writes it, `tunica-solve` reads it; docs/solver.md
 // "fibers.h5").
 //

@@ -1,4 +1,4 @@
-// Reader of the gmsh mesh.msh that tunica-mesh writes (DESIGN section 1, mesh
+// Reader of the gmsh mesh.msh that tunica-mesh writes (architecture.md 1, mesh
 // tags): physical volumes `fluid` and `wall`, physical surfaces `inlet`,
 // `outlet_<branch>`, `interface`, `exterior`, `wall_inlet`,
 // `wall_outlet_<branch>`, one node numbering for both volumes. It goes

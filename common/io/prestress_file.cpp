@@ -14,7 +14,7 @@ namespace {
 
 constexpr const char* kFormat = "tunica-prestress";
 constexpr int kPoints = fem::kWallQuadraturePoints;
-// Voigt order of FORMULATION 7.1: xx, yy, zz, yz, xz, xy.
+// Voigt order of formulation.md 7.1: xx, yy, zz, yz, xz, xy.
 constexpr int kRow[6] = {0, 1, 2, 1, 0, 0}, kCol[6] = {0, 1, 2, 2, 2, 1};
 
 }  // namespace

@@ -1,10 +1,10 @@
-// prestress.h5: the wall's prestress sigma0 per quadrature point (DESIGN 1,
+// prestress.h5: the wall's prestress sigma0 per quadrature point (architecture.md 1,
 // stage 6: `tunica-prestress` writes it by the paper's Algorithm 3,
-// `tunica-solve --prestress` reads it; FORMULATION 7.1).
+// `tunica-solve --prestress` reads it; formulation.md 7.1).
 //
 // Dataset (float64, row-major):
 //   /sigma0  [n_wall_tets, 5, 6]  Cauchy stress, dyn/cm^2, in the order
-//                                 xx, yy, zz, yz, xz, xy (FORMULATION 7.1)
+//                                 xx, yy, zz, yz, xz, xy (formulation.md 7.1)
 // under the header of io/wall_quadrature_file.hpp (format "tunica-prestress"),
 // whose mesh signature refuses a prestress computed on another mesh.
 // Covered by tests/io/test_prestress_file.cpp.

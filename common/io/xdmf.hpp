@@ -1,4 +1,4 @@
-// XDMF (v3) time series over HDF5, for ParaView (DESIGN: results.xdmf +
+// XDMF (v3) time series over HDF5, for ParaView (architecture.md 1: results.xdmf +
 // results.h5). Layout of <stem>.h5:
 //   /mesh/geometry          n_nodes x 3 doubles
 //   /mesh/topology          n_cells x 4 int64 (tetrahedra, 0-based node ids), or

@@ -1,5 +1,5 @@
 // Gasser-Ogden-Holzapfel energy in the compressible form of Nolan et al. 2014
-// (paper eq. HGO-C; FORMULATION.md section 4, PERIGEE's GOH14):
+// (paper eq. HGO-C; formulation.md 4, PERIGEE's GOH14):
 //   G_d(C) = mu/2 (I1~ - 3) + sum_{f = a0, b0} k1/(2 k2) [exp(k2 E_f^2) - 1],
 //   E_f = kappa I1 + (1 - 3 kappa) I4_f - 1,  I4_f = f . C f,
 // with the FULL invariants I1 = tr C and I4 in the fibre term, which is

@@ -1,5 +1,5 @@
 // The deviatoric part G_d(C) of the Gibbs free energy G(C, P) = G_d(C) + G_v(P)
-// (paper eq. G_split; FORMULATION.md sections 1 and 4; PERIGEE's
+// (paper eq. G_split; formulation.md 1 and 4; PERIGEE's
 // IMaterialModel_ich). One class per model; the element kernels only see
 // IsochoricModel.
 //

@@ -22,7 +22,7 @@ class MixedSolid {
   bool uses_fibers() const { return isochoric_->uses_fibers(); }
   bool incompressible() const { return volumetric_->incompressible(); }
 
-  /// Wave speed of the solid tau (FORMULATION 2.3): sqrt((K + 4 mu/3)/rho0)
+  /// Wave speed of the solid tau (formulation.md 2.3): sqrt((K + 4 mu/3)/rho0)
   /// (P-wave) if compressible, sqrt(mu/rho0) (shear wave) if incompressible.
   double wave_speed() const;
   /// The total second Piola-Kirchhoff stress S = 2 dG_d/dC - P J C^-1 at F.

@@ -1,4 +1,4 @@
-// Neo-Hookean deviatoric energy (paper eq. NH; FORMULATION.md section 4):
+// Neo-Hookean deviatoric energy (paper eq. NH; formulation.md 4):
 //   G_d(C) = mu/2 (I1~ - 3),  I1~ = tr C~ = J^-2/3 I1,
 //   S  = mu J^-2/3 (I - I1/3 C^-1),
 //   CC = 2/3 mu J^-2/3 I1 P~ - 2/3 (C^-1 (x) S + S (x) C^-1).

@@ -1,4 +1,4 @@
-// Incompressible Newtonian fluid (FORMULATION.md sections 1 and 2.2): constant
+// Incompressible Newtonian fluid (formulation.md 1 and 2.2): constant
 // density rho, beta = 0, viscous Cauchy stress
 //   sigma_visc = 2 mu eps(v) = mu (grad v + grad v^T),  (grad v)_ij = dv_i/dx_j,
 // the full 2 mu eps(v) as PERIGEE assembles it (not its deviator: equal when
@@ -26,7 +26,7 @@ class NewtonianFluid {
   Mat3 viscous_stress(const Mat3& grad_v) const { return mu_ * (grad_v + grad_v.transpose()); }
   /// dsigma_ij / d(grad v)_kl = mu (d_ik d_jl + d_il d_jk).
   Mat9 tangent() const;
-  /// The viscous block of K_vv for nodes A, B (FORMULATION 2.2, grad w : 2 mu
+  /// The viscous block of K_vv for nodes A, B (formulation.md 2.2, grad w : 2 mu
   /// eps(v) with w = N_A e_i, v = N_B e_j): mu (gA . gB d_ij + gA_j gB_i).
   Mat3 viscous_block(const Vec3& grad_NA, const Vec3& grad_NB) const {
     return mu_ * sym_gradient_block(grad_NA, grad_NB);

@@ -1,5 +1,5 @@
 // The volumetric part G_v(P) of the Gibbs free energy G(C, P) = G_d(C) + G_v(P)
-// (paper eq. G_v; FORMULATION.md section 1; PERIGEE's MaterialModel_vol_*).
+// (paper eq. G_v; formulation.md 1; PERIGEE's MaterialModel_vol_*).
 // The pressure P (positive in compression) is the primitive variable, so the
 // fully incompressible limit is regular (rho constant, beta = 0).
 //

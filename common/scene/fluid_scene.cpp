@@ -184,7 +184,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
     wss.sample(0.0, state.y());
     write_outputs(0.0);
   }
-  // What this scene assembles (DESIGN 3: only the physics present).
+  // What this scene assembles (architecture.md 3: only the physics present).
   nlohmann::json physics = {{"regions", {{"fluid", "Newtonian, VMS"}}}, {"mesh_motion", false}, {"fibres", false},
                             {"inertia", !time.quasi_static}};
   physics["outlets"] = outlet_physics(faces);

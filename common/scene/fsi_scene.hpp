@@ -1,4 +1,4 @@
-// The `fsi` scene of tunica-solve (issue 10; paper Sec. 3, FORMULATION 1-3,
+// The `fsi` scene of tunica-solve (issue 10; paper Sec. 3, formulation.md 1-3,
 // 6): both regions of mesh.msh in one (v, p) Newton system of the unified
 // continuum, the fluid's ALE kernel on `fluid`, the wall's law on `wall`.
 //

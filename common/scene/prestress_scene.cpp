@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <fstream>
 
 #include "core/atomic_output.hpp"
@@ -52,8 +51,7 @@ PrestressSettings read_prestress_settings(const ConfigNode& n, bool from_flow) {
   s.pressure = from_flow ? 1.0 : checked(n, "pressure", n.quantity("pressure", Dimension::kPressure), kPositive, " dyn/cm^2");
   s.tolerance = checked(n, "tolerance", n.quantity("tolerance", Dimension::kLength, s.tolerance), kPositive, " cm");
   s.dt = checked(n, "dt", n.quantity("dt", Dimension::kTime, s.dt), kPositive, " s");
-  s.max_iterations = int(checked(n, "max_iterations", double(n.integer("max_iterations", s.max_iterations)),
-                                 {1, std::numeric_limits<double>::infinity(), false, true, ">= 1"}));
+  s.max_iterations = int(at_least(n, "max_iterations", n.integer("max_iterations", s.max_iterations), 1));
   s.relaxation = checked(n, "relaxation", n.number("relaxation", s.relaxation), {0, 1, true, false, "in (0, 1]"});
   return s;
 }
@@ -162,7 +160,7 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   TimeSettings step;
   step.dt = ps.dt;
   step.steps = 1;
-  step.scheme = backward_euler();  // Algorithm 3 (FORMULATION 7.1: the prestress driver's default)
+  step.scheme = backward_euler();  // Algorithm 3 (formulation.md 7.1: the prestress driver's default)
   if (rank == 0) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.6g dyn/cm^2", ps.pressure);

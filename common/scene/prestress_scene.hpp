@@ -1,5 +1,5 @@
-// The prestress initializer (paper Sec. 2.4, Algorithm 3; FORMULATION 7.1;
-// DESIGN 1 stage 6, `tunica-prestress`): the wall's stress sigma0 in the
+// The prestress initializer (paper Sec. 2.4, Algorithm 3; formulation.md 7.1;
+// architecture.md 1, stage 6, `tunica-prestress`): the wall's stress sigma0 in the
 // imaged configuration, found by a fixed-point iteration so that the wall
 // does not move under the lumen's load.
 //

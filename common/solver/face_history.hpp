@@ -1,4 +1,4 @@
-// Per-face curves against time (DESIGN 1: curves as CSV plus a PNG): for each
+// Per-face curves against time (architecture.md 1: curves as CSV plus a PNG): for each
 // named face its flow int v . n da (n outward: negative where fluid enters),
 // mean pressure and area, on the current geometry x = X + u. The fluid scene
 // writes them for the inlet and outlets (outlets.csv), the solid scene for

@@ -16,7 +16,7 @@ bool is_number(const std::string& s) {
   return !s.empty() && end && *end == '\0';
 }
 
-// FORMULATION 8's SIMPLE preset with BoomerAMG on both blocks; FGMRES so
+// formulation.md 8's SIMPLE preset with BoomerAMG on both blocks; FGMRES so
 // that a user may make the inner solves Krylov (a non-constant preconditioner).
 const char* kFieldSplitDefaults =
     "-ksp_type fgmres -ksp_gmres_restart 200 -ksp_rtol 1e-8 -ksp_max_it 1000 "

@@ -1,4 +1,4 @@
-// The linear solver of the Newton steps (FORMULATION 8; docs/solver.md
+// The linear solver of the Newton steps (formulation.md 8; docs/solver.md
 // "Linear solver"), chosen by case.yaml `solver.linear`:
 //
 //   direct      preonly + LU (MUMPS): robust, for the small meshes of the

@@ -1,4 +1,4 @@
-// Mesh motion of the fluid region for the FSI scene (FORMULATION 6): the
+// Mesh motion of the fluid region for the FSI scene (formulation.md 6): the
 // fluid mesh displacement u^ is the harmonic extension of the displacement
 // given on the region's boundary (the solid's on `interface`, zero or
 // sliding on the caps), solved on the reference mesh. The operator is

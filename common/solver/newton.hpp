@@ -1,5 +1,5 @@
 // Newton's method with a backtracking line search for one time step of the
-// unified continuum (FORMULATION 3.3, with the full tangent renewed every
+// unified continuum (formulation.md 3.3, with the full tangent renewed every
 // iteration), over PETSc's KSP for the linear solves.
 //
 // Convergence is judged per block (momentum rows v, mass rows p: they carry
@@ -11,7 +11,7 @@
 // invalid (an inverted element).
 //
 // Where the tangent leaves a coupling out (the FSI scene's: the fluid's
-// dependence on the mesh motion, FORMULATION 6) Newton converges only
+// dependence on the mesh motion, formulation.md 6) Newton converges only
 // linearly. With `anderson` = m > 0 each increment is mixed with the last m
 // (Anderson acceleration of the map z -> z + f(z), f the increment of the
 // inexact tangent; the secant pairs (applied step, change of f) make up the

@@ -1,4 +1,4 @@
-// Outlet boundary conditions of the fluid (paper Sec. 3.3, FORMULATION 5):
+// Outlet boundary conditions of the fluid (paper Sec. 3.3, formulation.md 5):
 // a prescribed pressure, or a lumped-parameter (0D) model coupled
 // implicitly, plus backflow stabilization. Shared by the fluid and FSI scenes.
 //

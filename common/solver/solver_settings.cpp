@@ -6,33 +6,19 @@
 
 namespace tunica::solver {
 
-namespace {
-
-double positive(const ConfigNode& n, const std::string& key, double v) {
-  if (!(v > 0) || !std::isfinite(v)) throw InputError(n.file(), "key " + n.key_path(key), "must be > 0");
-  return v;
-}
-
-long at_least(const ConfigNode& n, const std::string& key, long v, long lo) {
-  if (v < lo) throw InputError(n.file(), "key " + n.key_path(key), "must be >= " + std::to_string(lo));
-  return v;
-}
-
-}  // namespace
-
 TimeSettings read_time_settings(const ConfigNode& time) {
   if (!time.defined()) throw InputError(time.file(), "key time", "missing (time: {dt: ..., steps: ...})");
   time.allow_only({"dt", "steps", "end_time", "quasi_static", "scheme", "rho_inf", "output_every",
                    "checkpoint_every", "period"});
   TimeSettings t;
   if (!time.has("dt")) throw InputError(time.file(), "key " + time.key_path("dt"), "missing (the time step)");
-  t.dt = positive(time, "dt", time.quantity("dt", Dimension::kTime));
+  t.dt = checked(time, "dt", time.quantity("dt", Dimension::kTime), kPositive);
   if (time.has("steps") == time.has("end_time"))
     throw InputError(time.file(), "key " + time.path(), "give either steps or end_time");
   if (time.has("steps")) {
     t.steps = int(at_least(time, "steps", time.integer("steps", 0), 1));
   } else {
-    const double end = positive(time, "end_time", time.quantity("end_time", Dimension::kTime));
+    const double end = checked(time, "end_time", time.quantity("end_time", Dimension::kTime), kPositive);
     const double n = end / t.dt;
     if (std::abs(n - std::round(n)) > 1e-9 * n || std::round(n) < 1)
       throw InputError(time.file(), "key " + time.key_path("end_time"),
@@ -50,7 +36,7 @@ TimeSettings read_time_settings(const ConfigNode& time) {
   }
   t.output_every = int(at_least(time, "output_every", time.integer("output_every", 1), 1));
   t.checkpoint_every = int(at_least(time, "checkpoint_every", time.integer("checkpoint_every", 0), 0));
-  if (time.has("period")) t.period = positive(time, "period", time.quantity("period", Dimension::kTime));
+  if (time.has("period")) t.period = checked(time, "period", time.quantity("period", Dimension::kTime), kPositive);
   return t;
 }
 
@@ -62,8 +48,8 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
   newton.allow_only({"rtol", "atol", "max_iterations", "line_search", "max_halvings", "refactor_after", "anderson",
                       "jacobian_free", "forcing", "stall_after"});
   NewtonSettings& n = s.newton;
-  n.rtol = positive(newton, "rtol", newton.number("rtol", n.rtol));
-  n.atol = positive(newton, "atol", newton.number("atol", n.atol));
+  n.rtol = checked(newton, "rtol", newton.number("rtol", n.rtol), kPositive);
+  n.atol = checked(newton, "atol", newton.number("atol", n.atol), kPositive);
   n.max_iterations = int(at_least(newton, "max_iterations", newton.integer("max_iterations", n.max_iterations), 1));
   n.line_search = newton.flag("line_search", n.line_search);
   n.max_halvings = int(at_least(newton, "max_halvings", newton.integer("max_halvings", n.max_halvings), 0));
@@ -77,7 +63,7 @@ SolverSettings read_solver_settings(const ConfigNode& solver, SolverSettings def
     throw InputError(newton.file(), "key " + newton.key_path("refactor_after"),
                      "only with solver.linear: reused-lu or block");
   n.jacobian_free = newton.flag("jacobian_free", n.jacobian_free);
-  n.forcing = positive(newton, "forcing", newton.number("forcing", n.forcing));
+  n.forcing = checked(newton, "forcing", newton.number("forcing", n.forcing), kPositive);
   if (!(n.forcing < 1)) throw InputError(newton.file(), "key " + newton.key_path("forcing"), "must be below 1");
   if (n.jacobian_free && s.linear == LinearSolverKind::kDirect) {
     if (newton.has("jacobian_free"))

@@ -1,5 +1,5 @@
 // Generalized-alpha for first-order systems (Jansen, Whiting & Hulbert 2000),
-// as FORMULATION 3.1 states it (PERIGEE's TimeMethod_GenAlpha):
+// as formulation.md 3.1 states it (PERIGEE's TimeMethod_GenAlpha):
 //   alpha_m = (3 - rho_inf) / (2 (1 + rho_inf))
 //   alpha_f = 1 / (1 + rho_inf)
 //   gamma   = 1/2 + alpha_m - alpha_f        (second order in time)
@@ -28,7 +28,7 @@ struct GenAlpha {
   /// delta = alpha_f gamma dt: d(y_{n+alpha_f}) / d(ydot_{n+1}) (PERIGEE's dd_dv).
   double delta(double dt) const { return alpha_f * gamma * dt; }
   /// delta_u = delta^2 / alpha_m: d(u_{n+alpha_f}) / d(vdot_{n+1}) through the
-  /// eliminated displacement (FORMULATION 3.3, PERIGEE's ddvm).
+  /// eliminated displacement (formulation.md 3.3, PERIGEE's ddvm).
   double delta_u(double dt) const { return delta(dt) * delta(dt) / alpha_m; }
   /// ydot_{n+1}^{(0)} = predictor_rate() ydot_n, the same-y predictor (3.2).
   double predictor_rate() const { return (gamma - 1.0) / gamma; }

@@ -1,4 +1,4 @@
-// The generalized-alpha state of the unified continuum (FORMULATION 3.1-3.3):
+// The generalized-alpha state of the unified continuum (formulation.md 3.1-3.3):
 // displacement u, velocity v and pressure p at every node with their rates,
 // at t_n and t_{n+1}, and the stage values the residual is evaluated at.
 // Vectors are the assembler's ghosted block-4 vectors: y = (v, p) per node,
@@ -81,11 +81,11 @@ class UnifiedState {
   /// Advances `lumped` (lent) with this state.
   void attach(LumpedState* lumped) { lumped_.push_back(lumped); }
 
-  /// Same-y predictor for the step t_n -> t_n + dt (FORMULATION 3.2), then
+  /// Same-y predictor for the step t_n -> t_n + dt (formulation.md 3.2), then
   /// the kinematic correction of u, then the stage values.
   void predict(const GenAlpha& g, double dt, double t_next = 0);
   /// The Newton correction ydot_{n+1} += scale x (x: Cartesian increment of
-  /// (vdot, pdot)_{n+1}) and what follows from it (FORMULATION 3.3), then
+  /// (vdot, pdot)_{n+1}) and what follows from it (formulation.md 3.3), then
   /// the stage values.
   void correct(Vec x, double scale);
   /// t_{n+1} becomes t_n.

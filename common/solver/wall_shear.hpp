@@ -1,4 +1,4 @@
-// Wall shear stress on the lumen wall (FORMULATION 7.2) and its cycle
+// Wall shear stress on the lumen wall (formulation.md 7.2) and its cycle
 // statistics, for the rigid-wall fluid scene (and the FSI scene later, on
 // the current geometry).
 //

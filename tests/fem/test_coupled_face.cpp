@@ -1,4 +1,4 @@
-// Outlet face terms (FORMULATION 5): the backflow stabilization kernel and
+// Outlet face terms (formulation.md 5): the backflow stabilization kernel and
 // the Assembler's flux-coupled faces (traction -P(Q) n, Q the face's flux,
 // rank-one tangent as a dense block), both against central differences of
 // the residual; the coupled face through the whole assembly path: PETSc

@@ -128,7 +128,7 @@ TEST(fem_quadrature, PointsCountsWeightsAndShapes) {
 }
 
 TEST(fem_quadrature, WallRuleIsTheSolverVolumeRule) {
-  // FORMULATION 2.1: volume integrals with 5 points, degree 3, centroid weight -0.8/6.
+  // formulation.md 2.1: volume integrals with 5 points, degree 3, centroid weight -0.8/6.
   const TetQuadrature& q = wall_quadrature();
   EXPECT_EQ(&q, &tet_quadrature(kWallQuadrature));
   EXPECT_EQ(q.n_points, kWallQuadraturePoints);

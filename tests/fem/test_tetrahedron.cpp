@@ -1,5 +1,5 @@
 // The P1 tetrahedron (common/fem/tetrahedron.hpp): shape functions, physical
-// gradients, signed volume, metric tensor G (FORMULATION 2.1) and the
+// gradients, signed volume, metric tensor G (formulation.md 2.1) and the
 // circumsphere diameter, against hand computations.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Generalized-alpha parameters (common/solver/time_integration.hpp): the
-// FORMULATION 3.1 values for rho_inf = 0, 0.5, 1, and, independently of the
+// formulation.md 3.1 values for rho_inf = 0, 0.5, 1, and, independently of the
 // formulas, the two properties they are chosen for on ydot = lambda y: the
 // amplification matrix's spectral radius tends to rho_inf as lambda dt -> -inf,
 // and the scheme is second-order accurate.

@@ -1,4 +1,4 @@
-// Mesh motion of the fluid region (solver/mesh_motion, FORMULATION 6): the
+// Mesh motion of the fluid region (solver/mesh_motion, formulation.md 6): the
 // harmonic extension reproduces every affine displacement exactly (P1
 // interpolates it and it is harmonic), with the boundary given whole or
 // sliding in the cap planes; a non-affine interface displacement gives a

@@ -253,7 +253,7 @@ TEST_F(FsiScene, MakeAllEndsWithTheFsiSolve) {
 // geometric_tangent). With that term (its delta_u times P grows with P dt^2)
 // this step stalled at 357 -> 279 over 8 iterations; without it Newton
 // converges. A heavy wall keeps the interface nearly still, so the other
-// coupling the tangent leaves out (the mesh velocity's, FORMULATION 6) is
+// coupling the tangent leaves out (the mesh velocity's, formulation.md 6) is
 // small and the convergence is that of the fluid's own tangent.
 TEST_F(FsiScene, AnOutletPressureStepConvergesInAFewNewtonIterations) {
   WaveTube w;

@@ -1,5 +1,5 @@
 // prestress.h5 (common/io/prestress_file.hpp): the six Voigt components
-// round trip in the order of FORMULATION 7.1 (checked in the raw dataset),
+// round trip in the order of formulation.md 7.1 (checked in the raw dataset),
 // and a file for another mesh, of another kind or with a non-finite value
 // is refused naming the file.
 #include "io/prestress_file.hpp"

@@ -1,6 +1,6 @@
 // Volumetric Gibbs energies: the paper's (Simo-Taylor) law and the fully
 // incompressible limit. J = dG/dP, rho = rho0/J and beta = (1/rho) drho/dP are
-// checked by central differences of G and rho (FORMULATION.md section 1: beta
+// checked by central differences of G and rho (formulation.md 1: beta
 // >= 0, density growing with pressure), G against the paper's printed formula
 // and against the Legendre transform of W(J) = K/4 (J^2 - 1 - 2 ln J).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Scene minimality (issue 9, DESIGN 3): `make ... all` runs exactly the
+// Scene minimality (issue 9, architecture.md 3): `make ... all` runs exactly the
 // stages a scene needs, and the solver assembles only the physics present.
 // straight-tube with scene.wall set to each value; the tools that ran are
 // read from make's output (each stage echoes its command line).

@@ -1,4 +1,4 @@
-// Wall shear stress (solver/wall_shear.hpp, FORMULATION 7.2):
+// Wall shear stress (solver/wall_shear.hpp, formulation.md 7.2):
 // - the cycle statistics on synthetic series whose TAWSS and OSI are known
 //   in closed form (a reversing axial field, a rotating one, a constant one),
 //   and their checkpoint state;

@@ -1,6 +1,6 @@
 // tunica-mesh (FSI mesher, paper Sec. 2.1.2 "Volumetric mesh generation"):
 // lumen.vtp + exterior.vtp -> boundary-layer fluid mesh and conforming wall
-// mesh, linear tetrahedra, tagged faces (DESIGN.md section 1).
+// mesh, linear tetrahedra, tagged faces (architecture.md 1).
 //
 // Sample runs:
 //   tunica-mesh --lumen runs/straight-tube/lumen.vtp --exterior runs/straight-tube/exterior.vtp --out runs/straight-tube
