@@ -85,6 +85,12 @@ foreach(folder ${TUNICA_LAYERS})
   target_link_libraries(tunica_${folder} PUBLIC ${used_targets} ${TUNICA_EXTERNAL})
   vtk_module_autoinit(TARGETS tunica_${folder} MODULES ${VTK_LIBRARIES})
 endforeach()
+# The table for the test that no folder sees a higher one (tests/architecture).
+set(layers_file "set(TUNICA_LAYERS ${TUNICA_LAYERS})\n")
+foreach(folder ${TUNICA_LAYERS})
+  string(APPEND layers_file "set(TUNICA_USES_${folder} ${TUNICA_USES_${folder}})\n")
+endforeach()
+file(WRITE ${CMAKE_BINARY_DIR}/layers/table.cmake "${layers_file}")
 # Tools and tests see the whole library.
 add_library(tunica INTERFACE)
 target_include_directories(tunica INTERFACE ${CMAKE_SOURCE_DIR}/common)
@@ -122,3 +128,9 @@ foreach(dir ${TEST_DIRS})
                          PROPERTIES TIMEOUT 900 LABELS ${label} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+add_test(NAME Architecture.NoFolderSeesAHigherLayer
+         COMMAND ${CMAKE_COMMAND} -DLAYERS_FILE=${CMAKE_BINARY_DIR}/layers/table.cmake
+                 -DLAYERS_DIR=${CMAKE_BINARY_DIR}/layers -DCOMPILER=${CMAKE_CXX_COMPILER}
+                 -DSOURCE=${CMAKE_SOURCE_DIR}/common -DWORK=${CMAKE_BINARY_DIR}/architecture-probes
+                 -P ${CMAKE_SOURCE_DIR}/tests/architecture/layers.cmake)
+set_tests_properties(Architecture.NoFolderSeesAHigherLayer PROPERTIES LABELS architecture)

@@ -65,8 +65,8 @@ all: check-case $(RUN)/scene.mk $(VRUN)/scene.mk
 
 ifdef SCENE_FILE
 include $(SCENE_FILE)
-run-scene: $(STAGES_$(SCENE_WALL))
-	@echo "[tunica] $(CASE_NAME)/$(LEVEL)$(if $(VARIANT), variant $(VARIANT)): scene wall=$(SCENE_WALL): $(subst -scene,,$(STAGES_$(SCENE_WALL))) up to date in $(VRUN)"
+run-scene: $(SCENE_STAGES)
+	@echo "[tunica] $(CASE_NAME)/$(LEVEL)$(if $(VARIANT), variant $(VARIANT)): scene wall=$(SCENE_WALL): $(subst -scene,,$(SCENE_STAGES)) up to date in $(VRUN)"
 endif
 mesh: check-case $(RUN)/scene.mk
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
@@ -103,6 +103,7 @@ $(WALL) &: $(RUN)/input.stamp $(SECTIONS)/geometry.yaml $(SECTIONS)/lumen.yaml $
 	$(BIN)/tunica-wall --case $(CASE_YAML) --level $(LEVEL) --input $(RUN)/input --out $(RUN)
 wall: $(WALL)
 
+CENTERLINES := $(RUN)/centerlines.vtp
 ifdef SCENE_FILE
 # ---- stage 3: FSI mesher (needs the scene: a rigid wall meshes the lumen only) --
 RIGID := $(filter rigid,$(SCENE_WALL))
@@ -112,23 +113,29 @@ $(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL)) $(SECTIONS)/mesh.yaml $(RUN)/scene.m
 	  $(if $(RIGID),--lumen-only,--exterior $(RUN)/exterior.vtp) --out $(RUN)
 mesh-scene: $(MESH)
 
-# ---- stage 7: the solver. A rigid wall: the flow in the lumen (scene fluid,
-# docs/solver.md "Fluid"), from the sections material, fluid, time, solver.
-# A wall: the FSI scene on both regions (docs/fsi.md), with the wall's
-# boundary_conditions and, for a GOH wall, the fibres.
-# A failed run removes the outputs (.DELETE_ON_ERROR), so the target exists
-# only when the run completed.
-SOLVE := $(VRUN)/solve/outlets.csv $(VRUN)/solve/results.xdmf $(VRUN)/solve/results.h5 $(VRUN)/solve/solver-log.json
-SOLVE_SECTIONS := $(VSECTIONS)/material.yaml $(VSECTIONS)/fluid.yaml $(VSECTIONS)/time.yaml $(VSECTIONS)/solver.yaml
-ifneq ($(RIGID),)
-$(SOLVE) &: $(RUN)/mesh.msh $(SOLVE_SECTIONS) $(BIN)/tunica-solve
-	$(BIN)/tunica-solve --scene fluid --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
-	  --out $(VRUN)/solve
-else
-GOH := $(filter goh,$(SCENE_WALL))
+# ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
+# From the surface centerline.surface names (the scene's SCENE_CENTERLINE_SURFACE):
+# `centerline.surface: lumen` does not build the wall.
+CL_SURFACE := $(or $(SCENE_CENTERLINE_SURFACE),exterior)
+$(CENTERLINES): $(RUN)/$(CL_SURFACE).vtp $(RUN)/$(CL_SURFACE).faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline
+	$(BIN)/tunica-centerline --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
+centerlines-scene: $(CENTERLINES)
+
+# ---- stage 5: fibre generator (paper Sec. 2.2, 2.3; docs/fiber.md) --------------
+# Reads the fiber section and, for theta/gamma, material.wall.
+FIBERS := $(VRUN)/fibers.h5 $(VRUN)/fibers.vtu
+$(FIBERS) &: $(MESH) $(CENTERLINES) $(VSECTIONS)/fiber.yaml $(VSECTIONS)/material.yaml $(BIN)/tunica-fiber
+	@mkdir -p $(VRUN)
+	$(BIN)/tunica-fiber --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
+	  --centerlines $(CENTERLINES) --out $(VRUN)
+fibers-scene: $(FIBERS)
+
 # ---- stage 6: prestress initializer (paper Sec. 2.4, Algorithm 3;
 # docs/prestress.md), when scene.prestress is true: sigma0 from the sections
 # prestress, material, boundary_conditions and solver.
+# SOLVE_SECTIONS: what a flow reads (the initial flow here, the solve in stage 7).
+SOLVE_SECTIONS := $(VSECTIONS)/material.yaml $(VSECTIONS)/fluid.yaml $(VSECTIONS)/time.yaml $(VSECTIONS)/solver.yaml
+GOH := $(filter true,$(SCENE_FIBRES))
 PRESTRESSED := $(filter true,$(SCENE_PRESTRESS))
 # With prestress.flow (the paper's initialization), first a rigid-wall flow
 # on the mesh (the fluid scene with prestress.flow's keys applied), whose
@@ -143,6 +150,19 @@ $(PRESTRESS) &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(INITIAL_FLOW) $
 	$(BIN)/tunica-prestress --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
 	  $(if $(GOH),--fibers $(VRUN)/fibers.h5) $(if $(INITIAL_FLOW),--flow $(INITIAL_FLOW)) --out $(VRUN)/prestress.h5
 prestress-scene: $(PRESTRESS)
+
+# ---- stage 7: the solver. A rigid wall: the flow in the lumen (scene fluid,
+# docs/solver.md "Fluid"), from the sections material, fluid, time, solver.
+# A wall: the FSI scene on both regions (docs/fsi.md), with the wall's
+# boundary_conditions and, for a GOH wall, the fibres.
+# A failed run removes the outputs (.DELETE_ON_ERROR), so the target exists
+# only when the run completed.
+SOLVE := $(VRUN)/solve/outlets.csv $(VRUN)/solve/results.xdmf $(VRUN)/solve/results.h5 $(VRUN)/solve/solver-log.json
+ifneq ($(RIGID),)
+$(SOLVE) &: $(RUN)/mesh.msh $(SOLVE_SECTIONS) $(BIN)/tunica-solve
+	$(BIN)/tunica-solve --scene fluid --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
+	  --out $(VRUN)/solve
+else
 $(SOLVE) $(VRUN)/solve/fsi.csv &: $(RUN)/mesh.msh $(if $(GOH),$(VRUN)/fibers.h5) $(if $(PRESTRESSED),$(VRUN)/prestress.h5) \
             $(INITIAL_FLOW) $(SOLVE_SECTIONS) $(VSECTIONS)/boundary_conditions.yaml $(BIN)/tunica-solve
 	$(BIN)/tunica-solve --scene fsi --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
@@ -182,32 +202,12 @@ render: solve
 	@$(MAKE) --no-print-directory -f $(MAKEFILE_CASES) CASE=$(CASE) LEVEL=$(LEVEL) \
 	  SCENE_FILE=$(VRUN)/scene.mk render-scene
 ifdef SCENE_FILE
-RENDER_FIELDS := $(if $(RIGID),pressure velocity,displacement von_mises $(if $(filter goh,$(SCENE_WALL)),fiber_invariant_a0))
+RENDER_FIELDS := $(if $(RIGID),pressure velocity,displacement von_mises $(if $(filter true,$(SCENE_FIBRES)),fiber_invariant_a0))
 render-scene: $(BIN)/tunica-render
 	@for f in $(RENDER_FIELDS); do \
 	  $(BIN)/tunica-render --results $(VRUN)/solve/results.xdmf --time $(RENDER_TIME) --field $$f \
 	    --region $(if $(RIGID),0,2) --out $(VRUN)/solve/render-$$f.png || exit 1; done
 	@echo "[tunica] rendered $(RENDER_FIELDS) in $(VRUN)/solve/render-*.png"
-endif
-
-# ---- stage 4: centerline extractor (inside the exterior wall, paper Sec. 2.2) ---
-# From the surface centerline.surface names (the scene's SCENE_CENTERLINE_SURFACE):
-# `centerline.surface: lumen` does not build the wall.
-CENTERLINES := $(RUN)/centerlines.vtp
-ifdef SCENE_FILE
-CL_SURFACE := $(or $(SCENE_CENTERLINE_SURFACE),exterior)
-$(CENTERLINES): $(RUN)/$(CL_SURFACE).vtp $(RUN)/$(CL_SURFACE).faces.json $(SECTIONS)/centerline.yaml $(BIN)/tunica-centerline
-	$(BIN)/tunica-centerline --case $(CASE_YAML) --level $(LEVEL) --out $(RUN)
-centerlines-scene: $(CENTERLINES)
-
-# ---- stage 5: fibre generator (paper Sec. 2.2, 2.3; docs/fiber.md) --------------
-# Reads the fiber section and, for theta/gamma, material.wall.
-FIBERS := $(VRUN)/fibers.h5 $(VRUN)/fibers.vtu
-$(FIBERS) &: $(MESH) $(CENTERLINES) $(VSECTIONS)/fiber.yaml $(VSECTIONS)/material.yaml $(BIN)/tunica-fiber
-	@mkdir -p $(VRUN)
-	$(BIN)/tunica-fiber --case $(CASE_YAML) --level $(LEVEL) $(VARIANT_ARG) --mesh $(RUN)/mesh.msh \
-	  --centerlines $(CENTERLINES) --out $(VRUN)
-fibers-scene: $(FIBERS)
 endif
 
 # ---- executables: CMake builds them (a no-op when up to date); a stage re-runs

@@ -388,12 +388,6 @@ std::string CaseConfig::resolve(const std::string& relative) const {
   return (fs::path(folder_) / p).lexically_normal().string();
 }
 
-std::string CaseConfig::scene_wall() const {
-  const ConfigNode s = section("scene");
-  s.allow_only({"wall", "prestress", "outputs"});
-  return s.choice("wall", {"rigid", "neo-hookean", "goh"}, "rigid");
-}
-
 bool CaseConfig::scene_prestress() const {
   const ConfigNode s = section("scene");
   s.allow_only({"wall", "prestress", "outputs"});

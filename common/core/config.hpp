@@ -126,8 +126,8 @@ class CaseConfig {
   /// Resolves a path from the file relative to the case folder.
   std::string resolve(const std::string& relative) const;
 
-  /// The scene (section "scene"): wall model and prestress flag.
-  std::string scene_wall() const;  // rigid | neo-hookean | goh
+  /// The scene's prestress flag (section "scene"; its wall:
+  /// material::read_scene_wall, which knows the wall models).
   bool scene_prestress() const;
 
  private:

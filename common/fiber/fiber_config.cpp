@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "material/material_config.hpp"
+#include "material/wall_models.hpp"
 
 namespace tunica::fiber {
 
@@ -24,8 +26,8 @@ FiberSettings read_fiber_settings(const CaseConfig& config) {
   f.allow_only({"method", "theta", "gamma", "branches", "phi", "radial", "stress"});
   // The fibre angles: this section, else a goh wall's material section.
   const ConfigNode wall = config.section("material").child("wall");
-  const bool goh = wall.defined() && wall.text("model", "") == "goh";
-  if (goh && wall.has("theta")) {
+  const material::WallModel* model = wall.defined() ? material::find_wall_model(wall.text("model", "")) : nullptr;
+  if (model && model->needs_fibres && wall.has("theta")) {
     const material::FiberAngles m = material::read_fiber_angles(wall);
     if (f.has("theta") && std::abs(f.quantity("theta", Dimension::kAngle) - m.theta) > 1e-12)
       throw InputError(config.file(), "key fiber.theta",

@@ -42,4 +42,12 @@ double GOH::evaluate(const Mat3& C, const FiberPair* fibers, Mat3& S, Mat9* CC) 
   return G;
 }
 
+std::unique_ptr<IsochoricModel> read_goh(const ConfigNode& wall) {
+  const double mu = checked(wall, "mu", wall.quantity("mu", Dimension::kPressure), kPositive, " dyn/cm^2");
+  const double k1 = checked(wall, "k1", wall.quantity("k1", Dimension::kPressure), kNonNegative, " dyn/cm^2");
+  const double k2 = checked(wall, "k2", wall.quantity("k2", Dimension::kDimensionless), kPositive);
+  const double kappa = checked(wall, "kappa", wall.number("kappa", 0.0), {0, 1.0 / 3.0, false, false, "in [0, 1/3]"});
+  return std::make_unique<GOH>(mu, k1, k2, kappa);
+}
+
 }  // namespace tunica::material

@@ -13,6 +13,9 @@
 // as in PERIGEE. kappa = 0 gives HGO; kappa = 1/3 an isotropic exponential.
 // Tests: tests/material/test_isochoric.cpp.
 #pragma once
+#include <memory>
+
+#include "core/config.hpp"
 #include "material/isochoric.hpp"
 
 namespace tunica::material {
@@ -40,5 +43,9 @@ class GOH : public IsochoricModel {
   double add_family(const IsochoricKinematics& k, const Vec3& f, Mat3& S, Mat9* CC) const;
   double mu_, k1_, k2_, kappa_;
 };
+
+/// From material.wall: mu > 0, k1 >= 0, k2 > 0, kappa in [0, 1/3] (the
+/// wall-model table's factory; theta and gamma are the fibres').
+std::unique_ptr<IsochoricModel> read_goh(const ConfigNode& wall);
 
 }  // namespace tunica::material

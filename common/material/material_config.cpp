@@ -8,8 +8,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "material/goh.hpp"
-#include "material/neo_hookean.hpp"
+#include "material/wall_models.hpp"
 
 namespace tunica::material {
 namespace {
@@ -22,33 +21,11 @@ double positive(const ConfigNode& n, const std::string& key, Dimension dim, doub
   return checked(n, key, n.quantity(key, dim, fallback), kPositive, unit);
 }
 
-const std::vector<std::string>& goh_keys() {
-  static const std::vector<std::string> k = {"model", "density", "mu", "k1", "k2", "kappa",
-                                             "theta", "gamma", "bulk_modulus", "incompressible"};
-  return k;
-}
-const std::vector<std::string>& neo_hookean_keys() {
-  static const std::vector<std::string> k = {"model", "density", "mu", "bulk_modulus",
-                                             "incompressible"};
-  return k;
-}
-
-std::string wall_model(const ConfigNode& wall) {
+// The wall's model from the table (wall_models.hpp).
+const WallModel& wall_model(const ConfigNode& wall) {
   if (!wall.has("model"))
-    throw InputError(wall.file(), "key " + wall.key_path("model"),
-                     "missing (required: neo-hookean or goh)");
-  return wall.choice("model", {"neo-hookean", "goh"}, "");
-}
-
-std::unique_ptr<IsochoricModel> read_isochoric(const ConfigNode& wall, const std::string& model) {
-  const double mu = positive(wall, "mu", Dimension::kPressure, " dyn/cm^2");
-  if (model == "neo-hookean") return std::make_unique<NeoHookean>(mu);
-  const double k1 = checked(wall, "k1", wall.quantity("k1", Dimension::kPressure), kNonNegative,
-                            " dyn/cm^2");
-  const double k2 = positive(wall, "k2", Dimension::kDimensionless, "");
-  const double kappa = checked(wall, "kappa", wall.number("kappa", 0.0),
-                               {0, 1.0 / 3.0, false, false, "in [0, 1/3]"});
-  return std::make_unique<GOH>(mu, k1, k2, kappa);
+    throw InputError(wall.file(), "key " + wall.key_path("model"), "missing (required: one of the wall models)");
+  return *find_wall_model(wall.choice("model", wall_model_names(), ""));
 }
 
 std::unique_ptr<VolumetricModel> read_volumetric(const ConfigNode& wall) {
@@ -70,10 +47,12 @@ std::unique_ptr<VolumetricModel> read_volumetric(const ConfigNode& wall) {
 }  // namespace
 
 MixedSolid read_wall_material(const ConfigNode& wall) {
-  const std::string model = wall_model(wall);
-  wall.allow_only(model == "goh" ? goh_keys() : neo_hookean_keys());
-  if (model == "goh") read_fiber_angles(wall);  // checked here too: one pass finds every error
-  return MixedSolid(read_isochoric(wall, model), read_volumetric(wall));
+  const WallModel& model = wall_model(wall);
+  std::vector<std::string> keys = {"model", "density", "bulk_modulus", "incompressible"};
+  keys.insert(keys.end(), model.keys.begin(), model.keys.end());
+  wall.allow_only(keys);
+  if (model.needs_fibres) read_fiber_angles(wall);  // checked here too: one pass finds every error
+  return MixedSolid(model.read(wall), read_volumetric(wall));
 }
 
 // theta beyond 90 deg only swaps the roles of a0 and b0 with e_a reversed;

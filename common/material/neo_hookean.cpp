@@ -13,4 +13,8 @@ double NeoHookean::evaluate(const Mat3& C, const FiberPair*, Mat3& S, Mat9* CC) 
   return add_neo_hookean(mu_, isochoric_kinematics(C), S, CC);
 }
 
+std::unique_ptr<IsochoricModel> read_neo_hookean(const ConfigNode& wall) {
+  return std::make_unique<NeoHookean>(checked(wall, "mu", wall.quantity("mu", Dimension::kPressure), kPositive, " dyn/cm^2"));
+}
+
 }  // namespace tunica::material

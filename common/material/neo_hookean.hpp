@@ -4,6 +4,9 @@
 //   CC = 2/3 mu J^-2/3 I1 P~ - 2/3 (C^-1 (x) S + S (x) C^-1).
 // Tests: tests/material/test_isochoric.cpp.
 #pragma once
+#include <memory>
+
+#include "core/config.hpp"
 #include "material/isochoric.hpp"
 
 namespace tunica::material {
@@ -23,5 +26,8 @@ class NeoHookean : public IsochoricModel {
  private:
   double mu_;
 };
+
+/// From material.wall: mu > 0 (the wall-model table's factory).
+std::unique_ptr<IsochoricModel> read_neo_hookean(const ConfigNode& wall);
 
 }  // namespace tunica::material

@@ -7,6 +7,7 @@
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "material/wall_models.hpp"
 
 namespace fs = std::filesystem;
 using tunica::CaseConfig;
@@ -118,7 +119,7 @@ TEST_F(Config, AVariantReplacesTheValuesAtItsDottedKeys) {
 
   const CaseConfig nh = CaseConfig::load(f, "fine", "nh");
   EXPECT_EQ(nh.variant(), "nh");
-  EXPECT_EQ(nh.scene_wall(), "neo-hookean");
+  EXPECT_EQ(tunica::material::read_scene_wall(nh), "neo-hookean");
   // The whole map is replaced: no GOH keys are left behind.
   EXPECT_EQ(nh.section("material").child("wall").keys(), (std::vector<std::string>{"model", "mu"}));
 
@@ -177,7 +178,7 @@ TEST_F(Config, WrongTypesNameFileAndKey) {
   EXPECT_TRUE(has(e.what(), "a list")) << e.what();
   e = refusal([&] { lumen.quantity("smoothing", Dimension::kLength, 1); });
   EXPECT_EQ(e.record(), "key lumen.smoothing");
-  e = refusal([&] { c.scene_wall(); });
+  e = refusal([&] { tunica::material::read_scene_wall(c); });
   EXPECT_TRUE(has(e.what(), "did you mean 'rigid'")) << e.what();
   e = refusal([&] { c.scene_prestress(); });
   EXPECT_EQ(e.record(), "key scene.prestress");
@@ -192,7 +193,7 @@ TEST_F(Config, TypedReadsAndDefaults) {
       "geometry: {project: ../sv, paths: /abs/Paths}\nwall: {delta: 0.12}\n");
   const CaseConfig c = CaseConfig::load(f);
   EXPECT_EQ(c.name(), "aorta");  // the folder name
-  EXPECT_EQ(c.scene_wall(), "goh");
+  EXPECT_EQ(tunica::material::read_scene_wall(c), "goh");
   EXPECT_TRUE(c.scene_prestress());
   EXPECT_EQ(c.section("scene").texts("outputs"), (std::vector<std::string>{"stress", "fibers"}));
   const auto lumen = c.section("lumen");
@@ -217,7 +218,7 @@ TEST_F(Config, TypedReadsAndDefaults) {
 
 TEST_F(Config, DefaultsForAnEmptyCase) {
   const CaseConfig c = CaseConfig::load(write(""));
-  EXPECT_EQ(c.scene_wall(), "rigid");
+  EXPECT_EQ(tunica::material::read_scene_wall(c), "rigid");
   EXPECT_FALSE(c.scene_prestress());
   EXPECT_EQ(c.name(), "aorta");
 }

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "geometry/idealized.hpp"
 #include "io/simvascular.hpp"
+#include "material/wall_models.hpp"
 
 namespace fs = std::filesystem;
 using tunica::geometry::distance_to_axis;
@@ -256,7 +257,7 @@ TEST(Idealized, CaseYamlLoadsBack) {
     std::ofstream(dir / "case.yaml") << tunica::geometry::idealized_case_yaml("curved-tube", ov);
   }
   const auto config = tunica::CaseConfig::load((dir / "case.yaml").string());
-  EXPECT_EQ(config.scene_wall(), "goh");
+  EXPECT_EQ(tunica::material::read_scene_wall(config), "goh");
   const auto params = tunica::geometry::case_parameters(config.section("geometry"), "curved-tube");
   EXPECT_NEAR(params.at("radius"), 0.2, 1e-12);
   EXPECT_NEAR(params.at("bend_angle"), M_PI / 3, 1e-12);

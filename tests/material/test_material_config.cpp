@@ -4,11 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <map>
 
 #include "core/error.hpp"
 #include "material/goh.hpp"
 #include "material/material_config.hpp"
 #include "material/neo_hookean.hpp"
+#include "material/wall_models.hpp"
 
 using namespace tunica::material;
 using tunica::ConfigNode;
@@ -180,4 +182,34 @@ TEST(MaterialConfig, MessagesSayWhatIsWrong) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'kappa'"), std::string::npos) << e.what();
   }
+}
+
+// The wall-model table: every model reads exactly its keys, says whether it
+// needs fibres as its energy does, and is a valid scene.wall. A model added
+// to the table with a key this test has no value for fails here first.
+TEST(WallModels, EveryModelReadsItsKeysAndNoOther) {
+  const std::map<std::string, std::string> sample = {{"mu", "40 kPa"},    {"k1", "2000 kPa"},   {"k2", "20"},
+                                                     {"kappa", "0.2"},    {"theta", "40 deg"},  {"gamma", "5 deg"}};
+  ASSERT_GE(wall_models().size(), 2u);
+  for (const WallModel& m : wall_models()) {
+    std::string yaml = "wall: {model: " + m.name + ", bulk_modulus: 600 kPa";
+    for (const std::string& k : m.keys) {
+      ASSERT_TRUE(sample.count(k)) << m.name << ": no sample value for key " << k << ": add one to this test";
+      yaml += ", " + k + ": " + sample.at(k);
+    }
+    const Materials read = read_materials(section(yaml + "}"));
+    ASSERT_TRUE(read.wall) << m.name;
+    EXPECT_EQ(read.wall->isochoric().name(), m.name);
+    EXPECT_EQ(read.wall->uses_fibers(), m.needs_fibres) << m.name;
+    EXPECT_EQ(find_wall_model(m.name), &m);
+    // A key of no model is refused, naming it.
+    try {
+      read_materials(section(yaml + ", stiffness: 3}"));
+      ADD_FAILURE() << m.name << " accepted an unknown key";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.record(), "key material.wall.stiffness") << e.what();
+    }
+  }
+  EXPECT_EQ(find_wall_model("rigid"), nullptr);
+  EXPECT_EQ(wall_model_names().front(), wall_models().front().name);
 }

@@ -19,6 +19,7 @@
 #include "geometry/tissue_wall.hpp"
 #include "geometry/vessel_surface.hpp"
 #include "material/material_config.hpp"
+#include "material/wall_models.hpp"
 #include "mesh/fsi_mesher.hpp"
 #include "solver/solver_settings.hpp"
 
@@ -57,11 +58,11 @@ std::string section_text(const tunica::CaseConfig& config, const std::string& na
 // when the wall stage starts minutes later. (fluid and boundary_conditions
 // name the mesh's faces: their stages check them against mesh.msh.)
 void check_stage_sections(const tunica::CaseConfig& config) {
-  const bool rigid = config.scene_wall() == "rigid";
+  const bool rigid = tunica::material::read_scene_wall(config) == "rigid";
   tunica::geometry::read_surface_settings(config.section("lumen"));
   if (!rigid) tunica::geometry::read_thickness_ratio(config.section("wall"));
   tunica::mesh::read_mesh_options(config.section("mesh"));
-  if (config.scene_wall() == "goh") {
+  if (tunica::material::scene_needs_fibres(config)) {
     tunica::centerline::read_centerline_settings(config.section("centerline"));
     tunica::fiber::read_fiber_settings(config);
   }
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
         app.add_option("--out", out, "file the section is written to (only if changed)");
         app.add_option("--scene-make", scene_make,
                        "check every section the scene's stages read, then write the scene as make variables (SCENE_WALL, "
-                       "SCENE_PRESTRESS, SCENE_PRESTRESS_FLOW, SCENE_SOLVE, SCENE_OUTLETS, SCENE_CENTERLINE_SURFACE)");
+                       "SCENE_FIBRES, SCENE_PRESTRESS, SCENE_PRESTRESS_FLOW, SCENE_SOLVE, SCENE_OUTLETS, SCENE_CENTERLINE_SURFACE)");
       },
       [&] {
         const auto config = tunica::CaseConfig::load(case_file, level, variant);
@@ -99,7 +100,9 @@ int main(int argc, char** argv) {
           const auto centerline = tunica::centerline::read_centerline_settings(config.section("centerline"));
           std::ostringstream s;
           s << "# scene of " << config.file() << "\n"
-            << "SCENE_WALL := " << config.scene_wall() << "\n"
+            << "SCENE_WALL := " << tunica::material::read_scene_wall(config) << "\n"
+            // the wall model's fibres: centerlines and tunica-fiber (material/wall_models.hpp)
+            << "SCENE_FIBRES := " << (tunica::material::scene_needs_fibres(config) ? "true" : "false") << "\n"
             << "SCENE_PRESTRESS := " << (config.scene_prestress() ? "true" : "false") << "\n"
             // the paper's initialization: the prestress loaded by a rigid-wall flow (prestress.flow)
             << "SCENE_PRESTRESS_FLOW := "
