@@ -25,7 +25,8 @@
 #include <vector>
 
 #include "core/atomic_output.hpp"
-#include "mesh/fsi_mesher.hpp"
+#include "mesh/fsi_mesh.hpp"
+#include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
 

@@ -6,7 +6,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -33,8 +32,6 @@ namespace geo = gmsh::model::geo;
 using Eigen::Vector3d;
 
 namespace {
-
-Vector3d vec(const nlohmann::json& a) { return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()}; }
 
 using Tri = std::array<long, 3>;
 Tri sorted(Tri t) {
@@ -218,141 +215,8 @@ WallExtrusion extrude_wall_layers(const std::vector<RawTet>& raw, const std::vec
 
 }  // namespace
 
-std::vector<SurfaceFace> read_faces(const std::string& faces_json) {
-  std::ifstream in(faces_json);
-  if (!in) throw InputError(faces_json, "", "cannot open the faces file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const std::exception& e) {
-    throw InputError(faces_json, "", std::string("not JSON: ") + e.what());
-  }
-  std::vector<SurfaceFace> faces;
-  if (!j.contains("faces") || !j["faces"].is_array()) throw InputError(faces_json, "faces", "no faces array");
-  for (size_t i = 0; i < j["faces"].size(); ++i) {
-    const auto& r = j["faces"][i];
-    const std::string rec = "faces[" + std::to_string(i) + "]";
-    SurfaceFace f;
-    try {
-      f.id = r.at("id").get<int>();
-      f.name = r.value("name", "");
-      if (r.contains("center")) {
-        f.cap = true;
-        f.center = vec(r.at("center"));
-        f.normal = vec(r.at("normal")).normalized();
-        f.radius = r.at("radius").get<double>();
-      }
-    } catch (const std::exception& e) {
-      throw InputError(faces_json, rec, std::string("malformed face: ") + e.what());
-    }
-    if (f.name.empty()) throw InputError(faces_json, rec, "face " + std::to_string(f.id) + " has no name");
-    if (f.cap && !(f.radius > 0)) throw InputError(faces_json, rec, "cap " + f.name + " has no positive radius");
-    faces.push_back(f);
-  }
-  return faces;
-}
-
 // Default first-layer height over the element size (see build_fsi_mesh).
 constexpr double kFirstLayerShare = 0.25;
-
-MeshOptions read_mesh_options(const ConfigNode& mesh) {
-  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "max_memory"});
-  MeshOptions o;
-  const auto size = mesh.length_or_relative("size", {o.size, o.relative_size});
-  o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
-  o.min_size = size.min, o.max_size = size.max;
-  const auto bl = mesh.length_or_relative("bl_thickness", {o.bl_thickness, o.bl_relative});
-  o.bl_thickness = bl.absolute, o.bl_relative = bl.absolute > 0 ? o.bl_relative : bl.relative;
-  o.layers = int(mesh.integer("layers", o.layers));
-  if (o.layers < 1) throw InputError(mesh.file(), "key " + mesh.key_path("layers"), "at least one boundary layer is needed");
-  o.ratio = mesh.number("ratio", o.ratio);
-  if (!(o.ratio > 0 && o.ratio <= 1)) throw InputError(mesh.file(), "key " + mesh.key_path("ratio"), "must be in (0, 1]");
-  o.wall_elements = mesh.number("wall_elements", o.wall_elements);
-  if (o.wall_elements < 0) throw InputError(mesh.file(), "key " + mesh.key_path("wall_elements"), "must be >= 0");
-  if (mesh.has("max_memory")) {
-    const std::string text = mesh.text("max_memory");
-    try {
-      o.max_memory = parse_bytes(text);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(mesh.file(), "key " + mesh.key_path("max_memory"),
-                       "'" + text + "': " + e.what() + " (e.g. 8 GB, 500 MB)");
-    }
-  }
-  return o;
-}
-
-std::vector<double> layer_heights(int layers, double ratio, double thickness) {
-  std::vector<double> h(static_cast<size_t>(layers), 0.0);
-  double sum = 0, w = 1;
-  for (int k = 0; k < layers; ++k) h[size_t(k)] = w, sum += w, w /= ratio;
-  for (auto& x : h) x *= thickness / sum;
-  return h;
-}
-
-double min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
-  const std::array<Vector3d, 4> p = {a, b, c, d};
-  // Face normals (outward up to sign) opposite each vertex.
-  std::array<Vector3d, 4> n;
-  for (int i = 0; i < 4; ++i) {
-    const Vector3d& x = p[size_t((i + 1) % 4)];
-    const Vector3d& y = p[size_t((i + 2) % 4)];
-    const Vector3d& z = p[size_t((i + 3) % 4)];
-    Vector3d m = (y - x).cross(z - x);
-    if (m.dot(p[size_t(i)] - x) > 0) m = -m;  // outward
-    n[size_t(i)] = m.normalized();
-  }
-  double best = 180;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double cosang = std::clamp(-n[size_t(i)].dot(n[size_t(j)]), -1.0, 1.0);
-      best = std::min(best, std::acos(cosang) * 180.0 / kPi);
-    }
-  return best;
-}
-
-double oriented_min_dihedral_deg(const Vector3d& a, const Vector3d& b, const Vector3d& c, const Vector3d& d) {
-  return fem::tet_volume(a, b, c, d) > 0 ? min_dihedral_deg(a, b, c, d) : -1;
-}
-
-std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& in) {
-  std::array<long, 6> p = in;
-  const int k = int(std::min_element(p.begin(), p.end()) - p.begin());
-  if (k >= 3) p = {in[3], in[4], in[5], in[0], in[1], in[2]};  // lowest node on the bottom
-  const int s = int(std::min_element(p.begin(), p.begin() + 3) - p.begin());
-  const std::array<long, 6> q = {p[size_t(s)], p[size_t((s + 1) % 3)], p[size_t((s + 2) % 3)],
-                                 p[size_t(3 + s)], p[size_t(3 + (s + 1) % 3)], p[size_t(3 + (s + 2) % 3)]};
-  const long a = q[0], b = q[1], c = q[2], d = q[3], e = q[4], f = q[5];
-  // a is the lowest: quads abed and acfd are cut through a; bcfe through its lowest.
-  if (std::min(b, f) < std::min(c, e)) return {{{a, b, c, f}, {a, b, f, e}, {a, e, f, d}}};
-  return {{{a, b, c, e}, {a, e, c, f}, {a, e, f, d}}};
-}
-
-// The cap whose plane and disk are nearest to `p` (distance to the plane plus
-// the excess over the radius).
-size_t nearest_cap(const std::vector<SurfaceFace>& caps, const Vector3d& p, double* distance) {
-  size_t best = 0;
-  double bd = INFINITY, b_ratio = INFINITY;
-  for (size_t k = 0; k < caps.size(); ++k) {
-    const Vector3d d = p - caps[k].center;
-    const double axial = std::abs(d.dot(caps[k].normal));
-    const double radial = (d - d.dot(caps[k].normal) * caps[k].normal).norm();
-    const double score = axial + std::max(0.0, radial - 1.5 * caps[k].radius);
-    // Two coplanar caps side by side both score 0 between them (an outlet's
-    // exterior rim within 1.5 radii of its neighbour's centre): the one the
-    // point is nearer in radii wins.
-    const double ratio = radial / caps[k].radius;
-    if (score < bd || (score == bd && ratio < b_ratio)) bd = score, best = k, b_ratio = ratio;
-  }
-  if (distance) *distance = bd;
-  return best;
-}
-
-// Quad (p, q, r, s), in cyclic order, cut by the diagonal through its lowest node.
-std::array<std::array<long, 3>, 2> split_quad(const std::array<long, 4>& q) {
-  const int k = int(std::min_element(q.begin(), q.end()) - q.begin());
-  const long a = q[size_t(k)], b = q[size_t((k + 1) % 4)], c = q[size_t((k + 2) % 4)], d = q[size_t((k + 3) % 4)];
-  return {{{a, b, c}, {a, c, d}}};
-}
 
 FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFace>& lumen_faces,
                        const std::string& lumen_file, const data::PolyData& exterior,
@@ -916,98 +780,6 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
     }
   }
   return result;
-}
-
-void write_msh(const std::string& file, const FsiMesh& mesh) {
-  core::GmshSession session;
-  try {
-    gmsh::model::add("tunica-mesh");
-    const bool wall = std::count(mesh.region.begin(), mesh.region.end(), 2) > 0;
-    gmsh::model::addDiscreteEntity(3, 1);
-    if (wall) gmsh::model::addDiscreteEntity(3, 2);
-    std::vector<int> owner(mesh.nodes.size(), 2);
-    for (size_t e = 0; e < mesh.tets.size(); ++e)
-      if (mesh.region[e] == 1)
-        for (int n : mesh.tets[e]) owner[size_t(n)] = 1;
-    for (int v = 1; v <= (wall ? 2 : 1); ++v) {
-      std::vector<size_t> tags;
-      std::vector<double> xyz;
-      for (size_t n = 0; n < mesh.nodes.size(); ++n)
-        if (owner[n] == v) {
-          tags.push_back(n + 1);
-          for (int k = 0; k < 3; ++k) xyz.push_back(mesh.nodes[n][k]);
-        }
-      gmsh::model::mesh::addNodes(3, v, tags, xyz);
-      std::vector<size_t> conn;
-      for (size_t e = 0; e < mesh.tets.size(); ++e)
-        if (mesh.region[e] == v)
-          for (int n : mesh.tets[e]) conn.push_back(size_t(n) + 1);
-      gmsh::model::mesh::addElementsByType(v, 4, {}, conn);
-      gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {v}, v), v == 1 ? "fluid" : "wall");
-    }
-    for (size_t i = 0; i < mesh.face_names.size(); ++i) {
-      const int tag = int(i) + 1;
-      gmsh::model::addDiscreteEntity(2, tag);
-      std::vector<size_t> conn;
-      for (size_t f = 0; f < mesh.faces.size(); ++f)
-        if (mesh.face_tag[f] == tag)
-          for (int n : mesh.faces[f]) conn.push_back(size_t(n) + 1);
-      gmsh::model::mesh::addElementsByType(tag, 2, {}, conn);
-      gmsh::model::setPhysicalName(2, gmsh::model::addPhysicalGroup(2, {tag}, tag), mesh.face_names[i]);
-    }
-    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-    gmsh::option::setNumber("Mesh.Binary", 0);
-    gmsh::write(file);
-  } catch (const std::string& e) {
-    throw NumericalError("writing " + file, NAN, e);
-  }
-}
-
-void write_vtu(const std::string& file, const FsiMesh& mesh) {
-  data::UnstructuredGrid g;
-  g.points = mesh.nodes;
-  g.tetrahedra = mesh.tets;
-  auto& r = g.cell_data["Region"];
-  r.integer = true;
-  for (int x : mesh.region) r.values.push_back(x);
-  io::write_vtu(file, g);
-}
-
-void write_faces_vtp(const std::string& file, const FsiMesh& mesh) {
-  data::PolyData p;
-  p.points = mesh.nodes;
-  p.triangles = mesh.faces;
-  auto& t = p.cell_data["FaceTag"];
-  t.integer = true;
-  for (int x : mesh.face_tag) t.values.push_back(x);
-  p.field_data["FaceNames"] = mesh.face_names;
-  io::write_vtp(file, p);
-}
-
-void write_quality_json(const std::string& file, const FsiMesh& mesh) {
-  nlohmann::json j = quality_report(mesh);
-  j["size_min"] = mesh.min_size;
-  j["boundary_layer"]["scaled_with_local_radius"] = mesh.bl_scaled;
-  if (mesh.bl_scaled) j["boundary_layer"]["reference_radius"] = mesh.bl_reference_radius;
-  j["local_radius"] = {{"min", mesh.min_local_radius}, {"max", mesh.max_local_radius}, {"source", mesh.radius_source}};
-  if (mesh.wall_elements > 0) {
-    // A Delaunay wall (where the extrusion gives up) is sized for the count
-    // but does not guarantee it: say so rather than let it pass unseen.
-    const auto& across = j["wall_elements_across"];
-    if (across.contains("min") && across["min"].get<double>() < mesh.wall_elements) {
-      const auto at = across["min_at"].get<std::vector<double>>();
-      std::ostringstream where;
-      where << " (" << across["under_requested"].get<long>() << " of " << across["samples"].get<long>()
-            << " rays fewer, e.g. from (" << at[0] << ", " << at[1] << ", " << at[2] << "))";
-      log_info("warning: " + std::to_string(int(mesh.wall_elements)) + " elements across the wall were asked; the " +
-               mesh.wall_mesh + " wall has at least " + std::to_string(across["min"].get<int>()) +
-               " along the lumen normals, mean " + std::to_string(across["mean"].get<double>()) + where.str());
-    }
-  }
-  if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
-  if (mesh.bridge_tets > 0) j["bridge_tetrahedra"] = mesh.bridge_tets;
-  if (mesh.wall_layers > 0) j["wall_layers"] = mesh.wall_layers;
-  std::ofstream(file) << j.dump(2) << "\n";
 }
 
 }  // namespace tunica::mesh

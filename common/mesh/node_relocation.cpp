@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mesh/fsi_mesher.hpp"
+#include "mesh/fsi_mesh.hpp"
+#include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
 

@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "mesh/fsi_mesher.hpp"
+#include "mesh/fsi_mesh.hpp"
+#include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
 

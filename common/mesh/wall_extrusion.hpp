@@ -31,7 +31,8 @@
 #include <vector>
 
 #include "data/poly_data.hpp"
-#include "mesh/fsi_mesher.hpp"
+#include "mesh/fsi_mesh.hpp"
+#include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
 

@@ -15,7 +15,8 @@
 // triangles (a bridge's rim, a divider's crest) gmsh puts no node inside
 // and a tet spans interface to exterior.
 #pragma once
-#include "mesh/fsi_mesher.hpp"
+#include "mesh/fsi_mesh.hpp"
+#include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
 

@@ -1,0 +1,32 @@
+// What the mesher is asked for: sizes, boundary layer, wall elements,
+// the memory bound; from case.yaml's `mesh` section (docs/mesh.md).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace tunica::mesh {
+
+struct MeshOptions {
+  double size = 0;            ///< element size, cm; <= 0: relative_size x the local radius
+  double relative_size = 0.2; ///< fluid element size / local radius (when size <= 0)
+  double min_size = 0, max_size = 0;  ///< > 0: the relative size clamped to these (cm)
+  double wall_elements = 0;   ///< > 0: elements across the wall thickness (extruded wall layers; 0: automatic)
+  int layers = 3;           ///< boundary layers
+  double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
+  double bl_thickness = 0;  ///< total boundary-layer thickness, cm (uniform); <= 0: bl_relative x the local radius
+  double bl_relative = 0;   ///< <= 0: max(0.15, enough for h_1 >= 0.2 x the element size)
+  bool lumen_only = false;  ///< rigid wall: fluid only, no wall.* groups
+  std::int64_t max_memory = 0;  ///< bytes; past it the mesher stops, exit 2 (0: 80 % of the machine's)
+};
+
+/// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
+/// wall_elements; each may be a map over levels). InputError names the key.
+MeshOptions read_mesh_options(const ConfigNode& mesh);
+
+/// Heights of the layers from the wall inward: h_1 (at the wall) ... h_n,
+/// h_{k} = ratio * h_{k+1}, summing to `thickness`.
+std::vector<double> layer_heights(int layers, double ratio, double thickness);
+
+}  // namespace tunica::mesh
