@@ -29,7 +29,6 @@ const Color kPalette[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05},  {0.17, 0.63, 0.
                           {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},
                           {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
 
-
 void draw_panel(Canvas& c, const PlotPanel& p, int top, int height) {
   const int left = 96, right = c.width() - 200, plot_top = top + 40, bottom = top + height - 58;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;

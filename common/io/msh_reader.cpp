@@ -247,7 +247,6 @@ void read_faces(const std::vector<Group>& surfaces, const MshReadOptions& option
 
 }  // namespace
 
-
 TetMesh read_msh(const std::string& file, const MshReadOptions& options) {
   check_is_msh(file);
   core::GmshSession session;

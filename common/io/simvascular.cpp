@@ -26,7 +26,6 @@ using data::Vec3;
 using data::attribute;
 using data::set_attribute;
 
-
 namespace {
 
 namespace fs = std::filesystem;

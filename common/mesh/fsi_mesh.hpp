@@ -45,7 +45,7 @@ struct FsiMesh {
   double min_size = 0;                   ///< the smallest
   double min_local_radius = 0, max_local_radius = 0;
   std::string radius_source;  ///< "contours" (lumen.vtp's LocalRadius) or "rays"
-  double wall_elements = 0;              ///< requested elements across the wall (0: not asked)
+  int wall_elements = 0;                 ///< requested elements across the wall (0: not asked)
   std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "layers+bridge" (and a
                                          ///< Delaunay fill at a wall bridge, bridge_fill.hpp), "delaunay", "" (no wall)
   long bridge_tets = 0;                  ///< tetrahedra of the bridge fill

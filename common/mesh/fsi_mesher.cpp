@@ -733,8 +733,8 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
       // The count across the wall made good by bisection (wall_refinement.hpp),
       // again after the relocation, whose moves can take a piece off a ray.
       auto refine_across = [&] {
-        if (!wall || !(result.wall_elements > 1)) return;
-        const int across = int(std::ceil(result.wall_elements));
+        if (!wall || result.wall_elements <= 1) return;
+        const int across = result.wall_elements;
         const auto cut = refine_wall_across(result, across);
         if (cut.rays_under_before > 0)
           log_info("wall: " + std::to_string(cut.rays_under_before) + " interface rays crossed fewer than " +

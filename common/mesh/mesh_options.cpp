@@ -19,8 +19,7 @@ MeshOptions read_mesh_options(const ConfigNode& mesh) {
   if (o.layers < 1) throw InputError(mesh.file(), "key " + mesh.key_path("layers"), "at least one boundary layer is needed");
   o.ratio = mesh.number("ratio", o.ratio);
   if (!(o.ratio > 0 && o.ratio <= 1)) throw InputError(mesh.file(), "key " + mesh.key_path("ratio"), "must be in (0, 1]");
-  o.wall_elements = mesh.number("wall_elements", o.wall_elements);
-  if (o.wall_elements < 0) throw InputError(mesh.file(), "key " + mesh.key_path("wall_elements"), "must be >= 0");
+  o.wall_elements = int(at_least(mesh, "wall_elements", mesh.integer("wall_elements", o.wall_elements), 0));
   if (mesh.has("max_memory")) {
     const std::string text = mesh.text("max_memory");
     try {

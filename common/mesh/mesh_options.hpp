@@ -12,7 +12,7 @@ struct MeshOptions {
   double size = 0;            ///< element size, cm; <= 0: relative_size x the local radius
   double relative_size = 0.2; ///< fluid element size / local radius (when size <= 0)
   double min_size = 0, max_size = 0;  ///< > 0: the relative size clamped to these (cm)
-  double wall_elements = 0;   ///< > 0: elements across the wall thickness (extruded wall layers; 0: automatic)
+  int wall_elements = 0;      ///< > 0: elements across the wall thickness (extruded wall layers; 0: automatic)
   int layers = 3;           ///< boundary layers
   double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
   double bl_thickness = 0;  ///< total boundary-layer thickness, cm (uniform); <= 0: bl_relative x the local radius

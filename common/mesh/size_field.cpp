@@ -83,7 +83,7 @@ SizeField::SizeField(const data::PolyData& lumen, const data::PolyData& exterior
   }
   // An extruded wall with no count asked gets layers about one element size
   // thick (split prisms are best near height = side), at least one.
-  layers_ = int(std::ceil(rule_.wall_elements));
+  layers_ = rule_.wall_elements;
   if (rule_.wall_layers && layers_ <= 0 && !exterior.triangles.empty()) {
     std::vector<double> per_size;
     for (size_t v = 0; v < radius_.size(); ++v) per_size.push_back(thickness_[v] / fluid_size(v));

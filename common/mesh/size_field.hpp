@@ -23,7 +23,7 @@ struct SizeRule {
   double absolute = 0;       ///< cm; > 0: this size everywhere in the fluid (capped by the wall rule)
   double relative = 0.2;     ///< else: relative x local radius,
   double min = 0, max = 0;   ///< clamped to [min, max] where > 0 (cm)
-  double wall_elements = 0;  ///< > 0: elements across the wall thickness (a Delaunay wall: sized kAcross t, one across, and bisected to this)
+  int wall_elements = 0;  ///< > 0: elements across the wall thickness (a Delaunay wall: sized kAcross t, one across, and bisected to this)
   bool wall_layers = false;  ///< the wall is extruded in layers (wall_extrusion.hpp), wall_elements of them, or,
                              ///< when that is 0, about one fluid element size thick: the size only keeps
                              ///< the layers from getting flat (kWallLayerShare)

@@ -38,7 +38,6 @@ using namespace tunica::solver;  // the library a scene composes
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
-
 namespace {
 
 // The flow's consistent traction on its walls: the momentum residual at a

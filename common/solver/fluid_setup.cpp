@@ -73,7 +73,6 @@ std::vector<double> inflow_profile(const data::TetMesh& mesh, const std::vector<
   return profile;
 }
 
-
 fem::FluidStabilization read_stabilization(const ConfigNode& fluid) {
   fem::FluidStabilization stab;
   if (!fluid.has("stabilization")) return stab;
