@@ -1,5 +1,5 @@
 # The FSI speed benchmark (issue 10; bench/fsi-speed.sh): the pressure-wave
-# tube of the FSI acceptance test (tests/fsi_scene/wave_case.hpp) meshed at
+# tube of the FSI acceptance test (tests/scene/wave_case.hpp) meshed at
 # element size 0.1 cm (level medium) or 0.25 cm (coarse, the test's mesh).
 name: fsi-wave
 scene:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Poiseuille on the pipeline's straight-tube meshes at the three levels (a
-# report, not a test; tests/solver/test_fluid.cpp runs coarse and medium):
+# report, not a test; tests/scene/test_fluid.cpp runs coarse and medium):
 # steady rigid-wall flow, Q = 0.3 cm^3/s, mu = 0.04 P, rho = 1.06, pressure
 # outlet 0; dP = inlet mean pressure - outlet mean pressure (outlets.csv)
 # against Hagen-Poiseuille 8 mu L Q/(pi r^4), r = 0.3, L = 3, and against the

@@ -350,11 +350,11 @@ class InflationGoh(GtestRung):
     41.4 kPa, k1 2018.8 kPa, k2 20, kappa 0, fibres at +-47 deg; 120 mmHg in
     40 quasi-static steps), tetrahedra of size h: the largest error of the
     inner radial displacement over the load steps, relative to it, against
-    the semi-analytic solution (tests/solver/test_inflation.cpp, whose
+    the semi-analytic solution (tests/scene/test_inflation.cpp, whose
     DISABLED_GohStudyRung runs each rung)."""
     name, ladder, parameter = "inflation-goh", "mesh", "element size h (cm)"
     reference = "semi-analytic: radial equilibrium of the GOH tube integrated (Gauss-Legendre)"
-    binary, test = "test_solver", "solver_inflation.DISABLED_GohStudyRung"
+    binary, test = "test_scene", "solver_inflation.DISABLED_GohStudyRung"
 
     def rungs(self):
         return [0.06, 0.045, 0.035, 0.025, 0.018]
@@ -369,7 +369,7 @@ class WomersleySteps(GtestRung):
     medium mesh, time steps T/16 to T/80: the largest nodal velocity error
     in the middle third at t = T/8, T/4, 3T/8, T/2 as a fraction of the peak
     velocity, against the analytic Bessel-function solution with its start-up
-    transient (tests/solver/test_womersley.cpp, whose DISABLED_StudyRung runs
+    transient (tests/scene/test_womersley.cpp, whose DISABLED_StudyRung runs
     each rung)."""
     name, ladder, parameter = "womersley-dt", "time step", "dt / T"
     reference = "analytic: Womersley's solution plus the exact start-up transient"
@@ -380,7 +380,7 @@ class WomersleySteps(GtestRung):
     def rungs(self):
         return [1 / 16, 1 / 24, 1 / 40, 1 / 80]
 
-    binary, test = "test_solver", "Womersley.DISABLED_StudyRung"
+    binary, test = "test_scene", "Womersley.DISABLED_StudyRung"
 
     def env(self, dt):
         return {"TUNICA_STUDY_LEVEL": "medium", "TUNICA_STUDY_STEPS": str(round(1 / dt))}
@@ -390,10 +390,10 @@ class WomersleyMesh(GtestRung):
     """Womersley flow as in womersley-dt, on gmsh's Delaunay tube (r 0.3,
     L 1.5, no boundary layer) of element size h, dt = T/40: the largest nodal
     velocity error in the middle third at the four phases, relative to the
-    peak velocity (tests/solver/test_womersley.cpp, DISABLED_StudyRung)."""
+    peak velocity (tests/scene/test_womersley.cpp, DISABLED_StudyRung)."""
     name, ladder, parameter = "womersley-mesh", "mesh", "element size h (cm)"
     reference = "analytic: Womersley's solution plus the exact start-up transient"
-    binary, test = "test_solver", "Womersley.DISABLED_StudyRung"
+    binary, test = "test_scene", "Womersley.DISABLED_StudyRung"
     note = """The largest errors sit next to the wall at the peak phases, where
     the Stokes layer (thickness sqrt(2 nu/omega) = 0.11 cm) is resolved by a
     few elements only: the pipeline's boundary-layer mesh of the medium size
@@ -542,7 +542,7 @@ class CurvedTubeFsi:
     (spline, wall, mesh, centerlines, fibres, the FSI solve) over the
     prestretch: the cosine ramp to 3.0 mL/s in 0.1 s and its hold to
     t = 0.2 s against R = 35553.33 (80 mmHg), dt = 0.05 s (the test-size
-    setting of tests/fsi_scene's trends test: one boundary layer, 2 elements
+    setting of tests/scene's trends test: one boundary layer, 2 elements
     across the wall), at element sizes relative to the radius, 8/h edges
     around. The measures at t = 0.2 s: the outlet-area change A/A_0 - 1 and
     the wall's peak von Mises stress as the value exceeded in 1 % of the

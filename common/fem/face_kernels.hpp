@@ -89,7 +89,7 @@ class BackflowStabilization : public FaceKernel {
 ///   R_A^v -= int_X N_A t dA = sum_B M_AB t_B,  M_AB = A0 (1 + d_AB)/12;
 /// no tangent. The prestress's load from a rigid-wall flow (paper Sec. 2.4:
 /// sigma0 balances its pressure and WSS): the flow's consistent traction,
-/// whose nodal forces it reproduces exactly (solver/fluid_mode.cpp); dead,
+/// whose nodal forces it reproduces exactly (scene/fluid_scene.cpp); dead,
 /// since Algorithm 3 ends with the wall where it was imaged.
 class NodalTraction : public FaceKernel {
  public:

@@ -67,7 +67,7 @@ std::vector<BoundaryCondition> without_pressure_loads(std::vector<BoundaryCondit
 
 // The load of a rigid-wall flow on the wall: the consistent traction the
 // fluid scene writes at its end (wall_traction.vtp beside its results.xdmf,
-// solver/fluid_mode.cpp: the nodal forces of its momentum residual at the
+// scene/fluid_scene.cpp: the nodal forces of its momentum residual at the
 // no-slip rows, as a P1 traction), at the interface nodes of `wall` (the
 // wall region of `mesh_file`; the flow ran on its fluid region), 3 per node
 // of `wall`, 0 elsewhere; nodes matched by their ids in the file.

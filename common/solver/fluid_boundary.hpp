@@ -1,7 +1,7 @@
 // The boundary data of the fluid (case.yaml section `fluid`, docs/solver.md
 // "Fluid"): inlet, no-slip walls, outlets. Parsing and checks against the
 // mesh's faces only; what the solver builds from it lives with the scene
-// (fluid_mode) and the outlet models (outlets.hpp).
+// (scene/fluid_scene) and the outlet models (outlets.hpp).
 //
 //   fluid:
 //     inlet: {face: inlet, flow: <waveform>, ramp: <ramp>}   # Q(t), cm^3/s into the domain

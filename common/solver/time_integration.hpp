@@ -13,7 +13,7 @@
 //   y_{n+1}        = y_n + dt ydot_n + gamma dt (ydot_{n+1} - ydot_n)
 //   y_{n+alpha_f}  = y_n + alpha_f (y_{n+1} - y_n)
 //   ydot_{n+alpha_m} = ydot_n + alpha_m (ydot_{n+1} - ydot_n).
-// Covered by tests/fem/test_time_integration.cpp.
+// Covered by tests/solver/test_time_integration.cpp.
 #pragma once
 #include <string>
 

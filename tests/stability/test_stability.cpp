@@ -15,7 +15,7 @@
 #include <map>
 #include <set>
 
-#include "../fsi_scene/wave_case.hpp"
+#include "../scene/wave_case.hpp"
 #include "../solver/lumen_meshes.hpp"
 #include "../solver/solver_testing.hpp"
 #include "mesh/fsi_mesher.hpp"
@@ -282,7 +282,7 @@ TEST_F(StabilityFlow, LargeStepWithRhoInfZero) {
   expect_solved(o, 50.0);
 }
 
-// ---- FSI: the pressure-wave tube (tests/fsi_scene/wave_case.hpp) -------------
+// ---- FSI: the pressure-wave tube (tests/scene/wave_case.hpp) -------------
 
 class StabilityFsi : public ::testing::Test {
  protected:

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver_testing.hpp"
+#include "../solver/solver_testing.hpp"
 
 namespace tunica::testing {
 namespace {

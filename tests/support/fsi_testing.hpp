@@ -7,8 +7,8 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "../support/box_mesh.hpp"
-#include "../support/petsc_testing.hpp"
+#include "box_mesh.hpp"
+#include "petsc_testing.hpp"
 #include "fem/petsc.hpp"
 #include "data/tet_mesh.hpp"
 

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "../support/testing.hpp"
-#include "lumen_meshes.hpp"
+#include "../solver/lumen_meshes.hpp"
 
 namespace tunica::testing {
 namespace {

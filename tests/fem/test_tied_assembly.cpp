@@ -13,7 +13,7 @@
 #include <memory>
 #include <random>
 
-#include "fsi_testing.hpp"
+#include "../support/fsi_testing.hpp"
 #include "fem/assembly.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/fluid_kernel.hpp"

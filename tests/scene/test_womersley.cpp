@@ -33,7 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/testing.hpp"
-#include "lumen_meshes.hpp"
+#include "../solver/lumen_meshes.hpp"
 #include "io/msh_reader.hpp"
 #include "io/xdmf.hpp"
 

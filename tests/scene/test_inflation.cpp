@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "solver_testing.hpp"
+#include "../solver/solver_testing.hpp"
 
 namespace tunica::testing {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "fem/assembly.hpp"
 #include "fem/interface_split.hpp"
-#include "fsi_testing.hpp"
+#include "../support/fsi_testing.hpp"
 #include "solver/time_integration.hpp"
 #include "solver/unified_state.hpp"
 

@@ -1,4 +1,4 @@
-// tunica-prestress (paper Algorithm 3; common/solver/prestress_mode.hpp) on
+// tunica-prestress (paper Algorithm 3; common/scene/prestress_scene.hpp) on
 // the quarter tube wall of the inflation tests, plane strain, lumen
 // pressure P:
 // - the fixed point is reached and sigma0 balances the load exactly in the
@@ -20,7 +20,7 @@
 #include <fstream>
 
 #include "io/prestress_file.hpp"
-#include "solver_testing.hpp"
+#include "../solver/solver_testing.hpp"
 
 namespace tunica::testing {
 namespace {

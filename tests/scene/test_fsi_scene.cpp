@@ -312,7 +312,7 @@ TEST_F(FsiScene, APrestressedWallHoldsTheLumenPressureWhereItWasImaged) {
   // P R^2/(E h) = 0.011 cm (Lame's thick cylinder: 0.0107 cm); measured
   // 0.017 cm over 2 ms with the inertia's overshoot, in 40 s of Newton
   // cut-backs: that control run is not repeated here (the solid one is, in
-  // tests/solver/test_prestress.cpp).
+  // tests/scene/test_prestress.cpp).
   write_file(*root_ / "wave/case.yaml", wave_case({}) +
                                             "variants:\n  held:\n"
                                             "    fluid.inlet: {face: inlet, pressure: 10 mmHg}\n"

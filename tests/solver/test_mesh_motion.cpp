@@ -12,7 +12,7 @@
 
 #include "../support/testing.hpp"
 #include "fem/partitioned_mesh.hpp"
-#include "fsi_testing.hpp"
+#include "../support/fsi_testing.hpp"
 #include "io/msh_reader.hpp"
 #include "solver/mesh_motion.hpp"
 

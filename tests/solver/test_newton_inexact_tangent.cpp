@@ -14,7 +14,7 @@
 
 #include <Eigen/Dense>
 
-#include "fsi_testing.hpp"
+#include "../support/fsi_testing.hpp"
 #include "solver/newton.hpp"
 
 namespace tunica::testing {
