@@ -209,40 +209,53 @@ std::vector<double> read_initial_flow(const std::string& xdmf, const std::string
   return y;
 }
 
-}  // namespace
+// The FSI problem of the case, every input read and checked.
+struct FsiProblem {
+  material::Materials materials;
+  data::TetMesh mesh;
+  std::vector<material::FiberPair> wall_fibers;  ///< per wall quadrature point, empty without
+  std::vector<Eigen::Matrix3d> wall_prestress;   ///< sigma0 per wall quadrature point, empty without
+  double initial_pressure = 0;                   ///< the lumen's at t = 0 (fluid at rest)
+  std::vector<double> initial_flow;              ///< (v, p) per node of --initial-flow, empty without
+  FluidBoundary bc;
+  fem::FluidStabilization stabilization;
+  std::vector<BoundaryCondition> bcs;            ///< the wall's faces
+  TimeSettings time;
+  SolverSettings settings;
+};
 
-FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
-  // 1. Read and check every input; nothing is written before this is done.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
-  const material::Materials materials = material::read_materials(config.section("material"));
-  if (!materials.wall)
+FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
+  FsiProblem p;
+  p.materials = material::read_materials(config.section("material"));
+  if (!p.materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the FSI scene needs the wall's material");
-  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
+  p.mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
+  const data::TetMesh& mesh = p.mesh;
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the FSI scene couples across it");
-  const std::vector<material::FiberPair> wall_fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
-  const std::vector<Eigen::Matrix3d> wall_prestress = read_wall_prestress(in.prestress_file, mesh);
+  p.wall_fibers = read_wall_fibers(p.materials, in.fibers_file, mesh, config.file());
+  p.wall_prestress = read_wall_prestress(in.prestress_file, mesh);
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
   fl.allow_only({"inlet", "outlets", "stabilization", "initial_pressure"});
   // The lumen's pressure at t = 0 (the fluid at rest): with a prestressed
   // wall (--prestress) the diastolic pressure sigma0 balances.
-  const double initial_pressure = fl.quantity("initial_pressure", Dimension::kPressure, 0.0);
-  if (!std::isfinite(initial_pressure))
+  p.initial_pressure = fl.quantity("initial_pressure", Dimension::kPressure, 0.0);
+  if (!std::isfinite(p.initial_pressure))
     throw InputError(config.file(), "key " + fl.key_path("initial_pressure"), "must be finite");
   if (!in.initial_flow.empty() && fl.has("initial_pressure"))
     throw InputError(config.file(), "key " + fl.key_path("initial_pressure"),
                      "the fluid starts from the flow of --initial-flow: leave fluid.initial_pressure out");
-  const std::vector<double> initial_flow = read_initial_flow(in.initial_flow, in.mesh_file, mesh);
-  const FluidBoundary bc = read_fluid_boundary(fl, mesh);
-  const fem::FluidStabilization stab = read_stabilization(fl);
+  p.initial_flow = read_initial_flow(in.initial_flow, in.mesh_file, mesh);
+  p.bc = read_fluid_boundary(fl, mesh);
+  p.stabilization = read_stabilization(fl);
   const ConfigNode bcs_node = config.section("boundary_conditions");
   if (bcs_node.defined() && bcs_node.has("interface"))
     throw InputError(config.file(), "key boundary_conditions.interface",
                      "the FSI scene loads the interface with the fluid: give the wall's other faces only");
-  const std::vector<BoundaryCondition> bcs = read_boundary_conditions(bcs_node, mesh);
-  const TimeSettings time = read_time_settings(config.section("time"));
-  if (time.quasi_static)
+  p.bcs = read_boundary_conditions(bcs_node, mesh);
+  p.time = read_time_settings(config.section("time"));
+  if (p.time.quasi_static)
     throw InputError(config.file(), "key time.quasi_static",
                      "the FSI scene is dynamic (the wall's and the mesh's velocities follow from time steps)");
   // The tangent leaves the mesh motion's coupling out (newton.hpp): Newton
@@ -253,11 +266,155 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   // A load step Newton only crawls through (a GOH wall's first step from
   // rest) is cut back after three short line-search steps, not twelve.
   fsi_defaults.newton.stall_after = 3;
-  SolverSettings settings = read_solver_settings(config.section("solver"), fsi_defaults);
-  if (!settings.newton.jacobian_free && !config.section("solver").child("newton").has("anderson"))
-    settings.newton.anderson = 5;
-  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
+  p.settings = read_solver_settings(config.section("solver"), fsi_defaults);
+  if (!p.settings.newton.jacobian_free && !config.section("solver").child("newton").has("anderson"))
+    p.settings.newton.anderson = 5;
+  add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
+  return p;
+}
+
+// Per node of the split mesh: 1 where it is the velocity node of a wall
+// tetrahedron (Lagrangian), 0 elsewhere (ALE).
+std::vector<char> lagrangian_nodes(const data::TetMesh& sm, const fem::InterfaceSplit& split, int wall) {
+  std::vector<char> lagrangian(sm.nodes.size(), 0);
+  for (size_t t = 0; t < sm.tets.size(); ++t)
+    if (sm.tet_region[t] == wall)
+      for (int v : sm.tets[t]) lagrangian[size_t(split.velocity_node[size_t(v)])] = 1;
+  return lagrangian;
+}
+
+// 1 on the velocity components of the Lagrangian nodes: the state's mask.
+fem::PetscVec velocity_mask(const fem::Assembler& assembler, const std::vector<char>& lagrangian) {
+  const fem::PartitionedMesh& pm = assembler.mesh();
+  fem::PetscVec mask = assembler.create_vector();
+  PetscScalar* m;
+  TUNICA_PETSC(VecGetArray(mask, &m));
+  for (size_t i = 0; i < pm.owned_nodes().size(); ++i)
+    if (lagrangian[size_t(pm.owned_nodes()[i])])
+      for (int c = 0; c < 3; ++c) m[4 * i + c] = 1;
+  TUNICA_PETSC(VecRestoreArray(mask, &m));
+  return mask;
+}
+
+// The mesh motion's boundary: the interface given, the caps sliding in their planes.
+MeshBoundary mesh_boundary(const data::TetMesh& sm, const std::set<int>& interface, const std::vector<std::string>& caps) {
+  MeshBoundary boundary;
+  boundary.prescribed.assign(interface.begin(), interface.end());
+  for (const auto& cap : caps) {
+    const Vector3d n = mean_normal(sm, sm.faces.at(cap));
+    std::set<int> nodes;
+    for (const auto& t : sm.faces.at(cap)) nodes.insert(t.begin(), t.end());
+    for (int v : nodes)
+      if (!interface.count(v)) boundary.sliding.emplace_back(v, n);
+  }
+  return boundary;
+}
+
+// The fluid at t = 0: at rest under fluid.initial_pressure, or the state of
+// --initial-flow; the wall at rest. The fluid's nodes keep their mesh ids in
+// the split mesh (the wall's side of the interface gets the twins).
+void set_initial_fluid(UnifiedState& state, const fem::PartitionedMesh& pm, const data::TetMesh& sm,
+                       const FsiProblem& problem) {
+  if (problem.initial_pressure == 0 && problem.initial_flow.empty()) return;
+  const int fluid = sm.region_index("fluid");
+  std::vector<char> fluid_node(sm.nodes.size(), 0);  // the fluid's pressure nodes (twins included)
+  for (size_t t = 0; t < sm.tets.size(); ++t)
+    if (sm.tet_region[t] == fluid)
+      for (int v : sm.tets[t]) fluid_node[size_t(v)] = 1;
+  const std::vector<double>& flow = problem.initial_flow;
+  state.restore([&](Vec, Vec, Vec y, Vec) {
+    PetscScalar* a;
+    TUNICA_PETSC(VecGetArray(y, &a));
+    for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
+      const int v = pm.owned_nodes()[i];
+      if (!fluid_node[size_t(v)]) continue;
+      if (flow.empty()) {
+        a[4 * i + 3] = problem.initial_pressure;
+      } else {
+        for (int c = 0; c < 4; ++c) a[4 * i + size_t(c)] = flow[4 * size_t(v) + size_t(c)];
+      }
+    }
+    TUNICA_PETSC(VecRestoreArray(y, &a));
+  });
+}
+
+// solver-log.json's header: the scene, the mesh, the physics assembled.
+nlohmann::json log_header(const SceneInputs& in, const CaseConfig& config, const FsiProblem& problem,
+                          const FsiRunSummary& summary, bool fibres, bool prestressed) {
+  nlohmann::json physics = {
+      {"regions",
+       {{"fluid", "Newtonian, VMS, ALE"},
+        {"wall", problem.materials.wall->isochoric().name() + " + " + problem.materials.wall->volumetric().name()}}},
+      {"mesh_motion", true},
+      {"fibres", fibres},
+      {"prestress", prestressed},
+      {"initial_flow", in.initial_flow.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.initial_flow)},
+      {"inertia", !problem.time.quasi_static},
+      {"outlets", outlet_physics(outlet_faces(problem.bc))}};
+  nlohmann::json header = {{"scene", "fsi"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
+              {"interface_twins", summary.n_twins}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
+              {"dt", problem.time.dt}, {"steady", problem.time.quasi_static},
+              {"linear_solver", linear_solver_name(problem.settings.linear)},
+              {"physics", physics}};
+  header.update(case_json(config));
+  return header;
+}
+
+// Exit 2 when an element of the moved fluid mesh or of the wall has turned over.
+void check_no_inversion(const StepRecord& r, const FsiStepMeasure& m) {
+  if (m.min_J_fluid > 0 && m.min_J_wall > 0) return;
+  char what[160];
+  std::snprintf(what, sizeof what, "an element inverted: smallest J %.3g (fluid mesh), %.3g (wall)", m.min_J_fluid,
+                m.min_J_wall);
+  throw NumericalError("step " + std::to_string(r.step), std::min(m.min_J_fluid, m.min_J_wall), what,
+                       "a smaller time step (time.dt), a slower ramp, or a finer mesh near the moving wall");
+}
+
+// The run's one-line summary of what it solves.
+std::string describe(const FsiProblem& p, const fem::InterfaceSplit& split, const fem::PartitionedMesh& pm) {
+  const FluidBoundary& bc = p.bc;
+  return "fsi: " + std::to_string(p.mesh.nodes.size()) + " nodes (+" + std::to_string(split.n_twins) +
+         " interface pressure twins), " + std::to_string(p.mesh.tets.size()) + " tetrahedra on " +
+         std::to_string(pm.n_ranks()) + " rank(s); wall " + p.materials.wall->isochoric().name() + " + " +
+         p.materials.wall->volumetric().name() + "; inlet '" + bc.inlet + "' " +
+         (bc.inlet_pressure ? "pressure " : "flow ") + bc.inlet_value.describe() + ", " +
+         std::to_string(bc.outlets.size()) + " outlet(s)";
+}
+
+// The mesh motion's cost, on the terminal and in solver-log.json.
+void report_mesh_motion(RunLog& log, const MeshMotion& motion, long solves, long iterations, bool amg, int rank) {
+  if (rank == 0)
+    log_info("fsi: mesh motion " + std::to_string(solves) + " extensions, " + std::to_string(iterations) +
+             " linear iterations, " + std::to_string(motion.seconds()) + " s");
+  log.set("mesh_motion", {{"solver", amg ? "cg+gamg" : "mumps-lu"},
+                          {"extensions", solves},
+                          {"linear_iterations", iterations},
+                          {"seconds", motion.seconds()}});
+}
+
+// A flow inlet's Dirichlet nodes: those of its cap off the interface (the
+// cap's rim moves with the wall); none for a pressure inlet.
+std::set<int> flow_inlet_nodes(const data::TetMesh& sm, const FluidBoundary& bc, const std::set<int>& interface) {
+  std::set<int> nodes;
+  if (!bc.inlet_pressure)
+    for (const auto& t : sm.faces.at(bc.inlet))
+      for (int v : t)
+        if (!interface.count(v)) nodes.insert(v);
+  return nodes;
+}
+
+}  // namespace
+
+FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
+  // 1. Read and check every input; nothing is written before this is done.
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
+  const FsiProblem problem = read_fsi_problem(in, config);
+  const material::Materials& materials = problem.materials;
+  const data::TetMesh& mesh = problem.mesh;
+  const FluidBoundary& bc = problem.bc;
+  const TimeSettings& time = problem.time;
+  const SolverSettings& settings = problem.settings;
 
   // 2. The split mesh (pressure twins), its partition, constraints and kernels.
   int rank = 0;
@@ -270,22 +427,18 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   for (const auto& t : sm.faces.at("interface")) interface.insert(t.begin(), t.end());
 
   fem::NodalConstraints constraints(int(sm.nodes.size()));
-  add_at_velocity_nodes(build_constraints(bcs, sm), split, constraints);
-  std::set<int> inlet_nodes;  // a flow inlet's Dirichlet nodes: off the interface (its rim moves with the wall)
-  if (!bc.inlet_pressure)
-    for (const auto& t : sm.faces.at(bc.inlet))
-      for (int v : t)
-        if (!interface.count(v)) inlet_nodes.insert(v);
+  add_at_velocity_nodes(build_constraints(problem.bcs, sm), split, constraints);
+  const std::set<int> inlet_nodes = flow_inlet_nodes(sm, bc, interface);
   for (int v : inlet_nodes) constraints.fix(v);
 
   // Per tetrahedron of the mesh; the wall's from fibers.h5 and prestress.h5.
-  const std::vector<material::FiberPair> fibers = on_every_tet(sm, wall_fibers);
-  const std::vector<Eigen::Matrix3d> prestress = on_every_tet(sm, wall_prestress);
+  const std::vector<material::FiberPair> fibers = on_every_tet(sm, problem.wall_fibers);
+  const std::vector<Eigen::Matrix3d> prestress = on_every_tet(sm, problem.wall_prestress);
   const OutletConditions outlets(outlet_faces(bc), materials.fluid.density(), time.quasi_static);
-  const FaceLoads wall_loads = build_face_loads(bcs);
+  const FaceLoads wall_loads = build_face_loads(problem.bcs);
   std::vector<fem::FaceLoad> loads = outlets.loads();
   loads.insert(loads.end(), wall_loads.loads.begin(), wall_loads.loads.end());
-  const fem::FluidKernel fluid_kernel(materials.fluid, stab);
+  const fem::FluidKernel fluid_kernel(materials.fluid, problem.stabilization);
   const fem::SolidKernel wall_kernel(*materials.wall, settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(sm.region_names.size(), nullptr);
   kernels[size_t(fluid)] = &fluid_kernel;
@@ -300,36 +453,17 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   if (block && settings.newton.jacobian_free) assembler.set_coupled_tangent(false);
 
   // 3. Kinematics: Lagrangian velocity nodes of the wall, ALE elsewhere.
-  std::vector<char> lagrangian(sm.nodes.size(), 0);
-  for (size_t t = 0; t < sm.tets.size(); ++t)
-    if (sm.tet_region[t] == wall)
-      for (int v : sm.tets[t]) lagrangian[size_t(split.velocity_node[size_t(v)])] = 1;
-  fem::PetscVec mask = assembler.create_vector();
-  {
-    PetscScalar* m;
-    TUNICA_PETSC(VecGetArray(mask, &m));
-    for (size_t i = 0; i < pm.owned_nodes().size(); ++i)
-      if (lagrangian[size_t(pm.owned_nodes()[i])])
-        for (int c = 0; c < 3; ++c) m[4 * i + c] = 1;
-    TUNICA_PETSC(VecRestoreArray(mask, &m));
-  }
+  const std::vector<char> lagrangian = lagrangian_nodes(sm, split, wall);
+  fem::PetscVec mask = velocity_mask(assembler, lagrangian);
   UnifiedState state(assembler, mask);
   for (LumpedState* l : outlets.lumped()) state.attach(l);
   if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
   assembler.set_mesh_velocity(state.udot_stage());
 
   // Mesh motion: the interface given, the caps sliding in their planes.
-  MeshBoundary motion_boundary;
-  motion_boundary.prescribed.assign(interface.begin(), interface.end());
   std::vector<std::string> caps{bc.inlet};
   for (const auto& o : bc.outlets) caps.push_back(o.face);
-  for (const auto& cap : caps) {
-    const Vector3d n = mean_normal(sm, sm.faces.at(cap));
-    std::set<int> nodes;
-    for (const auto& t : sm.faces.at(cap)) nodes.insert(t.begin(), t.end());
-    for (int v : nodes)
-      if (!interface.count(v)) motion_boundary.sliding.emplace_back(v, n);
-  }
+  const MeshBoundary motion_boundary = mesh_boundary(sm, interface, caps);
   MeshMotion motion(pm, fluid, motion_boundary, block ? MeshSolver::kAmg : MeshSolver::kLu);
   fem::PetscVec uhat = motion.create_vector();
   long mesh_solves = 0, mesh_iterations = 0;
@@ -358,36 +492,9 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
                       wss_window_start(time.steps * time.dt, time.period > 0 ? time.period : bc.inlet_value.period(),
                                        false));
   checkpoint.add_values("wall_shear", [&] { return wss.state(); }, [&](const auto& v) { wss.restore(v); });
-  if ((initial_pressure != 0 || !initial_flow.empty()) && !in.restart) {
-    std::vector<char> fluid_node(sm.nodes.size(), 0);  // the fluid's pressure nodes (twins included)
-    for (size_t t = 0; t < sm.tets.size(); ++t)
-      if (sm.tet_region[t] == fluid)
-        for (int v : sm.tets[t]) fluid_node[size_t(v)] = 1;
-    // The fluid's nodes keep their mesh ids in the split mesh (the wall's
-    // side of the interface gets the twins).
-    state.restore([&](Vec, Vec, Vec y, Vec) {
-      PetscScalar* a;
-      TUNICA_PETSC(VecGetArray(y, &a));
-      for (size_t i = 0; i < pm.owned_nodes().size(); ++i) {
-        const int v = pm.owned_nodes()[i];
-        if (!fluid_node[size_t(v)]) continue;
-        if (initial_flow.empty()) {
-          a[4 * i + 3] = initial_pressure;
-        } else {
-          for (int c = 0; c < 4; ++c) a[4 * i + size_t(c)] = initial_flow[4 * size_t(v) + size_t(c)];
-        }
-      }
-      TUNICA_PETSC(VecRestoreArray(y, &a));
-    });
-  }
+  if (!in.restart) set_initial_fluid(state, pm, sm, problem);
   const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
-  if (rank == 0)
-    log_info("fsi: " + std::to_string(mesh.nodes.size()) + " nodes (+" + std::to_string(split.n_twins) +
-             " interface pressure twins), " + std::to_string(mesh.tets.size()) + " tetrahedra on " +
-             std::to_string(pm.n_ranks()) + " rank(s); wall " + materials.wall->isochoric().name() + " + " +
-             materials.wall->volumetric().name() + "; inlet '" + bc.inlet + "' " +
-             (bc.inlet_pressure ? "pressure " : "flow ") + bc.inlet_value.describe() + ", " +
-             std::to_string(bc.outlets.size()) + " outlet(s)");
+  if (rank == 0) log_info(describe(problem, split, pm));
 
   // 4. Run.
   FsiRunSummary summary;
@@ -418,22 +525,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   }
   measure(start.time, !in.restart);
 
-  nlohmann::json physics = {
-      {"regions",
-       {{"fluid", "Newtonian, VMS, ALE"},
-        {"wall", materials.wall->isochoric().name() + " + " + materials.wall->volumetric().name()}}},
-      {"mesh_motion", true},
-      {"fibres", !fibers.empty()},
-      {"prestress", !prestress.empty()},
-      {"initial_flow", in.initial_flow.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.initial_flow)},
-      {"inertia", !time.quasi_static},
-      {"outlets", outlet_physics(outlet_faces(bc))}};
-  nlohmann::json header = {{"scene", "fsi"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
-              {"interface_twins", summary.n_twins}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
-              {"dt", time.dt}, {"steady", time.quasi_static},
-              {"linear_solver", linear_solver_name(settings.linear)},
-              {"physics", physics}};
-  header.update(case_json(config));
+  const nlohmann::json header = log_header(in, config, problem, summary, !fibers.empty(), !prestress.empty());
   RunLog log(summary.log_file, header, comm);
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
@@ -444,14 +536,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
           summary.steps.push_back(r);
           log.add(r);
           measure(r.time, true);
-          const FsiStepMeasure& m = summary.measures.back();
-          if (!(m.min_J_fluid > 0) || !(m.min_J_wall > 0)) {
-            char what[160];
-            std::snprintf(what, sizeof what, "an element inverted: smallest J %.3g (fluid mesh), %.3g (wall)",
-                          m.min_J_fluid, m.min_J_wall);
-            throw NumericalError("step " + std::to_string(r.step), std::min(m.min_J_fluid, m.min_J_wall), what,
-                                 "a smaller time step (time.dt), a slower ramp, or a finer mesh near the moving wall");
-          }
+          check_no_inversion(r, summary.measures.back());
           wss.sample(r.time, state.y(), state.u());
           if (r.step % time.output_every == 0 || r.step == time.steps) {
             results.write(r.time, state);
@@ -466,13 +551,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
     if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
     throw;
   }
-  if (rank == 0)
-    log_info("fsi: mesh motion " + std::to_string(mesh_solves) + " extensions, " +
-             std::to_string(mesh_iterations) + " linear iterations, " + std::to_string(motion.seconds()) + " s");
-  log.set("mesh_motion", {{"solver", block ? "cg+gamg" : "mumps-lu"},
-                          {"extensions", mesh_solves},
-                          {"linear_iterations", mesh_iterations},
-                          {"seconds", motion.seconds()}});
+  report_mesh_motion(log, motion, mesh_solves, mesh_iterations, block, rank);
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
