@@ -27,6 +27,7 @@ namespace {
 using namespace tunica::fem;
 
 TEST(TiedAssembly, SplitSystemWithContinuousPressureIsTheUnsplitOne) {
+  use_petsc();
   const double h = 0.1;
   const data::TetMesh mesh = two_layer_box(3, h);
   const InterfaceSplit split = split_interface_pressure(mesh);

@@ -93,6 +93,7 @@ double max_error(const fem::PartitionedMesh& pm, Vec u, const std::function<Vect
 }
 
 TEST(MeshMotion, ReproducesAnAffineDisplacementGivenOnTheWholeBoundary) {
+  use_petsc();
   const TempDir dir("mesh-motion-affine");
   const data::TetMesh mesh = tube(dir, 0.08);
   const fem::PartitionedMesh pm(mesh, PETSC_COMM_WORLD);
@@ -120,6 +121,7 @@ TEST(MeshMotion, ReproducesAnAffineDisplacementGivenOnTheWholeBoundary) {
 }
 
 TEST(MeshMotion, CapsSlideInTheirPlanes) {
+  use_petsc();
   // Radial expansion eps (x, y, 0) given on the lateral wall only; the caps
   // slide in z = 0 and z = L (u_z = 0 given there). The extension is the
   // affine field itself, so the free in-plane cap components must find it.
@@ -144,6 +146,7 @@ TEST(MeshMotion, CapsSlideInTheirPlanes) {
 }
 
 TEST(MeshMotion, FixedCapsGiveABoundedExtension) {
+  use_petsc();
   // A bulge of the wall u = a sin(pi z/L) e_r with fixed caps: not affine,
   // so no closed form; the discrete maximum principle of a harmonic
   // extension bounds every component by its boundary values (checked up to

@@ -140,6 +140,7 @@ Outcome run(bool exact_tangent, int anderson, Options o = {}) {
 }
 
 TEST(NewtonAnderson, MixingMakesUpForATangentThatLeavesACouplingOut) {
+  use_petsc();
   const Outcome plain = run(false, 0), mixed = run(false, 5), exact = run(true, 0), exact_mixed = run(true, 5);
   std::printf("Newton iterations to 1e-8: tangent without the coupling %d (%s), with Anderson(5) %d; "
               "exact tangent %d, with Anderson(5) %d\n",
@@ -161,6 +162,7 @@ namespace tunica::testing {
 namespace {
 
 TEST(NewtonJacobianFree, ConvergesAsNewtonWhereTheTangentLeavesACouplingOut) {
+  use_petsc();
   const Outcome exact = run(true, 0);
   for (const int refactor_after : {0, 10})
     for (const int fixed : {0, 5}) {
@@ -214,6 +216,7 @@ solver::NewtonReport crawl(int stall_after) {
 }
 
 TEST(NewtonStall, ShortLineSearchStepsEndTheAttemptEarly) {
+  use_petsc();
   const solver::NewtonReport on = crawl(3), off = crawl(0);
   std::printf("tangent 20x too soft: stall_after 3: %s after %d iterations (%s); off: %s in %d, step lengths",
               on.converged ? "converged" : "gave up", on.iterations(), on.failure.c_str(),

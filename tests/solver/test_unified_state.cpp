@@ -27,6 +27,7 @@ Eigen::VectorXd ghosted_owned(Vec x, int n) {  // one rank: the owned part is ev
 }
 
 TEST(UnifiedState, LagrangianAndAleNodesFollowTheirOwnKinematics) {
+  use_petsc();
   const data::TetMesh mesh = two_layer_box(2, 0.1);
   const InterfaceSplit split = split_interface_pressure(mesh);
   const PartitionedMesh pm(split.mesh, PETSC_COMM_SELF, split.velocity_node);

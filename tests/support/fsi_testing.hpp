@@ -1,5 +1,5 @@
 // Shared by the FSI tests: a two-region box mesh (fluid below, wall above),
-// PETSc set up once per test binary, dense copies of PETSc objects.
+// PETSc set up by the tests that use it (use_petsc), dense copies of PETSc objects.
 #pragma once
 #include <gtest/gtest.h>
 #include <petsc.h>
@@ -14,14 +14,24 @@
 
 namespace tunica::testing {
 
+/// PETSc for the tests that use it in-process, initialized by the first
+/// that calls this and finalized after the last test. Not at start-up: a
+/// binary that also starts `mpirun` children (test_solver) must not hold an
+/// initialized MPI when it does (Open MPI's singleton environment reaches the
+/// child mpirun, which then exits 1 without a word).
+inline void use_petsc() {
+  PetscBool up;
+  PetscInitialized(&up);
+  if (!up) ASSERT_EQ(PetscInitializeNoArguments(), 0);
+}
+
 class FsiPetscEnvironment : public ::testing::Environment {
  public:
-  void SetUp() override {
+  void TearDown() override {
     PetscBool up;
     PetscInitialized(&up);
-    if (!up) ASSERT_EQ(PetscInitializeNoArguments(), 0);
+    if (up) PetscFinalize();
   }
-  void TearDown() override { PetscFinalize(); }
 };
 /// Registered once per binary (an inline variable).
 inline const auto* const kFsiPetsc = ::testing::AddGlobalTestEnvironment(new FsiPetscEnvironment);
