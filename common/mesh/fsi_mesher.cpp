@@ -22,6 +22,7 @@
 #include "geometry/surface_ops.hpp"
 #include "mesh/bridge_fill.hpp"
 #include "mesh/gmsh_generate.hpp"
+#include "mesh/input_surfaces.hpp"
 #include "mesh/node_relocation.hpp"
 #include "mesh/wall_refinement.hpp"
 #include "mesh/quality.hpp"
@@ -37,66 +38,6 @@ using Tri = std::array<long, 3>;
 Tri sorted(Tri t) {
   std::sort(t.begin(), t.end());
   return t;
-}
-
-// Every edge of a closed surface is shared by exactly two triangles.
-void check_closed(const data::PolyData& s, const std::string& file) {
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& t : s.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const int a = t[size_t(k)], b = t[size_t((k + 1) % 3)];
-      ++edges[{std::min(a, b), std::max(a, b)}];
-    }
-  for (const auto& [e, n] : edges)
-    if (n != 2) {
-      std::ostringstream m;
-      m << "the surface is not closed: edge (" << e.first << ", " << e.second << ") belongs to " << n
-        << " triangle(s)";
-      throw InputError(file, "edge " + std::to_string(e.first) + "-" + std::to_string(e.second), m.str());
-    }
-}
-
-// Manifold, one piece, no self-intersection (CGAL): gmsh would fail on such a
-// surface later with a message that names neither the file nor the problem.
-void check_valid(const data::PolyData& s, const std::string& file) {
-  std::string problems;
-  try {
-    problems = geometry::check_surface(s).problems();
-  } catch (const NumericalError& e) {
-    problems = e.what();
-  }
-  if (!problems.empty()) throw InputError(file, "surface", problems);
-}
-
-double enclosed_volume(const data::PolyData& s) {
-  double v = 0;
-  for (const auto& t : s.triangles)
-    v += s.points[size_t(t[0])].dot(s.points[size_t(t[1])].cross(s.points[size_t(t[2])])) / 6.0;
-  return v;
-}
-
-// ModelFaceID of every triangle, each one named in the faces file.
-std::vector<int> face_ids(const data::PolyData& s, const std::vector<SurfaceFace>& faces, const std::string& file) {
-  const auto it = s.cell_data.find("ModelFaceID");
-  if (it == s.cell_data.end()) throw InputError(file, "cell data", "no ModelFaceID array");
-  const size_t skip = s.lines.size();
-  std::vector<int> ids;
-  std::set<int> known;
-  for (const auto& f : faces) known.insert(f.id);
-  for (size_t i = 0; i < s.triangles.size(); ++i) {
-    const int id = int(it->second.values.at(skip + i));
-    if (!known.count(id))
-      throw InputError(file, "triangle " + std::to_string(i),
-                       "ModelFaceID " + std::to_string(id) + " is not named in the faces file");
-    ids.push_back(id);
-  }
-  return ids;
-}
-
-const SurfaceFace* find_face(const std::vector<SurfaceFace>& faces, const std::string& name) {
-  for (const auto& f : faces)
-    if (f.name == name) return &f;
-  return nullptr;
 }
 
 std::vector<size_t> entity_nodes(int dim, int tag, std::vector<double>& coords) {
@@ -225,48 +166,12 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
   const bool wall = !options.lumen_only;
   // 1. Check the input surfaces.
   auto step = StepLog::mark("checks of the input surfaces");
-  check_closed(lumen, lumen_file);
-  check_valid(lumen, lumen_file);
-  const auto lumen_ids = face_ids(lumen, lumen_faces, lumen_file);
-  const SurfaceFace* lumen_wall = find_face(lumen_faces, "wall");
-  if (!lumen_wall) throw InputError(lumen_file + " (faces.json)", "faces", "no face named wall");
-  std::vector<SurfaceFace> caps;
-  for (const auto& f : lumen_faces)
-    if (f.name != "wall") {
-      if (!f.cap) throw InputError(lumen_file + " (faces.json)", "face " + f.name, "cap " + f.name + " has no center/normal/radius");
-      caps.push_back(f);
-    }
-  if (!find_face(caps, "inlet")) throw InputError(lumen_file + " (faces.json)", "faces", "no cap named inlet");
-  std::vector<int> exterior_ids;
-  if (wall) {
-    check_closed(exterior, exterior_file);
-    exterior_ids = face_ids(exterior, exterior_faces, exterior_file);
-    if (!find_face(exterior_faces, "wall"))
-      throw InputError(exterior_file + " (faces.json)", "faces", "no face named wall");
-    for (const auto& c : caps)
-      if (!find_face(exterior_faces, c.name))
-        throw InputError(exterior_file + " (faces.json)", "face " + c.name,
-                         "the exterior has no cap " + c.name + " matching the lumen's");
-    check_valid(exterior, exterior_file);
-    // The wall lies between the two: every lumen vertex inside the exterior
-    // (rim vertices lie on the shared cap planes, which counts as inside).
-    std::vector<Vector3d> off_caps;  // vertices on a cap plane are on the exterior's cap: no test
-    std::vector<size_t> vertex_of;
-    for (size_t v = 0; v < lumen.points.size(); ++v) {
-      bool on_cap = false;
-      for (const auto& c : caps) on_cap = on_cap || std::abs((lumen.points[v] - c.center).dot(c.normal)) < 1e-6 * c.radius;
-      if (!on_cap) off_caps.push_back(lumen.points[v]), vertex_of.push_back(v);
-    }
-    const auto outside = geometry::points_outside(exterior, off_caps);
-    if (!outside.empty()) {
-      const Vector3d& x = off_caps[outside.front()];
-      std::ostringstream where;
-      where << "lumen vertex " << vertex_of[outside.front()] << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
-      throw InputError(exterior_file, "wall", "the exterior does not enclose the lumen: " +
-                                                  std::to_string(outside.size()) + " lumen vertices outside, first " +
-                                                  where.str());
-    }
-  }
+  const InputSurfaces input = check_input_surfaces(lumen, lumen_faces, lumen_file, exterior, exterior_faces,
+                                                    exterior_file, wall);
+  const std::vector<int>& lumen_ids = input.lumen_ids;
+  const std::vector<int>& exterior_ids = input.exterior_ids;
+  const SurfaceFace* lumen_wall = input.lumen_wall;
+  const std::vector<SurfaceFace>& caps = input.caps;
   double r_min = INFINITY;
   for (const auto& c : caps)
     r_min = std::min(r_min, c.radius);
