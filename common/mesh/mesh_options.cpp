@@ -7,10 +7,9 @@
 
 namespace tunica::mesh {
 
-MeshOptions read_mesh_options(const ConfigNode& mesh) {
+MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
   mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "max_memory"});
-  MeshOptions o;
-  const auto size = mesh.length_or_relative("size", {o.size, o.relative_size});
+  const auto size = mesh.length_or_relative("size", {o.size, o.relative_size, o.min_size, o.max_size});
   o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
   o.min_size = size.min, o.max_size = size.max;
   const auto bl = mesh.length_or_relative("bl_thickness", {o.bl_thickness, o.bl_relative});

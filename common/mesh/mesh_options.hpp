@@ -22,8 +22,11 @@ struct MeshOptions {
 };
 
 /// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
-/// wall_elements; each may be a map over levels). InputError names the key.
-MeshOptions read_mesh_options(const ConfigNode& mesh);
+/// wall_elements, max_memory; each may be a map over levels) over `defaults`:
+/// the one place the options are checked. InputError names the key.
+/// tunica-mesh reads the case's section, then its command line's flags as a
+/// section of their own over it.
+MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions defaults = {});
 
 /// Heights of the layers from the wall inward: h_1 (at the wall) ... h_n,
 /// h_{k} = ratio * h_{k+1}, summing to `thickness`.

@@ -12,6 +12,8 @@
 // then mesh-log.json: each step's time and peak memory.
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 #include "core/atomic_output.hpp"
 #include "core/config.hpp"
@@ -24,56 +26,68 @@
 #include "mesh/fsi_mesher.hpp"
 
 namespace {
+std::string shortest(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 std::string faces_file(const std::string& vtp) {
   return (std::filesystem::path(vtp).parent_path() / std::filesystem::path(vtp).stem()).string() + ".faces.json";
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse", simvascular_dir, max_memory;
-  tunica::mesh::MeshOptions options, cli;
-  CLI::Option *size_opt, *rel_opt, *layers_opt, *ratio_opt, *bl_opt, *wall_opt;
+  std::string lumen_file, exterior_file, out_dir = ".", case_file, level = "coarse", simvascular_dir, relative_size;
+  std::map<std::string, std::string> flags;  // keys of the mesh section given on the command line
+  bool lumen_only = false;
+  tunica::mesh::MeshOptions options;
   return tunica::run_tool(
       "tunica-mesh", "FSI mesher: boundary-layer lumen mesh and conforming wall mesh, linear tetrahedra.", argc, argv,
       [&](CLI::App& app) {
+        const tunica::mesh::MeshOptions d;
         app.add_option("--lumen", lumen_file, "lumen.vtp (with lumen.faces.json beside it)")->required();
         app.add_option("--exterior", exterior_file, "exterior.vtp (with exterior.faces.json beside it)");
         app.add_option("--out", out_dir, "output folder")->capture_default_str();
         app.add_option("--case", case_file, "case.yaml (section mesh: size, layers, ratio, bl_thickness, wall_elements)");
         app.add_option("--level", level, "resolution level: coarse|medium|fine")->capture_default_str();
-        size_opt = app.add_option("--size", cli.size, "element size, cm (default: --relative-size x the local radius)");
-        rel_opt = app.add_option("--relative-size", cli.relative_size, "element size / local radius")->capture_default_str();
-        layers_opt = app.add_option("--layers", cli.layers, "boundary layers")->capture_default_str();
-        ratio_opt = app.add_option("--ratio", cli.ratio, "layer ratio toward the wall (decreasing)")->capture_default_str();
-        bl_opt = app.add_option("--bl-thickness", cli.bl_thickness,
-                                "total boundary-layer thickness, cm, uniform (default: a fraction of the local radius, see docs/mesh.md)");
-        wall_opt = app.add_option("--wall-elements", cli.wall_elements,
-                                  "elements across the wall thickness: the wall is extruded in this many layers (0: layers about one element size thick)")
-                       ->capture_default_str();
+        // Each flag stands for the mesh section's key of its name, over the case's.
+        app.add_option("--size", flags["size"], "mesh.size: element size, cm (default: --relative-size x the local radius)");
+        app.add_option("--relative-size", relative_size,
+                       "mesh.size: {relative: f}, element size / local radius (default " + shortest(d.relative_size) + ")");
+        app.add_option("--layers", flags["layers"], "mesh.layers: boundary layers (default " + std::to_string(d.layers) + ")");
+        app.add_option("--ratio", flags["ratio"],
+                       "mesh.ratio: layer ratio toward the wall (decreasing; default " + shortest(d.ratio) + ")");
+        app.add_option("--bl-thickness", flags["bl_thickness"],
+                       "mesh.bl_thickness: total boundary-layer thickness, cm, uniform (default: a fraction of the local radius, see docs/mesh.md)");
+        app.add_option("--wall-elements", flags["wall_elements"],
+                       "mesh.wall_elements: elements across the wall thickness: the wall is extruded in this many layers (default 0: layers about one element size thick)");
         app.add_option("--export-simvascular", simvascular_dir,
                        "also write SimVascular mesh-complete folders DIR/fluid, DIR/solid (svMultiPhysics)");
-        app.add_flag("--lumen-only", cli.lumen_only, "rigid wall: mesh the lumen only");
-        app.add_option("--max-memory", max_memory,
-                       "stop (exit 2) when the mesher's memory passes this, e.g. \"8 GB\" (default: mesh.max_memory, else 80 % of the machine's)");
+        app.add_flag("--lumen-only", lumen_only, "rigid wall: mesh the lumen only");
+        app.add_option("--max-memory", flags["max_memory"],
+                       "mesh.max_memory: stop (exit 2) when the mesher's memory passes this, e.g. \"8 GB\" (default: 80 % of the machine's)");
       },
       [&] {
-        // Settings: the case's mesh section for the level, then explicit options.
+        // Settings: the case's mesh section for the level, then each flag over
+        // it as the key it stands for, read and checked as the case's is.
         if (!case_file.empty())
           options = tunica::mesh::read_mesh_options(tunica::CaseConfig::load(case_file, level).section("mesh"));
-        options.lumen_only = cli.lumen_only;
-        if (size_opt->count()) options.size = cli.size;
-        if (rel_opt->count()) options.relative_size = cli.relative_size, options.size = size_opt->count() ? cli.size : 0;
-        if (layers_opt->count()) options.layers = cli.layers;
-        if (ratio_opt->count()) options.ratio = cli.ratio;
-        if (bl_opt->count()) options.bl_thickness = cli.bl_thickness;
-        if (wall_opt->count()) options.wall_elements = cli.wall_elements;
-        if (!max_memory.empty()) {
-          try {
-            options.max_memory = tunica::parse_bytes(max_memory);
-          } catch (const std::invalid_argument& e) {
-            throw tunica::InputError("--max-memory", max_memory, e.what());
-          }
+        auto over = [&](const std::string& flag, const YAML::Node& section) {
+          options = tunica::mesh::read_mesh_options(tunica::ConfigNode(section, flag, "mesh", level), options);
+        };
+        for (const auto& [key, value] : flags) {
+          if (value.empty()) continue;
+          std::string flag = "--" + key;
+          std::replace(flag.begin(), flag.end(), '_', '-');
+          YAML::Node section;
+          section[key] = value;
+          over(flag, section);
         }
+        YAML::Node relative;
+        relative["size"]["relative"] = relative_size;
+        if (!relative_size.empty() && flags["size"].empty()) over("--relative-size", relative);
+        options.lumen_only = lumen_only;
         if (!options.lumen_only && exterior_file.empty())
           throw tunica::InputError("--exterior", "", "an exterior surface is needed unless --lumen-only");
         // Every step logged with its time and peak memory; past the bound, exit 2.
