@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
 #include <unordered_map>
 
 #include "geometry/surface_ops.hpp"
@@ -153,245 +154,318 @@ void mark_nesting(const Cdt& cdt, std::map<Cdt::Face_handle, int>& depth) {
   }
 }
 
-}  // namespace
+// Why a fill cannot be made: fill_bridge's steps throw it, fill_bridge
+// reports it (the caller then meshes the whole wall by Delaunay).
+struct NoFill {
+  std::string why;
+};
 
-BridgeFill fill_bridge(const BridgeFillInput& in) {
-  BridgeFill out;
-  // 1. The open shell as a surface mesh; its vertices and faces are fixed.
+// The region's closed shell as it is built: the extrusion's open shell
+// (vertices and faces fixed) and the exterior patches that close it.
+struct Shell {
   Mesh sm;
+  std::vector<long> tag_of_vertex;  // the caller's node tag of each fixed vertex
+  Mesh::Property_map<VertexIndex, bool> fixed_vertex;
+  Mesh::Property_map<FaceIndex, bool> fixed_face;
+  std::vector<std::vector<Mesh::Halfedge_index>> rims;  // the open rims, on the exterior
+  double target = 0;  // the rims' mean edge length: the patches' size
+};
+
+// Step 1: the open shell, its rims and their mean edge length.
+void open_shell(const BridgeFillInput& in, Shell& s) {
   std::unordered_map<long, VertexIndex> vertex_of;
-  std::vector<long> tag_of_vertex;
   auto vertex = [&](long tag) {
     auto it = vertex_of.find(tag);
     if (it != vertex_of.end()) return it->second;
-    const VertexIndex v = sm.add_vertex(to_cgal(in.position->at(size_t(tag))));
+    const VertexIndex v = s.sm.add_vertex(to_cgal(in.position->at(size_t(tag))));
     vertex_of.emplace(tag, v);
-    tag_of_vertex.resize(size_t(v) + 1, -1);
-    tag_of_vertex[size_t(v)] = tag;
+    s.tag_of_vertex.resize(size_t(v) + 1, -1);
+    s.tag_of_vertex[size_t(v)] = tag;
     return v;
   };
   for (const auto& t : in.shell)
-    if (sm.add_face(vertex(t[0]), vertex(t[1]), vertex(t[2])) == Mesh::null_face()) {
-      out.failure = "the bridge region's shell is not a manifold surface";
-      return out;
-    }
-  auto fixed_vertex = sm.add_property_map<VertexIndex, bool>("v:fixed", false).first;  // the shell's
-  auto fixed_face = sm.add_property_map<FaceIndex, bool>("f:fixed", false).first;
-  for (auto v : sm.vertices()) fixed_vertex[v] = true;
-  for (auto f : sm.faces()) fixed_face[f] = true;
-
-  // 2. The exterior the columns leave, in a disk D of the input exterior's
-  // triangles around each rim: those near a rim or far from every column top.
-  std::vector<std::vector<Mesh::Halfedge_index>> rims;
-  for (auto h : border_cycles(sm)) {
-    rims.emplace_back();
-    for (auto g : CGAL::halfedges_around_face(h, sm)) rims.back().push_back(g);
+    if (s.sm.add_face(vertex(t[0]), vertex(t[1]), vertex(t[2])) == Mesh::null_face())
+      throw NoFill{"the bridge region's shell is not a manifold surface"};
+  s.fixed_vertex = s.sm.add_property_map<VertexIndex, bool>("v:fixed", false).first;
+  s.fixed_face = s.sm.add_property_map<FaceIndex, bool>("f:fixed", false).first;
+  for (auto v : s.sm.vertices()) s.fixed_vertex[v] = true;
+  for (auto f : s.sm.faces()) s.fixed_face[f] = true;
+  for (auto h : border_cycles(s.sm)) {
+    s.rims.emplace_back();
+    for (auto g : CGAL::halfedges_around_face(h, s.sm)) s.rims.back().push_back(g);
   }
-  if (rims.empty()) {
-    out.failure = "the bridge region's shell has no open rim on the exterior";
-    return out;
-  }
+  if (s.rims.empty()) throw NoFill{"the bridge region's shell has no open rim on the exterior"};
   double rim_length = 0;
   long rim_edges = 0;
-  for (const auto& rim : rims)
-    for (auto g : rim) rim_length += PMP::edge_length(g, sm), ++rim_edges;
-  const double target = rim_length / double(rim_edges);
+  for (const auto& rim : s.rims)
+    for (auto g : rim) rim_length += PMP::edge_length(g, s.sm), ++rim_edges;
+  s.target = rim_length / double(rim_edges);
+}
+
+// Step 2: the exterior the columns leave: the input exterior's triangles
+// near a rim or far from every column top.
+std::vector<size_t> uncovered_exterior(const BridgeFillInput& in, const Shell& s) {
   const data::PolyData& E = *in.exterior;
   std::vector<char> near_vertex(E.points.size(), 0), far_from_tops(E.points.size(), 0);
-  {
-    const data::PolyData tops = tag_surface(in.tops, *in.position);
-    std::vector<Vector3d> rim_points;
-    for (const auto& rim : rims)
-      for (auto g : rim) rim_points.push_back(to_eigen(sm.point(sm.source(g))));
-    const geometry::PointLocator rim_locator(rim_points);
-    const auto on_tops = geometry::closest_points(tops, E.points);
-    for (size_t v = 0; v < E.points.size(); ++v) {
-      double d = 0;
-      rim_locator.nearest(E.points[v], &d);
-      near_vertex[v] = d < 2 * target;
-      far_from_tops[v] = (on_tops[v] - E.points[v]).norm() > 0.5 * target;
-    }
+  const data::PolyData tops = tag_surface(in.tops, *in.position);
+  std::vector<Vector3d> rim_points;
+  for (const auto& rim : s.rims)
+    for (auto g : rim) rim_points.push_back(to_eigen(s.sm.point(s.sm.source(g))));
+  const geometry::PointLocator rim_locator(rim_points);
+  const auto on_tops = geometry::closest_points(tops, E.points);
+  for (size_t v = 0; v < E.points.size(); ++v) {
+    double d = 0;
+    rim_locator.nearest(E.points[v], &d);
+    near_vertex[v] = d < 2 * s.target;
+    far_from_tops[v] = (on_tops[v] - E.points[v]).norm() > 0.5 * s.target;
   }
   std::vector<size_t> kept;
   for (size_t i = 0; i < E.triangles.size(); ++i) {
-    const auto& t = E.triangles[i];
     bool any_near = false, all_far = true;
-    for (int v : t) any_near = any_near || near_vertex[size_t(v)], all_far = all_far && far_from_tops[size_t(v)];
+    for (int v : E.triangles[i])
+      any_near = any_near || near_vertex[size_t(v)], all_far = all_far && far_from_tops[size_t(v)];
     if (any_near || all_far) kept.push_back(i);
   }
-  for (const auto& rim : rims) {
-    // D: the kept triangles connected to this rim's nearest one, holes closed.
-    Mesh disk;
-    std::unordered_map<int, VertexIndex> disk_vertex;
-    for (size_t i : kept) {
-      std::array<VertexIndex, 3> v;
-      for (int k = 0; k < 3; ++k) {
-        const int e = E.triangles[i][size_t(k)];
-        auto it = disk_vertex.find(e);
-        if (it == disk_vertex.end()) it = disk_vertex.emplace(e, disk.add_vertex(to_cgal(E.points[size_t(e)]))).first;
-        v[size_t(k)] = it->second;
-      }
-      disk.add_face(v[0], v[1], v[2]);  // a pinched triangle is left out; D is checked below
+  return kept;
+}
+
+// Step 3a: the disk D of the kept triangles connected to the one nearest
+// `seed`, its inner holes closed; NoFill if it is not a disk.
+Mesh exterior_disk(const data::PolyData& E, const std::vector<size_t>& kept, const Vector3d& seed) {
+  Mesh disk;
+  std::unordered_map<int, VertexIndex> disk_vertex;
+  for (size_t i : kept) {
+    std::array<VertexIndex, 3> v;
+    for (int k = 0; k < 3; ++k) {
+      const int e = E.triangles[i][size_t(k)];
+      auto it = disk_vertex.find(e);
+      if (it == disk_vertex.end()) it = disk_vertex.emplace(e, disk.add_vertex(to_cgal(E.points[size_t(e)]))).first;
+      v[size_t(k)] = it->second;
     }
-    const auto seed = nearest_face(disk, to_eigen(sm.point(sm.source(rim.front()))));
-    keep_component(disk, seed);
-    close_small_holes(disk);
-    if (!is_disk(disk)) {
-      out.failure = "the exterior around a wall bridge is not a disk";
-      return out;
-    }
-    // Tutte's map of D onto the unit circle: one-to-one, so the rim maps to a
-    // simple polygon, and the exterior's own vertices inside it, those more
-    // than half a rim edge from it, go into its constrained Delaunay triangulation.
-    auto uv = disk.add_property_map<VertexIndex, Point_2>("v:uv").first;
-    const auto border = PMP::longest_border(disk).first;
+    disk.add_face(v[0], v[1], v[2]);  // a pinched triangle is left out; D is checked below
+  }
+  keep_component(disk, nearest_face(disk, seed));
+  close_small_holes(disk);
+  if (!is_disk(disk)) throw NoFill{"the exterior around a wall bridge is not a disk"};
+  return disk;
+}
+
+// Tutte's map of a disk onto the unit circle (one-to-one), as a map of the
+// points near the disk: each goes to its closest point's image.
+class DiskMap {
+ public:
+  explicit DiskMap(Mesh& disk) : disk_(disk), uv_(disk.add_property_map<VertexIndex, Point_2>("v:uv").first) {
     using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
     using Tutte = SMP::Barycentric_mapping_parameterizer_3<Mesh, Border>;
-    if (SMP::parameterize(disk, Tutte(), border, uv) != SMP::OK) {
-      out.failure = "the exterior around a wall bridge could not be mapped to a plane";
-      return out;
-    }
-    const AabbTree tree(faces(disk).first, faces(disk).second, disk);
-    auto to_plane = [&](const Vector3d& x) {
-      const auto [p, location] = tree.closest_point_and_primitive(to_cgal(x));
-      const FaceIndex f = location;
-      std::array<Vector3d, 3> corner;
-      std::array<Point_2, 3> corner_uv;
-      int k = 0;
-      for (auto v : CGAL::vertices_around_face(disk.halfedge(f), disk))
-        corner[size_t(k)] = to_eigen(disk.point(v)), corner_uv[size_t(k)] = uv[v], ++k;
-      const Eigen::Vector3d w = barycentric(corner, to_eigen(p));
-      return Point_2(w[0] * corner_uv[0].x() + w[1] * corner_uv[1].x() + w[2] * corner_uv[2].x(),
-                     w[0] * corner_uv[0].y() + w[1] * corner_uv[1].y() + w[2] * corner_uv[2].y());
-    };
-    Cdt cdt;
-    std::vector<Cdt::Vertex_handle> rim_handles;
-    std::map<Cdt::Vertex_handle, VertexIndex> shell_vertex_of;
-    for (auto g : rim) {
-      const VertexIndex v = sm.source(g);
-      const auto h = cdt.insert(to_plane(to_eigen(sm.point(v))));
-      rim_handles.push_back(h);
-      shell_vertex_of[h] = v;
-    }
-    if (shell_vertex_of.size() != rim.size()) {
-      out.failure = "two rim vertices of a wall bridge map to one point";
-      return out;
-    }
-    for (size_t i = 0; i < rim_handles.size(); ++i)
-      cdt.insert_constraint(rim_handles[i], rim_handles[(i + 1) % rim_handles.size()]);
-    std::vector<Vector3d> rim_points;
-    for (auto g : rim) rim_points.push_back(to_eigen(sm.point(sm.source(g))));
-    const geometry::PointLocator rim_locator(rim_points);
-    std::map<Cdt::Vertex_handle, Vector3d> inner_xyz;
-    for (auto v : disk.vertices()) {
-      const Vector3d x = to_eigen(disk.point(v));
-      double d = 0;
-      rim_locator.nearest(x, &d);
-      if (d > 0.5 * target) {
-        const auto h = cdt.insert(uv[v]);
-        if (!shell_vertex_of.count(h)) inner_xyz[h] = x;
-      }
-    }
-    if (cdt.number_of_vertices() != shell_vertex_of.size() + inner_xyz.size()) {
-      out.failure = "the rim of a wall bridge crosses itself on the exterior";
-      return out;
-    }
-    // The faces inside the rim polygon (odd nesting from the unbounded face).
-    std::map<Cdt::Face_handle, int> depth;
-    mark_nesting(cdt, depth);
-    std::map<Cdt::Vertex_handle, VertexIndex> vertex_in_sm = shell_vertex_of;
-    std::vector<std::array<VertexIndex, 3>> patch;
-    for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
-      if (depth[f] % 2 != 1) continue;
-      std::array<VertexIndex, 3> t;
-      for (int k = 0; k < 3; ++k) {
-        const auto h = f->vertex(k);
-        auto it = vertex_in_sm.find(h);
-        if (it == vertex_in_sm.end()) it = vertex_in_sm.emplace(h, sm.add_vertex(to_cgal(inner_xyz.at(h)))).first;
-        t[size_t(k)] = it->second;
-      }
-      patch.push_back(t);
-    }
-    // Counter-clockwise in the plane; turned where that runs against the shell's rim.
-    bool flip = false;
-    {
-      const VertexIndex a = sm.source(rim.front()), b = sm.target(rim.front());
-      for (const auto& t : patch)
-        for (int k = 0; k < 3; ++k)
-          if (t[size_t(k)] == b && t[size_t((k + 1) % 3)] == a) flip = true;
-    }
-    for (auto t : patch) {
-      if (flip) std::swap(t[1], t[2]);
-      if (sm.add_face(t[0], t[1], t[2]) == Mesh::null_face()) {
-        out.failure = "the exterior patch of a wall bridge does not join its shell";
-        return out;
-      }
-    }
+    if (SMP::parameterize(disk, Tutte(), PMP::longest_border(disk).first, uv_) != SMP::OK)
+      throw NoFill{"the exterior around a wall bridge could not be mapped to a plane"};
+    tree_ = std::make_unique<AabbTree>(faces(disk).first, faces(disk).second, disk);
   }
-  out.rims = int(rims.size());
-  if (!CGAL::is_closed(sm)) {
-    out.failure = "the bridge region's shell stays open after its rims were closed";
-    return out;
+  Point_2 uv(VertexIndex v) const { return uv_[v]; }
+  Point_2 operator()(const Vector3d& x) const {
+    const auto [p, location] = tree_->closest_point_and_primitive(to_cgal(x));
+    const FaceIndex f = location;
+    std::array<Vector3d, 3> corner;
+    std::array<Point_2, 3> corner_uv;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(disk_.halfedge(f), disk_))
+      corner[size_t(k)] = to_eigen(disk_.point(v)), corner_uv[size_t(k)] = uv_[v], ++k;
+    const Eigen::Vector3d w = barycentric(corner, to_eigen(p));
+    return Point_2(w[0] * corner_uv[0].x() + w[1] * corner_uv[1].x() + w[2] * corner_uv[2].x(),
+                   w[0] * corner_uv[0].y() + w[1] * corner_uv[1].y() + w[2] * corner_uv[2].y());
   }
 
-  // 3. The new faces evened out (the shell kept), projected back onto the exterior.
-  const geometry::SurfaceProjector projector(E);
+ private:
+  Mesh& disk_;
+  Mesh::Property_map<VertexIndex, Point_2> uv_;
+  std::unique_ptr<AabbTree> tree_;
+};
+
+// Step 3b: the patch closing one rim: in D's plane, the rim as a constrained
+// polygon and D's own vertices more than half a rim edge from it, by
+// constrained Delaunay; its inner triangles, with their new vertices added
+// to the shell, turned to match the shell's rim.
+std::vector<std::array<VertexIndex, 3>> rim_patch(Shell& s, const std::vector<Mesh::Halfedge_index>& rim, Mesh& disk) {
+  const DiskMap to_plane(disk);
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> rim_handles;
+  std::map<Cdt::Vertex_handle, VertexIndex> vertex_in_sm;
+  std::vector<Vector3d> rim_points;
+  for (auto g : rim) {
+    const VertexIndex v = s.sm.source(g);
+    rim_points.push_back(to_eigen(s.sm.point(v)));
+    rim_handles.push_back(cdt.insert(to_plane(rim_points.back())));
+    vertex_in_sm[rim_handles.back()] = v;
+  }
+  const size_t rim_vertices = vertex_in_sm.size();
+  if (rim_vertices != rim.size()) throw NoFill{"two rim vertices of a wall bridge map to one point"};
+  for (size_t i = 0; i < rim_handles.size(); ++i)
+    cdt.insert_constraint(rim_handles[i], rim_handles[(i + 1) % rim_handles.size()]);
+  const geometry::PointLocator rim_locator(rim_points);
+  std::map<Cdt::Vertex_handle, Vector3d> inner_xyz;
+  for (auto v : disk.vertices()) {
+    const Vector3d x = to_eigen(disk.point(v));
+    double d = 0;
+    rim_locator.nearest(x, &d);
+    if (d > 0.5 * s.target) {
+      const auto h = cdt.insert(to_plane.uv(v));
+      if (!vertex_in_sm.count(h)) inner_xyz[h] = x;
+    }
+  }
+  if (cdt.number_of_vertices() != rim_vertices + inner_xyz.size())
+    throw NoFill{"the rim of a wall bridge crosses itself on the exterior"};
+  // The faces inside the rim polygon (odd nesting from the unbounded face).
+  std::map<Cdt::Face_handle, int> depth;
+  mark_nesting(cdt, depth);
+  std::vector<std::array<VertexIndex, 3>> patch;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (depth[f] % 2 != 1) continue;
+    std::array<VertexIndex, 3> t;
+    for (int k = 0; k < 3; ++k) {
+      const auto h = f->vertex(k);
+      auto it = vertex_in_sm.find(h);
+      if (it == vertex_in_sm.end()) it = vertex_in_sm.emplace(h, s.sm.add_vertex(to_cgal(inner_xyz.at(h)))).first;
+      t[size_t(k)] = it->second;
+    }
+    patch.push_back(t);
+  }
+  // Counter-clockwise in the plane; turned where that runs against the shell's rim.
+  const VertexIndex a = s.sm.source(rim.front()), b = s.sm.target(rim.front());
+  bool flip = false;
+  for (const auto& t : patch)
+    for (int k = 0; k < 3; ++k) flip = flip || (t[size_t(k)] == b && t[size_t((k + 1) % 3)] == a);
+  if (flip)
+    for (auto& t : patch) std::swap(t[1], t[2]);
+  return patch;
+}
+
+// Step 3: every rim closed by its patch.
+void close_rims(const BridgeFillInput& in, Shell& s) {
+  const std::vector<size_t> kept = uncovered_exterior(in, s);
+  for (const auto& rim : s.rims) {
+    Mesh disk = exterior_disk(*in.exterior, kept, to_eigen(s.sm.point(s.sm.source(rim.front()))));
+    for (const auto& t : rim_patch(s, rim, disk))
+      if (s.sm.add_face(t[0], t[1], t[2]) == Mesh::null_face())
+        throw NoFill{"the exterior patch of a wall bridge does not join its shell"};
+  }
+  if (!CGAL::is_closed(s.sm)) throw NoFill{"the bridge region's shell stays open after its rims were closed"};
+}
+
+// Step 4: the new faces evened out (the shell kept), projected back onto
+// the exterior; NoFill if the closed shell then intersects itself.
+void even_out(const data::PolyData& exterior, Shell& s) {
+  Mesh& sm = s.sm;
+  const geometry::SurfaceProjector projector(exterior);
   auto edge_fixed = sm.add_property_map<Mesh::Edge_index, bool>("e:fixed", false).first;
   for (auto e : sm.edges()) {
     const auto h = sm.halfedge(e);
-    edge_fixed[e] = fixed_face[sm.face(h)] || fixed_face[sm.face(sm.opposite(h))];
+    edge_fixed[e] = s.fixed_face[sm.face(h)] || s.fixed_face[sm.face(sm.opposite(h))];
   }
-  auto project = [&] {
-    for (auto v : sm.vertices())
-      if (!fixed_vertex[v]) sm.point(v) = to_cgal(projector.closest(to_eigen(sm.point(v))));
-  };
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<FaceIndex> patch;
     for (auto f : sm.faces())
-      if (!fixed_face[f]) patch.push_back(f);
-    PMP::isotropic_remeshing(patch, target, sm,
+      if (!s.fixed_face[f]) patch.push_back(f);
+    PMP::isotropic_remeshing(patch, s.target, sm,
                              PMP::parameters::number_of_iterations(3)
                                  .protect_constraints(true)
                                  .edge_is_constrained_map(edge_fixed)
-                                 .vertex_is_constrained_map(fixed_vertex));
-    project();
+                                 .vertex_is_constrained_map(s.fixed_vertex));
+    for (auto v : sm.vertices())
+      if (!s.fixed_vertex[v]) sm.point(v) = to_cgal(projector.closest(to_eigen(sm.point(v))));
   }
-
   std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
   PMP::self_intersections(sm, std::back_inserter(pairs));
-  if (!pairs.empty()) {
-    out.failure = "the bridge region's shell intersects itself (" + std::to_string(pairs.size()) + " pairs of triangles)";
-    return out;
-  }
-  // 4. Tags for the patches' vertices; the shell for gmsh.
+  if (!pairs.empty())
+    throw NoFill{"the bridge region's shell intersects itself (" + std::to_string(pairs.size()) + " pairs of triangles)"};
+}
+
+// The closed shell for gmsh: node tags (the patches' new vertices numbered
+// from `first_tag`, into `out`), coordinates, triangles.
+struct TaggedShell {
+  std::vector<size_t> node_tags, connectivity;
+  std::vector<double> coords;
+  long next_tag = 0;
+};
+
+// Step 5: tags for the patches' vertices, the patches' triangles into `out`.
+TaggedShell tag_shell(const Shell& s, long first_tag, BridgeFill& out) {
+  const Mesh& sm = s.sm;
+  TaggedShell shell;
   std::vector<long> tag(sm.number_of_vertices() + sm.number_of_removed_vertices(), -1);
-  long next = in.first_tag;
+  shell.next_tag = first_tag;
   for (auto v : sm.vertices()) {
-    if (fixed_vertex[v]) {
-      tag[size_t(v)] = tag_of_vertex[size_t(v)];
+    if (s.fixed_vertex[v]) {
+      tag[size_t(v)] = s.tag_of_vertex[size_t(v)];
     } else {
-      tag[size_t(v)] = next++;
+      tag[size_t(v)] = shell.next_tag++;
       out.new_tags.push_back(tag[size_t(v)]);
       out.new_xyz.push_back(to_eigen(sm.point(v)));
     }
-  }
-  std::vector<size_t> node_tags, connectivity;
-  std::vector<double> coords;
-  for (auto v : sm.vertices()) {
-    node_tags.push_back(size_t(tag[size_t(v)]));
+    shell.node_tags.push_back(size_t(tag[size_t(v)]));
     const Vector3d x = to_eigen(sm.point(v));
-    coords.insert(coords.end(), {x.x(), x.y(), x.z()});
+    shell.coords.insert(shell.coords.end(), {x.x(), x.y(), x.z()});
   }
   for (auto f : sm.faces()) {
     std::array<long, 3> t{};
     int k = 0;
     for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) t[size_t(k++)] = tag[size_t(v)];
-    for (long x : t) connectivity.push_back(size_t(x));
-    if (!fixed_face[f]) out.exterior.push_back(t);
+    for (long x : t) shell.connectivity.push_back(size_t(x));
+    if (!s.fixed_face[f]) out.exterior.push_back(t);
   }
+  return shell;
+}
 
-  // 5. The volume, the shell's triangles kept: by HXT, else by gmsh's Delaunay
-  // (HXT's boundary recovery gives up on some valid shells).
+// Step 6, one mesher: the volume inside the shell, its triangles kept, in a
+// gmsh model of its own; its inner nodes and tets into `out`. Throws gmsh's
+// message (a std::string) when it fails.
+void mesh_inside(const TaggedShell& shell, const BridgeFillInput& in, int mesher, BridgeFill& out) {
+  gmsh::model::add("tunica-bridge");
+  gmsh::model::addDiscreteEntity(2, 1);
+  gmsh::model::mesh::addNodes(2, 1, shell.node_tags, shell.coords);
+  gmsh::model::mesh::addElementsByType(1, 2, {}, shell.connectivity);
+  // A volume of the built-in kernel over the discrete shell: gmsh meshes it
+  // (a discrete volume it would leave empty) and keeps the shell's triangles.
+  const int volume = gmsh::model::geo::addVolume({gmsh::model::geo::addSurfaceLoop({1})});
+  gmsh::model::geo::synchronize();
+  gmsh::model::mesh::setSizeCallback([&](int, int, double x, double y, double z) { return in.size(Vector3d(x, y, z)); });
+  gmsh::option::setNumber("Mesh.Algorithm3D", mesher);
+  gmsh::option::setNumber("Mesh.Renumber", 0);  // the shell's node tags are the caller's
+  generate_mesh(3);
+  gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.3);
+  gmsh::model::mesh::optimize("", false, 3, {{3, volume}});
+  {  // boundary recovery may insert Steiner points into the shell: not ours to keep
+    std::vector<size_t> shell_tags, etags, enodes;
+    std::vector<double> shell_xyz, params;
+    gmsh::model::mesh::getNodes(shell_tags, shell_xyz, params, 2, 1, false, false);
+    gmsh::model::mesh::getElementsByType(2, etags, enodes, 1);
+    if (shell_tags.size() != shell.node_tags.size() || enodes.size() != shell.connectivity.size())
+      throw std::string("the shell's mesh was changed");
+  }
+  std::vector<size_t> inner_tags, etags, enodes;
+  std::vector<double> inner_xyz, params;
+  gmsh::model::mesh::getNodes(inner_tags, inner_xyz, params, 3, volume, false, false);
+  gmsh::model::mesh::getElementsByType(4, etags, enodes, volume);
+  if (enodes.empty()) throw std::string("no tetrahedra");
+  std::unordered_map<size_t, long> renamed;
+  long inner = shell.next_tag;
+  for (size_t i = 0; i < inner_tags.size(); ++i) {
+    renamed[inner_tags[i]] = inner;
+    out.new_tags.push_back(inner++);
+    out.new_xyz.emplace_back(inner_xyz[3 * i], inner_xyz[3 * i + 1], inner_xyz[3 * i + 2]);
+  }
+  for (size_t e = 0; e + 3 < enodes.size(); e += 4) {
+    std::array<long, 4> t{};
+    for (size_t k = 0; k < 4; ++k) {
+      const auto it = renamed.find(enodes[e + k]);
+      t[k] = it != renamed.end() ? it->second : long(enodes[e + k]);
+    }
+    out.tets.push_back(t);
+  }
+}
+
+// Step 6: by HXT, else by gmsh's Delaunay (HXT's boundary recovery gives up
+// on some valid shells); the caller's gmsh model and options restored.
+void mesh_volume(const TaggedShell& shell, const BridgeFillInput& in, BridgeFill& out) {
   std::string previous;
   gmsh::model::getCurrent(previous);
   double renumber = 1, algorithm = 10;
@@ -404,61 +478,37 @@ BridgeFill fill_bridge(const BridgeFillInput& in) {
     gmsh::model::remove();
     gmsh::model::setCurrent(previous);
   };
+  std::string failure;
   for (const int mesher : {10, 1}) {
-    out.failure.clear();
+    BridgeFill volume = out;
     try {
-      gmsh::model::add("tunica-bridge");
-      gmsh::model::addDiscreteEntity(2, 1);
-      gmsh::model::mesh::addNodes(2, 1, node_tags, coords);
-      gmsh::model::mesh::addElementsByType(1, 2, {}, connectivity);
-      // A volume of the built-in kernel over the discrete shell: gmsh meshes it
-      // (a discrete volume it would leave empty) and keeps the shell's triangles.
-      const int volume = gmsh::model::geo::addVolume({gmsh::model::geo::addSurfaceLoop({1})});
-      gmsh::model::geo::synchronize();
-      gmsh::model::mesh::setSizeCallback(
-          [&](int, int, double x, double y, double z) { return in.size(Vector3d(x, y, z)); });
-      gmsh::option::setNumber("Mesh.Algorithm3D", mesher);
-      gmsh::option::setNumber("Mesh.Renumber", 0);  // the shell's node tags are the caller's
-      generate_mesh(3);
-      gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.3);
-      gmsh::model::mesh::optimize("", false, 3, {{3, volume}});
-      {  // boundary recovery may insert Steiner points into the shell: not ours to keep
-        std::vector<size_t> shell_tags, etags, enodes;
-        std::vector<double> shell_xyz, params;
-        gmsh::model::mesh::getNodes(shell_tags, shell_xyz, params, 2, 1, false, false);
-        gmsh::model::mesh::getElementsByType(2, etags, enodes, 1);
-        if (shell_tags.size() != node_tags.size() || enodes.size() != connectivity.size())
-          throw std::string("the shell's mesh was changed");
-      }
-      std::vector<size_t> inner_tags, etags, enodes;
-      std::vector<double> inner_xyz, params;
-      gmsh::model::mesh::getNodes(inner_tags, inner_xyz, params, 3, volume, false, false);
-      gmsh::model::mesh::getElementsByType(4, etags, enodes, volume);
-      if (enodes.empty()) throw std::string("no tetrahedra");
-      BridgeFill volume_mesh = out;
-      std::unordered_map<size_t, long> renamed;
-      long inner = next;
-      for (size_t i = 0; i < inner_tags.size(); ++i) {
-        renamed[inner_tags[i]] = inner;
-        volume_mesh.new_tags.push_back(inner++);
-        volume_mesh.new_xyz.emplace_back(inner_xyz[3 * i], inner_xyz[3 * i + 1], inner_xyz[3 * i + 2]);
-      }
-      for (size_t e = 0; e + 3 < enodes.size(); e += 4) {
-        std::array<long, 4> t{};
-        for (size_t k = 0; k < 4; ++k) {
-          const auto it = renamed.find(enodes[e + k]);
-          t[k] = it != renamed.end() ? it->second : long(enodes[e + k]);
-        }
-        volume_mesh.tets.push_back(t);
-      }
+      mesh_inside(shell, in, mesher, volume);
       restore();
-      return volume_mesh;
+      out = std::move(volume);
+      return;
     } catch (const std::string& e) {
       restore();
-      out.failure = "gmsh could not mesh the bridge region: " + e;
+      failure = "gmsh could not mesh the bridge region: " + e;
     }
   }
-  if (out.failure.empty() && out.tets.empty()) out.failure = "gmsh left the bridge region empty";
+  throw NoFill{failure};
+}
+
+}  // namespace
+
+BridgeFill fill_bridge(const BridgeFillInput& in) {
+  BridgeFill out;
+  try {
+    Shell shell;
+    open_shell(in, shell);
+    close_rims(in, shell);
+    out.rims = int(shell.rims.size());
+    even_out(*in.exterior, shell);
+    const TaggedShell tagged = tag_shell(shell, in.first_tag, out);
+    mesh_volume(tagged, in, out);
+  } catch (const NoFill& e) {
+    out.failure = e.why;
+  }
   return out;
 }
 
