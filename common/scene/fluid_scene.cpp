@@ -151,11 +151,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
                                        time.quasi_static));
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
   checkpoint.add_values("wall_shear", [&] { return wss.state(); }, [&](const auto& v) { wss.restore(v); });
-  for (size_t k = 0; k < outlets.lumped().size(); ++k) {  // the RCR capacitor states
-    LumpedState* l = outlets.lumped()[k];
-    checkpoint.add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
-                          [l](const std::vector<double>& v) { l->load(v); });
-  }
+  checkpoint.add_lumped(outlets.lumped());
   const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
   if (rank == 0)
     log_info("fluid: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +

@@ -481,11 +481,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
 
   fem::PetscKsp ksp = make_linear_solver(pm, settings.linear, lagrangian);
   Checkpoint checkpoint(in.out_dir + "/checkpoint.h5", pm, time.checkpoint_every, time.steps);
-  for (size_t k = 0; k < outlets.lumped().size(); ++k) {
-    LumpedState* l = outlets.lumped()[k];
-    checkpoint.add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
-                          [l](const std::vector<double>& v) { l->load(v); });
-  }
+  checkpoint.add_lumped(outlets.lumped());
   // WSS on the moving wall (the fluid's side of the interface), TAWSS and
   // OSI over the last cycle, as the fluid scene's.
   WallShearOutput wss(pm, {"interface"}, materials.fluid.viscosity(),

@@ -74,6 +74,14 @@ void Checkpoint::add_values(const std::string& name, std::function<std::vector<d
   values_.push_back({name, std::move(save), std::move(load)});
 }
 
+void Checkpoint::add_lumped(const std::vector<LumpedState*>& states) {
+  for (size_t k = 0; k < states.size(); ++k) {
+    LumpedState* l = states[k];
+    add_values("lumped_" + std::to_string(k), [l] { return l->save(); },
+               [l](const std::vector<double>& v) { l->load(v); });
+  }
+}
+
 void Checkpoint::write(const ResumePoint& at, const UnifiedState& state) const {
   // Gather the owned rows (mesh id, 4 values per vector) on rank 0.
   const int n_owned = int(mesh_.owned_nodes().size());

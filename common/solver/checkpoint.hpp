@@ -40,6 +40,8 @@ class Checkpoint {
   /// was saved. Names: letters, digits, _ -.
   void add_values(const std::string& name, std::function<std::vector<double>()> save,
                   std::function<void(const std::vector<double>&)> load);
+  /// The outlets' 0D states (an RCR's capacitor), as values lumped_<k>.
+  void add_lumped(const std::vector<LumpedState*>& states);
 
   /// Whether the end of nominal step `step` is checkpointed.
   bool due(int step) const { return every_ > 0 && (step % every_ == 0 || step == last_step_); }

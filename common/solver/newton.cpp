@@ -183,6 +183,37 @@ class NewtonSolver::JacobianFree {
   int residuals_ = 0;
 };
 
+namespace {
+
+// The lent KSP set for the Jacobian-free Newton (tolerance the forcing term;
+// right preconditioning, so that GMRES judges the true residual |R + J x|,
+// which a weak mode of K would let the preconditioned one mislead), and
+// given back as it came however solve() ends.
+struct LentKsp {
+  LentKsp(KSP k, bool jacobian_free, double forcing) : ksp(k), on(jacobian_free) {
+    TUNICA_PETSC(KSPGetTolerances(ksp, &rtol, &abstol, &dtol, &maxit));
+    if (!on) return;
+    TUNICA_PETSC(KSPGetPCSide(ksp, &side));
+    TUNICA_PETSC(KSPGetNormType(ksp, &norm));
+    TUNICA_PETSC(KSPSetTolerances(ksp, forcing, 1e-50, dtol, maxit));
+    TUNICA_PETSC(KSPSetPCSide(ksp, PC_RIGHT));
+    TUNICA_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
+  }
+  ~LentKsp() {
+    if (on) KSPSetTolerances(ksp, rtol, abstol, dtol, maxit), KSPSetPCSide(ksp, side), KSPSetNormType(ksp, norm);
+  }
+  LentKsp(const LentKsp&) = delete;
+  LentKsp& operator=(const LentKsp&) = delete;
+  KSP ksp;
+  bool on;
+  PetscReal rtol = 0, abstol = 0, dtol = 0;
+  PetscInt maxit = 0;
+  PCSide side = PC_LEFT;
+  KSPNormType norm = KSP_NORM_DEFAULT;
+};
+
+}  // namespace
+
 NewtonSolver::NewtonSolver(NewtonSettings settings, KSP ksp, Vec R, Mat K, Vec x)
     : s_(settings), ksp_(ksp), R_(R), x_(x), K_(K) {}
 
@@ -196,6 +227,47 @@ NewtonIteration NewtonSolver::norms(double linear_its, double step) const {
   it.linear_iterations = int(linear_its);
   it.step_length = step;
   return it;
+}
+
+NewtonSolver::LinearStep NewtonSolver::solve_linear(NonlinearSystem& system, JacobianFree* jfnk, bool& K_current,
+                                                    PetscReal dtol, PetscInt maxit) {
+  // K x = -R (or J x = -R, K preconditioning).
+  TUNICA_PETSC(KSPSetOperators(ksp_, jfnk ? jfnk->matrix() : K_, K_));
+  const bool reuse = s_.refactor_after > 0;
+  auto fresh_tangent = [&] {  // x_ as scratch for the residual
+    if (!K_current) system.assemble(x_, K_);
+    K_current = true;
+  };
+  if (!factor_current_) fresh_tangent();
+  if (reuse) TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, factor_current_ ? PETSC_TRUE : PETSC_FALSE));
+  TUNICA_PETSC(KSPSetUp(ksp_));  // the factor (or the block preconditioner) is set up here, once
+  prepare_preconditioner(ksp_);
+  if (jfnk) {
+    // A kept factor gets a few times the iterations that would keep it,
+    // then a fresh one (the Jacobian-free iterations cost a residual each).
+    TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol,
+                                  factor_current_ ? std::min<PetscInt>(maxit, 3 * s_.refactor_after) : maxit));
+    jfnk->set_base(R_);
+  }
+  TUNICA_PETSC(VecScale(R_, -1.0));
+  const long inner_before = inner_iterations(ksp_);
+  LinearStep out;
+  TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
+  TUNICA_PETSC(KSPGetConvergedReason(ksp_, &out.reason));
+  TUNICA_PETSC(KSPGetIterationNumber(ksp_, &out.its));
+  if (reuse && out.reason < 0 && factor_current_) {  // a stale factor: again with a fresh one
+    const PetscInt first = out.its;
+    fresh_tangent();
+    if (jfnk) TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol, maxit));
+    TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, PETSC_FALSE));
+    TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
+    TUNICA_PETSC(KSPGetConvergedReason(ksp_, &out.reason));
+    TUNICA_PETSC(KSPGetIterationNumber(ksp_, &out.its));
+    out.its += first;
+  }
+  if (reuse) factor_current_ = out.reason > 0 && out.its <= s_.refactor_after;
+  out.inner = int(inner_iterations(ksp_) - inner_before);
+  return out;
 }
 
 NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
@@ -229,32 +301,8 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
   std::optional<Anderson> anderson;
   if (s_.anderson > 0) anderson.emplace(s_.anderson);
   std::optional<JacobianFree> jfnk;
-  PetscReal rtol0 = 0, abstol0 = 0, dtol0 = 0;
-  PetscInt maxit0 = 0;
-  PCSide side0 = PC_LEFT;
-  KSPNormType norm0 = KSP_NORM_DEFAULT;
-  if (s_.jacobian_free) {
-    jfnk.emplace(system, R_);
-    TUNICA_PETSC(KSPGetTolerances(ksp_, &rtol0, &abstol0, &dtol0, &maxit0));
-    TUNICA_PETSC(KSPGetPCSide(ksp_, &side0));
-    TUNICA_PETSC(KSPGetNormType(ksp_, &norm0));
-    TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0, maxit0));
-    // Right preconditioning: GMRES then judges the true residual |R + J x|
-    // (a weak mode of K would let the preconditioned one mislead).
-    TUNICA_PETSC(KSPSetPCSide(ksp_, PC_RIGHT));
-    TUNICA_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
-  }
-  struct RestoreSettings {  // the lent KSP as it came, however solve() ends
-    KSP ksp;
-    bool on;
-    PetscReal r, a, d;
-    PetscInt m;
-    PCSide side;
-    KSPNormType norm;
-    ~RestoreSettings() {
-      if (on) KSPSetTolerances(ksp, r, a, d, m), KSPSetPCSide(ksp, side), KSPSetNormType(ksp, norm);
-    }
-  } restore{ksp_, s_.jacobian_free, rtol0, abstol0, dtol0, maxit0, side0, norm0};
+  if (s_.jacobian_free) jfnk.emplace(system, R_);
+  const LentKsp lent(ksp_, s_.jacobian_free, s_.forcing);
   int short_steps = 0;  // iterations in a row with alpha <= 1/8
   for (int k = 0;; ++k) {
     if (converged(current, k)) {
@@ -269,48 +317,14 @@ NewtonReport NewtonSolver::solve(NonlinearSystem& system) {
       report.failure = "no convergence in " + std::to_string(k) + " iterations";
       return report;
     }
-    // K x = -R (or J x = -R, K preconditioning).
-    TUNICA_PETSC(KSPSetOperators(ksp_, jfnk ? jfnk->matrix() : K_, K_));
     const double start = MPI_Wtime();
-    const bool reuse = s_.refactor_after > 0;
-    auto fresh_tangent = [&] {  // x_ as scratch for the residual
-      if (!K_current) system.assemble(x_, K_);
-      K_current = true;
-    };
-    if (!factor_current_) fresh_tangent();
-    if (reuse) TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, factor_current_ ? PETSC_TRUE : PETSC_FALSE));
-    TUNICA_PETSC(KSPSetUp(ksp_));  // the factor (or the block preconditioner) is set up here, once
-    prepare_preconditioner(ksp_);
-    if (jfnk) {
-      // A kept factor gets a few times the iterations that would keep it,
-      // then a fresh one (the Jacobian-free iterations cost a residual each).
-      TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0,
-                                    factor_current_ ? std::min<PetscInt>(maxit0, 3 * s_.refactor_after) : maxit0));
-      jfnk->set_base(R_);
-    }
-    TUNICA_PETSC(VecScale(R_, -1.0));
-    const long inner_before = inner_iterations(ksp_);
-    TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
-    KSPConvergedReason reason;
-    PetscInt its;
-    TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));
-    TUNICA_PETSC(KSPGetIterationNumber(ksp_, &its));
-    if (reuse && reason < 0 && factor_current_) {  // a stale factor: again with a fresh one
-      PetscInt first = its;
-      fresh_tangent();
-      if (jfnk) TUNICA_PETSC(KSPSetTolerances(ksp_, s_.forcing, 1e-50, dtol0, maxit0));
-      TUNICA_PETSC(KSPSetReusePreconditioner(ksp_, PETSC_FALSE));
-      TUNICA_PETSC(KSPSolve(ksp_, R_, x_));
-      TUNICA_PETSC(KSPGetConvergedReason(ksp_, &reason));
-      TUNICA_PETSC(KSPGetIterationNumber(ksp_, &its));
-      its += first;
-    }
-    if (reuse) factor_current_ = reason > 0 && its <= s_.refactor_after;
-    const int inner = int(inner_iterations(ksp_) - inner_before);
+    const LinearStep linear = solve_linear(system, jfnk ? &*jfnk : nullptr, K_current, lent.dtol, lent.maxit);
+    const PetscInt its = linear.its;
+    const int inner = linear.inner;
     report.linear_seconds += MPI_Wtime() - start;
-    if (reason < 0) {
+    if (linear.reason < 0) {
       std::ostringstream w;
-      w << "the linear solver failed (" << KSPConvergedReasons[reason] << ", " << its << " iterations)";
+      w << "the linear solver failed (" << KSPConvergedReasons[linear.reason] << ", " << its << " iterations)";
       report.failure = w.str();
       return report;
     }

@@ -102,6 +102,12 @@ class NewtonSolver {
   NewtonIteration norms(double linear_its, double step) const;
   class Anderson;
   class JacobianFree;
+  struct LinearStep {  // one Krylov solve for the Newton increment, into x_
+    KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+    PetscInt its = 0;  // outer iterations (both tries with a stale factor)
+    int inner = 0;     // the block preconditioner's inner iterations
+  };
+  LinearStep solve_linear(NonlinearSystem& system, JacobianFree* jfnk, bool& K_current, PetscReal dtol, PetscInt maxit);
 
   NewtonSettings s_;
   KSP ksp_;
