@@ -134,3 +134,9 @@ add_test(NAME Architecture.NoFolderSeesAHigherLayer
                  -DSOURCE=${CMAKE_SOURCE_DIR}/common -DWORK=${CMAKE_BINARY_DIR}/architecture-probes
                  -P ${CMAKE_SOURCE_DIR}/tests/architecture/layers.cmake)
 set_tests_properties(Architecture.NoFolderSeesAHigherLayer PROPERTIES LABELS architecture)
+# docs/architecture.md 7: no function over 150 lines, no file over 700.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Architecture.NoFunctionOver150LinesNoFileOver700
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/architecture/sizes.py ${CMAKE_SOURCE_DIR}
+                 --folder common --folder tools)
+set_tests_properties(Architecture.NoFunctionOver150LinesNoFileOver700 PROPERTIES LABELS architecture)

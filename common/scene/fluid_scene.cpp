@@ -105,24 +105,46 @@ void write_wall_traction(const std::string& file, const fem::PartitionedMesh& pm
   MPI_Barrier(pm.comm());
 }
 
+// The fluid scene's problem: every input read and checked; nothing is
+// written before this is done.
+struct FluidProblem {
+  material::Materials materials;
+  data::TetMesh mesh;
+  FluidBoundary bc;
+  fem::FluidStabilization stabilization;
+  TimeSettings time;
+  SolverSettings settings;
+};
+
+FluidProblem read_fluid_problem(const SceneInputs& in, const CaseConfig& config) {
+  FluidProblem p;
+  p.materials = material::read_materials(config.section("material"));
+  p.mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
+  const ConfigNode fl = config.section("fluid");
+  if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the fluid scene needs `fluid: {inlet: ...}`");
+  fl.allow_only({"inlet", "walls", "outlets", "stabilization"});
+  p.bc = read_fluid_boundary(fl, p.mesh);
+  p.stabilization = read_stabilization(fl);
+  p.time = read_time_settings(config.section("time"));
+  p.settings = read_solver_settings(config.section("solver"));
+  add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
+  if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
+  return p;
+}
+
 }  // namespace
 
 FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   // 1. Read and check every input.
   CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
   if (in.initialization) config.apply_overrides("prestress", "flow");
-  const material::Materials materials = material::read_materials(config.section("material"));
-  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
-  const ConfigNode fl = config.section("fluid");
-  if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the fluid scene needs `fluid: {inlet: ...}`");
-  fl.allow_only({"inlet", "walls", "outlets", "stabilization"});
-  const FluidBoundary bc = read_fluid_boundary(fl, mesh);
+  const FluidProblem problem = read_fluid_problem(in, config);
+  const material::Materials& materials = problem.materials;
+  const data::TetMesh& mesh = problem.mesh;
+  const FluidBoundary& bc = problem.bc;
   const std::string& inlet = bc.inlet;
-  const fem::FluidStabilization stab = read_stabilization(fl);
-  const TimeSettings time = read_time_settings(config.section("time"));
-  const SolverSettings settings = read_solver_settings(config.section("solver"));
-  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
-  if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
+  const TimeSettings& time = problem.time;
+  const SolverSettings& settings = problem.settings;
 
   // 2. The discrete problem.
   int rank = 0;
@@ -138,7 +160,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   for (int v : inlet_nodes) constraints.fix(v);
   const std::vector<OutletSpec> faces = outlet_faces(bc);
   const OutletConditions outlets(faces, materials.fluid.density(), time.quasi_static);
-  const fem::FluidKernel kernel(materials.fluid, stab);
+  const fem::FluidKernel kernel(materials.fluid, problem.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("fluid"))] = &kernel;
   const fem::Assembler assembler(pm, kernels, outlets.loads(), constraints, nullptr, outlets.coupled());

@@ -116,59 +116,46 @@ std::string history(const std::vector<PrestressIteration>& its) {
   return s;
 }
 
-}  // namespace
+// The prestress problem: every input read and checked; nothing is written
+// before this is done.
+struct PrestressProblem {
+  material::Materials materials;
+  PrestressSettings ps;
+  data::TetMesh mesh;  ///< the wall alone
+  std::vector<material::FiberPair> fibers;
+  std::vector<BoundaryCondition> bcs;  ///< the wall's faces, without pressure loads
+  std::vector<double> flow_traction;  ///< the flow's wall traction, from --flow (empty: prestress.pressure)
+  SolverSettings settings;
+};
 
-PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
-  // 1. Read and check every input; nothing is written before this is done.
-  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
-  const material::Materials materials = material::read_materials(config.section("material"));
-  if (!materials.wall)
+PrestressProblem read_prestress_problem(const PrestressInputs& in, const CaseConfig& config) {
+  PrestressProblem p;
+  p.materials = material::read_materials(config.section("material"));
+  if (!p.materials.wall)
     throw InputError(config.file(), "key material.wall", "missing: the prestress is the wall's");
-  const PrestressSettings ps = read_prestress_settings(config.section("prestress"), !in.flow_file.empty());
-  const data::TetMesh mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
-  if (!mesh.faces.count("interface"))
+  p.ps = read_prestress_settings(config.section("prestress"), !in.flow_file.empty());
+  p.mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
+  if (!p.mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the lumen's pressure loads it");
-  const std::vector<material::FiberPair> fibers = read_wall_fibers(materials, in.fibers_file, mesh, config.file());
-  const std::vector<BoundaryCondition> bcs =
-      without_pressure_loads(read_boundary_conditions(config.section("boundary_conditions"), mesh));
-  const fem::FollowerPressure lumen_pressure(in.flow_file.empty() ? ps.pressure : 0.0, fem::ramp(0, false));
-  const fem::NodalTraction flow_load(in.flow_file.empty() ? std::vector<double>{}
-                                                          : flow_traction(in.flow_file, in.mesh_file, mesh));
-  const SolverSettings settings = read_solver_settings(config.section("solver"));
-  add_default_petsc_options(settings.petsc_options, config.file(), "solver.petsc_options");
+  p.fibers = read_wall_fibers(p.materials, in.fibers_file, p.mesh, config.file());
+  p.bcs = without_pressure_loads(read_boundary_conditions(config.section("boundary_conditions"), p.mesh));
+  if (!in.flow_file.empty()) p.flow_traction = flow_traction(in.flow_file, in.mesh_file, p.mesh);
+  p.settings = read_solver_settings(config.section("solver"));
+  add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_file.empty()) throw InputError("--out", "", "an output file (prestress.h5) is needed");
+  return p;
+}
 
-  // 2. The wall alone, as the solid scene, with sigma0 in its stress.
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
-  const fem::PartitionedMesh pm(mesh, comm);
-  const fem::NodalConstraints constraints = build_constraints(bcs, mesh);
-  const FaceLoads loads = build_face_loads(bcs);
-  std::vector<fem::FaceLoad> face_loads = loads.loads;
-  face_loads.push_back({"interface", in.flow_file.empty() ? static_cast<const fem::FaceKernel*>(&lumen_pressure)
-                                                           : static_cast<const fem::FaceKernel*>(&flow_load)});
-  const fem::SolidKernel kernel(*materials.wall, settings.stabilization);
-  std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
-  kernels[size_t(mesh.region_index("wall"))] = &kernel;
-  fem::Assembler assembler(pm, kernels, face_loads, constraints, fibers.empty() ? nullptr : fibers.data());
+// Algorithm 3: from rest at the reference geometry, one load step; sigma0
+// += relaxation x the stress it leaves; until |u|_inf <= tolerance.
+PrestressSummary algorithm3(const PrestressSettings& ps, const fem::Assembler& assembler,
+                            const fem::SolidKernel& kernel, const SolverSettings& settings, fem::PetscKsp& ksp,
+                            std::vector<Eigen::Matrix3d>& sigma0, int rank) {
   constexpr int nq = fem::kWallQuadraturePoints;
-  // sigma0 of this rank's tetrahedra (the others stay zero here; summed over
-  // the ranks for the file).
-  std::vector<Eigen::Matrix3d> sigma0(mesh.tets.size() * nq, Eigen::Matrix3d::Zero());
-  assembler.set_prestress(sigma0.data());
-  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
   TimeSettings step;
   step.dt = ps.dt;
   step.steps = 1;
   step.scheme = backward_euler();  // Algorithm 3 (formulation.md 7.1: the prestress driver's default)
-  if (rank == 0) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.6g dyn/cm^2", ps.pressure);
-    log_info("prestress: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
-             " wall tetrahedra, lumen pressure " + (in.flow_file.empty() ? std::string(buf) : "of the flow " + in.flow_file));
-  }
-
-  // 3. Algorithm 3.
   PrestressSummary summary;
   for (int m = 0; m < ps.max_iterations && !summary.converged; ++m) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -209,8 +196,13 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
                          "raise prestress.max_iterations (the iteration slows where the prestress's geometric "
                          "stiffness rivals the wall's), or check that the wall's constraints leave no rigid motion");
   }
+  return summary;
+}
 
-  // 4. The file (wall tetrahedra in mesh order: the mesh was read wall only).
+// prestress.h5 (wall tetrahedra in mesh order: the mesh was read wall only)
+// and its log, sigma0 summed over the ranks (each holds its own tetrahedra's).
+void write_prestress(const PrestressInputs& in, const CaseConfig& config, const PrestressProblem& p, int n_ranks,
+                     std::vector<Eigen::Matrix3d>& sigma0, PrestressSummary& summary, MPI_Comm comm) {
   std::vector<double> flat(sigma0.size() * 9);
   for (size_t i = 0; i < sigma0.size(); ++i) {
     Eigen::Map<Eigen::Matrix3d> entry(&flat[9 * i]);
@@ -218,12 +210,15 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   }
   MPI_Allreduce(MPI_IN_PLACE, flat.data(), int(flat.size()), MPI_DOUBLE, MPI_SUM, comm);
   summary.log_file = std::filesystem::path(in.out_file).replace_extension("").string() + "-log.json";
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
   if (rank == 0) {
     for (size_t i = 0; i < sigma0.size(); ++i) sigma0[i] = Eigen::Map<const Eigen::Matrix3d>(&flat[9 * i]);
+    const PrestressSettings& ps = p.ps;
     nlohmann::json log = {{"tool", "tunica-prestress"},
                           {"mesh", in.mesh_file},
-                          {"wall_tetrahedra", mesh.tets.size()},
-                          {"ranks", pm.n_ranks()},
+                          {"wall_tetrahedra", p.mesh.tets.size()},
+                          {"ranks", n_ranks},
                           {"pressure", in.flow_file.empty() ? nlohmann::json(ps.pressure) : nlohmann::json(nullptr)},
                           {"flow", in.flow_file},
                           {"tolerance", ps.tolerance},
@@ -237,10 +232,51 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
     log.update(case_json(config));
     OutputSet out;
     std::ofstream(out.add(summary.log_file)) << log.dump(2) << "\n";
-    io::write_prestress_file(in.out_file, io::wall_mesh_signature(mesh), sigma0);
+    io::write_prestress_file(in.out_file, io::wall_mesh_signature(p.mesh), sigma0);
     out.commit();
   }
   MPI_Barrier(comm);
+}
+
+}  // namespace
+
+PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
+  // 1. Read and check every input.
+  const CaseConfig config = CaseConfig::load(in.case_file, in.level, in.variant);
+  const PrestressProblem problem = read_prestress_problem(in, config);
+  const data::TetMesh& mesh = problem.mesh;
+  const PrestressSettings& ps = problem.ps;
+
+  // 2. The wall alone, as the solid scene, with sigma0 in its stress.
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const fem::PartitionedMesh pm(mesh, comm);
+  const fem::NodalConstraints constraints = build_constraints(problem.bcs, mesh);
+  const FaceLoads loads = build_face_loads(problem.bcs);
+  const fem::FollowerPressure lumen_pressure(in.flow_file.empty() ? ps.pressure : 0.0, fem::ramp(0, false));
+  const fem::NodalTraction flow_load(problem.flow_traction);
+  std::vector<fem::FaceLoad> face_loads = loads.loads;
+  face_loads.push_back({"interface", in.flow_file.empty() ? static_cast<const fem::FaceKernel*>(&lumen_pressure)
+                                                           : static_cast<const fem::FaceKernel*>(&flow_load)});
+  const fem::SolidKernel kernel(*problem.materials.wall, problem.settings.stabilization);
+  std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
+  kernels[size_t(mesh.region_index("wall"))] = &kernel;
+  fem::Assembler assembler(pm, kernels, face_loads, constraints, problem.fibers.empty() ? nullptr : problem.fibers.data());
+  // sigma0 of this rank's tetrahedra (the others stay zero here; summed over
+  // the ranks for the file).
+  std::vector<Eigen::Matrix3d> sigma0(mesh.tets.size() * fem::kWallQuadraturePoints, Eigen::Matrix3d::Zero());
+  assembler.set_prestress(sigma0.data());
+  fem::PetscKsp ksp = make_linear_solver(pm, problem.settings.linear);
+  if (rank == 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6g dyn/cm^2", ps.pressure);
+    log_info("prestress: " + std::to_string(mesh.nodes.size()) + " nodes, " + std::to_string(mesh.tets.size()) +
+             " wall tetrahedra, lumen pressure " + (in.flow_file.empty() ? std::string(buf) : "of the flow " + in.flow_file));
+  }
+
+  // 3. Algorithm 3, 4. the file.
+  PrestressSummary summary = algorithm3(ps, assembler, kernel, problem.settings, ksp, sigma0, rank);
+  write_prestress(in, config, problem, pm.n_ranks(), sigma0, summary, comm);
   return summary;
 }
 

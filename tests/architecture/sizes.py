@@ -84,6 +84,18 @@ def functions(text):
     return found
 
 
+def self_test():
+    """The measure on a text of known lengths: a 151-line function (with a
+    lambda, braces in a string, a comment and a raw string), a member
+    function in a class, a struct initializer (not a function)."""
+    body = ["  auto f = [&](int x) { return x; };", '  const char* s = "{{{";', "  // }}", '  auto r = R"({)";']
+    body += ["  ++n;"] * (151 - 2 - len(body))
+    text = "namespace a {\nint long_one(int n) {\n" + "\n".join(body) + "\n}\n"
+    text += "struct S {\n  int get() const {\n    return 1;\n  }\n};\nconst S table[] = {{}, {}};\n}  // namespace a\n"
+    found = {name: last - first + 1 for first, last, name in functions(text)}
+    assert found == {"long_one": 151, "get": 3}, found
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("root")
@@ -92,6 +104,7 @@ def main():
     ap.add_argument("--max-file", type=int, default=700)
     ap.add_argument("--list", action="store_true", help="print every function's length, longest first")
     a = ap.parse_args()
+    self_test()
     root = pathlib.Path(a.root)
     offenders, every = [], []
     for folder in a.folder or ["common"]:
