@@ -140,3 +140,8 @@ add_test(NAME Architecture.NoFunctionOver150LinesNoFileOver700
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/architecture/sizes.py ${CMAKE_SOURCE_DIR}
                  --folder common --folder tools)
 set_tests_properties(Architecture.NoFunctionOver150LinesNoFileOver700 PROPERTIES LABELS architecture)
+# The sample runs of every tool's header, one chain (tests/pipeline/sample_runs.py).
+add_test(NAME Tools.EverySampleRunInTheHeadersRuns
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/pipeline/sample_runs.py
+                 --bin ${CMAKE_BINARY_DIR}/bin --source ${CMAKE_SOURCE_DIR})
+set_tests_properties(Tools.EverySampleRunInTheHeadersRuns PROPERTIES LABELS pipeline TIMEOUT 900)

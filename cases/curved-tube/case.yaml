@@ -97,3 +97,5 @@ variants:
   goh-t46-k0.333: {material.wall.theta: 46 deg, material.wall.kappa: 1/3}
   goh-t48-k0.333: {material.wall.theta: 48 deg, material.wall.kappa: 1/3}
   goh-t50-k0.333: {material.wall.theta: 50 deg, material.wall.kappa: 1/3}
+  # The wall alone (the solid scene), inflated by the lumen's pressure.
+  inflation: {boundary_conditions.interface: {type: pressure, value: 80 mmHg, ramp: 5 ms}}

@@ -179,9 +179,12 @@ Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view) {
 SurfaceScene results_scene(const ResultsView& view, double* step_time) {
   const std::vector<XdmfStep> steps = read_xdmf_steps(view.xdmf);
   if (steps.empty()) throw InputError(view.xdmf, "", "no complete step");
+  // The nearest step, the later one of a tie: a time past the end (make's
+  // RENDER_TIME 1e30, infinity) is the last step, though its distance to
+  // every step rounds to the same number.
   size_t k = 0;
   for (size_t i = 1; i < steps.size(); ++i)
-    if (std::abs(steps[i].time - view.time) < std::abs(steps[k].time - view.time)) k = i;
+    if (std::abs(steps[i].time - view.time) <= std::abs(steps[k].time - view.time)) k = i;
   const XdmfStep& step = steps[k];
   if (step_time) *step_time = step.time;
   const std::string h5 = (std::filesystem::path(view.xdmf).parent_path() /

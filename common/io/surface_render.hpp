@@ -57,7 +57,7 @@ std::vector<std::array<int, 3>> boundary_faces(const std::vector<std::array<int,
 /// the reference position's feature edges (the rims) in black.
 struct ResultsView {
   std::string xdmf;
-  double time = 0;  ///< the step nearest it
+  double time = 0;  ///< the step nearest it (the later of two as near; past the end: the last)
   std::string field = "von_mises";
   int region = 0;
   double warp = 1;

@@ -4,6 +4,8 @@
 // step turned into a scene (region, warp, field).
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -125,6 +127,13 @@ TEST(SurfaceRender, AResultsStepBecomesTheMovedSurfaceOfItsRegion) {
   double t = -1;
   const io::SurfaceScene s = io::results_scene(view, &t);
   EXPECT_DOUBLE_EQ(t, 0.1);
+  for (double past : {1e30, std::numeric_limits<double>::infinity()}) {  // make's RENDER_TIME, the tool's default
+    io::ResultsView last = view;
+    last.time = past;
+    double shown = -1;
+    io::results_scene(last, &shown);
+    EXPECT_DOUBLE_EQ(shown, 0.1) << "a time past the end shows the last step: " << past;
+  }
   ASSERT_EQ(s.triangles.size(), 4u) << "region 2 alone: one tetrahedron";
   ASSERT_EQ(s.values.size(), 4u);
   for (double v : s.values) EXPECT_EQ(v, 21.0);

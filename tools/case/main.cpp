@@ -4,7 +4,7 @@
 // Sample runs:
 //   tunica-case --list
 //   tunica-case --kind curved-tube --out cases/my-tube --set radius="2 mm" --set bend_angle="60 deg"
-//   tunica-case --from-case cases/t-junction/case.yaml --out runs/t-junction/coarse/input
+//   tunica-case --from-case cases/curved-tube/case.yaml --out runs/curved-tube/input
 //
 // --kind writes <out>/case.yaml, <out>/Paths/*.pth, <out>/Segmentations/*.ctgr.
 // --from-case writes only Paths/ and Segmentations/: generated from

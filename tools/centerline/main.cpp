@@ -3,8 +3,8 @@
 // outlet (Piccinelli et al. 2009, VMTK's method; docs/centerline.md).
 //
 // Sample runs:
-//   tunica-centerline --case runs/curved-tube/case.yaml --out runs/curved-tube/coarse
-//   tunica-centerline --surface lumen --out /tmp/demo --outlets outlet_aorta
+//   tunica-centerline --case cases/curved-tube/case.yaml --out runs/curved-tube
+//   tunica-centerline --surface lumen --out runs/demo --outlets outlet_aorta
 //
 // Reads <out>/<surface>.vtp and <out>/<surface>.faces.json (or --input and its
 // .faces.json); writes <out>/centerlines.vtp.

@@ -1,8 +1,8 @@
 // tunica-config: reads a case.yaml for the make pipeline.
 //
 // Sample runs:
-//   tunica-config --case cases/curved-tube/case.yaml --section lumen --out runs/x/.sections/lumen.yaml
-//   tunica-config --case cases/curved-tube/case.yaml --scene-make runs/x/scene.mk
+//   tunica-config --case cases/curved-tube/case.yaml --section lumen --out runs/curved-tube/.sections/lumen.yaml
+//   tunica-config --case cases/curved-tube/case.yaml --scene-make runs/curved-tube/scene.mk
 //
 // A section is written (normalized YAML) only when its content changed, so a
 // stage that depends on it re-runs only when the settings it reads change.

@@ -3,8 +3,8 @@
 // point (docs/fiber.md).
 //
 // Sample runs:
-//   tunica-fiber --case cases/t-junction/case.yaml --out runs/t-junction/coarse
-//   tunica-fiber --mesh D/mesh.msh --centerlines D/centerlines.vtp --out D --theta 40 --method absolute-distance
+//   tunica-fiber --case cases/curved-tube/case.yaml --out runs/curved-tube
+//   tunica-fiber --mesh runs/curved-tube/mesh.msh --centerlines runs/curved-tube/centerlines.vtp --out runs/curved-tube/theta-40 --theta 40 --method absolute-distance
 //
 // Reads <out>/mesh.msh and <out>/centerlines.vtp (or --mesh, --centerlines);
 // writes <out>/fibers.h5 (per wall quadrature point: fiber_a0, fiber_b0,

@@ -3,8 +3,8 @@
 // mesh, linear tetrahedra, tagged faces (architecture.md 1).
 //
 // Sample runs:
-//   tunica-mesh --lumen runs/straight-tube/lumen.vtp --exterior runs/straight-tube/exterior.vtp --out runs/straight-tube
-//   tunica-mesh --lumen D/out/lumen.vtp --lumen-only --out D/out --size 0.05
+//   tunica-mesh --case cases/curved-tube/case.yaml --lumen runs/curved-tube/lumen.vtp --exterior runs/curved-tube/exterior.vtp --out runs/curved-tube
+//   tunica-mesh --lumen runs/curved-tube/lumen.vtp --lumen-only --out runs/curved-tube/rigid --size 0.05
 //
 // Reads <surface>.faces.json next to each .vtp. Writes <out>/mesh.msh (gmsh
 // 4.1, physical groups), mesh.vtu (cell data Region: 1 fluid, 2 wall),

@@ -2,10 +2,10 @@
 // fronts, or any outlets.csv), drawn headless (io/curve_plot.hpp).
 //
 // Sample runs:
-//   tunica-plot --csv study.csv --x wall_seconds --y error --group ladder --log --out front.png
-//   tunica-plot --csv outlets.csv --outlets --out outlets.png
-//   tunica-plot --csv a/outlets.csv --csv b/outlets.csv --label a --label b --x time \
-//               --y outlet_vessel_area --y outlet_vessel_pressure --out compare.png
+//   tunica-plot --csv runs/curved-tube/solve/outlets.csv --outlets --out runs/curved-tube/outlets.png
+//   tunica-plot --csv runs/curved-tube/solve/outlets.csv --csv runs/curved-tube/solve-2/outlets.csv --label "1 rank" --label "2 ranks" \
+//               --x time --y outlet_vessel_area --y outlet_vessel_pressure --out runs/curved-tube/compare.png
+//   tunica-plot --csv runs/curved-tube/solve/fsi.csv --x time --y lumen_volume --out runs/curved-tube/volume.png
 #include "core/error.hpp"
 #include "core/tool.hpp"
 #include "io/curve_plot.hpp"

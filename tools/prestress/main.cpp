@@ -4,10 +4,12 @@
 // (docs/prestress.md).
 //
 // Sample runs:
-//   tunica-prestress --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/prestress.h5
-//   mpirun -np 2 tunica-prestress --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out prestress.h5
-//   tunica-prestress --case case.yaml --mesh mesh.msh --flow rigid/results.xdmf --out prestress.h5
+//   tunica-prestress --case cases/curved-tube/case.yaml --mesh runs/curved-tube/mesh.msh --fibers runs/curved-tube/fibers.h5 --out runs/curved-tube/prestress.h5
+//   mpirun -np 2 tunica-prestress --case cases/curved-tube/case.yaml --mesh runs/curved-tube/mesh.msh --fibers runs/curved-tube/fibers.h5 --out runs/curved-tube/prestress-2.h5
 //
+// With --flow results.xdmf (a rigid-wall flow on the same mesh.msh) the
+// flow's traction loads the wall instead of prestress.pressure
+// (docs/prestress.md, "The paper's initialization").
 // Reads case.yaml's prestress, material.wall, boundary_conditions and solver
 // sections; writes prestress.h5 (sigma0, io/prestress_file.hpp) and
 // prestress-log.json (|u|_inf per iteration), both or neither. Then

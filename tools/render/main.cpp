@@ -3,12 +3,13 @@
 // invariant), drawn headless (io/surface_render.hpp).
 //
 // Sample runs:
-//   tunica-render --results runs/curved-tube/coarse/solve/results.xdmf --time 0.536 --field von_mises \
-//                 --region 2 --out von-mises.png
-//   tunica-render --results results.xdmf --time 0.536 --field fiber_invariant_a0 --region 2 --out invariant.png
-//   tunica-render --results results.xdmf --time 0.536 --field displacement --warp 5 --view -z --out u.png
+//   tunica-render --results runs/curved-tube/solve/results.xdmf --time 0.005 --field von_mises --region 2 \
+//                 --out runs/curved-tube/von-mises.png
+//   tunica-render --results runs/curved-tube/solve/results.xdmf --field fiber_invariant_a0 --region 2 --out runs/curved-tube/invariant.png
+//   tunica-render --results runs/curved-tube/inflation/results.xdmf --field displacement --warp 5 --view -z --out runs/curved-tube/u.png
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 #include "core/error.hpp"
@@ -25,7 +26,9 @@ int main(int argc, char** argv) {
       "tunica-render", "Renders a field of a results.xdmf step on the moved outer surface into a PNG.", argc, argv,
       [&](CLI::App& app) {
         app.add_option("--results", view.xdmf, "results.xdmf of tunica-solve")->required();
-        app.add_option("--time", view.time, "time (s): the step nearest it is shown")->capture_default_str();
+        // Default: the last step (the step nearest the largest time).
+        view.time = std::numeric_limits<double>::infinity();
+        app.add_option("--time", view.time, "time (s): the step nearest it is shown (default: the last step)");
         app.add_option("--field", view.field, "cell or node field (vectors and tensors: their magnitude)")
             ->capture_default_str();
         app.add_option("--region", view.region, "region tag to show (1 fluid, 2 wall; 0: all)")->capture_default_str();

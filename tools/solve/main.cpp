@@ -5,13 +5,17 @@
 // on a moving mesh coupled to the wall (docs/fsi.md).
 //
 // Sample runs:
-//   tunica-solve --case case.yaml --mesh runs/tube/mesh.msh --out runs/tube/solid
-//   mpirun -np 2 tunica-solve --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out out -ksp_type gmres -pc_type asm
-//   tunica-solve --scene fluid --case case.yaml --mesh lumen/mesh.msh --out runs/flow --restart
-//   tunica-solve --scene fsi --case case.yaml --mesh mesh.msh --fibers fibers.h5 --out runs/fsi
-//   tunica-solve --scene fluid --initialization ... --out flow   # then tunica-prestress --flow flow/results.xdmf,
-//   tunica-solve --scene fsi --prestress prestress.h5 --initial-flow flow/results.xdmf ...  # the paper's start
+//   tunica-solve --scene fsi --case cases/curved-tube/case.yaml --mesh runs/curved-tube/mesh.msh --fibers runs/curved-tube/fibers.h5 --out runs/curved-tube/solve
+//   mpirun -np 2 tunica-solve --scene fsi --case cases/curved-tube/case.yaml --mesh runs/curved-tube/mesh.msh --fibers runs/curved-tube/fibers.h5 --out runs/curved-tube/solve-2 \
+//               -ksp_type gmres
+//   tunica-solve --scene fluid --case cases/curved-tube/case.yaml --mesh runs/curved-tube/rigid/mesh.msh --out runs/curved-tube/flow
+//   tunica-solve --case cases/curved-tube/case.yaml --variant inflation --mesh runs/curved-tube/mesh.msh --fibers runs/curved-tube/fibers.h5 --out runs/curved-tube/inflation
 //
+// (one chain with the other tools' samples, run by the test
+// Tools.EverySampleRunInTheHeadersRuns). The paper's start, a rigid-wall flow
+// (--scene fluid --initialization), the prestress under it and the FSI run
+// from both (--prestress, --initial-flow): docs/prestress.md; --restart goes
+// on from checkpoint.h5.
 // Single-dash arguments (-ksp_type gmres, -options_file f) go to PETSc and
 // win over solver.petsc_options of case.yaml. Writes <out>/results.xdmf +
 // results.h5 (each step once complete), <out>/solver-log.json, the fluid's

@@ -2,8 +2,8 @@
 // lumen contours -> closed B-splines -> lofted, united, locally smoothed lumen.
 //
 // Sample runs:
-//   tunica-spline --case cases/curved-tube/case.yaml --input runs/curved-tube/coarse/input --out runs/curved-tube/coarse
-//   tunica-spline --case cases/simvascular-demo/case.yaml --out /tmp/demo
+//   tunica-spline --case cases/curved-tube/case.yaml --input runs/curved-tube/input --out runs/curved-tube
+//   tunica-spline --case cases/simvascular-demo/case.yaml --out runs/demo
 //
 // Writes <out>/lumen.vtp (closed surface, cell data ModelFaceID), lumen.faces.json
 // (face names: wall, inlet, outlet_<branch>) and lumen.brep (the united B-Rep).

@@ -3,8 +3,8 @@
 // -> lofted, united, smoothed exterior wall surface, caps on the lumen's planes.
 //
 // Sample runs:
-//   tunica-wall --case cases/curved-tube/case.yaml --input runs/curved-tube/coarse/input --out runs/curved-tube/coarse
-//   tunica-wall --case cases/simvascular-demo/case.yaml --out /tmp/demo --lumen /tmp/demo/lumen.vtp
+//   tunica-wall --case cases/curved-tube/case.yaml --input runs/curved-tube/input --out runs/curved-tube
+//   tunica-wall --case cases/simvascular-demo/case.yaml --out runs/demo --lumen runs/demo/lumen.vtp
 //
 // Writes <out>/exterior-contours/{Paths,Segmentations}/ (a SimVascular project
 // of the exterior contours, to open and edit), exterior.vtp, exterior.faces.json,
