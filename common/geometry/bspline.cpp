@@ -79,22 +79,38 @@ std::vector<double> averaged_knots(const std::vector<double>& params, int p) {
   return k;
 }
 
+namespace {
+
+// The interpolation rows A(k, .) = N_.(u_k), B(k) = Q_k of the points.
+void interpolation_rows(const std::vector<double>& knots, int degree, const std::vector<double>& u,
+                        const std::vector<Eigen::Vector3d>& Q, Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
+  for (size_t k = 0; k < Q.size(); ++k) {
+    const auto N = basis_functions(knots, degree, u[k]);
+    for (int c = 0; c < A.cols(); ++c) A(long(k), c) = N[size_t(c)];
+    B.row(long(k)) = Q[k].transpose();
+  }
+}
+
+// The spline whose poles solve A P = B.
+ClampedBSpline solved_spline(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const std::vector<double>& knots,
+                             int degree) {
+  const Eigen::MatrixXd P = A.partialPivLu().solve(B);
+  ClampedBSpline b;
+  b.degree = degree;
+  b.knots = knots;
+  for (long i = 0; i < P.rows(); ++i) b.poles.push_back(P.row(i).transpose());
+  return b;
+}
+
+}  // namespace
+
 ClampedBSpline interpolate_clamped(const std::vector<Eigen::Vector3d>& points,
                                    const std::vector<double>& params,
                                    const std::vector<double>& knots, int degree) {
   const int n = int(points.size());
   Eigen::MatrixXd A(n, n), Q(n, 3);
-  for (int r = 0; r < n; ++r) {
-    const auto N = basis_functions(knots, degree, params[size_t(r)]);
-    for (int c = 0; c < n; ++c) A(r, c) = N[size_t(c)];
-    Q.row(r) = points[size_t(r)].transpose();
-  }
-  const Eigen::MatrixXd P = A.partialPivLu().solve(Q);
-  ClampedBSpline b;
-  b.degree = degree;
-  b.knots = knots;
-  for (int i = 0; i < n; ++i) b.poles.push_back(P.row(i).transpose());
-  return b;
+  interpolation_rows(knots, degree, params, points, A, Q);
+  return solved_spline(A, Q, knots, degree);
 }
 
 ClampedBSpline interpolate_with_end_derivatives(const std::vector<Eigen::Vector3d>& Q,
@@ -111,21 +127,12 @@ ClampedBSpline interpolate_with_end_derivatives(const std::vector<Eigen::Vector3
   const Eigen::Vector3d Dn = (Q[size_t(n)] - Q[size_t(n - 1)]) / (u[size_t(n)] - u[size_t(n - 1)]);
   const int m = n + 3;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m), B(m, 3);
-  for (int k = 0; k <= n; ++k) {
-    const auto N = basis_functions(knots, p, u[size_t(k)]);
-    for (int c = 0; c < m; ++c) A(k, c) = N[size_t(c)];
-    B.row(k) = Q[size_t(k)].transpose();
-  }
+  interpolation_rows(knots, p, u, Q, A, B);
   // Clamped ends: C'(0) = p / u_{p+1} (P_1 - P_0), C'(1) = p / (1 - u_{m-1}) (P_{m-1} - P_{m-2}).
   const double a = p / knots[size_t(p + 1)], b = p / (1.0 - knots[size_t(m - 1)]);
   A(n + 1, 0) = -a, A(n + 1, 1) = a, B.row(n + 1) = D0.transpose();
   A(n + 2, m - 2) = -b, A(n + 2, m - 1) = b, B.row(n + 2) = Dn.transpose();
-  const Eigen::MatrixXd P = A.partialPivLu().solve(B);
-  ClampedBSpline c;
-  c.degree = p;
-  c.knots = knots;
-  for (int i = 0; i < m; ++i) c.poles.push_back(P.row(i).transpose());
-  return c;
+  return solved_spline(A, B, knots, p);
 }
 
 ClampedBSpline interpolate_catmull_rom(const std::vector<Eigen::Vector3d>& Q) {

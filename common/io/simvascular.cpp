@@ -233,16 +233,24 @@ void open_root(Writer& w, const char* name, HeaderStyle header, Attributes a) {
   w.open(name, a);
 }
 
+// What a .pth and a .ctgr start with: the root element `tag` (its
+// attributes and the header form), its one timestep; returns that timestep.
+template <class Item>
+const XMLElement& read_timestep(Reader& r, const std::string& file, const char* tag, Item& item) {
+  item.name = stem(file);
+  const XMLElement& root = r.load(tag, item.header);
+  item.attributes = attributes_of(root, true);
+  const XMLElement& ts = r.single(root, "timestep", Reader::line(root));
+  item.timestep = r.integer(ts, "id", Reader::line(ts));
+  return ts;
+}
+
 }  // namespace
 
 Path read_pth(const std::string& file) {
   Reader r(file);
   Path path;
-  path.name = stem(file);
-  const XMLElement& root = r.load("path", path.header);
-  path.attributes = attributes_of(root, true);
-  const XMLElement& ts = r.single(root, "timestep", Reader::line(root));
-  path.timestep = r.integer(ts, "id", Reader::line(ts));
+  const XMLElement& ts = read_timestep(r, file, "path", path);
   const XMLElement& el = r.single(ts, "path_element", Reader::line(ts));
   path.element_attributes = attributes_of(el);
   if (const XMLElement* cps = el.FirstChildElement("control_points")) {
@@ -265,11 +273,7 @@ Path read_pth(const std::string& file) {
 ContourGroup read_ctgr(const std::string& file) {
   Reader r(file);
   ContourGroup group;
-  group.name = stem(file);
-  const XMLElement& root = r.load("contourgroup", group.header);
-  group.attributes = attributes_of(root, true);
-  const XMLElement& ts = r.single(root, "timestep", Reader::line(root));
-  group.timestep = r.integer(ts, "id", Reader::line(ts));
+  const XMLElement& ts = read_timestep(r, file, "contourgroup", group);
   if (const XMLElement* lp = ts.FirstChildElement("lofting_parameters"))
     group.lofting_parameters = attributes_of(*lp);
   for (const XMLElement* e = ts.FirstChildElement("contour"); e;

@@ -10,7 +10,7 @@
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "fem/quadrature.hpp"
-#include "io/hdf5_untimed.hpp"
+#include "io/hdf5_support.hpp"
 
 namespace tunica::io {
 
@@ -21,26 +21,7 @@ namespace {
 constexpr const char* kRule = "tet5-degree3";
 constexpr int kPoints = fem::kWallQuadraturePoints;
 
-struct H5 {  // closes an HDF5 handle on scope exit
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~H5() {
-    if (id >= 0) close(id);
-  }
-};
 
-class Quiet {  // Tunica reports HDF5 failures itself
- public:
-  Quiet() {
-    H5Eget_auto2(H5E_DEFAULT, &f_, &d_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~Quiet() { H5Eset_auto2(H5E_DEFAULT, f_, d_); }
-
- private:
-  H5E_auto2_t f_ = nullptr;
-  void* d_ = nullptr;
-};
 
 std::string hex(std::uint64_t h) {
   char buf[32];
@@ -49,28 +30,28 @@ std::string hex(std::uint64_t h) {
 }
 
 void write_string_attribute(hid_t loc, const char* name, const std::string& value) {
-  H5 type{H5Tcopy(H5T_C_S1), H5Tclose};
+  H5Handle type{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(type.id, value.size() + 1);
-  H5 space{H5Screate(H5S_SCALAR), H5Sclose};
-  H5 attr{H5Acreate2(loc, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+  H5Handle attr{H5Acreate2(loc, name, type.id, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
   if (attr.id < 0 || H5Awrite(attr.id, type.id, value.c_str()) < 0)
     throw std::runtime_error(std::string("HDF5: cannot write attribute ") + name);
 }
 
 void write_int_attribute(hid_t loc, const char* name, std::int64_t value) {
-  H5 space{H5Screate(H5S_SCALAR), H5Sclose};
-  H5 attr{H5Acreate2(loc, name, H5T_STD_I64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  H5Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+  H5Handle attr{H5Acreate2(loc, name, H5T_STD_I64LE, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
   if (attr.id < 0 || H5Awrite(attr.id, H5T_NATIVE_INT64, &value) < 0)
     throw std::runtime_error(std::string("HDF5: cannot write attribute ") + name);
 }
 
 bool read_string_attribute(hid_t loc, const char* name, std::string& value) {
   if (H5Aexists(loc, name) <= 0) return false;
-  H5 attr{H5Aopen(loc, name, H5P_DEFAULT), H5Aclose};
-  H5 type{H5Aget_type(attr.id), H5Tclose};
+  H5Handle attr{H5Aopen(loc, name, H5P_DEFAULT), H5Aclose};
+  H5Handle type{H5Aget_type(attr.id), H5Tclose};
   if (H5Tget_class(type.id) != H5T_STRING) return false;
   std::vector<char> buf(H5Tget_size(type.id) + 1, '\0');
-  H5 mem{H5Tcopy(H5T_C_S1), H5Tclose};
+  H5Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(mem.id, buf.size());
   if (H5Aread(attr.id, mem.id, buf.data()) < 0) return false;
   value = buf.data();
@@ -79,7 +60,7 @@ bool read_string_attribute(hid_t loc, const char* name, std::string& value) {
 
 bool read_int_attribute(hid_t loc, const char* name, std::int64_t& value) {
   if (H5Aexists(loc, name) <= 0) return false;
-  H5 attr{H5Aopen(loc, name, H5P_DEFAULT), H5Aclose};
+  H5Handle attr{H5Aopen(loc, name, H5P_DEFAULT), H5Aclose};
   return H5Aread(attr.id, H5T_NATIVE_INT64, &value) >= 0;
 }
 
@@ -117,10 +98,10 @@ void write_wall_quadrature_file(const std::string& file, const std::string& form
   OutputSet out;
   const std::string tmp = out.add(file);
   {
-    Quiet quiet;
-    H5 f{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+    QuietHdf5 quiet;
+    H5Handle f{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
     if (f.id < 0) throw InputError(file, "", "cannot create the file");
-    H5 root{H5Gopen2(f.id, "/", H5P_DEFAULT), H5Gclose};
+    H5Handle root{H5Gopen2(f.id, "/", H5P_DEFAULT), H5Gclose};
     write_string_attribute(root.id, "format", format);
     write_int_attribute(root.id, "version", 1);
     write_string_attribute(root.id, "quadrature_rule", kRule);
@@ -130,9 +111,9 @@ void write_wall_quadrature_file(const std::string& file, const std::string& form
     write_string_attribute(root.id, "wall_connectivity_fnv1a64", hex(signature.wall_connectivity_hash));
     for (const WallDataset& d : datasets) {
       const hsize_t dims[3] = {hsize_t(n), hsize_t(kPoints), hsize_t(d.components)};
-      H5 space{H5Screate_simple(3, dims, nullptr), H5Sclose};
+      H5Handle space{H5Screate_simple(3, dims, nullptr), H5Sclose};
       const UntimedDatasetPlist dcpl;
-      H5 set{H5Dcreate2(f.id, d.name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
+      H5Handle set{H5Dcreate2(f.id, d.name.c_str(), H5T_IEEE_F64LE, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
              H5Dclose};
       if (set.id < 0 || H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.values.data()) < 0)
         throw std::runtime_error("HDF5: cannot write " + d.name);
@@ -145,11 +126,11 @@ WallQuadratureFile::WallQuadratureFile(const std::string& file, const std::strin
                                        const TetMesh& mesh)
     : file_(file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file, "", noun + " file not found");
-  Quiet quiet;
+  QuietHdf5 quiet;
   if (H5Fis_hdf5(file.c_str()) <= 0) throw InputError(file, "", "not an HDF5 file");
-  H5 f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  H5Handle f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (f.id < 0) throw InputError(file, "", "unreadable HDF5 file");
-  H5 root{H5Gopen2(f.id, "/", H5P_DEFAULT), H5Gclose};
+  H5Handle root{H5Gopen2(f.id, "/", H5P_DEFAULT), H5Gclose};
   std::string found, rule, hash;
   if (!read_string_attribute(root.id, "format", found) || found != format)
     throw InputError(file, "attribute format", "not a Tunica " + noun + " file (expected '" + format + "')");
@@ -180,16 +161,16 @@ WallQuadratureFile::~WallQuadratureFile() {
 }
 
 bool WallQuadratureFile::has(const std::string& name) const {
-  Quiet quiet;
+  QuietHdf5 quiet;
   return H5Lexists(hid_t(handle_), name.c_str(), H5P_DEFAULT) > 0;
 }
 
 std::vector<double> WallQuadratureFile::read(const std::string& name, int components) const {
-  Quiet quiet;
+  QuietHdf5 quiet;
   const hid_t file = hid_t(handle_);
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) throw InputError(file_, "dataset " + name, "absent");
-  H5 set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
-  H5 space{H5Dget_space(set.id), H5Sclose};
+  H5Handle set{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
+  H5Handle space{H5Dget_space(set.id), H5Sclose};
   hsize_t dims[3] = {0, 0, 0};
   if (H5Sget_simple_extent_ndims(space.id) != 3 || H5Sget_simple_extent_dims(space.id, dims, nullptr) != 3 ||
       dims[0] != hsize_t(n_wall_tets_) || dims[1] != hsize_t(kPoints) || dims[2] != hsize_t(components))

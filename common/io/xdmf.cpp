@@ -15,7 +15,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
-#include "io/hdf5_untimed.hpp"
+#include "io/hdf5_support.hpp"
 
 namespace tunica::io {
 
@@ -23,28 +23,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Tunica reports HDF5 failures itself; HDF5's own stack dump only adds noise.
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-// Closes an HDF5 handle on scope exit.
-struct Handle {
-  hid_t id;
-  herr_t (*close)(hid_t);
-  ~Handle() {
-    if (id >= 0) close(id);
-  }
-};
+// `xdmf` loaded into `doc`, and its time series (Xdmf/Domain/Grid of
+// CollectionType Temporal); InputError naming the file otherwise.
+const tinyxml2::XMLElement* temporal_series(tinyxml2::XMLDocument& doc, const std::string& xdmf) {
+  if (doc.LoadFile(xdmf.c_str()) != tinyxml2::XML_SUCCESS)
+    throw InputError(xdmf, "", std::string("not XML: ") + doc.ErrorStr());
+  const auto* root = doc.FirstChildElement("Xdmf");
+  const auto* domain = root ? root->FirstChildElement("Domain") : nullptr;
+  const auto* series = domain ? domain->FirstChildElement("Grid") : nullptr;
+  if (!series || !series->Attribute("CollectionType", "Temporal"))
+    throw InputError(xdmf, "Xdmf/Domain/Grid", "no temporal collection");
+  return series;
+}
 
 template <class T>
 struct H5Types;
@@ -106,7 +96,7 @@ XdmfWriter::XdmfWriter(const std::string& stem, MPI_Comm comm, XdmfResume resume
   }
   if (parallel_) MPI_Barrier(comm_);
   QuietHdf5 quiet;
-  Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  H5Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
   if (parallel_) {
 #ifdef H5_HAVE_PARALLEL
     H5Pset_fapl_mpio(fapl.id, comm_, MPI_INFO_NULL);
@@ -125,13 +115,7 @@ void XdmfWriter::resume(double up_to_time) {
   if (!fs::is_regular_file(xdmf) || !fs::is_regular_file(h5_file()))
     throw InputError(xdmf, "", "no results to resume (" + xdmf + " and " + h5_file() + " are needed)");
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(xdmf.c_str()) != tinyxml2::XML_SUCCESS)
-    throw InputError(xdmf, "", std::string("not XML: ") + doc.ErrorStr());
-  const auto* root = doc.FirstChildElement("Xdmf");
-  const auto* domain = root ? root->FirstChildElement("Domain") : nullptr;
-  const auto* series = domain ? domain->FirstChildElement("Grid") : nullptr;
-  if (!series || !series->Attribute("CollectionType", "Temporal"))
-    throw InputError(xdmf, "Xdmf/Domain/Grid", "no temporal collection");
+  const tinyxml2::XMLElement* series = temporal_series(doc, xdmf);
   auto dataset = [&](const tinyxml2::XMLElement* item, const std::string& where) {
     const char* text = item ? item->GetText() : nullptr;
     std::string t = text ? text : "";
@@ -182,7 +166,7 @@ void XdmfWriter::resume(double up_to_time) {
   if (n_nodes_ == 0) throw InputError(xdmf, "", "no step to resume from");
 
   QuietHdf5 quiet;
-  Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
+  H5Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
 #ifdef H5_HAVE_PARALLEL
   if (parallel_) H5Pset_fapl_mpio(fapl.id, comm_, MPI_INFO_NULL);
 #endif
@@ -201,7 +185,7 @@ void XdmfWriter::resume(double up_to_time) {
   };
   for (const std::string& group : names(file_)) {
     if (group == "mesh") continue;
-    Handle g{H5Gopen2(file_, group.c_str(), H5P_DEFAULT), H5Gclose};
+    H5Handle g{H5Gopen2(file_, group.c_str(), H5P_DEFAULT), H5Gclose};
     if (g.id < 0) continue;
     for (const std::string& k : names(g.id)) {
       char* end = nullptr;
@@ -249,23 +233,23 @@ std::size_t XdmfWriter::write_rows(const std::string& path, int components, cons
   QuietHdf5 quiet;
   const int rank = components == 1 ? 1 : 2;
   const hsize_t dims[2] = {hsize_t(n), hsize_t(components)};
-  Handle space{H5Screate_simple(rank, dims, nullptr), H5Sclose};
-  Handle lcpl{H5Pcreate(H5P_LINK_CREATE), H5Pclose};
+  H5Handle space{H5Screate_simple(rank, dims, nullptr), H5Sclose};
+  H5Handle lcpl{H5Pcreate(H5P_LINK_CREATE), H5Pclose};
   H5Pset_create_intermediate_group(lcpl.id, 1);
   const UntimedDatasetPlist dcpl;
-  Handle set{H5Dcreate2(file_, path.c_str(), H5Types<T>::file(), space.id, lcpl.id, dcpl.id, H5P_DEFAULT),
+  H5Handle set{H5Dcreate2(file_, path.c_str(), H5Types<T>::file(), space.id, lcpl.id, dcpl.id, H5P_DEFAULT),
              H5Dclose};
   if (set.id < 0) fail("cannot create " + path + " in " + h5_file());
   const hsize_t start[2] = {hsize_t(rows.row_offset), 0};
   const hsize_t count[2] = {hsize_t(rows.n_rows), hsize_t(components)};
-  Handle memory{H5Screate_simple(rank, count, nullptr), H5Sclose};
+  H5Handle memory{H5Screate_simple(rank, count, nullptr), H5Sclose};
   if (rows.n_rows == 0) {  // a rank with no rows still takes part in the collective write
     H5Sselect_none(space.id);
     H5Sselect_none(memory.id);
   } else {
     H5Sselect_hyperslab(space.id, H5S_SELECT_SET, start, nullptr, count, nullptr);
   }
-  Handle dxpl{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
+  H5Handle dxpl{H5Pcreate(H5P_DATASET_XFER), H5Pclose};
 #ifdef H5_HAVE_PARALLEL
   if (parallel_) H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE);
 #endif
@@ -396,11 +380,11 @@ std::vector<double> read_h5_dataset(const std::string& file, const std::string& 
   if (!fs::is_regular_file(file)) throw InputError(file, "", "file not found");
   QuietHdf5 quiet;
   if (H5Fis_hdf5(file.c_str()) <= 0) throw InputError(file, "", "not an HDF5 file");
-  Handle f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  H5Handle f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
   if (f.id < 0) throw InputError(file, "", "unreadable HDF5 file");
-  Handle set{H5Dopen2(f.id, path.c_str(), H5P_DEFAULT), H5Dclose};
+  H5Handle set{H5Dopen2(f.id, path.c_str(), H5P_DEFAULT), H5Dclose};
   if (set.id < 0) throw InputError(file, "dataset " + path, "absent");
-  Handle space{H5Dget_space(set.id), H5Sclose};
+  H5Handle space{H5Dget_space(set.id), H5Sclose};
   const int rank = H5Sget_simple_extent_ndims(space.id);
   if (rank < 0) throw InputError(file, "dataset " + path, "unreadable shape");
   std::vector<hsize_t> shape(std::size_t(std::max(rank, 0)));
@@ -417,13 +401,7 @@ std::vector<double> read_h5_dataset(const std::string& file, const std::string& 
 std::vector<XdmfStep> read_xdmf_steps(const std::string& xdmf_file) {
   if (!fs::is_regular_file(xdmf_file)) throw InputError(xdmf_file, "", "file not found");
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(xdmf_file.c_str()) != tinyxml2::XML_SUCCESS)
-    throw InputError(xdmf_file, "", std::string("not XML: ") + doc.ErrorStr());
-  const auto* root = doc.FirstChildElement("Xdmf");
-  const auto* domain = root ? root->FirstChildElement("Domain") : nullptr;
-  const auto* series = domain ? domain->FirstChildElement("Grid") : nullptr;
-  if (!series || !series->Attribute("CollectionType", "Temporal"))
-    throw InputError(xdmf_file, "Xdmf/Domain/Grid", "no temporal collection");
+  const tinyxml2::XMLElement* series = temporal_series(doc, xdmf_file);
   std::vector<XdmfStep> steps;
   for (const auto* g = series->FirstChildElement("Grid"); g; g = g->NextSiblingElement("Grid")) {
     XdmfStep s;

@@ -115,4 +115,10 @@ Materials read_materials(const ConfigNode& material) {
   return m;
 }
 
+Materials read_materials_with_wall(const ConfigNode& material, const std::string& who) {
+  Materials m = read_materials(material);
+  if (!m.wall) throw InputError(material.file(), "key " + material.key_path("wall"), "missing: " + who + " needs the wall's material");
+  return m;
+}
+
 }  // namespace tunica::material

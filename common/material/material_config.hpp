@@ -45,5 +45,8 @@ struct Materials {
 };
 /// The whole `material` section (keys wall, fluid).
 Materials read_materials(const ConfigNode& material);
+/// The same for a scene that needs the wall (`who`: "the solid scene", ...):
+/// InputError naming material.wall when it is missing.
+Materials read_materials_with_wall(const ConfigNode& material, const std::string& who);
 
 }  // namespace tunica::material

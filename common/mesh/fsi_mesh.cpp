@@ -122,13 +122,20 @@ void write_msh(const std::string& file, const FsiMesh& mesh) {
   }
 }
 
+namespace {
+data::DataArray integer_array(const std::vector<int>& values) {
+  data::DataArray a;
+  a.integer = true;
+  a.values.assign(values.begin(), values.end());
+  return a;
+}
+}  // namespace
+
 void write_vtu(const std::string& file, const FsiMesh& mesh) {
   data::UnstructuredGrid g;
   g.points = mesh.nodes;
   g.tetrahedra = mesh.tets;
-  auto& r = g.cell_data["Region"];
-  r.integer = true;
-  for (int x : mesh.region) r.values.push_back(x);
+  g.cell_data["Region"] = integer_array(mesh.region);
   io::write_vtu(file, g);
 }
 
@@ -136,9 +143,7 @@ void write_faces_vtp(const std::string& file, const FsiMesh& mesh) {
   data::PolyData p;
   p.points = mesh.nodes;
   p.triangles = mesh.faces;
-  auto& t = p.cell_data["FaceTag"];
-  t.integer = true;
-  for (int x : mesh.face_tag) t.values.push_back(x);
+  p.cell_data["FaceTag"] = integer_array(mesh.face_tag);
   p.field_data["FaceNames"] = mesh.face_names;
   io::write_vtp(file, p);
 }

@@ -35,7 +35,6 @@ namespace tunica::scene {
 
 using namespace tunica::solver;  // the library a scene composes
 
-namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
 namespace {

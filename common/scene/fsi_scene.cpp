@@ -39,7 +39,6 @@ namespace tunica::scene {
 
 using namespace tunica::solver;  // the library a scene composes
 
-namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
 namespace {
@@ -226,9 +225,7 @@ struct FsiProblem {
 
 FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
   FsiProblem p;
-  p.materials = material::read_materials(config.section("material"));
-  if (!p.materials.wall)
-    throw InputError(config.file(), "key material.wall", "missing: the FSI scene needs the wall's material");
+  p.materials = material::read_materials_with_wall(config.section("material"), "the FSI scene");
   p.mesh = io::read_msh(in.mesh_file, {{"fluid", "wall"}, {}});
   const data::TetMesh& mesh = p.mesh;
   if (!mesh.faces.count("interface"))

@@ -130,9 +130,7 @@ struct PrestressProblem {
 
 PrestressProblem read_prestress_problem(const PrestressInputs& in, const CaseConfig& config) {
   PrestressProblem p;
-  p.materials = material::read_materials(config.section("material"));
-  if (!p.materials.wall)
-    throw InputError(config.file(), "key material.wall", "missing: the prestress is the wall's");
+  p.materials = material::read_materials_with_wall(config.section("material"), "the prestress");
   p.ps = read_prestress_settings(config.section("prestress"), !in.flow_file.empty());
   p.mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   if (!p.mesh.faces.count("interface"))

@@ -24,12 +24,8 @@ namespace tunica::scene {
 
 using namespace tunica::solver;  // the library a scene composes
 
-namespace fs = std::filesystem;
-
 SolidProblem read_solid_problem(const SceneInputs& in, const CaseConfig& config) {
-  material::Materials materials = material::read_materials(config.section("material"));
-  if (!materials.wall)
-    throw InputError(config.file(), "key material.wall", "missing: the solid scene needs the wall's material");
+  material::Materials materials = material::read_materials_with_wall(config.section("material"), "the solid scene");
   SolidProblem p;
   p.mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   p.fibers = read_wall_fibers(materials, in.fibers_file, p.mesh, config.file());

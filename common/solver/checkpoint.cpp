@@ -15,7 +15,7 @@
 #include "fem/element_kernel.hpp"
 #include "fem/petsc.hpp"
 #include "io/xdmf.hpp"
-#include "io/hdf5_untimed.hpp"
+#include "io/hdf5_support.hpp"
 
 namespace tunica::solver {
 

@@ -189,6 +189,14 @@ bool keeps_preconditioner(LinearSolverKind kind) {
   return kind == LinearSolverKind::kReusedLu || kind == LinearSolverKind::kBlock;
 }
 
+void set_direct_lu(KSP ksp) {
+  PC pc;
+  TUNICA_PETSC(KSPGetPC(ksp, &pc));
+  TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
+  TUNICA_PETSC(PCSetType(pc, PCLU));
+  TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+}
+
 fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind,
                                  const std::vector<char>& wall_velocity_nodes) {
   fem::PetscKsp ksp;
@@ -196,9 +204,7 @@ fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKin
   PC pc;
   TUNICA_PETSC(KSPGetPC(ksp, &pc));
   if (kind == LinearSolverKind::kDirect) {
-    TUNICA_PETSC(KSPSetType(ksp, KSPPREONLY));
-    TUNICA_PETSC(PCSetType(pc, PCLU));
-    TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    set_direct_lu(ksp);
   } else if (kind == LinearSolverKind::kReusedLu) {
     TUNICA_PETSC(KSPSetType(ksp, KSPGMRES));
     TUNICA_PETSC(KSPGMRESSetRestart(ksp, 60));

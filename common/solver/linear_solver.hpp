@@ -60,6 +60,10 @@ const char* linear_solver_name(LinearSolverKind kind);
 /// the fluid's and the wall's velocity nodes where `wall_velocity_nodes`
 /// (per mesh node: 1 for the wall's, the interface included) has both, and
 /// GAMG's blocks the rigid-body modes of the nodes' reference coordinates.
+/// `ksp` as one MUMPS LU solve (KSPPREONLY, PCLU): the direct solver of
+/// the system and of the mesh motion.
+void set_direct_lu(KSP ksp);
+
 fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind,
                                  const std::vector<char>& wall_velocity_nodes = {});
 

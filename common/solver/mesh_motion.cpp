@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "solver/linear_solver.hpp"
 
 namespace tunica::solver {
 
@@ -82,9 +83,7 @@ MeshMotion::MeshMotion(const fem::PartitionedMesh& pm, int region, const MeshBou
   PC pc;
   TUNICA_PETSC(KSPGetPC(ksp_, &pc));
   if (solver == MeshSolver::kLu) {
-    TUNICA_PETSC(KSPSetType(ksp_, KSPPREONLY));
-    TUNICA_PETSC(PCSetType(pc, PCLU));
-    TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    set_direct_lu(ksp_);
   } else {
     // The operator is symmetric positive definite: the constraints are
     // eliminated symmetrically in each node's basis (unit rows and columns).
