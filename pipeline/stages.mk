@@ -187,8 +187,8 @@ compare: check-case $(RUN)/scene.mk
 ifdef SCENE_FILE
 compare-plot: $(BIN)/tunica-plot
 	$(BIN)/tunica-plot $(foreach v,$(VARIANTS),--csv $(RUN)/variants/$(v)/solve/outlets.csv --label $(v)) --x time \
-	  $(foreach o,$(SCENE_OUTLETS),--y $(o)_flow --y $(o)_area --y $(o)_pressure) \
-	  --title "$(CASE_NAME)/$(LEVEL): outlet flow (cm^3/s), area (cm^2), mean pressure (dyn/cm^2)" --out $(COMPARE_PNG)
+	  $(foreach o,$(SCENE_OUTLETS),--y $(o)_flow --y $(o)_area --y $(o)_pressure) --case $(CASE_YAML) --level $(LEVEL) \
+	  --title "$(CASE_NAME)/$(LEVEL): outlet flow, area and mean pressure" --out $(COMPARE_PNG)
 endif
 
 # ---- renderings of the solve (the paper's figures of the wall at t = 0.536 s) ----

@@ -257,13 +257,14 @@ const std::vector<std::string>& case_sections() {
   static const std::vector<std::string> sections = {
       "name",     "description", "scene", "geometry", "lumen",
       "wall",     "mesh",        "centerline", "fiber", "material",
-      "boundary_conditions", "fluid", "time",  "solver",   "prestress", "study", "variants"};
+      "boundary_conditions", "fluid", "time",  "solver",   "prestress", "outputs", "study", "variants"};
   return sections;
 }
 
 const std::vector<std::string>& variant_sections() {
   static const std::vector<std::string> sections = {"description", "scene",  "fiber",  "material",
-                                                    "boundary_conditions", "fluid", "time", "solver", "prestress"};
+                                                    "boundary_conditions", "fluid", "time", "solver", "prestress",
+                                                    "outputs"};
   return sections;
 }
 

@@ -1,6 +1,7 @@
 #include "io/curve_plot.hpp"
 
 #include "io/canvas.hpp"
+#include "core/units.hpp"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -30,7 +31,6 @@ const Color kPalette[] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05},  {0.17, 0.63, 0.
                           {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
 
 void draw_panel(Canvas& c, const PlotPanel& p, int top, int height) {
-  const int left = 96, right = c.width() - 200, plot_top = top + 40, bottom = top + height - 58;
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& cv : p.curves)
     for (size_t i = 0; i < cv.x.size() && i < cv.y.size(); ++i)
@@ -38,6 +38,11 @@ void draw_panel(Canvas& c, const PlotPanel& p, int top, int height) {
         x0 = std::min(x0, cv.x[i]), x1 = std::max(x1, cv.x[i]), y0 = std::min(y0, cv.y[i]), y1 = std::max(y1, cv.y[i]);
   if (x0 > x1) x0 = 0, x1 = 1, y0 = 0, y1 = 1;  // no data: empty axes
   const std::vector<double> xt = ticks(x0, x1), yt = ticks(y0, y1);
+  // The y axis's tick labels (under 9 pixels a character) clear of its label.
+  size_t widest = 0;
+  for (double t : yt) widest = std::max(widest, tick_label(t, y1 - y0).size());
+  const int left = std::max(96, 52 + 9 * int(widest)), right = c.width() - 200, plot_top = top + 40,
+            bottom = top + height - 58;
   auto X = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left); };
   auto Y = [&](double y) { return bottom - (y - y0) / (y1 - y0) * (bottom - plot_top); };
   for (double t : xt) {
@@ -119,21 +124,72 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
   return x;
 }
 
+PlotUnits read_plot_units(const ConfigNode& outputs) {
+  PlotUnits u;
+  if (!outputs.defined()) return u;
+  outputs.allow_only({"units"});
+  const ConfigNode units = outputs.child("units");
+  units.allow_only({"pressure", "flow", "time"});
+  auto check = [&](const char* key, Dimension dim, std::string& unit) {
+    unit = units.text(key, unit);
+    parse_quantity("1 " + unit, dim, units.file(), units.key_path(key));  // refuses a unit of another kind
+  };
+  check("pressure", Dimension::kPressure, u.pressure);
+  check("flow", Dimension::kFlowRate, u.flow);
+  check("time", Dimension::kTime, u.time);
+  return u;
+}
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+ColumnUnit in_unit(const std::string& column, const std::string& unit, Dimension dim) {
+  return {column + " (" + unit + ")", parse_quantity("1 " + unit, dim, "", "")};
+}
+
+// A column's values in its display unit.
+std::vector<double> shown(const CsvTable& table, const std::string& column, const PlotUnits& units) {
+  std::vector<double> v = table.numbers(column);
+  const double d = column_unit(column, units).divisor;
+  for (double& x : v) x /= d;
+  return v;
+}
+
+}  // namespace
+
+ColumnUnit column_unit(const std::string& column, const PlotUnits& units) {
+  if (column == "time") return in_unit(column, units.time, Dimension::kTime);
+  if (ends_with(column, "_flow") || column == "volume_rate" || column == "net_inflow")
+    return in_unit(column, units.flow, Dimension::kFlowRate);
+  if (ends_with(column, "_pressure")) return in_unit(column, units.pressure, Dimension::kPressure);
+  if (column.find("von_mises") != std::string::npos) return in_unit(column, "kPa", Dimension::kPressure);
+  if (ends_with(column, "_area")) return {column + " (cm^2)", 1};
+  if (column == "lumen_volume") return {column + " (mL)", 1};
+  return {column, 1};
+}
+
 void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std::string>& ys,
-              const std::string& group, bool log, const std::string& title, const std::string& png_file) {
-  auto axis = [&](const std::string& name) { return log ? "log10 " + name : name; };
+              const std::string& group, bool log, const std::string& title, const std::string& png_file,
+              const PlotUnits& units) {
+  auto axis = [&](const std::string& name) {
+    const std::string label = column_unit(name, units).label;
+    return log ? "log10 " + label : label;
+  };
   auto value = [&](double v) { return log ? std::log10(v) : v; };
-  PlotPanel panel{title, axis(x), axis(ys.size() == 1 ? ys[0] : "value"), {}};
-  const std::vector<double> xs = table.numbers(x);
+  PlotPanel panel{title, axis(x), ys.size() == 1 ? axis(ys[0]) : std::string(log ? "log10 value" : "value"), {}};
+  const std::vector<double> xs = shown(table, x, units);
   for (const std::string& y : ys) {
-    const std::vector<double> v = table.numbers(y);
+    const std::vector<double> v = shown(table, y, units);
     std::vector<std::string> groups(xs.size(), y);
     if (!group.empty()) groups = table.text(group);
     std::vector<std::string> order;
     for (const auto& g : groups)
       if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
     for (const auto& g : order) {
-      Curve c{group.empty() ? y : g, {}, {}};
+      Curve c{group.empty() ? column_unit(y, units).label : g, {}, {}};
       for (size_t i = 0; i < xs.size(); ++i)
         if (groups[i] == g && (!log || (xs[i] > 0 && v[i] > 0))) c.x.push_back(value(xs[i])), c.y.push_back(value(v[i]));
       if (!c.x.empty()) panel.curves.push_back(c);
@@ -144,36 +200,43 @@ void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std
 }
 
 void plot_runs(const std::vector<CsvTable>& tables, const std::vector<std::string>& labels, const std::string& x,
-               const std::vector<std::string>& ys, const std::string& title, const std::string& png_file) {
+               const std::vector<std::string>& ys, const std::string& title, const std::string& png_file,
+               const PlotUnits& units) {
   if (tables.size() != labels.size()) throw std::logic_error("plot_runs: one label per table");
   std::vector<PlotPanel> panels;
   for (const std::string& y : ys) {
-    PlotPanel panel{panels.empty() ? title : "", x, y, {}};
-    for (size_t r = 0; r < tables.size(); ++r) panel.curves.push_back({labels[r], tables[r].numbers(x), tables[r].numbers(y)});
+    PlotPanel panel{panels.empty() ? title : "", column_unit(x, units).label, column_unit(y, units).label, {}};
+    for (size_t r = 0; r < tables.size(); ++r)
+      panel.curves.push_back({labels[r], shown(tables[r], x, units), shown(tables[r], y, units)});
     panels.push_back(panel);
   }
   write_png_plot(png_file, panels);
 }
 
-void plot_outlets_csv(const std::string& csv_file, const std::string& png_file) {
-  const CsvTable table = read_csv_table(csv_file);
+std::vector<PlotPanel> outlet_panels(const CsvTable& table, const PlotUnits& units) {
   const auto& names = table.names;
-  if (names[0] != "time") throw InputError(csv_file, "line 1", "the first column must be 'time'");
-  std::vector<std::vector<double>> columns;
-  for (const auto& n : names) columns.push_back(table.numbers(n));
-  PlotPanel flow{"Flow rate through each face, int v.n dA (n outward: < 0 where it flows in)", "time (s)",
-                 "flow rate (cm^3/s)", {}};
-  PlotPanel pressure{"Mean pressure on each face", "time (s)", "mean pressure (dyn/cm^2)", {}};
-  const std::string kFlow = "_flow", kPressure = "_pressure";
+  if (names.empty() || names[0] != "time") throw InputError(table.file, "line 1", "the first column must be 'time'");
+  const std::string time = column_unit("time", units).label;
+  PlotPanel flow{"Flow rate through each face, int v.n dA (n outward: < 0 where it flows in)", time,
+                 "flow rate (" + units.flow + ")", {}};
+  PlotPanel pressure{"Mean pressure on each face", time, "mean pressure (" + units.pressure + ")", {}};
+  PlotPanel area{"Area of each face", time, "area (cm^2)", {}};
+  const std::vector<double> t = shown(table, "time", units);
   for (size_t k = 1; k < names.size(); ++k) {
     const std::string& n = names[k];
-    if (n.size() > kFlow.size() && n.compare(n.size() - kFlow.size(), kFlow.size(), kFlow) == 0)
-      flow.curves.push_back({n.substr(0, n.size() - kFlow.size()), columns[0], columns[k]});
-    else if (n.size() > kPressure.size() && n.compare(n.size() - kPressure.size(), kPressure.size(), kPressure) == 0)
-      pressure.curves.push_back({n.substr(0, n.size() - kPressure.size()), columns[0], columns[k]});
+    const std::pair<PlotPanel*, std::string> kinds[] = {{&flow, "_flow"}, {&pressure, "_pressure"}, {&area, "_area"}};
+    for (const auto& [panel, tail] : kinds)
+      if (n.size() > tail.size() && ends_with(n, tail))
+        panel->curves.push_back({n.substr(0, n.size() - tail.size()), t, shown(table, n, units)});
   }
-  if (flow.curves.empty()) throw InputError(csv_file, "line 1", "no <face>_flow column");
-  write_png_plot(png_file, {flow, pressure});
+  if (flow.curves.empty()) throw InputError(table.file, "line 1", "no <face>_flow column");
+  std::vector<PlotPanel> panels = {flow, pressure};
+  if (!area.curves.empty()) panels.push_back(area);
+  return panels;
+}
+
+void plot_outlets_csv(const std::string& csv_file, const std::string& png_file, const PlotUnits& units) {
+  write_png_plot(png_file, outlet_panels(read_csv_table(csv_file), units));
 }
 
 }  // namespace tunica::io

@@ -8,7 +8,27 @@
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
+
 namespace tunica::io {
+
+/// The units plots show (results are CGS): case.yaml `outputs.units`
+/// (keys pressure, flow, time; e.g. `{pressure: kPa, flow: mL/min}`).
+struct PlotUnits {
+  std::string pressure = "mmHg", flow = "mL/s", time = "s";
+};
+/// InputError naming the key for an unknown unit or one of another dimension.
+PlotUnits read_plot_units(const ConfigNode& outputs);
+
+/// How a result column is shown: its axis label with the unit, and the
+/// divisor from CGS. Known by name: time; <face>_flow, volume_rate,
+/// net_inflow (flow); <face>_pressure (pressure); <face>_area (cm^2);
+/// lumen_volume (mL); *von_mises* (kPa); anything else as it is.
+struct ColumnUnit {
+  std::string label;
+  double divisor = 1;
+};
+ColumnUnit column_unit(const std::string& column, const PlotUnits& units);
 
 struct Curve {
   std::string label;
@@ -43,20 +63,24 @@ CsvTable read_csv_table(const std::string& file);
 
 /// `ys` against `x` from a CSV, one curve per y column, or per distinct
 /// value of `group` (then `ys` has one column); `log`: both axes as log10.
+/// Values and labels in `units` (column_unit).
 void plot_csv(const CsvTable& table, const std::string& x, const std::vector<std::string>& ys,
-              const std::string& group, bool log, const std::string& title, const std::string& png_file);
+              const std::string& group, bool log, const std::string& title, const std::string& png_file,
+              const PlotUnits& units = {});
 
 /// The same columns of several runs (one CSV each, say the outlets.csv of
 /// a case's variants): one panel per y column against `x`, one curve per
 /// run, labelled by `labels` (one per table). InputError naming the file
 /// that lacks a column.
 void plot_runs(const std::vector<CsvTable>& tables, const std::vector<std::string>& labels, const std::string& x,
-               const std::vector<std::string>& ys, const std::string& title, const std::string& png_file);
+               const std::vector<std::string>& ys, const std::string& title, const std::string& png_file,
+               const PlotUnits& units = {});
 
-/// outlets.csv of the fluid scene (time, then per face <f>_flow,
-/// <f>_pressure, <f>_area) as two panels: flow rate and mean pressure
-/// against time, one curve per face. InputError naming the file if it is
-/// not such a CSV.
-void plot_outlets_csv(const std::string& csv_file, const std::string& png_file);
+/// outlets.csv of the fluid and FSI scenes (time, then per face <f>_flow,
+/// <f>_pressure, <f>_area) as panels of flow rate, mean pressure and (where
+/// the file has it) area against time, one curve per face, in `units`.
+/// InputError naming the file if it is not such a CSV.
+std::vector<PlotPanel> outlet_panels(const CsvTable& table, const PlotUnits& units = {});
+void plot_outlets_csv(const std::string& csv_file, const std::string& png_file, const PlotUnits& units = {});
 
 }  // namespace tunica::io

@@ -113,6 +113,7 @@ struct FluidProblem {
   fem::FluidStabilization stabilization;
   TimeSettings time;
   SolverSettings settings;
+  io::PlotUnits plot_units;  ///< outputs.units, for outlets.png
 };
 
 FluidProblem read_fluid_problem(const SceneInputs& in, const CaseConfig& config) {
@@ -126,6 +127,7 @@ FluidProblem read_fluid_problem(const SceneInputs& in, const CaseConfig& config)
   p.stabilization = read_stabilization(fl);
   p.time = read_time_settings(config.section("time"));
   p.settings = read_solver_settings(config.section("solver"));
+  p.plot_units = io::read_plot_units(config.section("outputs"));
   add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_dir.empty()) throw InputError("--out", "", "an output folder is needed");
   return p;
@@ -224,14 +226,14 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
         start);
   } catch (const NumericalError& e) {
     log.write("failed", e.what(), assembler);
-    if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");  // up to the failure
+    if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);  // up to the failure
     throw;
   }
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
   write_wall_traction(in.out_dir + "/wall_traction.vtp", pm, kernels, outlets, state, time,
                       summary.steps.empty() ? start.time : summary.steps.back().time, wss.wss());
-  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
+  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
   return summary;
 }
 

@@ -221,6 +221,7 @@ struct FsiProblem {
   std::vector<BoundaryCondition> bcs;            ///< the wall's faces
   TimeSettings time;
   SolverSettings settings;
+  io::PlotUnits plot_units;  ///< outputs.units, for outlets.png
 };
 
 FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
@@ -264,6 +265,7 @@ FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
   // rest) is cut back after three short line-search steps, not twelve.
   fsi_defaults.newton.stall_after = 3;
   p.settings = read_solver_settings(config.section("solver"), fsi_defaults);
+  p.plot_units = io::read_plot_units(config.section("outputs"));
   if (!p.settings.newton.jacobian_free && !config.section("solver").child("newton").has("anderson"))
     p.settings.newton.anderson = 5;
   add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
@@ -541,13 +543,13 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
         start);
   } catch (const NumericalError& e) {
     log.write("failed", e.what(), assembler);
-    if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
+    if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
     throw;
   }
   report_mesh_motion(log, motion, mesh_solves, mesh_iterations, block, rank);
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
-  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png");
+  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
   return summary;
 }
 
