@@ -62,6 +62,105 @@ struct Cut {
   double worst = -1;        // the smallest dihedral angle of their halves
 };
 
+// What work a round does: the mesh, its adjacency, the tets cut this round
+// (their rays wait for the next), the interface's tag and the angle floor.
+struct Round {
+  FsiMesh& m;
+  Adjacency adj;
+  std::vector<char> touched;
+  int interface_tag;
+  double floor_deg;
+};
+
+// Edge ad as a cut: refused (worst -1) on the interface, next to a fluid or
+// already cut tet, or where a half would be worse than min(floor, the worst
+// tet it replaces).
+Cut candidate(const Round& r, int a, int d) {
+  const FsiMesh& m = r.m;
+  for (int f : r.adj.faces[size_t(a)])
+    if (m.face_tag[size_t(f)] == r.interface_tag && has(m.faces[size_t(f)], d)) return {};
+  Cut c{a, d, {}, 180};
+  for (int s : r.adj.tets[size_t(a)])
+    if (has(m.tets[size_t(s)], d)) {
+      if (m.region[size_t(s)] != 2 || r.touched[size_t(s)]) return {};
+      c.around.push_back(s);
+    }
+  double old_worst = 180;
+  const Vector3d mid = 0.5 * (m.nodes[size_t(a)] + m.nodes[size_t(d)]);
+  for (int s : c.around) {
+    old_worst = std::min(old_worst, quality(m, m.tets[size_t(s)]));
+    c.worst = std::min({c.worst, quality(m, m.tets[size_t(s)], d, &mid), quality(m, m.tets[size_t(s)], a, &mid)});
+  }
+  if (!(c.worst >= std::min(r.floor_deg, old_worst))) return {};
+  return c;
+}
+
+// The best cut for a ray: in its longest piece that has one (the roomiest
+// tet), the edge from the feature the ray enters by to the one it leaves by.
+Cut best_cut(const Round& r, const WallRay& ray) {
+  const FsiMesh& m = r.m;
+  const WallCrossing& w = ray.crossing;
+  std::vector<size_t> order(w.path.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto piece = [&](size_t k) { return w.ends[k] - (k > 0 ? w.ends[k - 1] : 0.0); };
+  std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return piece(i) > piece(j); });
+  const Vector3d& origin = m.nodes[size_t(ray.node)];
+  Cut best;
+  for (size_t k : order) {
+    const int e = w.path[k];
+    if (r.touched[size_t(e)]) continue;
+    const auto& t = m.tets[size_t(e)];
+    const auto in = feature(m, t, origin + (k > 0 ? w.ends[k - 1] : 0.0) * ray.direction);
+    const auto out = feature(m, t, origin + w.ends[k] * ray.direction);
+    for (int a : in)
+      for (int d : out)
+        if (!std::count(out.begin(), out.end(), a) && !std::count(in.begin(), in.end(), d)) {
+          Cut c = candidate(r, a, d);
+          if (c.worst > best.worst) best = std::move(c);
+        }
+    if (best.a >= 0) break;
+  }
+  return best;
+}
+
+// Edge ad cut at its midpoint: each tet and triangle on it into the half
+// with d moved to the midpoint and the half with a moved there.
+void bisect(Round& r, const Cut& cut) {
+  FsiMesh& m = r.m;
+  const int mid = int(m.nodes.size());
+  m.nodes.push_back(0.5 * (m.nodes[size_t(cut.a)] + m.nodes[size_t(cut.d)]));
+  r.adj.tets.emplace_back(), r.adj.faces.emplace_back();
+  for (int s : cut.around) {
+    const auto t = m.tets[size_t(s)];
+    const int half = int(m.tets.size());
+    m.tets[size_t(s)] = replaced(t, cut.d, mid);
+    m.tets.push_back(replaced(t, cut.a, mid));
+    m.region.push_back(m.region[size_t(s)]);
+    if (!m.from_prism.empty()) m.from_prism.push_back(m.from_prism[size_t(s)]);
+    r.touched[size_t(s)] = 1, r.touched.push_back(1);
+    auto& at_d = r.adj.tets[size_t(cut.d)];
+    std::replace(at_d.begin(), at_d.end(), s, half);
+    r.adj.tets[size_t(mid)].push_back(s), r.adj.tets[size_t(mid)].push_back(half);
+    for (int v : t)
+      if (v != cut.a && v != cut.d) r.adj.tets[size_t(v)].push_back(half);
+  }
+  std::vector<int> faces;
+  for (int f : r.adj.faces[size_t(cut.a)])
+    if (has(m.faces[size_t(f)], cut.d)) faces.push_back(f);
+  for (int f : faces) {
+    const auto tri = m.faces[size_t(f)];
+    const int half = int(m.faces.size());
+    m.faces[size_t(f)] = replaced(tri, cut.d, mid);
+    m.faces.push_back(replaced(tri, cut.a, mid));
+    m.face_tag.push_back(m.face_tag[size_t(f)]);
+    auto& at_d = r.adj.faces[size_t(cut.d)];
+    std::replace(at_d.begin(), at_d.end(), f, half);
+    r.adj.faces[size_t(mid)].push_back(f), r.adj.faces[size_t(mid)].push_back(half);
+    for (int v : tri)
+      if (v != cut.a && v != cut.d) r.adj.faces[size_t(v)].push_back(half);
+  }
+}
+
 }  // namespace
 
 WallRefinementReport refine_wall_across(FsiMesh& m, int n, double floor_deg, int max_rounds) {
@@ -72,92 +171,18 @@ WallRefinementReport refine_wall_across(FsiMesh& m, int n, double floor_deg, int
       if (r.crossing.reached && r.crossing.steps > 0 && r.crossing.steps < n) out.push_back(std::move(r));
     return out;
   };
-  const auto names = m.face_names;
+  const auto& names = m.face_names;
   const int interface_tag = int(std::find(names.begin(), names.end(), "interface") - names.begin()) + 1;
   std::vector<WallRay> rays = short_rays();
   report.rays_under_before = long(rays.size());
   while (!rays.empty() && report.rounds < max_rounds) {
     ++report.rounds;
-    Adjacency adj(m);
-    std::vector<char> touched(m.tets.size(), 0);  // cut this round: their rays wait for the next
+    Round round{m, Adjacency(m), std::vector<char>(m.tets.size(), 0), interface_tag, floor_deg};
     long cuts = 0;
     for (const WallRay& ray : rays) {
-      const WallCrossing& w = ray.crossing;
-      // The ray's pieces, longest first: the roomiest tet to cut.
-      std::vector<size_t> order(w.path.size());
-      std::iota(order.begin(), order.end(), 0);
-      auto piece = [&](size_t k) { return w.ends[k] - (k > 0 ? w.ends[k - 1] : 0.0); };
-      std::sort(order.begin(), order.end(), [&](size_t i, size_t j) { return piece(i) > piece(j); });
-      const Vector3d& origin = m.nodes[size_t(ray.node)];
-      Cut best;
-      for (size_t k : order) {
-        const int e = w.path[k];
-        if (touched[size_t(e)]) continue;
-        const auto& t = m.tets[size_t(e)];
-        const auto in = feature(m, t, origin + (k > 0 ? w.ends[k - 1] : 0.0) * ray.direction);
-        const auto out = feature(m, t, origin + w.ends[k] * ray.direction);
-        for (int a : in) {
-          if (std::count(out.begin(), out.end(), a)) continue;
-          for (int d : out) {
-            if (std::count(in.begin(), in.end(), d)) continue;
-            bool on_interface = false;
-            for (int f : adj.faces[size_t(a)])
-              on_interface = on_interface || (m.face_tag[size_t(f)] == interface_tag && has(m.faces[size_t(f)], d));
-            if (on_interface) continue;
-            Cut c{a, d, {}, 180};
-            double old_worst = 180;
-            bool free = true;
-            for (int s : adj.tets[size_t(a)])
-              if (has(m.tets[size_t(s)], d)) {
-                free = free && m.region[size_t(s)] == 2 && !touched[size_t(s)];
-                c.around.push_back(s);
-              }
-            if (!free) continue;
-            const Vector3d mid = 0.5 * (m.nodes[size_t(a)] + m.nodes[size_t(d)]);
-            for (int s : c.around) {
-              old_worst = std::min(old_worst, quality(m, m.tets[size_t(s)]));
-              c.worst = std::min({c.worst, quality(m, m.tets[size_t(s)], d, &mid), quality(m, m.tets[size_t(s)], a, &mid)});
-            }
-            if (c.worst >= std::min(floor_deg, old_worst) && c.worst > best.worst) best = c;
-          }
-        }
-        if (best.a >= 0) break;
-      }
-      if (best.a < 0) continue;
-      // Cut edge ad at its midpoint: each tet and triangle on it into the half
-      // with d moved to the midpoint and the half with a moved there.
-      const int mid = int(m.nodes.size());
-      m.nodes.push_back(0.5 * (m.nodes[size_t(best.a)] + m.nodes[size_t(best.d)]));
-      adj.tets.emplace_back(), adj.faces.emplace_back();
-      for (int s : best.around) {
-        const auto t = m.tets[size_t(s)];
-        const int half = int(m.tets.size());
-        m.tets[size_t(s)] = replaced(t, best.d, mid);
-        m.tets.push_back(replaced(t, best.a, mid));
-        m.region.push_back(m.region[size_t(s)]);
-        if (!m.from_prism.empty()) m.from_prism.push_back(m.from_prism[size_t(s)]);
-        touched[size_t(s)] = 1, touched.push_back(1);
-        auto& at_d = adj.tets[size_t(best.d)];
-        std::replace(at_d.begin(), at_d.end(), s, half);
-        adj.tets[size_t(mid)].push_back(s), adj.tets[size_t(mid)].push_back(half);
-        for (int v : t)
-          if (v != best.a && v != best.d) adj.tets[size_t(v)].push_back(half);
-      }
-      std::vector<int> faces;
-      for (int f : adj.faces[size_t(best.a)])
-        if (has(m.faces[size_t(f)], best.d)) faces.push_back(f);
-      for (int f : faces) {
-        const auto tri = m.faces[size_t(f)];
-        const int half = int(m.faces.size());
-        m.faces[size_t(f)] = replaced(tri, best.d, mid);
-        m.faces.push_back(replaced(tri, best.a, mid));
-        m.face_tag.push_back(m.face_tag[size_t(f)]);
-        auto& at_d = adj.faces[size_t(best.d)];
-        std::replace(at_d.begin(), at_d.end(), f, half);
-        adj.faces[size_t(mid)].push_back(f), adj.faces[size_t(mid)].push_back(half);
-        for (int v : tri)
-          if (v != best.a && v != best.d) adj.faces[size_t(v)].push_back(half);
-      }
+      const Cut cut = best_cut(round, ray);
+      if (cut.a < 0) continue;
+      bisect(round, cut);
       ++cuts;
     }
     report.bisections += cuts;

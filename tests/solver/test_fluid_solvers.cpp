@@ -113,7 +113,7 @@ TEST(fluid_solvers, outlets_png_is_written) {
            (unsigned(uint8_t(bytes[at + 2])) << 8) | unsigned(uint8_t(bytes[at + 3]));
   };
   EXPECT_EQ(be32(16), 960u);      // width
-  EXPECT_EQ(be32(20), 2 * 380u);  // two panels
+  EXPECT_EQ(be32(20), 3 * 380u);  // three panels: flow, pressure, area
   EXPECT_EQ(bytes.substr(bytes.size() - 8, 4), "IEND");
 }
 
