@@ -116,6 +116,20 @@ std::string history(const std::vector<PrestressIteration>& its) {
   return s;
 }
 
+// What is left at the rate of the last two iterations (Algorithm 3
+// converges linearly: |u| falls by about the same factor each time):
+// "; about 9 more (25 s)", or "" while no rate is known.
+std::string iterations_left(const std::vector<PrestressIteration>& its, double tolerance) {
+  if (its.size() < 2) return "";
+  const double u = its.back().displacement, rate = u / its[its.size() - 2].displacement;
+  if (!(u > tolerance) || !(rate > 0 && rate < 1)) return "";
+  const double more = std::ceil(std::log(tolerance / u) / std::log(rate));
+  double seconds = 0;
+  for (const auto& it : its) seconds += it.seconds;
+  return "; about " + std::to_string(long(more)) + " more (" + format_seconds(more * seconds / double(its.size())) +
+         ") at this rate";
+}
+
 // The prestress problem: every input read and checked; nothing is written
 // before this is done.
 struct PrestressProblem {
@@ -182,7 +196,7 @@ PrestressSummary algorithm3(const PrestressSettings& ps, const fem::Assembler& a
       char buf[160];
       std::snprintf(buf, sizeof buf, "prestress iteration %d: |u|_inf %.3e cm, %d Newton iterations, %.1f s", m + 1,
                     it.displacement, it.newton_iterations, it.seconds);
-      log_info(buf);
+      log_info(buf + iterations_left(summary.iterations, ps.tolerance));
     }
   }
   if (!summary.converged) {

@@ -71,6 +71,13 @@ std::string describe(const NewtonReport& r) {
   return s.str();
 }
 
+std::string progress_line(int step, int steps, double t, double wall, int done, int to_do) {
+  const double left = Progress::eta(wall, done, to_do);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "step %d/%d t = %.6g s, ", step, steps, t);
+  return buf + format_seconds(wall) + " elapsed, " + (left >= 0 ? format_seconds(left) : std::string("?")) + " left";
+}
+
 TimeStepper::TimeStepper(const fem::Assembler& assembler, UnifiedState& state, TimeSettings time,
                          NewtonSettings newton, int max_cutbacks, KSP ksp)
     : assembler_(assembler), state_(state), time_(time), newton_(newton), max_cutbacks_(max_cutbacks), ksp_(ksp) {
@@ -89,6 +96,7 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
   };
   std::optional<Progress> progress;
   if (root) progress.emplace(time_.quasi_static ? "load steps" : "time steps", std::max(time_.steps - from.step, 0));
+  const double run_start = MPI_Wtime();
   double t = from.time;
   int level = from.level;  // current sub-step = dt / 2^level
   for (int n = from.step; n < time_.steps; ++n) {
@@ -130,8 +138,9 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
     record.time = t;
     record.level = level;
     record.seconds = MPI_Wtime() - start;
-    for (const auto& r : record.newton)
-      log("step " + std::to_string(n + 1) + " t = " + std::to_string(t) + ": " + describe(r));
+    const std::string line = progress_line(n + 1, time_.steps, t, MPI_Wtime() - run_start, n + 1 - from.step,
+                                           time_.steps - from.step);
+    for (const auto& r : record.newton) log(line + ": " + describe(r));
     on_step(record);
     if (progress) progress->step();
   }

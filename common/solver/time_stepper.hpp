@@ -110,4 +110,10 @@ class TimeStepper {
 /// One line per Newton report: iterations, residuals and linear iterations.
 std::string describe(const NewtonReport& r);
 
+/// A step's progress, the head of its log line: "step 3/5 t = 0.003 s,
+/// 1.2 s elapsed, 0.8 s left": the step of all, the simulated time, the wall
+/// time of this run and the time left at its pace (`done` of `to_do` steps
+/// this run: a resumed run counts from where it resumed).
+std::string progress_line(int step, int steps, double t, double wall, int done, int to_do);
+
 }  // namespace tunica::solver

@@ -122,6 +122,15 @@ TEST_F(solver_prestress, converges_and_balances_the_pressure_exactly) {
   // the inflation, ~1e-3 cm here).
   for (size_t m = 1; m < its.size(); ++m)
     EXPECT_LT(its[m]["displacement_inf"].get<double>(), 0.5 * its[m - 1]["displacement_inf"].get<double>()) << m;
+  // From the second iteration on, the log says how many are left at the
+  // rate of the last two: ceil(log(tol / u_2) / log(u_2 / u_1)) after the second.
+  if (its.size() > 2) {
+    const double u1 = its[0]["displacement_inf"].get<double>(), u2 = its[1]["displacement_inf"].get<double>();
+    const long more = long(std::ceil(std::log(log["tolerance"].get<double>() / u2) / std::log(u2 / u1)));
+    EXPECT_NE(result_->output.find("prestress iteration 2: "), std::string::npos) << result_->output;
+    EXPECT_NE(result_->output.find("; about " + std::to_string(more) + " more ("), std::string::npos)
+        << "expected about " << more << " more after iteration 2:\n" << result_->output;
+  }
 
   expect_balance(*dir_ / "tube.msh", *dir_ / "prestress.h5", kP, 1e-6);
 }

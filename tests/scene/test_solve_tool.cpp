@@ -5,6 +5,8 @@
 // step and leaves the completed steps readable; the dynamic mode.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
@@ -82,6 +84,14 @@ TEST(solver_tool, xdmf_outputs) {
                  "time: {dt: 0.25 s, steps: 4, quasi_static: true, output_every: 2}\n");
   const RunResult r = solve(dir / "case.yaml", f.mesh, dir / "out", "--fibers " + f.fibers);
   ASSERT_EQ(r.code, 0) << r.output;
+  // The log's progress: each step of all, its time, the wall time and the time left.
+  for (int k = 1; k <= 4; ++k) {
+    const std::regex line("step " + std::to_string(k) + "/4 t = " + (k == 4 ? std::string("1") : "0\\.[257]+") +
+                          " s, [0-9.]+ s elapsed, [0-9.]+ s left: [0-9]+ Newton iterations");
+    EXPECT_TRUE(std::regex_search(r.output, line)) << "no progress line for step " << k << ":\n" << r.output;
+  }
+  EXPECT_NE(r.output.find("step 4/4 t = 1 s, "), std::string::npos);
+  EXPECT_NE(r.output.find("0.0 s left: "), std::string::npos) << "nothing left after the last step";
   const auto steps = io::read_xdmf_steps(dir / "out/results.xdmf");
   ASSERT_EQ(steps.size(), 3u);  // t = 0, 0.5, 1
   EXPECT_DOUBLE_EQ(steps[2].time, 1.0);
