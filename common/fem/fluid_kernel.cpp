@@ -16,12 +16,41 @@ void FluidKernel::tau(const Vec3& c, const Mat3& G, double dt, double& tau_m, do
   tau_c = stab_.c_tauc / (tau_m * G.trace());
 }
 
+namespace {
+
+// The tangent of the comment in fluid_kernel.hpp, regrouped so that the
+// quadrature loop adds scalars and 3-vectors and each 3x3 block is built
+// once. With G = grad v, g_a = grad N_a (both constant on a P1 element) and
+// alpha_b = alpha_m rho N_b + delta rho c . g_b, node b's velocity enters
+// r_M through D_b = alpha_b I + delta rho N_b G, so
+//   G D_b = alpha_b G + delta rho N_b G^2,  g_a^T D_b = alpha_b g_a^T + delta rho N_b (G^T g_a)^T,
+// and with s_ab = N_a + tau_M rho c.g_a - tau_M^2 rho r_M.g_a every term of
+// K_vv(a, b) is a sum over the points of one of
+//   I, G, G^2, r_M g_a^T, r_M (G^T g_a)^T, g_a g_b^T
+// times a scalar, plus the viscous block (constant: its integral is V times
+// the block). Likewise K_vp, K_pv and K_pp.
+struct TangentSums {
+  Eigen::Matrix4d cI = Eigen::Matrix4d::Zero(), cG = Eigen::Matrix4d::Zero(), cG2 = Eigen::Matrix4d::Zero();
+  Eigen::Matrix<double, 3, 4> m = Eigen::Matrix<double, 3, 4>::Zero();  // of r_M g_a^T, per b
+  Eigen::Matrix<double, 3, 4> n = Eigen::Matrix<double, 3, 4>::Zero();  // of r_M (G^T g_a)^T, per b
+  Eigen::Vector4d N = Eigen::Vector4d::Zero();        // int N_a
+  Eigen::Vector4d vp = Eigen::Vector4d::Zero();       // K_vp's g_b coefficient, per a
+  Eigen::Vector4d tm_N = Eigen::Vector4d::Zero();     // int tau_M rho N_a
+  Eigen::Vector4d tm_alpha = Eigen::Vector4d::Zero();  // int tau_M alpha_b
+  Vec3 tm2_rM = Vec3::Zero();                          // int tau_M^2 rho r_M
+  double tc = 0, tm = 0;                               // int tau_C, int tau_M
+};
+
+}  // namespace
+
 bool FluidKernel::evaluate(const ElementState& s, const StageCoefficients& cf, ElementVector& R,
                            ElementMatrix* K) const {
   R.setZero();
-  if (K) K->setZero();
   const TetGeometry geo = tet_geometry(s.X + s.u);  // the current (moving) configuration
-  if (!(geo.volume > 0)) return false;
+  if (!(geo.volume > 0)) {
+    if (K) K->setZero();
+    return false;
+  }
   const TetGradients& g = geo.grad;
   const Mat3 G = tet_metric(geo.dxi_dx);
   const double rho = fluid_.density();
@@ -34,6 +63,7 @@ bool FluidKernel::evaluate(const ElementState& s, const StageCoefficients& cf, E
   const TetQuadrature& quad = wall_quadrature();
   // Frozen tau (testing): the same points of the reference state.
   const ElementState& ts = stab_.freeze_tau ? *stab_.freeze_tau : s;
+  TangentSums t;
 
   for (int q = 0; q < quad.n_points; ++q) {
     const double w = 6.0 * geo.volume * quad.weight[size_t(q)];
@@ -46,37 +76,48 @@ bool FluidKernel::evaluate(const ElementState& s, const StageCoefficients& cf, E
     const Vec3 gv_c = grad_v * c;
     const Vec3 rM = rho * (vdot + gv_c) + grad_p;
     const Vec3 gv_rM = grad_v * rM;
+    const Eigen::RowVector4d c_g = c.transpose() * g, r_g = rM.transpose() * g;  // c . g_a, r_M . g_a
     for (int a = 0; a < 4; ++a) {
       const Vec3 ga = g.col(a);
-      const double c_ga = c.dot(ga), r_ga = rM.dot(ga);
-      const Vec3 Rv = N[a] * rho * (vdot + gv_c) - ga * p + sigma_visc * ga + tm * rho * c_ga * rM -
-                      tm * rho * N[a] * gv_rM - tm * tm * rho * r_ga * rM + tc * ga * div_v;
+      const Vec3 Rv = N[a] * rho * (vdot + gv_c) - ga * p + sigma_visc * ga + tm * rho * c_g[a] * rM -
+                      tm * rho * N[a] * gv_rM - tm * tm * rho * r_g[a] * rM + tc * ga * div_v;
       R.segment<3>(4 * a) += w * Rv;
-      R[4 * a + 3] += w * (N[a] * div_v + tm * ga.dot(rM));
+      R[4 * a + 3] += w * (N[a] * div_v + tm * r_g[a]);
     }
     if (!K) continue;
+    const Eigen::Vector4d alpha = am * rho * N + dl * rho * c_g.transpose();
+    const Eigen::Vector4d s_a = N + tm * rho * c_g.transpose() - tm * tm * rho * r_g.transpose();
+    t.cI += w * (s_a * alpha.transpose() - dl * tm * rho * N * r_g);
+    t.cG += w * (dl * rho * s_a * N.transpose() - tm * rho * N * alpha.transpose());
+    t.cG2 -= w * tm * rho * rho * dl * N * N.transpose();
+    t.vp += w * dl * (tm * rho * c_g.transpose() - tm * tm * rho * r_g.transpose());
+    t.m += w * rM * (tm * rho * dl * N - tm * tm * rho * alpha).transpose();
+    t.n -= w * tm * tm * rho * rho * dl * rM * N.transpose();
+    t.N += w * N;
+    t.tm_N += w * tm * rho * N;
+    t.tm_alpha += w * tm * alpha;
+    t.tm2_rM += w * tm * tm * rho * rM;
+    t.tc += w * tc;
+    t.tm += w * tm;
+  }
+  if (K) {
+    const Mat3 G2 = grad_v * grad_v;
+    const Eigen::Matrix<double, 3, 4> Gt_g = grad_v.transpose() * g;  // G^T g_a
     for (int b = 0; b < 4; ++b) {
       const Vec3 gb = g.col(b);
-      // d r_M / d(unknown of node b): velocity part D_b (3x3), pressure part e_b.
-      const Mat3 D = am * rho * N[b] * Mat3::Identity() + dl * rho * (N[b] * grad_v + c.dot(gb) * Mat3::Identity());
-      const Vec3 e = dl * gb;
       for (int a = 0; a < 4; ++a) {
         const Vec3 ga = g.col(a);
-        const double c_ga = c.dot(ga), r_ga = rM.dot(ga);
-        Mat3 Kvv = N[a] * D;  // Galerkin inertia + convection: N_a d(r_M - grad p)/dv_b
-        Kvv += dl * fluid_.viscous_block(ga, gb);
-        Kvv += tm * rho * (c_ga * D + dl * N[b] * rM * ga.transpose());
-        Kvv -= tm * rho * N[a] * (dl * gb.dot(rM) * Mat3::Identity() + grad_v * D);
-        Kvv -= tm * tm * rho * (rM * (ga.transpose() * D) + r_ga * D);
-        Kvv += dl * tc * ga * gb.transpose();
-        Vec3 Kvp = -dl * ga * N[b] + tm * rho * c_ga * e - tm * rho * N[a] * (grad_v * e) -
-                   tm * tm * rho * (ga.dot(e) * rM + r_ga * e);
-        const Eigen::RowVector3d Kpv = dl * N[a] * gb.transpose() + tm * ga.transpose() * D;
-        const double Kpp = tm * ga.dot(e);
-        K->block<3, 3>(4 * a, 4 * b) += w * Kvv;
-        K->block<3, 1>(4 * a, 4 * b + 3) += w * Kvp;
-        K->block<1, 3>(4 * a + 3, 4 * b) += w * Kpv;
-        (*K)(4 * a + 3, 4 * b + 3) += w * Kpp;
+        const Mat3 Kvv = t.cI(a, b) * Mat3::Identity() + t.cG(a, b) * grad_v + t.cG2(a, b) * G2 +
+                         t.m.col(b) * ga.transpose() + t.n.col(b) * Gt_g.col(a).transpose() +
+                         dl * (t.tc * ga * gb.transpose() + geo.volume * fluid_.viscous_block(ga, gb));
+        const Vec3 Kvp = -dl * t.N[b] * ga + t.vp[a] * gb - dl * t.tm_N[a] * (grad_v * gb) -
+                         dl * ga.dot(gb) * t.tm2_rM;
+        const Eigen::RowVector3d Kpv = dl * t.N[a] * gb.transpose() + t.tm_alpha[b] * ga.transpose() +
+                                       dl * t.tm_N[b] * Gt_g.col(a).transpose();
+        K->block<3, 3>(4 * a, 4 * b) = Kvv;
+        K->block<3, 1>(4 * a, 4 * b + 3) = Kvp;
+        K->block<1, 3>(4 * a + 3, 4 * b) = Kpv;
+        (*K)(4 * a + 3, 4 * b + 3) = dl * t.tm * ga.dot(gb);
       }
     }
   }

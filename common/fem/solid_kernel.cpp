@@ -100,6 +100,86 @@ void add_stress_terms(const Kinematics& k, const Mat3& S_int, const Mat9* CC_int
     }
 }
 
+// The tangent of the pressure, inertia, mass and stabilization terms. g_A,
+// J and grad v are constant on the element; only N, p, pdot (through rho,
+// beta) and vdot vary between the points, so the points' sums of a few
+// scalars and vectors are taken first and each 4x4 node block is built once.
+struct PointSums {
+  double W = 0, p = 0;                                  // int 1, int p
+  Mat3 sigma0 = Mat3::Zero();                           // int sigma0
+  Eigen::Vector4d N = Eigen::Vector4d::Zero();          // int N_A
+  Eigen::Vector4d rho_N = Eigen::Vector4d::Zero();      // int rho N_A
+  Eigen::Vector4d rate_N = Eigen::Vector4d::Zero();     // int N_A (beta pdot + div v)
+  Eigen::Matrix4d rho_NN = Eigen::Matrix4d::Zero();     // int rho N_A N_B
+  Eigen::Matrix4d mass_NN = Eigen::Matrix4d::Zero();    // int N_A N_B (alpha_m beta + delta beta' pdot)
+  Eigen::Matrix<double, 3, 4> rho_Na = Eigen::Matrix<double, 3, 4>::Zero();   // int rho N_A vdot
+  Eigen::Matrix<double, 3, 4> drho_Na = Eigen::Matrix<double, 3, 4>::Zero();  // int rho' N_A vdot
+  std::array<Eigen::Matrix<double, 3, 4>, 4> drho_NNa;  // [A]: int rho' N_A N_B vdot
+  Vec3 phi = Vec3::Zero(), psi = Vec3::Zero();          // int phi, int psi
+
+  PointSums() {
+    for (auto& m : drho_NNa) m.setZero();
+  }
+
+  void add(double w, const TetShape& Nq, double pq, double pdot, const material::VolumetricState& vol,
+           const Vec3& a, const Vec3& phi_q, const Vec3& psi_q, double mass_rate, const Mat3& sigma0_q,
+           const StageCoefficients& c) {
+    W += w;
+    p += w * pq;
+    sigma0 += w * sigma0_q;
+    N += w * Nq;
+    rho_N += w * vol.rho * Nq;
+    rate_N += w * mass_rate * Nq;
+    rho_NN += w * vol.rho * Nq * Nq.transpose();
+    mass_NN += w * (c.alpha_m * vol.beta + c.delta * vol.dbeta_dP * pdot) * Nq * Nq.transpose();
+    rho_Na += w * vol.rho * a * Nq.transpose();
+    drho_Na += w * vol.drho_dP * a * Nq.transpose();
+    for (int A = 0; A < 4; ++A) drho_NNa[size_t(A)] += w * vol.drho_dP * Nq[A] * a * Nq.transpose();
+    phi += w * phi_q;
+    psi += w * psi_q;
+  }
+};
+
+void add_point_terms(const PointSums& t, const Kinematics& k, const StageCoefficients& c, bool dynamic,
+                     double tau_J, int J_power, bool prestress, ElementMatrix& K) {
+  const double J = k.J;
+  for (int A = 0; A < 4; ++A)
+    for (int B = 0; B < 4; ++B) {
+      const Vec3 gA = k.g.col(A), gB = k.g.col(B);
+      const double gAgB = gA.dot(gB);
+      auto Kvv = K.block<3, 3>(4 * A, 4 * B);
+      auto Kvp = K.block<3, 1>(4 * A, 4 * B + 3);
+      auto Kpv = K.block<1, 3>(4 * A + 3, 4 * B);
+      double& Kpp = K(4 * A + 3, 4 * B + 3);
+
+      // Momentum: -J p g_A, J sigma0 g_A (d(J g_A)/du_B = J (g_A g_B^T - g_B g_A^T))
+      // and the inertia N_A rho J vdot.
+      Kvv += c.delta_u * J * t.p * (gB * gA.transpose() - gA * gB.transpose());
+      if (prestress) Kvv += c.delta_u * J * t.sigma0 * (gA * gB.transpose() - gB * gA.transpose());
+      Kvp += c.delta * (-J * t.N[B]) * gA;
+      if (dynamic) {
+        Kvv += c.alpha_m * J * t.rho_NN(A, B) * Mat3::Identity();
+        Kvv += c.delta_u * J * t.rho_Na.col(A) * gB.transpose();  // dJ/du
+        Kvp += c.delta * J * t.drho_NNa[size_t(A)].col(B);         // drho/dp
+      }
+
+      // Mass: N_A J (beta pdot + div_x v).
+      Kpv += c.delta * J * t.N[A] * gB.transpose();
+      Kpv += c.delta_u * J * (t.rate_N[A] * gB.transpose() - t.N[A] * gB.transpose() * k.grad_v);
+      Kpp += J * t.mass_NN(A, B);
+
+      // Stabilization g_A . phi.
+      Kpv += c.delta_u * (J_power * gA.dot(t.phi) * gB.transpose() - gB.dot(t.phi) * gA.transpose() -
+                          gAgB * t.psi.transpose());
+      if (dynamic) {
+        Kpv += c.alpha_m * tau_J * t.rho_N[B] * gA.transpose();
+        Kpp += c.delta * tau_J * (gA.dot(t.drho_Na.col(B)) + gAgB * t.W);
+      } else {
+        Kpp += c.alpha_m * tau_J * gAgB * t.W;
+      }
+    }
+}
+
 bool finite(const ElementVector& R, const ElementMatrix* K) {
   return R.allFinite() && (!K || K->allFinite());
 }
@@ -130,6 +210,7 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
   const int J_power = dynamic ? 2 : 1;  // phi ~ J^J_power through tau and R_M
 
   const TetQuadrature& quad = wall_quadrature();
+  PointSums t;
   for (int q = 0; q < quad.n_points; ++q) {
     const TetShape& N = quad.shape[size_t(q)];
     const double w = 6.0 * k.V0 * quad.weight[size_t(q)];
@@ -149,45 +230,9 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
       R.segment<3>(4 * A) += w * (N[A] * vol.rho * J * a - J * p * gA + J * sigma0 * gA);
       R[4 * A + 3] += w * (N[A] * J * mass_rate + gA.dot(phi));
     }
-    if (!K) continue;
-
-    for (int A = 0; A < 4; ++A)
-      for (int B = 0; B < 4; ++B) {
-        const Vec3 gA = k.g.col(A), gB = k.g.col(B);
-        const double NA = N[A], NB = N[B], gAgB = gA.dot(gB);
-        auto Kvv = K->block<3, 3>(4 * A, 4 * B);
-        auto Kvp = K->block<3, 1>(4 * A, 4 * B + 3);
-        auto Kpv = K->block<1, 3>(4 * A + 3, 4 * B);
-        double& Kpp = (*K)(4 * A + 3, 4 * B + 3);
-
-        // Momentum: -J p g_A, J sigma0 g_A (d(J g_A)/du_B = J (g_A g_B^T - g_B g_A^T))
-        // and the inertia N_A rho J vdot.
-        Kvv += w * c.delta_u * J * p * (gB * gA.transpose() - gA * gB.transpose());
-        if (s.prestress) Kvv += w * c.delta_u * J * sigma0 * (gA * gB.transpose() - gB * gA.transpose());
-        Kvp += w * c.delta * (-J * NB) * gA;
-        if (dynamic) {
-          Kvv += w * c.alpha_m * NA * vol.rho * J * NB * Mat3::Identity();
-          Kvv += w * c.delta_u * NA * vol.rho * J * a * gB.transpose();  // dJ/du
-          Kvp += w * c.delta * NA * vol.drho_dP * J * NB * a;            // drho/dp
-        }
-
-        // Mass: N_A J (beta pdot + div_x v).
-        Kpv += w * c.delta * NA * J * gB.transpose();
-        Kpv += w * c.delta_u * NA * J * (mass_rate * gB.transpose() - gB.transpose() * k.grad_v);
-        Kpp += w * NA * J * NB * (c.alpha_m * vol.beta + c.delta * vol.dbeta_dP * pdot);
-
-        // Stabilization g_A . phi.
-        Kpv += w * c.delta_u *
-               (J_power * gA.dot(phi) * gB.transpose() - gB.dot(phi) * gA.transpose() -
-                gAgB * psi.transpose());
-        if (dynamic) {
-          Kpv += w * c.alpha_m * tau_J * vol.rho * NB * gA.transpose();
-          Kpp += w * c.delta * tau_J * (vol.drho_dP * NB * gA.dot(a) + gAgB);
-        } else {
-          Kpp += w * c.alpha_m * tau_J * gAgB;
-        }
-      }
+    if (K) t.add(w, N, p, pdot, vol, a, phi, psi, mass_rate, sigma0, c);
   }
+  if (K) add_point_terms(t, k, c, dynamic, tau_J, J_power, s.prestress != nullptr, *K);
   return finite(R, K);
 }
 
