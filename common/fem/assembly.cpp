@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "fem/direct_insertion.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/quadrature.hpp"
 
@@ -141,7 +142,8 @@ void Assembler::constrain(const std::array<int, N>& nodes, Eigen::Matrix<double,
 // the twin itself: scalar indices.
 template <int N>
 void Assembler::scatter(const std::array<int, N>& nodes, const Eigen::Matrix<double, 4 * N, 1>& Re,
-                        const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K) const {
+                        const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K,
+                        DirectInsertion* direct) const {
   bool tied = false;
   for (int n : nodes) tied = tied || mesh_.velocity_node(n) != n;
   if (!tied) {
@@ -150,7 +152,8 @@ void Assembler::scatter(const std::array<int, N>& nodes, const Eigen::Matrix<dou
     TUNICA_PETSC(VecSetValuesBlocked(R, N, rows, Re.data(), ADD_VALUES));
     if (Ke) {
       const RowMajor<4 * N, 4 * N> Kr = *Ke;
-      TUNICA_PETSC(MatSetValuesBlocked(K, N, rows, N, rows, Kr.data(), ADD_VALUES));
+      if (direct && direct->active()) direct->add(N, rows, Kr.data());
+      else TUNICA_PETSC(MatSetValuesBlocked(K, N, rows, N, rows, Kr.data(), ADD_VALUES));
     }
     return;
   }
@@ -180,6 +183,9 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
 
   ElementVector Re;
   ElementMatrix Ke;
+  // The matrix's pattern is set by its first assembly: later ones add in place.
+  std::optional<DirectInsertion> direct;
+  if (K) direct.emplace(K, mesh_.first_owned(), mesh_.n_owned());
   for (int tet : mesh_.local_tets()) {
     const VolumeKernel* kernel = kernels_[size_t(mesh_.mesh().tet_region[size_t(tet)])];
     if (!kernel) continue;
@@ -188,8 +194,9 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
     ++evaluated;
     const auto& nodes = mesh_.mesh().tets[size_t(tet)];
     constrain<4>(nodes, Re, K ? &Ke : nullptr);
-    scatter<4>(nodes, Re, K ? &Ke : nullptr, R, K);
+    scatter<4>(nodes, Re, K ? &Ke : nullptr, R, K, direct ? &*direct : nullptr);
   }
+  direct.reset();  // K's arrays given back before MatSetValues below
 
   for (const auto& [kernel, faces] : loads_) assemble_faces(*kernel, faces, U.data(), Y.data(), c, time, R, K);
 

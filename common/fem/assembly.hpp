@@ -63,6 +63,8 @@ struct CoupledFace {
   const FluxCoupling* coupling;  ///< lent
 };
 
+class DirectInsertion;
+
 class Assembler {
  public:
   /// All arguments are lent and must outlive the assembler. `kernels` has one
@@ -129,7 +131,8 @@ class Assembler {
                       const PetscScalar* y, const StageCoefficients& c, double time, Vec R, Mat K) const;
   template <int N>
   void scatter(const std::array<int, N>& nodes, const Eigen::Matrix<double, 4 * N, 1>& Re,
-               const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K) const;
+               const Eigen::Matrix<double, 4 * N, 4 * N>* Ke, Vec R, Mat K,
+               DirectInsertion* direct = nullptr) const;
   template <int N>
   void constrain(const std::array<int, N>& nodes, Eigen::Matrix<double, 4 * N, 1>& R,
                  Eigen::Matrix<double, 4 * N, 4 * N>* K) const;

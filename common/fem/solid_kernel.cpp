@@ -86,18 +86,19 @@ void add_stress_terms(const Kinematics& k, const Mat3& S_int, const Mat9* CC_int
   for (int A = 0; A < 4; ++A) R.segment<3>(4 * A) += P_int * k.G.col(A);
   if (!K) return;
   const Mat9 Amat = push_forward_legs(k.F, *CC_int);
-  for (int A = 0; A < 4; ++A)
+  for (int A = 0; A < 4; ++A) {
+    // GA_J A_{iJjL}: row i, column 3j + L, contracted once per node A.
+    Eigen::Matrix<double, 3, 9> GA_A;
+    for (int i = 0; i < 3; ++i) GA_A.row(i) = k.G.col(A).transpose() * Amat.middleRows<3>(3 * i);
     for (int B = 0; B < 4; ++B) {
-      const Vec3 GA = k.G.col(A), GB = k.G.col(B);
-      const double geometric = GA.dot(S_int * GB);
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          double material = 0;
-          for (int J = 0; J < 3; ++J)
-            for (int L = 0; L < 3; ++L) material += GA[J] * Amat(3 * i + J, 3 * j + L) * GB[L];
-          (*K)(4 * A + i, 4 * B + j) += c.delta_u * (material + (i == j ? geometric : 0.0));
-        }
+      const Vec3 GB = k.G.col(B);
+      const double geometric = k.G.col(A).dot(S_int * GB);
+      Mat3 block;
+      for (int j = 0; j < 3; ++j) block.col(j) = GA_A.middleCols<3>(3 * j) * GB;
+      block.diagonal().array() += geometric;
+      K->block<3, 3>(4 * A, 4 * B) += c.delta_u * block;
     }
+  }
 }
 
 // The tangent of the pressure, inertia, mass and stabilization terms. g_A,

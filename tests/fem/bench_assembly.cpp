@@ -81,6 +81,7 @@ void run(const data::TetMesh& mesh, const Region& region, const material::FiberP
     sink += Ke(0, 0);
   });
   const int repeats = 3;
+  ASSERT_TRUE(A.assemble(U, Y, D, c, 0.0, R, K));  // sets K's pattern, as a Newton solve's first assembly
   auto t0 = Clock::now();
   for (int i = 0; i < repeats; ++i) ASSERT_TRUE(A.assemble(U, Y, D, c, 0.0, R, K));
   const double tangent_s = seconds_since(t0) / repeats;
