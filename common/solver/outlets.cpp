@@ -2,8 +2,13 @@
 
 #include <cmath>
 
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
 #include "core/error.hpp"
 #include "fem/face_kernels.hpp"
+#include "io/simvascular_bc.hpp"
 
 namespace tunica::solver {
 
@@ -16,6 +21,37 @@ double read_at_least(const ConfigNode& n, const std::string& key, Dimension dim,
     throw InputError(n.file(), "key " + n.key_path(key), std::string("must be ") + (strict ? "> " : ">= ") +
                                                              std::to_string(int(min)) + " (got " + std::to_string(v) + ")");
   return v;
+}
+
+// The RCR outlets that name an rcrt.dat take its entries: entry `index`, or
+// without one the entries in the order of those outlets' face names
+// (SimVascular's order); their number must then match the file's.
+void fill_from_rcrt(const ConfigNode& outlets, std::vector<OutletSpec>& specs) {
+  std::map<std::string, std::vector<OutletSpec*>> by_file;
+  for (OutletSpec& s : specs)
+    if (!s.rcrt_file.empty()) by_file[s.rcrt_file].push_back(&s);
+  for (auto& [file, users] : by_file) {
+    const std::vector<io::RcrtEntry> entries = io::read_rcrt(file);
+    std::sort(users.begin(), users.end(), [](const OutletSpec* a, const OutletSpec* b) { return a->face < b->face; });
+    std::vector<OutletSpec*> implicit;
+    for (OutletSpec* s : users)
+      if (s->rcrt_index == 0) implicit.push_back(s);
+    if (!implicit.empty() && implicit.size() != entries.size())
+      throw InputError(outlets.file(), "key " + implicit.front()->rcrt_key,
+                       file + " has " + std::to_string(entries.size()) + " RCR outlets, " +
+                           std::to_string(implicit.size()) +
+                           " faces name it without an index (give `index: k`, 1-based, for each face)");
+    for (size_t k = 0; k < implicit.size(); ++k) implicit[k]->rcrt_index = int(k) + 1;
+    for (OutletSpec* s : users) {
+      if (s->rcrt_index > int(entries.size()))
+        throw InputError(outlets.file(), "key " + s->rcrt_key,
+                         "index " + std::to_string(s->rcrt_index) + " past the " + std::to_string(entries.size()) +
+                             " RCR outlets of " + file);
+      const io::RcrtEntry& e = entries[size_t(s->rcrt_index - 1)];
+      s->R_p = e.R_p, s->C = e.C, s->R_d = e.R_d, s->P_d = e.P_d;
+      if (std::isnan(s->initial_pressure)) s->initial_pressure = e.P_d;
+    }
+  }
 }
 
 }  // namespace
@@ -44,6 +80,18 @@ std::vector<OutletSpec> read_outlets(const ConfigNode& outlets) {
         s.R_before = read_at_least(b, "R", Dimension::kResistance, 0, false, s.R, false);
         s.P_d_before = b.quantity("P_d", Dimension::kPressure, s.P_d);
       }
+    } else if (o.has("file")) {  // SimVascular's rcrt.dat: filled in below
+      o.allow_only({"type", "file", "index", "initial_pressure", "backflow"});
+      s.type = OutletSpec::Type::kRcr;
+      s.rcrt_file = o.text("file");
+      if (std::filesystem::path(s.rcrt_file).is_relative())
+        s.rcrt_file = (std::filesystem::path(o.file()).parent_path() / s.rcrt_file).lexically_normal().string();
+      if (o.has("index")) {
+        const double k = read_at_least(o, "index", Dimension::kDimensionless, 1, false, 0, true);
+        if (k != std::floor(k)) throw InputError(o.file(), "key " + o.key_path("index"), "must be a whole number (1-based)");
+        s.rcrt_index = int(k);
+      }
+      s.rcrt_key = o.key_path("file");
     } else {
       o.allow_only({"type", "R_p", "C", "R_d", "P_d", "initial_pressure", "backflow"});
       s.type = OutletSpec::Type::kRcr;
@@ -53,9 +101,11 @@ std::vector<OutletSpec> read_outlets(const ConfigNode& outlets) {
       s.P_d = o.quantity("P_d", Dimension::kPressure, 0.0);
       s.initial_pressure = o.quantity("initial_pressure", Dimension::kPressure, s.P_d);
     }
+    if (!s.rcrt_file.empty()) s.initial_pressure = o.quantity("initial_pressure", Dimension::kPressure, NAN);
     s.backflow = read_at_least(o, "backflow", Dimension::kDimensionless, 0, false, 0.2, false);
     out.push_back(std::move(s));
   }
+  fill_from_rcrt(outlets, out);
   return out;
 }
 

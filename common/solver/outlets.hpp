@@ -54,6 +54,8 @@ struct OutletSpec {
   double before_time = -1, R_before = 0, P_d_before = 0;  ///< kResistance: R_before, P_d_before while t < before_time
   double R_p = 0, C = 0, R_d = 0;      ///< kRcr
   double initial_pressure = 0;         ///< kRcr: P_c(0)
+  std::string rcrt_file, rcrt_key;     ///< kRcr from SimVascular's rcrt.dat: the file, its case.yaml key
+  int rcrt_index = 0;                  ///< its entry (1-based), 0: by the face names' order
   double backflow = 0.2;               ///< beta, 0: no backflow stabilization
 };
 

@@ -253,7 +253,7 @@ std::vector<double> quantities(const ConfigNode& n, const std::string& key, Dime
 }
 
 Waveform read_typed(const ConfigNode& n, Dimension dim) {
-  const std::string type = n.choice("type", {"steady", "fourier", "table"}, "steady");
+  const std::string type = n.choice("type", {"steady", "fourier", "table", "simvascular"}, "steady");
   if (type == "steady") {
     n.allow_only({"type", "value"});
     return Waveform(n.quantity("value", dim));
@@ -267,11 +267,22 @@ Waveform read_typed(const ConfigNode& n, Dimension dim) {
       throw key_error(n, "b", "has " + std::to_string(b.size()) + " coefficients, a has " + std::to_string(a.size()));
     return Waveform::fourier(n.quantity("a0", dim, 0.0), a, b, T);
   }
-  n.allow_only({"type", "file", "period", "interpolation", "unit", "time_unit", "scale"});
+  // SimVascular's .flow: seconds and cm^3/s along the face's outward normal
+  // (an inflow negative); Tunica's flows are positive into the model.
+  const bool simvascular = type == "simvascular";
+  if (simvascular) {
+    n.allow_only({"type", "file", "period", "interpolation", "scale"});
+    if (dim != Dimension::kFlowRate)
+      throw key_error(n, "type", "a SimVascular .flow file holds a flow rate, not a " + dimension_name(dim));
+  } else {
+    n.allow_only({"type", "file", "period", "interpolation", "unit", "time_unit", "scale"});
+  }
   std::string file = n.text("file");
   if (std::filesystem::path(file).is_relative())
     file = (std::filesystem::path(n.file()).parent_path() / file).lexically_normal().string();
-  const double unit = n.has("unit") ? parse_quantity("1 " + n.text("unit"), dim, n.file(), n.key_path("unit")) : 1.0;
+  const double unit = simvascular ? -1.0
+                      : n.has("unit") ? parse_quantity("1 " + n.text("unit"), dim, n.file(), n.key_path("unit"))
+                                      : 1.0;
   const double tunit =
       n.has("time_unit") ? parse_quantity("1 " + n.text("time_unit"), Dimension::kTime, n.file(), n.key_path("time_unit"))
                          : 1.0;

@@ -16,6 +16,9 @@
 //       the last row is joined to the first one of the next period.
 //       Between rows: `linear` (default; keeps the table's extrema) or
 //       `spline` (the periodic C2 cubic spline through the rows).
+//   {type: simvascular, file: inflow.flow, period: .., interpolation: ..}
+//       a SimVascular .flow table (s, cm^3/s along the face's outward
+//       normal, so an inflow is negative): read as a table, negated.
 // and a start-up ramp next to it (the paper's: 0 -> 3.0 mL/s in 0.1 s by a
 // cosine, held 0.1 s, then the pulsatile waveform):
 //   ramp: 0.1 s                              = {duration: 0.1 s}

@@ -178,6 +178,63 @@ TEST_F(Outlets, RcrPressureFollowsTheWindkesselOde) {
   EXPECT_GT(resistive, 0.1);
 }
 
+// SimVascular's own files (issue 29): an inflow .flow (negative into the
+// model, as SimVascular writes it) and an rcrt.dat give the outlets.csv of
+// the same values typed into case.yaml, to the digit.
+TEST_F(Outlets, SimVascularFlowAndRcrtFilesGiveTheOutletsOfTheirValues) {
+  const TempDir dir("outlets-simvascular");
+  std::string table, flow;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.01 * k, Q = 1.0 + 0.6 * std::sin(2 * M_PI * t / 0.2);
+    table += std::to_string(t) + " " + std::to_string(Q) + "\n";
+    flow += std::to_string(t) + " " + std::to_string(-Q) + "\n";
+  }
+  write_file(dir / "q.csv", table);
+  write_file(dir / "inflow.flow", flow);
+  write_file(dir / "rcrt.dat", "2\n2\n300\n5e-05\n2000\n0.0 100\n1.0 100\n");
+  auto run_case = [&](const std::string& name, const std::string& inflow, const std::string& outlet) {
+    std::string text = outlet_case(outlet, 0.005, 30);
+    text.replace(text.find("{type: fourier"), text.find("}, ramp") + 1 - text.find("{type: fourier"), inflow);
+    write_file(dir / (name + ".yaml"), text);
+    const std::string out = dir / name;
+    const RunResult r = run(bin("tunica-solve") + " --scene fluid --case " + (dir / (name + ".yaml")) + " --mesh " +
+                            mesh() + " --out " + out);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return read_columns(out + "/outlets.csv");
+  };
+  const auto typed = run_case("typed", "{type: table, file: q.csv}", "{type: rcr, R_p: 300, C: 5e-5, R_d: 2000, P_d: 100}");
+  const auto files = run_case("files", "{type: simvascular, file: inflow.flow}", "{type: rcr, file: rcrt.dat}");
+  ASSERT_EQ(typed.size(), files.size());
+  for (const auto& [column, values] : typed) {
+    ASSERT_EQ(values.size(), files.at(column).size()) << column;
+    for (size_t k = 0; k < values.size(); ++k)
+      EXPECT_NEAR(files.at(column)[k], values[k], 1e-12 * (1 + std::abs(values[k]))) << column << " row " << k;
+  }
+  EXPECT_GT(typed.at("outlet_pressure").back(), 100.0);
+}
+
+// An rcrt.dat with two outlets and one face naming it without an index, or an
+// index past its entries: exit 1 naming the case.yaml key.
+TEST_F(Outlets, AnRcrtFileMustMatchItsFaces) {
+  const TempDir dir("outlets-rcrt-bad");
+  write_file(dir / "two.dat", "2\n2\n300\n5e-05\n2000\n0 0\n1 0\n2\n30\n5e-05\n200\n0 0\n1 0\n");
+  for (const std::string outlet : {"{type: rcr, file: two.dat}", "{type: rcr, file: two.dat, index: 3}",
+                                   "{type: rcr, file: missing.dat}"}) {
+    write_file(dir / "c.yaml", outlet_case(outlet));
+    const RunResult r = run(bin("tunica-solve") + " --scene fluid --case " + (dir / "c.yaml") + " --mesh " + mesh() +
+                            " --out " + (dir / "o"));
+    EXPECT_EQ(r.code, 1) << outlet << "\n" << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+    EXPECT_NE(r.output.find(outlet.find("missing") != std::string::npos ? "missing.dat" : "c.yaml"), std::string::npos)
+        << r.output;
+  }
+  // With an index the one face takes the second outlet.
+  write_file(dir / "c.yaml", outlet_case("{type: rcr, file: two.dat, index: 2}", 0.01, 2));
+  EXPECT_EQ(run(bin("tunica-solve") + " --scene fluid --case " + (dir / "c.yaml") + " --mesh " + mesh() + " --out " +
+                (dir / "ok")).code,
+            0);
+}
+
 TEST_F(Outlets, BadOutletDataExitsOne) {
   const TempDir dir("outlets-bad");
   auto code = [&](const std::string& outlet, const std::string& time = "") {

@@ -74,6 +74,24 @@ TEST(Waveform, TableLinearPeriodic) {
   EXPECT_NEAR(inlet_flow(dir, "flow: {type: table, file: ms.csv, period: 1 s, time_unit: ms}")(0.75), 2.0, 1e-14);
 }
 
+// SimVascular's .flow (issue 29): time and flow along the inlet's outward
+// normal, an inflow negative (as SimVascular's demo writes it), read negated:
+// the positive inflow of Tunica's convention; only flow rates; no unit keys.
+TEST(Waveform, SimVascularFlowFileIsReadWithItsSign) {
+  const TempDir dir("waveform-simvascular");
+  write_file(dir / "inflow.flow", "0.0 -10.0\n0.2 -40.0\n0.5 -15.0\n1.0 -10.0\n");
+  const Waveform w = inlet_flow(dir, "flow: {type: simvascular, file: inflow.flow}");
+  EXPECT_DOUBLE_EQ(w.period(), 1.0);
+  EXPECT_NEAR(w(0.1), 25.0, 1e-13);
+  EXPECT_NEAR(w(0.35), 27.5, 1e-13);
+  EXPECT_NEAR(w(1.75), 12.5, 1e-12);
+  EXPECT_NE(error_of(dir, "flow: {type: simvascular, file: inflow.flow, unit: mL/s}"), "no error");
+  const std::string file = dir / "case.yaml";
+  write_file(file, "fluid: {p: {type: simvascular, file: inflow.flow}}\n");
+  const CaseConfig c = CaseConfig::load(file);
+  EXPECT_THROW(solver::read_waveform(c.section("fluid"), "p", Dimension::kPressure, ""), InputError);
+}
+
 TEST(Waveform, TableSplineInterpolatesSmoothlyAndPeriodically) {
   const TempDir dir("waveform-spline");
   // Samples of a smooth periodic function at uneven times.
