@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
-#include <random>
 
 #include "../support/box_mesh.hpp"
 #include "../support/fsi_testing.hpp"
@@ -54,17 +53,8 @@ void run(const data::TetMesh& mesh, const Region& region, const material::FiberP
   const Assembler A(pm, kernels, {}, none, fibers);
   PetscVec U = A.create_vector(), Y = A.create_vector(), D = A.create_vector(), R = A.create_vector();
   PetscMat K = A.create_matrix();
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> r(-1, 1);
-  const int N = 4 * int(mesh.nodes.size());
-  Eigen::VectorXd u(N), y(N), ydot(N);
-  for (int i = 0; i < N; ++i) {
-    const bool p = i % 4 == 3;
-    u[i] = p ? 0 : 1e-3 * r(rng) / std::cbrt(double(mesh.tets.size()));
-    y[i] = p ? 1e3 * r(rng) : 5 * r(rng);
-    ydot[i] = p ? 1e4 * r(rng) : 50 * r(rng);
-  }
-  fill(U, u), fill(Y, y), fill(D, ydot);
+  const StageValues v = random_stage(int(mesh.nodes.size()), 3, 1e-3 / std::cbrt(double(mesh.tets.size())));
+  fill(U, v.u), fill(Y, v.y), fill(D, v.ydot);
   const StageCoefficients c{1.5, 1e-3, 1e-6 / 1.5, true, 1e-3};
 
   long elements = 0;

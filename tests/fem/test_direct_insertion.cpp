@@ -9,7 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <memory>
-#include <random>
 
 #include "../support/fsi_testing.hpp"
 #include "fem/assembly.hpp"
@@ -56,18 +55,9 @@ void expect_in_place_equals_fresh(bool twins) {
   constraints.fix(1 + 4 * 4);
   const Assembler A(pm, {&fluid, &solid}, {{"wall_side", &load}}, constraints, nullptr);
 
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> r(-1, 1);
-  const int N = 4 * int(mesh.nodes.size());
-  Eigen::VectorXd u(N), y(N), ydot(N);
-  for (int i = 0; i < N; ++i) {
-    const bool p = i % 4 == 3;
-    u[i] = p ? 0 : 1e-3 * r(rng);
-    y[i] = p ? 1e3 * r(rng) : 5 * r(rng);
-    ydot[i] = p ? 1e4 * r(rng) : 50 * r(rng);
-  }
+  const StageValues v = random_stage(int(mesh.nodes.size()), 5, 1e-3);
   PetscVec U = A.create_vector(), Y = A.create_vector(), D = A.create_vector(), R = A.create_vector();
-  fill(U, u), fill(Y, y), fill(D, ydot);
+  fill(U, v.u), fill(Y, v.y), fill(D, v.ydot);
   const StageCoefficients c{1.5, 2e-3, 2.7e-6, true, 2e-3};
 
   PetscMat fresh = A.create_matrix(), reused = A.create_matrix();
@@ -77,14 +67,13 @@ void expect_in_place_equals_fresh(bool twins) {
   }
   ASSERT_TRUE(A.assemble(U, Y, D, c, 0.0, R, fresh));
   // `reused` gets its pattern from an assembly at another state, then the one compared.
-  Eigen::VectorXd y2 = 2 * y;
-  fill(Y, y2);
+  fill(Y, Eigen::VectorXd(2 * v.y));
   ASSERT_TRUE(A.assemble(U, Y, D, c, 0.0, R, reused));
   {
     const DirectInsertion in_place(reused, 0, pm.n_owned());
     EXPECT_TRUE(in_place.active());
   }
-  fill(Y, y);
+  fill(Y, v.y);
   ASSERT_TRUE(A.assemble(U, Y, D, c, 0.0, R, reused));
   const Eigen::MatrixXd Kf = dense(fresh), Kr = dense(reused);
   EXPECT_GT(Kf.cwiseAbs().maxCoeff(), 0);

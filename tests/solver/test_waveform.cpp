@@ -81,10 +81,9 @@ TEST(Waveform, SimVascularFlowFileIsReadWithItsSign) {
   const TempDir dir("waveform-simvascular");
   write_file(dir / "inflow.flow", "0.0 -10.0\n0.2 -40.0\n0.5 -15.0\n1.0 -10.0\n");
   const Waveform w = inlet_flow(dir, "flow: {type: simvascular, file: inflow.flow}");
-  EXPECT_DOUBLE_EQ(w.period(), 1.0);
-  EXPECT_NEAR(w(0.1), 25.0, 1e-13);
-  EXPECT_NEAR(w(0.35), 27.5, 1e-13);
-  EXPECT_NEAR(w(1.75), 12.5, 1e-12);
+  const Waveform table = inlet_flow(dir, "flow: {type: table, file: inflow.flow}");
+  EXPECT_NEAR(w(0.1), 25.0, 1e-13);  // between the first two rows, by hand
+  for (double t = -0.3; t < 2.5; t += 0.07) EXPECT_EQ(w(t), -table(t)) << t;
   EXPECT_NE(error_of(dir, "flow: {type: simvascular, file: inflow.flow, unit: mL/s}"), "no error");
   const std::string file = dir / "case.yaml";
   write_file(file, "fluid: {p: {type: simvascular, file: inflow.flow}}\n");

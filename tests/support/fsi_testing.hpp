@@ -5,6 +5,7 @@
 #include <petsc.h>
 
 #include <Eigen/Dense>
+#include <random>
 #include <vector>
 
 #include "box_mesh.hpp"
@@ -55,6 +56,26 @@ inline data::TetMesh two_layer_box(int n, double h) {
     m.faces["wall_side"].push_back({id(0, j, 1), id(0, j, 2), id(0, j + 1, 2)});
   }
   return m;
+}
+
+/// A random stage state over n nodes, 4 values each (v or u, then p):
+/// displacements up to `u_scale`, velocities 5, rates 50, pressures 1e3 and
+/// their rates 1e4 (the tangent and assembly tests' state).
+struct StageValues {
+  Eigen::VectorXd u, y, ydot;
+};
+inline StageValues random_stage(int n_nodes, unsigned seed, double u_scale) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> r(-1, 1);
+  const int N = 4 * n_nodes;
+  StageValues s{Eigen::VectorXd(N), Eigen::VectorXd(N), Eigen::VectorXd(N)};
+  for (int i = 0; i < N; ++i) {
+    const bool p = i % 4 == 3;
+    s.u[i] = p ? 0 : u_scale * r(rng);
+    s.y[i] = p ? 1e3 * r(rng) : 5 * r(rng);
+    s.ydot[i] = p ? 1e4 * r(rng) : 50 * r(rng);
+  }
+  return s;
 }
 
 inline void fill(Vec x, const Eigen::VectorXd& values) {
