@@ -9,6 +9,7 @@ PACKAGES=(
   libgmsh-dev gmsh petsc-dev libcgal-dev libvtk9-dev libyaml-cpp-dev
   libeigen3-dev libhdf5-openmpi-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev
   python3 python3-matplotlib python3-numpy python3-vtk9
+  bsdutils  # script(1): the tests' pseudo-terminal for the in-place progress line
   # An optimized BLAS/LAPACK for MUMPS's dense fronts (Debian's alternatives
   # switch libblas.so.3 to it): the t-junction's LU 190 s -> 33 s. Serial, so
   # that MPI ranks do not oversubscribe the cores with BLAS threads.

@@ -6,12 +6,40 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <mutex>
 
 namespace tunica {
 namespace {
 
+// The status line (log_status) shown last on a terminal, redrawn after
+// every other line until the next status replaces it; "" when none.
+std::mutex g_terminal;
+std::string g_status;
+const void* g_status_owner = nullptr;  // who showed it (a Progress), or null
+
+bool stderr_is_terminal() {
+  static const bool terminal = [] {
+    const char* env = std::getenv("TUNICA_PLAIN_LOG");
+    return ::isatty(STDERR_FILENO) == 1 && !(env && std::strcmp(env, "1") == 0);
+  }();
+  return terminal;
+}
+
+void end_status_line() {
+  std::lock_guard<std::mutex> lock(g_terminal);
+  if (!g_status.empty()) std::cerr << "\n" << std::flush;
+  g_status.clear();
+}
+
 // One write per line, so lines of concurrent processes do not interleave.
-void emit(const std::string& line) { std::cerr << ("[tunica] " + line + "\n") << std::flush; }
+void emit(const std::string& line) {
+  std::lock_guard<std::mutex> lock(g_terminal);
+  if (g_status.empty()) {
+    std::cerr << ("[tunica] " + line + "\n") << std::flush;
+    return;
+  }
+  std::cerr << ("\r\x1b[K[tunica] " + line + "\n[tunica] " + g_status) << std::flush;
+}
 
 }  // namespace
 
@@ -26,13 +54,13 @@ std::string format_seconds(double s) {
   return buf;
 }
 
-Progress::Progress(std::string label, long total)
+Progress::Progress(std::string label, long total, bool report_steps)
     : label_(std::move(label)),
       total_(total),
       start_(std::chrono::steady_clock::now()),
       last_print_(start_) {
   const char* env = std::getenv("TUNICA_PROGRESS");
-  verbose_ = env ? std::strcmp(env, "1") == 0 : ::isatty(STDERR_FILENO) == 1;
+  verbose_ = report_steps && (env ? std::strcmp(env, "1") == 0 : ::isatty(STDERR_FILENO) == 1);
 }
 
 void Progress::step(long n) {
@@ -47,7 +75,7 @@ void Progress::step(long n) {
     const double left = eta(elapsed(), count_, total_);
     if (left >= 0) line += ", ETA " + format_seconds(left);
   }
-  emit(line);
+  log_status(line, this);
 }
 
 void Progress::done() {
@@ -55,7 +83,7 @@ void Progress::done() {
   finished_ = true;
   std::string line = label_ + " " + std::to_string(count_);
   if (total_ > 0) line += "/" + std::to_string(total_);
-  emit(line + ", " + format_seconds(elapsed()));
+  finish_status(line + ", " + format_seconds(elapsed()), this);
 }
 
 double Progress::elapsed() const {
@@ -69,5 +97,27 @@ double Progress::eta(double elapsed, long count, long total) {
 }
 
 void log_info(const std::string& message) { emit(message); }
+
+void log_status(const std::string& message, const void* owner) {
+  if (!stderr_is_terminal()) return emit(message);
+  static const int registered = std::atexit(end_status_line);  // the shell's prompt on a line of its own
+  (void)registered;
+  std::lock_guard<std::mutex> lock(g_terminal);
+  g_status = message;
+  g_status_owner = owner;
+  std::cerr << ("\r\x1b[K[tunica] " + message) << std::flush;
+}
+
+void finish_status(const std::string& message, const void* owner) {
+  {
+    std::lock_guard<std::mutex> lock(g_terminal);
+    if (!g_status.empty()) {
+      // Its own status line gives way to the final one; another's stays.
+      std::cerr << (g_status_owner == owner && owner ? "\r\x1b[K" : "\n") << std::flush;
+      g_status.clear();
+    }
+  }
+  emit(message);
+}
 
 }  // namespace tunica

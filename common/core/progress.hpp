@@ -11,7 +11,8 @@ namespace tunica {
 /// otherwise only the final line, to keep logs short.
 class Progress {
  public:
-  Progress(std::string label, long total);
+  /// report_steps false: only the final line (the caller reports each step).
+  Progress(std::string label, long total, bool report_steps = true);
   void step(long n = 1);
   void done();
   /// Seconds since construction.
@@ -32,5 +33,15 @@ std::string format_seconds(double seconds);
 
 /// One-line log message on stderr prefixed with the tool name.
 void log_info(const std::string& message);
+
+/// A line of progress: on a terminal it replaces the previous one in place
+/// (and stays the last line, below every log_info, until the next; a
+/// newline ends it at exit); elsewhere (a log file, CI, TUNICA_PLAIN_LOG=1)
+/// a plain line like log_info's. `owner`: who shows it (a Progress), so
+/// that its finish_status replaces it.
+void log_status(const std::string& message, const void* owner = nullptr);
+/// A final line: it replaces the status line `owner` showed; another
+/// owner's stays, on a line of its own.
+void finish_status(const std::string& message, const void* owner = nullptr);
 
 }  // namespace tunica

@@ -94,8 +94,9 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
   auto log = [root](const std::string& m) {
     if (root) log_info(m);
   };
-  std::optional<Progress> progress;
-  if (root) progress.emplace(time_.quasi_static ? "load steps" : "time steps", std::max(time_.steps - from.step, 0));
+  std::optional<Progress> progress;  // its last line; the step lines below say the rest
+  if (root)
+    progress.emplace(time_.quasi_static ? "load steps" : "time steps", std::max(time_.steps - from.step, 0), false);
   const double run_start = MPI_Wtime();
   double t = from.time;
   int level = from.level;  // current sub-step = dt / 2^level
@@ -140,7 +141,9 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
     record.seconds = MPI_Wtime() - start;
     const std::string line = progress_line(n + 1, time_.steps, t, MPI_Wtime() - run_start, n + 1 - from.step,
                                            time_.steps - from.step);
-    for (const auto& r : record.newton) log(line + ": " + describe(r));
+    // The step's line (one per attempt): in place on a terminal.
+    if (root)
+      for (const auto& r : record.newton) log_status(line + ": " + describe(r));
     on_step(record);
     if (progress) progress->step();
   }

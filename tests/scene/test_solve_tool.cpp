@@ -92,6 +92,7 @@ TEST(solver_tool, xdmf_outputs) {
   }
   EXPECT_NE(r.output.find("step 4/4 t = 1 s, "), std::string::npos);
   EXPECT_NE(r.output.find("0.0 s left: "), std::string::npos) << "nothing left after the last step";
+  EXPECT_EQ(r.output.find("\x1b["), std::string::npos) << "terminal codes in a log file";
   const auto steps = io::read_xdmf_steps(dir / "out/results.xdmf");
   ASSERT_EQ(steps.size(), 3u);  // t = 0, 0.5, 1
   EXPECT_DOUBLE_EQ(steps[2].time, 1.0);
@@ -154,6 +155,36 @@ struct BadCase {
 void PrintTo(const BadCase& b, std::ostream* os) { *os << b.name; }
 
 class solver_tool_bad_input : public ::testing::TestWithParam<BadCase> {};
+
+// On a terminal (a pseudo-terminal from util-linux's `script`) the step line
+// is one line rewritten in place: each step's line starts with a carriage
+// return and an erase, no newline between one step's and the next, and the
+// run's last line ends with one (issue 29, Deliver 4).
+TEST(solver_tool, on_a_terminal_the_step_line_is_updated_in_place) {
+  const Fixture& f = fixture();
+  TempDir dir("solve-terminal");
+  write_file(dir / "case.yaml",
+             "material:\n  wall: " + std::string(kNeoHookean) +
+                 "\nboundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
+                 "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n"
+                 "  interface: {type: pressure, value: 2e5, ramp: 1 s}\n"
+                 "time: {dt: 0.25 s, steps: 4, quasi_static: true}\n");
+  const std::string command = bin("tunica-solve") + " --case " + (dir / "case.yaml") + " --mesh " + f.mesh +
+                              " --out " + (dir / "out");
+  const RunResult r = run("script -qec '" + command + "' /dev/null");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::vector<size_t> at;
+  for (int k = 1; k <= 4; ++k) {
+    at.push_back(r.output.find("\r\x1b[K[tunica] step " + std::to_string(k) + "/4 t = "));
+    ASSERT_NE(at.back(), std::string::npos) << "step " << k << " not drawn in place:\n" << r.output;
+  }
+  for (int k = 0; k + 1 < 4; ++k)
+    EXPECT_EQ(r.output.substr(at[size_t(k)], at[size_t(k) + 1] - at[size_t(k)]).find('\n'), std::string::npos)
+        << "a new line between steps " << k + 1 << " and " << k + 2;
+  EXPECT_NE(r.output.find("load steps 4/4, "), std::string::npos) << r.output;
+  ASSERT_FALSE(r.output.empty());
+  EXPECT_EQ(r.output.back(), '\n');
+}
 
 TEST_P(solver_tool_bad_input, exits_1_without_output) {
   const BadCase& b = GetParam();
