@@ -25,7 +25,11 @@ bool looks_like_input(const std::string& s) {
 }  // namespace
 
 int run_tool(const std::string& name, const std::string& description, int argc, char** argv,
-             const std::function<void(CLI::App&)>& declare, const std::function<void()>& run) {
+             const std::function<void(CLI::App&)>& declare, const std::function<void()>& run,
+             const std::function<void()>& before_error) {
+  auto report = [&] {
+    if (before_error) before_error();
+  };
   CLI::App app{description, name};
   app.set_version_flag("--version", name + " " + version());
   app.option_defaults()->always_capture_default();  // --help shows every default
@@ -40,25 +44,32 @@ int run_tool(const std::string& name, const std::string& description, int argc, 
     run();
     return kExitOk;
   } catch (const InputError& e) {
+    report();
     std::cerr << "error: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const NumericalError& e) {
+    report();
     std::cerr << "numerical error: " << e.what() << std::endl;
     return kExitNumerical;
   } catch (const YAML::ParserException& e) {  // YAML read outside CaseConfig
+    report();
     std::cerr << "error: " << e.what() << std::endl;
     return kExitBadInput;
   } catch (const std::exception& e) {
+    report();
     std::cerr << "internal error: " << e.what() << std::endl;
     return kExitInternal;
   } catch (const std::string& s) {
+    report();
     const bool input = looks_like_input(s);
     std::cerr << (input ? "error: gmsh: " : "internal error: gmsh: ") << s << std::endl;
     return input ? kExitBadInput : kExitInternal;
   } catch (const char* s) {
+    report();
     std::cerr << "internal error: " << s << std::endl;
     return kExitInternal;
   } catch (...) {
+    report();
     std::cerr << "internal error: unknown exception" << std::endl;
     return kExitInternal;
   }

@@ -14,6 +14,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "fem/rank_failure.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/fluid_kernel.hpp"
 #include "solver/face_history.hpp"
@@ -225,6 +226,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
         },
         start);
   } catch (const NumericalError& e) {
+    fem::arm_failure_watchdog("numerical error", e.what(), kExitNumerical);  // the log below is collective
     log.write("failed", e.what(), assembler);
     if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);  // up to the failure
     throw;

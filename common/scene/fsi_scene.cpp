@@ -13,6 +13,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "fem/rank_failure.hpp"
 #include "fem/fluid_kernel.hpp"
 #include "fem/interface_split.hpp"
 #include "fem/quadrature.hpp"
@@ -542,6 +543,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
         },
         start);
   } catch (const NumericalError& e) {
+    fem::arm_failure_watchdog("numerical error", e.what(), kExitNumerical);  // the log below is collective
     log.write("failed", e.what(), assembler);
     if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
     throw;

@@ -6,6 +6,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "fem/rank_failure.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/solid_kernel.hpp"
 #include "solver/face_history.hpp"
@@ -142,6 +143,7 @@ SolidRunSummary run_solid(const SceneInputs& in, MPI_Comm comm) {
         },
         start);
   } catch (const NumericalError& e) {
+    fem::arm_failure_watchdog("numerical error", e.what(), kExitNumerical);  // the log below is collective
     log.write("failed", e.what(), assembler);
     throw;
   }

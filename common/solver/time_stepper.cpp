@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -71,6 +72,20 @@ std::string describe(const NewtonReport& r) {
   return s.str();
 }
 
+namespace {
+
+// A failure on one rank alone, for the tests of fem/rank_failure.hpp:
+// TUNICA_INJECT_FAULT=<rank>:<step> throws at the start of that step there.
+void inject_fault(int rank, int step) {
+  static const char* spec = std::getenv("TUNICA_INJECT_FAULT");
+  int r = -1, k = -1;
+  if (spec && std::sscanf(spec, "%d:%d", &r, &k) == 2 && r == rank && k == step)
+    throw NumericalError("step " + std::to_string(step), NAN,
+                         "a fault injected on rank " + std::to_string(rank) + " (TUNICA_INJECT_FAULT)");
+}
+
+}  // namespace
+
 std::string progress_line(int step, int steps, double t, double wall, int done, int to_do) {
   const double left = Progress::eta(wall, done, to_do);
   char buf[96];
@@ -101,6 +116,7 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
   double t = from.time;
   int level = from.level;  // current sub-step = dt / 2^level
   for (int n = from.step; n < time_.steps; ++n) {
+    inject_fault(assembler_.mesh().rank(), n + 1);
     StepRecord record;
     record.step = n + 1;
     const double start = MPI_Wtime();

@@ -5,6 +5,7 @@
 // step and leaves the completed steps readable; the dynamic mode.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <regex>
 
 #include <nlohmann/json.hpp>
@@ -67,6 +68,36 @@ TEST(solver_tool, two_ranks_give_the_one_rank_displacement) {
   for (size_t i = 0; i < u[0].size(); ++i) diff = std::max(diff, std::abs(u[0][i] - u[1][i]));
   std::printf("1 vs 2 ranks: max |u1 - u2| = %.2e cm, max |u| = %.2e cm\n", diff, max_abs(u[0]));
   EXPECT_LE(diff, 1e-8 * max_abs(u[0]));
+}
+
+// A failure on two ranks ends both, with exit 2, one message and the steps
+// done kept (issue 27, Deliver 4; fem/rank_failure.hpp): on one rank alone
+// (TUNICA_INJECT_FAULT: the other rank waits in the next assembly), and on
+// both (a load no step can carry: every rank has the same error).
+TEST(solver_tool, a_failure_on_one_rank_or_on_both_ends_both_with_one_message) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
+  const Fixture& f = fixture();
+  TempDir dir("solve-np-fail");
+  auto count = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  write_file(dir / "case.yaml", inflation_case(kNeoHookean, 2e5, 4, ""));
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult alone = run("TUNICA_INJECT_FAULT=1:2 " + mpirun(2) + bin("tunica-solve") + " --case " +
+                              (dir / "case.yaml") + " --mesh " + f.mesh + " --out " + (dir / "alone"));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(alone.code, 2) << alone.output;
+  EXPECT_LT(seconds, 10.0) << alone.output;
+  EXPECT_EQ(count(alone.output, "a fault injected on rank 1"), 1) << alone.output;
+  EXPECT_EQ(io::read_xdmf_steps(dir / "alone/results.xdmf").size(), 2u);  // t = 0 and the one step done
+  write_file(dir / "heavy.yaml", inflation_case(kNeoHookean, 2e9, 4, "solver: {max_cutbacks: 2}\n"));
+  const RunResult both = run(mpirun(2) + bin("tunica-solve") + " --case " + (dir / "heavy.yaml") + " --mesh " + f.mesh +
+                             " --out " + (dir / "both"));
+  EXPECT_EQ(both.code, 2) << both.output;
+  EXPECT_EQ(count(both.output, "numerical error"), 1) << both.output;
+  EXPECT_TRUE(fs::exists(dir / "both/solver-log.json"));
 }
 
 // Every field of every step, and two of them against the analytic solution

@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
+#include "fem/rank_failure.hpp"
 #include "scene/prestress_scene.hpp"
 
 int main(int argc, char** argv) {
@@ -58,7 +59,9 @@ int main(int argc, char** argv) {
                         s.iterations.size(), s.iterations.back().displacement, s.log_file.c_str());
           tunica::log_info(buf);
         }
-      });
+      },
+      tunica::fem::before_failure_report);
+  tunica::fem::end_every_rank_on_failure(code);
   PetscFinalize();
   return code;
 }

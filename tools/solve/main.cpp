@@ -30,6 +30,7 @@
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
+#include "fem/rank_failure.hpp"
 #include "scene/fluid_scene.hpp"
 #include "scene/fsi_scene.hpp"
 #include "scene/solid_scene.hpp"
@@ -95,7 +96,9 @@ int main(int argc, char** argv) {
                            " steps, " + std::to_string(summary.n_nodes) + " nodes, " +
                            std::to_string(summary.n_tets) + " tetrahedra, " + std::to_string(summary.n_ranks) +
                            " rank(s)) and " + summary.log_file);
-      });
+      },
+      tunica::fem::before_failure_report);
+  tunica::fem::end_every_rank_on_failure(code);
   PetscFinalize();
   return code;
 }
