@@ -194,12 +194,7 @@ class solver_tool_bad_input : public ::testing::TestWithParam<BadCase> {};
 TEST(solver_tool, on_a_terminal_the_step_line_is_updated_in_place) {
   const Fixture& f = fixture();
   TempDir dir("solve-terminal");
-  write_file(dir / "case.yaml",
-             "material:\n  wall: " + std::string(kNeoHookean) +
-                 "\nboundary_conditions:\n  wall_inlet: {type: fixed_axial}\n  wall_outlet: {type: fixed_axial}\n"
-                 "  sym_x: {type: fixed_axial}\n  sym_y: {type: fixed_axial}\n"
-                 "  interface: {type: pressure, value: 2e5, ramp: 1 s}\n"
-                 "time: {dt: 0.25 s, steps: 4, quasi_static: true}\n");
+  write_file(dir / "case.yaml", inflation_case(kNeoHookean, 2e5, 4));
   const std::string command = bin("tunica-solve") + " --case " + (dir / "case.yaml") + " --mesh " + f.mesh +
                               " --out " + (dir / "out");
   const RunResult r = run("script -qec '" + command + "' /dev/null");
