@@ -543,8 +543,10 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
         },
         start);
   } catch (const NumericalError& e) {
-    fem::arm_failure_watchdog("numerical error", e.what(), kExitNumerical);  // the log below is collective
-    log.write("failed", e.what(), assembler);
+    {
+      const fem::FailureWatchdog alone("numerical error", e.what(), kExitNumerical);  // the log is collective
+      log.write("failed", e.what(), assembler);
+    }
     if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
     throw;
   }

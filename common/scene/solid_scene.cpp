@@ -143,8 +143,10 @@ SolidRunSummary run_solid(const SceneInputs& in, MPI_Comm comm) {
         },
         start);
   } catch (const NumericalError& e) {
-    fem::arm_failure_watchdog("numerical error", e.what(), kExitNumerical);  // the log below is collective
-    log.write("failed", e.what(), assembler);
+    {
+      const fem::FailureWatchdog alone("numerical error", e.what(), kExitNumerical);  // the log is collective
+      log.write("failed", e.what(), assembler);
+    }
     throw;
   }
   log.write("completed", "", assembler);
