@@ -123,7 +123,7 @@ FluidProblem read_fluid_problem(const SceneInputs& in, const CaseConfig& config)
   p.mesh = io::read_msh(in.mesh_file, {{"fluid"}, {}});
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the fluid scene needs `fluid: {inlet: ...}`");
-  fl.allow_only({"inlet", "walls", "outlets", "stabilization"});
+  fl.allow_only({"inlet", "flows", "walls", "outlets", "stabilization"});
   p.bc = read_fluid_boundary(fl, p.mesh);
   p.stabilization = read_stabilization(fl);
   p.time = read_time_settings(config.section("time"));
@@ -156,10 +156,9 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   for (const auto& w : bc.walls)
     for (const auto& t : mesh.faces.at(w))
       for (int v : t) constraints.fix(v);
-  std::set<int> inlet_nodes;  // the flow inlet's Dirichlet nodes
-  if (!bc.inlet_pressure)
-    for (const auto& t : mesh.faces.at(inlet)) inlet_nodes.insert(t.begin(), t.end());
-  for (int v : inlet_nodes) constraints.fix(v);
+  const std::vector<std::set<int>> cap_nodes = flow_cap_nodes(mesh, bc);  // the flow caps' Dirichlet nodes
+  for (const auto& nodes : cap_nodes)
+    for (int v : nodes) constraints.fix(v);
   const std::vector<OutletSpec> faces = outlet_faces(bc);
   const OutletConditions outlets(faces, materials.fluid.density(), time.quasi_static);
   const fem::FluidKernel kernel(materials.fluid, problem.stabilization);
@@ -168,7 +167,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   const fem::Assembler assembler(pm, kernels, outlets.loads(), constraints, nullptr, outlets.coupled());
   UnifiedState state(assembler, /*lagrangian=*/false);
   for (LumpedState* l : outlets.lumped()) state.attach(l);
-  if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
+  prescribe_flows(state, assembler, bc, cap_nodes);
   fem::PetscKsp ksp = make_linear_solver(pm, settings.linear);
   WallShearOutput wss(pm, bc.walls, materials.fluid.viscosity(),
                       wss_window_start(time.steps * time.dt, time.period > 0 ? time.period : bc.inlet_value.period(),
@@ -182,6 +181,9 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
              " tetrahedra on " + std::to_string(pm.n_ranks()) + " rank(s), inlet '" + inlet + "', " +
              std::to_string(bc.outlets.size()) + " outlet(s)" + (time.quasi_static ? ", steady" : ", dynamic"));
   if (rank == 0) log_info("fluid: inlet " + std::string(bc.inlet_pressure ? "pressure " : "flow ") + bc.inlet_value.describe());
+  for (const FlowCap& cap : bc.flows)
+    if (rank == 0 && cap.face != inlet)
+      log_info("fluid: '" + cap.face + "' " + (cap.sign > 0 ? "inflow " : "outflow ") + cap.waveform.describe());
 
   // 3. Run.
   FluidRunSummary summary;
@@ -191,8 +193,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   summary.results_file = results.writer().xdmf_file();
   summary.log_file = in.out_dir + "/solver-log.json";
   summary.outlets_file = in.out_dir + "/outlets.csv";
-  std::vector<std::string> measured{inlet};
-  for (const auto& o : bc.outlets) measured.push_back(o.face);
+  const std::vector<std::string> measured = measured_faces(bc);
   FaceHistory history(summary.outlets_file, measured, in.restart ? start.time : -1);
   auto write_outputs = [&](double t) {
     results.write(t, state);
@@ -207,6 +208,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   nlohmann::json physics = {{"regions", {{"fluid", "Newtonian, VMS"}}}, {"mesh_motion", false}, {"fibres", false},
                             {"inertia", !time.quasi_static}};
   physics["outlets"] = outlet_physics(faces);
+  physics["flows"] = flow_physics(bc);
   nlohmann::json header = {{"scene", "fluid"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
               {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks}, {"dt", time.dt},
               {"steady", time.quasi_static}, {"linear_solver", linear_solver_name(settings.linear)},

@@ -236,7 +236,7 @@ FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
   p.wall_prestress = read_wall_prestress(in.prestress_file, mesh);
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
-  fl.allow_only({"inlet", "outlets", "stabilization", "initial_pressure"});
+  fl.allow_only({"inlet", "flows", "outlets", "stabilization", "initial_pressure"});
   // The lumen's pressure at t = 0 (the fluid at rest): with a prestressed
   // wall (--prestress) the diastolic pressure sigma0 balances.
   p.initial_pressure = fl.quantity("initial_pressure", Dimension::kPressure, 0.0);
@@ -351,7 +351,8 @@ nlohmann::json log_header(const SceneInputs& in, const CaseConfig& config, const
       {"prestress", prestressed},
       {"initial_flow", in.initial_flow.empty() ? nlohmann::json(nullptr) : nlohmann::json(in.initial_flow)},
       {"inertia", !problem.time.quasi_static},
-      {"outlets", outlet_physics(outlet_faces(problem.bc))}};
+      {"outlets", outlet_physics(outlet_faces(problem.bc))},
+      {"flows", flow_physics(problem.bc)}};
   nlohmann::json header = {{"scene", "fsi"}, {"mesh", in.mesh_file}, {"nodes", summary.n_nodes},
               {"interface_twins", summary.n_twins}, {"tetrahedra", summary.n_tets}, {"ranks", summary.n_ranks},
               {"dt", problem.time.dt}, {"steady", problem.time.quasi_static},
@@ -379,6 +380,7 @@ std::string describe(const FsiProblem& p, const fem::InterfaceSplit& split, cons
          std::to_string(pm.n_ranks()) + " rank(s); wall " + p.materials.wall->isochoric().name() + " + " +
          p.materials.wall->volumetric().name() + "; inlet '" + bc.inlet + "' " +
          (bc.inlet_pressure ? "pressure " : "flow ") + bc.inlet_value.describe() + ", " +
+         std::to_string(bc.flows.size() - (bc.inlet_pressure ? 0 : 1)) + " other flow cap(s), " +
          std::to_string(bc.outlets.size()) + " outlet(s)";
 }
 
@@ -391,17 +393,6 @@ void report_mesh_motion(RunLog& log, const MeshMotion& motion, long solves, long
                           {"extensions", solves},
                           {"linear_iterations", iterations},
                           {"seconds", motion.seconds()}});
-}
-
-// A flow inlet's Dirichlet nodes: those of its cap off the interface (the
-// cap's rim moves with the wall); none for a pressure inlet.
-std::set<int> flow_inlet_nodes(const data::TetMesh& sm, const FluidBoundary& bc, const std::set<int>& interface) {
-  std::set<int> nodes;
-  if (!bc.inlet_pressure)
-    for (const auto& t : sm.faces.at(bc.inlet))
-      for (int v : t)
-        if (!interface.count(v)) nodes.insert(v);
-  return nodes;
 }
 
 }  // namespace
@@ -428,8 +419,10 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
 
   fem::NodalConstraints constraints(int(sm.nodes.size()));
   add_at_velocity_nodes(build_constraints(problem.bcs, sm), split, constraints);
-  const std::set<int> inlet_nodes = flow_inlet_nodes(sm, bc, interface);
-  for (int v : inlet_nodes) constraints.fix(v);
+  // The flow caps' Dirichlet nodes: off the interface (a cap's rim moves with the wall).
+  const std::vector<std::set<int>> cap_nodes = flow_cap_nodes(sm, bc, interface);
+  for (const auto& nodes : cap_nodes)
+    for (int v : nodes) constraints.fix(v);
 
   // Per tetrahedron of the mesh; the wall's from fibers.h5 and prestress.h5.
   const std::vector<material::FiberPair> fibers = on_every_tet(sm, problem.wall_fibers);
@@ -457,12 +450,11 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   fem::PetscVec mask = velocity_mask(assembler, lagrangian);
   UnifiedState state(assembler, mask);
   for (LumpedState* l : outlets.lumped()) state.attach(l);
-  if (!bc.inlet_pressure) prescribe_inflow(state, assembler, bc, inlet_nodes);
+  const std::vector<int> prescribed = prescribe_flows(state, assembler, bc, cap_nodes);
   assembler.set_mesh_velocity(state.udot_stage());
 
   // Mesh motion: the interface given, the caps sliding in their planes.
-  std::vector<std::string> caps{bc.inlet};
-  for (const auto& o : bc.outlets) caps.push_back(o.face);
+  const std::vector<std::string> caps = measured_faces(bc);
   const MeshBoundary motion_boundary = mesh_boundary(sm, interface, caps);
   MeshMotion motion(pm, fluid, motion_boundary, block ? MeshSolver::kAmg : MeshSolver::kLu);
   fem::PetscVec uhat = motion.create_vector();
@@ -473,10 +465,11 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
     mesh_iterations += motion.extend(uhat);
     ++mesh_solves;
     state.set_mesh_displacement(uhat);
-    // The inlet profile lives on the reference cap, which slides outward with
-    // the wall: rescale it so that its flux through the moved cap stays Q(t).
-    if (!bc.inlet_pressure)
-      state.scale_prescribed(-1.0 / measure_face(pm, bc.inlet, uhat, state.prescribed_base()).flow);
+    // A flow cap's profile lives on the reference cap, which slides outward
+    // with the wall: rescale it so that its flux through the moved cap stays Q(t).
+    for (size_t k = 0; k < bc.flows.size(); ++k)
+      state.scale_prescribed(prescribed[k],
+                             -1.0 / measure_face(pm, bc.flows[k].face, uhat, state.prescribed_base(prescribed[k])).flow);
   };
 
   fem::PetscKsp ksp = make_linear_solver(pm, settings.linear, lagrangian);

@@ -106,13 +106,43 @@ nlohmann::json outlet_physics(const std::vector<OutletSpec>& faces) {
   return j;
 }
 
-void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
-                      const std::set<int>& nodes) {
+nlohmann::json flow_physics(const FluidBoundary& bc) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const FlowCap& cap : bc.flows)
+    j[cap.face] = {{"direction", cap.sign > 0 ? "in" : "out"}, {"waveform", cap.waveform.describe()}};
+  return j;
+}
+
+std::vector<std::string> measured_faces(const FluidBoundary& bc) {
+  std::vector<std::string> faces{bc.inlet};
+  for (const FlowCap& cap : bc.flows)
+    if (cap.face != bc.inlet) faces.push_back(cap.face);
+  for (const auto& o : bc.outlets) faces.push_back(o.face);
+  return faces;
+}
+
+std::vector<std::set<int>> flow_cap_nodes(const data::TetMesh& mesh, const FluidBoundary& bc,
+                                          const std::set<int>& moving) {
+  std::vector<std::set<int>> nodes;
+  for (const FlowCap& cap : bc.flows) {
+    nodes.emplace_back();
+    for (const auto& t : mesh.faces.at(cap.face))
+      for (int v : t)
+        if (!moving.count(v)) nodes.back().insert(v);
+  }
+  return nodes;
+}
+
+namespace {
+
+// v = Q(t) w (-n_out) of one cap at `nodes`: its prescription index.
+int prescribe_flow(UnifiedState& state, const fem::Assembler& assembler, const FlowCap& cap,
+                   const std::set<int>& nodes) {
   const fem::PartitionedMesh& pm = assembler.mesh();
   const data::TetMesh& mesh = pm.mesh();
-  const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(bc.inlet));
+  const std::vector<double> profile = inflow_profile(mesh, mesh.faces.at(cap.face));
   Vector3d n_out = Vector3d::Zero();  // from the oriented faces
-  for (const auto& f : pm.faces(bc.inlet)) {
+  for (const auto& f : pm.faces(cap.face)) {
     const Vector3d &x0 = mesh.nodes[size_t(f.nodes[0])], &x1 = mesh.nodes[size_t(f.nodes[1])],
                    &x2 = mesh.nodes[size_t(f.nodes[2])];
     n_out += (x1 - x0).cross(x2 - x0);
@@ -126,14 +156,22 @@ void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, cons
     const int node = pm.owned_nodes()[i];
     if (!nodes.count(node)) continue;
     for (int c = 0; c < 3; ++c) {
-      b[4 * i + c] = -profile[size_t(node)] * n_out[c];  // unit flux along n_out (inflow_profile)
+      b[4 * i + c] = -profile[size_t(node)] * n_out[c];  // unit flux along -n_out (inflow_profile)
       m[4 * i + c] = 1;
     }
   }
   TUNICA_PETSC(VecRestoreArray(base, &b));
   TUNICA_PETSC(VecRestoreArray(mask, &m));
-  const Waveform Q = bc.inlet_value;
-  state.prescribe(base, mask, [Q](double t) { return Q(t); });
+  return state.prescribe(base, mask, [cap](double t) { return cap.into_domain(t); });
+}
+
+}  // namespace
+
+std::vector<int> prescribe_flows(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
+                                 const std::vector<std::set<int>>& nodes) {
+  std::vector<int> index;
+  for (size_t k = 0; k < bc.flows.size(); ++k) index.push_back(prescribe_flow(state, assembler, bc.flows[k], nodes[k]));
+  return index;
 }
 
 }  // namespace tunica::solver

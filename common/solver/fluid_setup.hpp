@@ -1,12 +1,13 @@
 // The pieces of a fluid problem that the fluid and FSI scenes both set up:
-// the inflow profile and its prescription, the stabilization constants and
-// the outlet faces of the case's fluid section.
+// the flow caps' profiles and their prescription, the stabilization
+// constants and the outlet faces of the case's fluid section.
 //
-// Inflow profile: w solves -lap w = 1 on the inlet face (P1 on its
-// triangles), w = 0 on its rim (nodes shared with any other face); the
-// velocity is v = Q(t) w / F (-n_out), F the flux of w along -n_out
-// through the inlet triangles, so its flux is Q exactly (P1 integral) on a
-// planar or faceted cap.
+// Flow profile of a cap (the inlet or any fluid.flows face): w solves
+// -lap w = 1 on the cap (P1 on its triangles; parabolic on a circle),
+// w = 0 on its rim (nodes shared with any other face); the velocity is
+// v = Q(t) w / F (-n_out), Q the flow into the domain, F the flux of w along
+// -n_out through the cap's triangles, so its flux is Q exactly (P1
+// integral) on a planar or faceted cap.
 #pragma once
 #include <nlohmann/json.hpp>
 
@@ -24,8 +25,8 @@
 
 namespace tunica::solver {
 
-/// The unit-flux inflow profile of the inlet triangles `faces` (see above):
-/// per mesh node w / int w (n . n_t) dA (zero off the inlet and on its rim;
+/// The unit-flux profile of the cap triangles `faces` (see above):
+/// per mesh node w / int w (n . n_t) dA (zero off the cap and on its rim;
 /// n the face's mean normal, n_t a triangle's), so that the velocity
 /// profile * n passes a unit flux exactly (P1), planar face or not.
 std::vector<double> inflow_profile(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& faces);
@@ -37,9 +38,18 @@ fem::FluidStabilization read_stabilization(const ConfigNode& fluid);
 std::vector<OutletSpec> outlet_faces(const FluidBoundary& bc);
 /// solver-log.json's physics.outlets: per face its type and backflow beta.
 nlohmann::json outlet_physics(const std::vector<OutletSpec>& faces);
-/// A flow inlet: v = Q(t) w (-n_out) prescribed at `nodes` (mesh ids; they
-/// must be constrained), w the unit-flux inflow_profile of the inlet face.
-void prescribe_inflow(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
-                      const std::set<int>& nodes);
+/// solver-log.json's physics.flows: per flow cap its direction and waveform.
+nlohmann::json flow_physics(const FluidBoundary& bc);
+/// The faces of outlets.csv: the inlet, the other flow caps, the outlets.
+std::vector<std::string> measured_faces(const FluidBoundary& bc);
+/// The Dirichlet nodes of each flow cap, in bc.flows' order: its nodes
+/// less those in `moving` (the FSI interface, whose rim moves with the wall).
+std::vector<std::set<int>> flow_cap_nodes(const data::TetMesh& mesh, const FluidBoundary& bc,
+                                          const std::set<int>& moving = {});
+/// Per flow cap k: v = Q_k(t) w_k (-n_out) prescribed at `nodes[k]` (mesh
+/// ids; they must be constrained), w_k the cap's unit-flux inflow_profile.
+/// Returns each cap's prescription index in `state` (scale_prescribed).
+std::vector<int> prescribe_flows(UnifiedState& state, const fem::Assembler& assembler, const FluidBoundary& bc,
+                                 const std::vector<std::set<int>>& nodes);
 
 }  // namespace tunica::solver

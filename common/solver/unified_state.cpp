@@ -53,13 +53,20 @@ void UnifiedState::mask_displacement() {
   }
 }
 
-void UnifiedState::prescribe(Vec base, Vec mask, std::function<double(double)> flow) {
-  TUNICA_PETSC(VecDuplicate(base, base_.out()));
-  TUNICA_PETSC(VecCopy(base, base_));
-  TUNICA_PETSC(VecDuplicate(mask, mask_.out()));
-  TUNICA_PETSC(VecCopy(mask, mask_));
-  flow_ = std::move(flow);
-  update_ghosts(base_);  // read on faces (the FSI inlet's flux)
+int UnifiedState::prescribe(Vec base, Vec mask, std::function<double(double)> flow) {
+  Prescription p;
+  TUNICA_PETSC(VecDuplicate(base, p.base.out()));
+  TUNICA_PETSC(VecCopy(base, p.base));
+  update_ghosts(p.base);  // read on faces (an FSI cap's flux)
+  p.flow = std::move(flow);
+  prescribed_.push_back(std::move(p));
+  if (!mask_) {
+    TUNICA_PETSC(VecDuplicate(mask, mask_.out()));
+    TUNICA_PETSC(VecCopy(mask, mask_));
+  } else {
+    TUNICA_PETSC(VecPointwiseMax(mask_, mask_, mask));
+  }
+  return int(prescribed_.size()) - 1;
 }
 
 void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
@@ -83,17 +90,17 @@ void UnifiedState::predict(const GenAlpha& g, double dt, double t_next) {
   TUNICA_PETSC(VecAXPY(u_[1], g.gamma * dt / g.alpha_m, d));
   mask_displacement();
   t_next_ = t_next;
-  if (flow_) apply_prescribed();
+  if (!prescribed_.empty()) apply_prescribed();
   update_stage();
 }
 
 void UnifiedState::apply_prescribed() {
-  // y_{n+1} <- (1 - mask) y_{n+1} + f base
+  // y_{n+1} <- (1 - mask) y_{n+1} + sum_k s_k f_k base_k
   fem::PetscVec m;
   TUNICA_PETSC(VecDuplicate(y_[1], m.out()));
   TUNICA_PETSC(VecPointwiseMult(m, mask_, y_[1]));
   TUNICA_PETSC(VecAXPY(y_[1], -1.0, m));
-  TUNICA_PETSC(VecAXPY(y_[1], scale_ * flow_(t_next_), base_));
+  for (const Prescription& p : prescribed_) TUNICA_PETSC(VecAXPY(y_[1], p.scale * p.flow(t_next_), p.base));
   // consistent rate: r = ydot_n + (y_{n+1} - y_n - dt ydot_n)/(gamma dt) at the mask
   fem::PetscVec r;
   TUNICA_PETSC(VecDuplicate(y_[1], r.out()));
@@ -106,12 +113,10 @@ void UnifiedState::apply_prescribed() {
   TUNICA_PETSC(VecAXPY(ydot_[1], 1.0, r));
 }
 
-void UnifiedState::scale_prescribed(double s) {
-  scale_ = s;
-  if (flow_) {
-    apply_prescribed();
-    update_stage();
-  }
+void UnifiedState::scale_prescribed(int k, double s) {
+  prescribed_.at(size_t(k)).scale = s;
+  apply_prescribed();
+  update_stage();
 }
 
 void UnifiedState::correct(Vec x, double scale) {

@@ -18,11 +18,12 @@
 // convect against is vhat_{n+am} = udot_{n+am} (udot_stage()); at the
 // Lagrangian nodes that is the material velocity.
 //
-// Prescribed (non-homogeneous Dirichlet) velocities, e.g. the inflow: the
-// predictor writes v_{n+1} = f(t_{n+1}) base at the masked entries and the
-// rate consistent with the update rule, vdot_{n+1} = vdot_n + (v_{n+1} - v_n
-// - dt vdot_n)/(gamma dt); those entries are constrained (nodal_constraints),
-// so the Newton increments leave them.
+// Prescribed (non-homogeneous Dirichlet) velocities, e.g. the inflow and the
+// other flow-prescribed caps: the predictor writes v_{n+1} = sum_k s_k
+// f_k(t_{n+1}) base_k at the masked entries (the union of the prescriptions'
+// masks) and the rate consistent with the update rule, vdot_{n+1} = vdot_n +
+// (v_{n+1} - v_n - dt vdot_n)/(gamma dt); those entries are constrained
+// (nodal_constraints), so the Newton increments leave them.
 //
 // Lumped (0D) unknowns, e.g. the capacitor pressure of an RCR outlet, are
 // advanced by the same scheme: attached LumpedStates are told each step's
@@ -70,14 +71,16 @@ class UnifiedState {
   /// (vdot, pdot)_{n+1} of the current iterate: what correct() increments.
   Vec ydot_next() const { return ydot_[1]; }
 
-  /// v_{n+1} = flow(t_{n+1}) base where mask = 1 (both assembler vectors;
-  /// base zero elsewhere). Copied.
-  void prescribe(Vec base, Vec mask, std::function<double(double)> flow);
-  /// From now on v_{n+1} = s flow(t_{n+1}) base, this step's iterate included
-  /// (the FSI inlet keeps its profile's flux through the moving cap at flow).
-  void scale_prescribed(double s);
-  /// The prescribed profile `base` (ghosts up to date); null if none.
-  Vec prescribed_base() const { return base_; }
+  /// Adds the prescription v_{n+1} = flow(t_{n+1}) base where mask = 1 (both
+  /// assembler vectors; base zero elsewhere; masks of different
+  /// prescriptions may share only entries where both bases are zero).
+  /// Copied. Returns its index k.
+  int prescribe(Vec base, Vec mask, std::function<double(double)> flow);
+  /// From now on prescription k is s flow(t_{n+1}) base, this step's iterate
+  /// included (an FSI flow cap keeps its profile's flux through the moving cap).
+  void scale_prescribed(int k, double s);
+  /// Prescription k's profile `base` (ghosts up to date).
+  Vec prescribed_base(int k) const { return prescribed_.at(size_t(k)).base; }
   /// Advances `lumped` (lent) with this state.
   void attach(LumpedState* lumped) { lumped_.push_back(lumped); }
 
@@ -108,13 +111,18 @@ class UnifiedState {
   void update_stage();
 
   void mask_displacement();  // u, udot at t_{n+1}: the Lagrangian entries only
-  void apply_prescribed();   // y, ydot at t_{n+1} and the mask from scale_ flow_(t_next_) base_
+  void apply_prescribed();   // y, ydot at t_{n+1} on mask_ from the prescriptions at t_next_
 
   bool lagrangian_ = true;
   fem::PetscVec lagrangian_mask_;  // null: every node (lagrangian_) or none
-  fem::PetscVec base_, mask_;
-  std::function<double(double)> flow_;
-  double scale_ = 1, t_next_ = 0;
+  struct Prescription {
+    fem::PetscVec base;
+    std::function<double(double)> flow;
+    double scale = 1;
+  };
+  std::vector<Prescription> prescribed_;
+  fem::PetscVec mask_;  // the union of the prescriptions' masks
+  double t_next_ = 0;
   std::vector<LumpedState*> lumped_;
   GenAlpha g_;
   double dt_ = 0;

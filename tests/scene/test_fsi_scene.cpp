@@ -301,6 +301,41 @@ TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
   }
 }
 
+// Any cap may carry a flow (fluid.flows): the same rescaling holds an
+// outflow through the moving outlet cap at its waveform, here with the
+// pressure at the inlet (the flow inlet's case reversed; the lumen starts
+// at that pressure, so the whole unprestressed wall widens at once).
+TEST_F(FsiScene, AnOutflowCapPassesItsFlowThroughTheMovingCap) {
+  WaveTube w;
+  w.dt = 2.5e-3, w.steps = 4;
+  w.solver = "{linear: direct}";
+  w.flow_inlet = true;
+  std::string text = wave_case(w);
+  const std::string inlet = "{face: inlet, flow: 3 mL/s, ramp: 0.01 s}",
+                    outlets = "\n  outlets:\n    outlet_tube: {type: pressure, value: 10 mmHg}";
+  ASSERT_NE(text.find(inlet), std::string::npos);
+  ASSERT_NE(text.find(outlets), std::string::npos);
+  text.replace(text.find(inlet), inlet.size(), "{face: inlet, pressure: 10 mmHg}");
+  text.replace(text.find(outlets), outlets.size(),
+               "\n  initial_pressure: 10 mmHg\n  flows:\n    outlet_tube: {outflow: 3 mL/s, ramp: 0.01 s}");
+  const std::string out = *root_ / "outflow-cap";
+  const RunResult r = solve("outflow-cap", text, out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto c = read_columns(out + "/outlets.csv");
+  const auto &t = c.at("time"), &flow = c.at("outlet_tube_flow"), &area = c.at("outlet_tube_area");
+  ASSERT_EQ(t.size(), 5u);
+  const double growth = area.back() / area.front() - 1;
+  std::printf("outflow cap: cap area +%.2f %%, outflow at t = %g s %.5f mL/s for 3\n", 100 * growth, t.back(),
+              flow.back());
+  // Unscaled, the profile would pass about growth x Q too much (measured
+  // +1.97 %: 0.06 mL/s, four times the tolerance below).
+  EXPECT_GT(growth, 0.015) << "the cap should widen for the test to mean something";
+  for (size_t k = 1; k < t.size(); ++k) {
+    const double Q = 3 * 0.5 * (1 - std::cos(M_PI * t[k] / 0.01));  // the cosine ramp
+    EXPECT_NEAR(flow[k], Q, 5e-3 * 3) << "t = " << t[k];
+  }
+}
+
 // The paper's initialization (Sec. 2.4): the wall prestressed by
 // tunica-prestress (Algorithm 3) at the diastolic pressure holds the lumen
 // at rest at that pressure where it was imaged; without sigma0 the same

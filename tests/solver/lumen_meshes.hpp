@@ -82,6 +82,26 @@ inline void write_bent_tube(const std::string& file, double h, double r, double 
   });
 }
 
+/// A tee: the tube 0 <= z <= L of radius r and, from its middle, a branch of
+/// radius rb along +x up to x = Lb, size h. Faces: inlet (z = 0), outlet
+/// (z = L), branch (x = Lb), interface.
+inline void write_tee(const std::string& file, double h, double r, double L, double rb, double Lb) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("tee");
+  namespace occ = gmsh::model::occ;
+  const int main = occ::addCylinder(0, 0, 0, 0, 0, L, r), side = occ::addCylinder(0, 0, L / 2, Lb, 0, 0, rb);
+  gmsh::vectorpair fused;
+  std::vector<gmsh::vectorpair> map;
+  occ::fuse({{3, main}}, {{3, side}}, fused, map);
+  occ::synchronize();
+  internal::tag_and_mesh(file, fused.at(0).second, h, [L, Lb](int tag) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
+    return z1 < 1e-6 ? "inlet" : z0 > L - 1e-6 ? "outlet" : x0 > Lb - 1e-6 ? "branch" : "interface";
+  });
+}
+
 /// The straight-tube case of cases/ (r = 0.3 cm, L = 3 cm) meshed by the
 /// pipeline at `level` (boundary layer included): runs/straight-tube/<level>/mesh.msh
 /// under `runs`; its faces are inlet, outlet_tube, interface.
