@@ -140,9 +140,43 @@ class Ramped : public Waveform::Shape {
   Waveform::Ramp r_;
 };
 
+// The terms share one period (or are steady).
+class Sum : public Waveform::Shape {
+ public:
+  explicit Sum(std::vector<Waveform> terms) : terms_(std::move(terms)) {}
+  double value(double t) const override {
+    double s = 0;
+    for (const Waveform& w : terms_) s += w(t);
+    return s;
+  }
+  double period() const override {
+    double T = 0;
+    for (const Waveform& w : terms_) T = std::max(T, w.period());
+    return T;
+  }
+  std::string describe() const override {
+    std::string s = "sum of " + std::to_string(terms_.size()) + ":";
+    for (size_t k = 0; k < terms_.size(); ++k) s += (k ? "; " : " ") + terms_[k].describe();
+    return s;
+  }
+
+ private:
+  std::vector<Waveform> terms_;
+};
+
 }  // namespace
 
 Waveform::Waveform(double value) : shape_(std::make_shared<Steady>(value)) {}
+
+Waveform Waveform::sum(std::vector<Waveform> terms) {
+  double T = 0;
+  for (const Waveform& w : terms) {
+    if (w.period() > 0 && T > 0 && std::abs(w.period() - T) > 1e-12 * T)
+      throw std::invalid_argument("the terms' periods differ (" + number(T) + " s and " + number(w.period()) + " s)");
+    T = std::max(T, w.period());
+  }
+  return Waveform(std::make_shared<Sum>(std::move(terms)));
+}
 
 Waveform Waveform::fourier(double a0, std::vector<double> a, std::vector<double> b, double period) {
   if (!(period > 0)) throw std::invalid_argument("the period must be > 0");
@@ -252,8 +286,30 @@ std::vector<double> quantities(const ConfigNode& n, const std::string& key, Dime
   return out;
 }
 
+Waveform read_typed(const ConfigNode& n, Dimension dim);
+
+// {type: sum, of: [<waveform>, ...]}: e.g. an inflow that is the sum of the
+// outlets' flows (paper Sec. 3.3).
+Waveform read_sum(const ConfigNode& n, Dimension dim) {
+  n.allow_only({"type", "of"});
+  const ConfigNode of = n.child("of");
+  if (!of.defined() || !of.yaml().IsSequence() || of.yaml().size() == 0)
+    throw key_error(n, "of", "expected a list of waveforms to add");
+  std::vector<Waveform> terms;
+  for (size_t i = 0; i < of.yaml().size(); ++i) {
+    const ConfigNode term(of.yaml()[i], of.file(), of.path() + "[" + std::to_string(i) + "]", of.level());
+    terms.push_back(term.yaml().IsMap() ? read_typed(term, dim) : Waveform(term.as_quantity(dim)));
+  }
+  try {
+    return Waveform::sum(std::move(terms));
+  } catch (const std::invalid_argument& e) {
+    throw key_error(n, "of", e.what());
+  }
+}
+
 Waveform read_typed(const ConfigNode& n, Dimension dim) {
-  const std::string type = n.choice("type", {"steady", "fourier", "table", "simvascular"}, "steady");
+  const std::string type = n.choice("type", {"steady", "fourier", "table", "simvascular", "sum"}, "steady");
+  if (type == "sum") return read_sum(n, dim);
   if (type == "steady") {
     n.allow_only({"type", "value"});
     return Waveform(n.quantity("value", dim));

@@ -19,6 +19,9 @@
 //   {type: simvascular, file: inflow.flow, period: .., interpolation: ..}
 //       a SimVascular .flow table (s, cm^3/s along the face's outward
 //       normal, so an inflow is negative): read as a table, negated.
+//   {type: sum, of: [<waveform>, ...]}
+//       the terms' sum (each any form above; one common period), e.g. an
+//       inflow equal to the outlets' flows (paper Sec. 3.3).
 // and a start-up ramp next to it (the paper's: 0 -> 3.0 mL/s in 0.1 s by a
 // cosine, held 0.1 s, then the pulsatile waveform):
 //   ramp: 0.1 s                              = {duration: 0.1 s}
@@ -48,6 +51,9 @@ class Waveform {
   /// Rows (t_i, w_i) over one period (see above); `period` 0: t_last - t_first.
   /// Throws std::invalid_argument on inconsistent data (read_waveform names the line).
   static Waveform table(std::vector<double> t, std::vector<double> w, double period, Interpolation how);
+  /// The sum of `terms`, which share one period or are steady
+  /// (std::invalid_argument otherwise).
+  static Waveform sum(std::vector<Waveform> terms);
   struct Ramp {
     double duration = 0, hold = 0;
     bool cosine = true;

@@ -118,6 +118,25 @@ TEST(Waveform, TableSplineInterpolatesSmoothlyAndPeriodically) {
   for (double t : ts) EXPECT_NEAR(w(t), f(t), 1e-12);  // through the rows
 }
 
+// An inflow equal to the outlets' flows (paper Sec. 3.3): the terms' sum at
+// every time, their common period; terms of other periods are refused.
+TEST(Waveform, SumAddsItsTermsOfOnePeriod) {
+  const TempDir dir("waveform-sum");
+  write_file(dir / "a.csv", "0, 1\n0.5, 3\n1, 1\n");
+  const Waveform w = inlet_flow(
+      dir, "flow: {type: sum, of: [{type: table, file: a.csv}, {type: fourier, a0: 2, b: [1], period: 1 s}, 0.5 mL/s]}");
+  EXPECT_DOUBLE_EQ(w.period(), 1.0);
+  for (double t : {0.0, 0.1, 0.25, 0.5, 0.9, 1.3}) {
+    const double s = std::fmod(t, 1.0), table = s < 0.5 ? 1 + 4 * s : 3 - 4 * (s - 0.5);
+    EXPECT_NEAR(w(t), table + 2 + std::sin(2 * M_PI * t) + 0.5, 1e-13) << t;
+  }
+  const std::string yaml = (dir / "case.yaml");
+  EXPECT_EQ(error_of(dir, "flow: {type: sum, of: [{type: table, file: a.csv}, {type: fourier, a0: 1, period: 0.8}]}"),
+            yaml + "|key fluid.inlet.flow.of");
+  EXPECT_EQ(error_of(dir, "flow: {type: sum, of: []}"), yaml + "|key fluid.inlet.flow.of");
+  EXPECT_EQ(error_of(dir, "flow: {type: sum, of: [{type: fourier, a0: 1}]}"), yaml + "|key fluid.inlet.flow.of[0].period");
+}
+
 TEST(Waveform, PaperRampHoldThenPulsatile) {
   const TempDir dir("waveform-ramp");
   // Cosine ramp 0 -> 3.0 mL/s over 0.1 s, held 0.1 s, then a pulsatile
