@@ -3,6 +3,7 @@ name: abdominal-aorta
 description: abdominal aorta with celiac, SMA and renal arteries
 scene:
   wall: goh
+  prestress: true
 geometry:
   generator: abdominal-aorta
   parameters:
@@ -41,3 +42,70 @@ mesh:
   # bisected where a ray along the lumen normal still crosses fewer
   # (docs/mesh.md steps 5 and 8).
   wall_elements: 2
+# The paper's second example (Sec. 3.3; docs/abdominal-aorta.md): prescribed
+# outflows at the visceral outlets, an RCR at the infrarenal aorta with the
+# paper's values (tuned to its subject's 103/72 mmHg), the inlet the sum of
+# the outlets' flows, blood 1.06 g/cm^3 and 0.04 P, the wall's rings fixed,
+# the exterior traction-free. The waveforms are ours (flows/README.md: mean
+# flows from published PC-MRI, the infrarenal one solved for 72-103 mmHg
+# through this RCR); the RCR's capacitor starts on its periodic state.
+# The wall: the paper's GOH with kappa 0.226 (its Table of the AA model);
+# its other three models are the variants below.
+material:
+  wall: {model: goh, mu: 41.4 kPa, bulk_modulus: 676.20 kPa, k1: 2018.80 kPa, k2: 20, kappa: 0.226,
+         theta: 47 deg, gamma: 0 deg, density: 1.0}
+  fluid: {density: 1.06, viscosity: 0.04}
+fluid:
+  inlet:
+    face: inlet
+    flow:
+      type: sum
+      of:
+        - {type: table, file: flows/infrarenal.csv, interpolation: spline, unit: mL/s}
+        - {type: table, file: flows/celiac.csv, interpolation: spline, unit: mL/s}
+        - {type: table, file: flows/sma.csv, interpolation: spline, unit: mL/s}
+        - {type: table, file: flows/renal.csv, interpolation: spline, unit: mL/s}
+        - {type: table, file: flows/renal.csv, interpolation: spline, unit: mL/s}
+  flows:
+    outlet_celiac: {outflow: {type: table, file: flows/celiac.csv, interpolation: spline, unit: mL/s}}
+    outlet_sma: {outflow: {type: table, file: flows/sma.csv, interpolation: spline, unit: mL/s}}
+    outlet_left_renal: {outflow: {type: table, file: flows/renal.csv, interpolation: spline, unit: mL/s}}
+    outlet_right_renal: {outflow: {type: table, file: flows/renal.csv, interpolation: spline, unit: mL/s}}
+  outlets:
+    outlet_aorta: {type: rcr, R_p: 330.69, C: 0.000452, R_d: 7708.28, P_d: 0, initial_pressure: 96247.2}
+boundary_conditions:
+  wall_inlet: {type: fixed}
+  wall_outlet_aorta: {type: fixed}
+  wall_outlet_celiac: {type: fixed}
+  wall_outlet_sma: {type: fixed}
+  wall_outlet_left_renal: {type: fixed}
+  wall_outlet_right_renal: {type: fixed}
+# Two cardiac cycles; the results are the last one's.
+time: {dt: 1e-3 s, end_time: 2 s, output_every: 10, period: 1 s}
+solver: {linear: reused-lu, newton: {rtol: 1e-6}}
+# The paper's initialization (Sec. 2.4; docs/prestress.md): a rigid-wall
+# flow at the waveforms' values at t = 0 (ramped together, so the flows
+# balance at every step) against the RCR's pressure at t = 0 (R_p and the
+# capacitor's periodic-state pressure), the prestress under its traction,
+# then the FSI run from that flow. Tolerance: 1e-4 of the wall's mean
+# thickness (0.094 cm at coarse).
+prestress:
+  tolerance: 1e-5 cm
+  max_iterations: 60
+  relaxation: 0.4
+  flow:
+    fluid.inlet: {face: inlet, flow: 27.971304 mL/s, ramp: 0.05 s}
+    fluid.flows:
+      outlet_celiac: {outflow: 8.875649 mL/s, ramp: 0.05 s}
+      outlet_sma: {outflow: 5.379181 mL/s, ramp: 0.05 s}
+      outlet_left_renal: {outflow: 5.821043 mL/s, ramp: 0.05 s}
+      outlet_right_renal: {outflow: 5.821043 mL/s, ramp: 0.05 s}
+    fluid.outlets: {outlet_aorta: {type: resistance, R: 330.69, P_d: 96247.2}}
+    time: {dt: 1e-3 s, steps: 100}
+# The paper's four wall models (its AA table): one mesh, one solve each
+# (make -f Makefile.cases CASE=abdominal-aorta VARIANT=nh-1 all).
+variants:
+  goh-k0: {material.wall.kappa: 0}
+  goh-k0.226: {}
+  nh-1: {scene.wall: neo-hookean, material.wall: {model: neo-hookean, mu: 255.04 kPa, bulk_modulus: 4165.65 kPa, density: 1.0}}
+  nh-2: {scene.wall: neo-hookean, material.wall: {model: neo-hookean, mu: 295.30 kPa, bulk_modulus: 4823.23 kPa, density: 1.0}}

@@ -74,14 +74,20 @@ void expect_conforming_mesh(const tunica::data::TetMesh& m, bool rigid) {
 TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   const std::string kind = GetParam();
   TempDir runs("make-" + kind);
-  auto r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse all"));
+  // abdominal-aorta's FSI (initial flow, prestress, two cycles) is patient
+  // scale: here its stages up to the fibres; tests/pipeline/test_abdominal_aorta.cpp
+  // runs its initial flow's first steps.
+  const std::string target = kind == "abdominal-aorta" ? "fibers" : "all";
+  auto r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse " + target));
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string run_dir = runs / (kind + "/coarse");
   EXPECT_TRUE(fs::exists(run_dir + "/lumen.vtp")) << r.output;
-  const bool rigid = r.output.find("wall=rigid") != std::string::npos;
+  std::ifstream scene_file(run_dir + "/scene.mk");  // the scene the pipeline read (tunica-config)
+  const std::string scene{std::istreambuf_iterator<char>(scene_file), std::istreambuf_iterator<char>()};
+  const bool rigid = scene.find("SCENE_WALL := rigid") != std::string::npos;
   EXPECT_EQ(fs::exists(run_dir + "/exterior.vtp"), !rigid) << r.output;
   // Centerlines serve the fibres: a GOH scene needs them, others do not build them.
-  const bool goh = r.output.find("wall=goh") != std::string::npos;
+  const bool goh = scene.find("SCENE_WALL := goh") != std::string::npos;
   EXPECT_EQ(fs::exists(run_dir + "/centerlines.vtp"), goh) << r.output;
   // ... and fibers.h5 (issue 6), for the mesh of the same run.
   EXPECT_EQ(fs::exists(run_dir + "/fibers.h5"), goh) << r.output;
@@ -111,7 +117,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   }
   EXPECT_TRUE(fs::exists(run_dir + "/.sections/lumen.stamp")) << "section stamps deleted:\n" << r.output;
   const auto before = stamps(run_dir);
-  r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse all"));
+  r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse " + target));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output.find("tunica-spline"), std::string::npos) << "re-ran the loft:\n" << r.output;
   EXPECT_EQ(r.output.find("tunica-wall"), std::string::npos) << "re-ran the wall:\n" << r.output;
