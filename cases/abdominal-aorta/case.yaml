@@ -37,11 +37,17 @@ lumen: {}
 wall:
   delta: 0.15
 mesh:
-  # Elements across the wall: columns of 2 layers, a Delaunay fill where the
-  # wall is a bridge between two lumens (the daughters' divider), edges
-  # bisected where a ray along the lumen normal still crosses fewer
-  # (docs/mesh.md steps 5 and 8).
-  wall_elements: 2
+  # Elements across the wall: columns of that many layers, a Delaunay fill
+  # where the wall is a bridge between two lumens (the daughters' divider),
+  # edges bisected where a ray along the lumen normal still crosses fewer
+  # (docs/mesh.md steps 5 and 8). Coarse (issue 26 Deliver 7): the paper's 3
+  # boundary layers (ratio 0.75, the defaults) and 3 across the wall in about
+  # 0.4 M tetrahedra: edges of 0.35 local radii, wall layers down to 0.2 of
+  # the interface size (the default 0.3 gives 0.68 M). Medium: the paper's 6
+  # across (bench/).
+  size: {coarse: {relative: 0.35}, medium: {relative: 0.25}, fine: {relative: 0.2}}
+  wall_elements: {coarse: 3, medium: 6, fine: 6}
+  wall_layer_aspect: {coarse: 0.2, medium: 0.3, fine: 0.3}
 # The paper's second example (Sec. 3.3; docs/abdominal-aorta.md): prescribed
 # outflows at the visceral outlets, an RCR at the infrarenal aorta with the
 # paper's values (tuned to its subject's 103/72 mmHg), the inlet the sum of

@@ -219,7 +219,8 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
   auto new_size_field = [&] {
     sizes = std::make_unique<const SizeField>(in.lumen_wall, in.exterior_wall,
                                               SizeRule{options.size, options.relative_size, options.min_size,
-                                                       options.max_size, plan.wall_elements, extrude});
+                                                       options.max_size, plan.wall_elements, extrude,
+                                                       options.wall_layer_aspect});
     plan.size = sizes->max_size(), plan.min_size = sizes->min_size();
   };
   new_size_field();

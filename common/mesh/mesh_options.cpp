@@ -8,7 +8,7 @@
 namespace tunica::mesh {
 
 MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
-  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "max_memory"});
+  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "wall_layer_aspect", "max_memory"});
   const auto size = mesh.length_or_relative("size", {o.size, o.relative_size, o.min_size, o.max_size});
   o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
   o.min_size = size.min, o.max_size = size.max;
@@ -19,6 +19,10 @@ MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
   o.ratio = mesh.number("ratio", o.ratio);
   if (!(o.ratio > 0 && o.ratio <= 1)) throw InputError(mesh.file(), "key " + mesh.key_path("ratio"), "must be in (0, 1]");
   o.wall_elements = int(at_least(mesh, "wall_elements", mesh.integer("wall_elements", o.wall_elements), 0));
+  // Flatter layers than 0.1 of their side split into prisms of a few degrees.
+  o.wall_layer_aspect = mesh.number("wall_layer_aspect", o.wall_layer_aspect);
+  if (!(o.wall_layer_aspect >= 0.1 && o.wall_layer_aspect <= 1))
+    throw InputError(mesh.file(), "key " + mesh.key_path("wall_layer_aspect"), "must be in [0.1, 1]");
   if (mesh.has("max_memory")) {
     const std::string text = mesh.text("max_memory");
     try {

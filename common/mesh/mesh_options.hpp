@@ -13,6 +13,7 @@ struct MeshOptions {
   double relative_size = 0.2; ///< fluid element size / local radius (when size <= 0)
   double min_size = 0, max_size = 0;  ///< > 0: the relative size clamped to these (cm)
   int wall_elements = 0;      ///< > 0: elements across the wall thickness (extruded wall layers; 0: automatic)
+  double wall_layer_aspect = 0.3;  ///< an extruded wall layer is at least this times the interface size (size_field.hpp)
   int layers = 3;           ///< boundary layers
   double ratio = 0.75;      ///< each layer, toward the wall, is `ratio` times the one inside it
   double bl_thickness = 0;  ///< total boundary-layer thickness, cm (uniform); <= 0: bl_relative x the local radius
@@ -22,7 +23,7 @@ struct MeshOptions {
 };
 
 /// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
-/// wall_elements, max_memory; each may be a map over levels) over `defaults`:
+/// wall_elements, wall_layer_aspect, max_memory; each may be a map over levels) over `defaults`:
 /// the one place the options are checked. InputError names the key.
 /// tunica-mesh reads the case's section, then its command line's flags as a
 /// section of their own over it.

@@ -19,6 +19,14 @@
 
 namespace tunica::mesh {
 
+/// By default an extruded wall layer (t / n thick) is at least this times the
+/// interface size (mesh.wall_layer_aspect): split prisms lose dihedral angle
+/// as they flatten (a right prism over an equilateral triangle, split in 3:
+/// 6.6 deg at height / side 0.1, 16 deg at 0.25, 18.8 deg at 0.3), and the
+/// columns shear where the wall curves (curved-tube fine, 7 layers at 0.32:
+/// 10.6 deg).
+constexpr double kWallLayerShare = 0.3;
+
 struct SizeRule {
   double absolute = 0;       ///< cm; > 0: this size everywhere in the fluid (capped by the wall rule)
   double relative = 0.2;     ///< else: relative x local radius,
@@ -26,7 +34,8 @@ struct SizeRule {
   int wall_elements = 0;  ///< > 0: elements across the wall thickness (a Delaunay wall: sized kAcross t, one across, and bisected to this)
   bool wall_layers = false;  ///< the wall is extruded in layers (wall_extrusion.hpp), wall_elements of them, or,
                              ///< when that is 0, about one fluid element size thick: the size only keeps
-                             ///< the layers from getting flat (kWallLayerShare)
+                             ///< the layers from getting flat (layer_aspect)
+  double layer_aspect = kWallLayerShare;  ///< least wall layer thickness / interface size
 };
 
 /// Triangles crossed by a radial segment through a layer of tets of size h
@@ -34,12 +43,6 @@ struct SizeRule {
 /// the wall size t / n x kAcross gives at least n elements across.
 constexpr double kAcross = 1.5;
 
-/// An extruded wall layer (t / n thick) is at least this times the interface
-/// size: split prisms lose dihedral angle as they flatten (a right prism over
-/// an equilateral triangle, split in 3: 6.6 deg at height / side 0.1, 16 deg at
-/// 0.25, 18.8 deg at 0.3), and the columns shear where the wall curves
-/// (curved-tube fine, 7 layers at 0.32: 10.6 deg).
-constexpr double kWallLayerShare = 0.3;
 
 /// Largest slope of the local radius along the wall (dimensionless): where a
 /// small branch meets a large vessel the radius, hence the size and the layer

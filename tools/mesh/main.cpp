@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
                        "mesh.bl_thickness: total boundary-layer thickness, cm, uniform (default: a fraction of the local radius, see docs/mesh.md)");
         app.add_option("--wall-elements", flags["wall_elements"],
                        "mesh.wall_elements: elements across the wall thickness: the wall is extruded in this many layers (default 0: layers about one element size thick)");
+        app.add_option("--wall-layer-aspect", flags["wall_layer_aspect"],
+                       "mesh.wall_layer_aspect: an extruded wall layer is at least this times the interface size (default " +
+                           shortest(d.wall_layer_aspect) + "; lower: coarser interfaces, flatter prisms)");
         app.add_option("--export-simvascular", simvascular_dir,
                        "also write SimVascular mesh-complete folders DIR/fluid, DIR/solid (svMultiPhysics)");
         app.add_flag("--lumen-only", lumen_only, "rigid wall: mesh the lumen only");
