@@ -89,6 +89,11 @@ boundary_conditions:
 # Two cardiac cycles; the results are the last one's.
 time: {dt: 1e-3 s, end_time: 2 s, output_every: 10, period: 1 s}
 solver: {linear: reused-lu, newton: {rtol: 1e-6}}
+# The lumen's area at a slice of the infrarenal aorta (fsi.csv, slices.json:
+# its range and relative change over the last cycle, the paper's table).
+outputs:
+  slices:
+    infrarenal: {point: [0, 0, -10], normal: [0, 0, 1]}
 # The paper's initialization (Sec. 2.4; docs/prestress.md): a rigid-wall
 # flow at the waveforms' values at t = 0 (ramped together, so the flows
 # balance at every step) against the RCR's pressure at t = 0 (R_p and the

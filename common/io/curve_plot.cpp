@@ -127,7 +127,7 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
 PlotUnits read_plot_units(const ConfigNode& outputs) {
   PlotUnits u;
   if (!outputs.defined()) return u;
-  outputs.allow_only({"units"});
+  outputs.allow_only({"units", "slices"});  // slices: solver/lumen_slice.hpp
   const ConfigNode units = outputs.child("units");
   units.allow_only({"pressure", "flow", "time"});
   auto check = [&](const char* key, Dimension dim, std::string& unit) {

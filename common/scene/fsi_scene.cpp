@@ -1,5 +1,6 @@
 #include "scene/fsi_scene.hpp"
 
+#include <sstream>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "io/msh_reader.hpp"
 #include "io/xdmf.hpp"
 #include "material/material_config.hpp"
+#include "solver/lumen_slice.hpp"
 #include "solver/boundary_conditions.hpp"
 #include "solver/checkpoint.hpp"
 #include "solver/face_history.hpp"
@@ -155,10 +157,12 @@ void measure_wall_stress(const fem::Assembler& assembler, const fem::Partitioned
 // rows up to the checkpoint are kept.
 class FsiHistory {
  public:
-  FsiHistory(std::string file, double resume_time) : file_(std::move(file)) {
-    csv_ = resume_time >= 0 ? csv_rows_up_to(file_, resume_time)
-                            : "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip,"
-                              "max_von_mises_wall,p99_von_mises_wall\n";
+  FsiHistory(std::string file, double resume_time, const std::vector<SlicePlane>& slices) : file_(std::move(file)) {
+    std::string header =
+        "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip,max_von_mises_wall,"
+        "p99_von_mises_wall";
+    for (const auto& s : slices) header += ",slice_" + s.name + "_area";
+    csv_ = resume_time >= 0 ? csv_rows_up_to(file_, resume_time) : header + "\n";
   }
   /// The row at m.time (the volume rate: the backward difference from the
   /// previous measure); `write` false: only remembered (the start of a restart).
@@ -167,10 +171,12 @@ class FsiHistory {
     previous_ = m;
     if (!write) return;
     char row[256];
-    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g,%.10g\n", m.time,
+    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g,%.10g", m.time,
                   m.lumen_volume, rate, m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip,
                   m.max_von_mises_wall, m.p99_von_mises_wall);
     csv_ += row;
+    for (double a : m.slice_area) std::snprintf(row, sizeof row, ",%.12g", a), csv_ += row;
+    csv_ += "\n";
     if (rank != 0) return;
     OutputSet out;
     std::ofstream(out.add(file_)) << csv_;
@@ -223,6 +229,7 @@ struct FsiProblem {
   TimeSettings time;
   SolverSettings settings;
   io::PlotUnits plot_units;  ///< outputs.units, for outlets.png
+  std::vector<SlicePlane> slices;  ///< outputs.slices
 };
 
 FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
@@ -267,6 +274,7 @@ FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
   fsi_defaults.newton.stall_after = 3;
   p.settings = read_solver_settings(config.section("solver"), fsi_defaults);
   p.plot_units = io::read_plot_units(config.section("outputs"));
+  p.slices = read_slices(config.section("outputs"), mesh, mesh.region_index("fluid"));
   if (!p.settings.newton.jacobian_free && !config.section("solver").child("newton").has("anderson"))
     p.settings.newton.anderson = 5;
   add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
@@ -360,6 +368,27 @@ nlohmann::json log_header(const SceneInputs& in, const CaseConfig& config, const
               {"physics", physics}};
   header.update(case_json(config));
   return header;
+}
+
+// slices.json over the last cycle (time.period, or the inflow's; the whole
+// run when it is shorter), from fsi.csv: its rows before a restart too.
+void write_slices(const std::string& file, const FsiProblem& p, const FsiRunSummary& summary) {
+  std::ifstream in(summary.fsi_file);
+  std::string line;
+  std::getline(in, line);  // the header: the slices' columns are the last ones
+  const size_t first = std::count(line.begin(), line.end(), ',') + 1 - p.slices.size();
+  std::vector<double> times;
+  std::vector<std::vector<double>> areas;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
+    times.push_back(v.at(0));
+    areas.emplace_back(v.begin() + long(first), v.end());
+  }
+  const double period = p.time.period > 0 ? p.time.period : p.bc.inlet_value.period();
+  const double end = times.empty() ? 0 : times.back();
+  write_slice_summary(file, p.slices, times, areas, period > 0 ? end - period : -INFINITY);
 }
 
 // Exit 2 when an element of the moved fluid mesh or of the wall has turned over.
@@ -495,13 +524,14 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   summary.outlets_file = in.out_dir + "/outlets.csv";
   summary.fsi_file = in.out_dir + "/fsi.csv";
   FaceHistory history(summary.outlets_file, caps, in.restart ? start.time : -1);
-  FsiHistory fsi_history(summary.fsi_file, in.restart ? start.time : -1);
+  FsiHistory fsi_history(summary.fsi_file, in.restart ? start.time : -1, problem.slices);
   const std::vector<int> interface_nodes(interface.begin(), interface.end());
   auto measure = [&](double t, bool write) {
     FsiStepMeasure m = measure_state(pm, state, fluid, interface_nodes);
     m.time = t;
     for (const auto& cap : caps) m.net_inflow -= measure_face(pm, cap, state.u(), state.y()).flow;
     measure_wall_stress(assembler, pm, state, fluid, m);
+    m.slice_area = slice_areas(pm, problem.slices, fluid, state.u());
     summary.measures.push_back(m);
     fsi_history.record(m, write, rank);
   };
@@ -547,6 +577,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
+  if (rank == 0 && !problem.slices.empty()) write_slices(in.out_dir + "/slices.json", problem, summary);
   return summary;
 }
 

@@ -21,22 +21,6 @@ std::string list(const std::vector<std::string>& names) {
   return s.empty() ? "(none)" : s;
 }
 
-// A 3-vector given as [x, y, z] (plain numbers, CGS).
-Vector3d read_vector(const ConfigNode& n, const std::string& key) {
-  const YAML::Node v = n.yaml()[key];
-  if (!v.IsSequence() || v.size() != 3)
-    throw InputError(n.file(), "key " + n.key_path(key), "expected a list of 3 numbers, e.g. [0, 0, 1]");
-  Vector3d x;
-  for (int i = 0; i < 3; ++i) {
-    try {
-      x[i] = v[i].as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(n.file(), "key " + n.key_path(key), "expected a list of 3 numbers, e.g. [0, 0, 1]");
-    }
-    if (!std::isfinite(x[i])) throw InputError(n.file(), "key " + n.key_path(key), "not a finite number");
-  }
-  return x;
-}
 
 Vector3d read_axis(const ConfigNode& n) {
   const Vector3d a = read_vector(n, "axis");
@@ -156,6 +140,23 @@ BoundaryCondition read_one(const ConfigNode& n, const data::TetMesh& mesh, const
 }
 
 }  // namespace
+
+// A 3-vector given as [x, y, z] (plain numbers, CGS).
+Vector3d read_vector(const ConfigNode& n, const std::string& key) {
+  const YAML::Node v = n.yaml()[key];
+  if (!v.IsSequence() || v.size() != 3)
+    throw InputError(n.file(), "key " + n.key_path(key), "expected a list of 3 numbers, e.g. [0, 0, 1]");
+  Vector3d x;
+  for (int i = 0; i < 3; ++i) {
+    try {
+      x[i] = v[i].as<double>();
+    } catch (const YAML::Exception&) {
+      throw InputError(n.file(), "key " + n.key_path(key), "expected a list of 3 numbers, e.g. [0, 0, 1]");
+    }
+    if (!std::isfinite(x[i])) throw InputError(n.file(), "key " + n.key_path(key), "not a finite number");
+  }
+  return x;
+}
 
 std::vector<BoundaryCondition> read_boundary_conditions(const ConfigNode& section, const data::TetMesh& mesh) {
   std::vector<BoundaryCondition> bcs;

@@ -64,4 +64,8 @@ struct FaceLoads {
 };
 FaceLoads build_face_loads(const std::vector<BoundaryCondition>& bcs);
 
+/// The 3-vector `key` of `n`, given as [x, y, z] (plain numbers, CGS);
+/// InputError naming the key otherwise.
+Eigen::Vector3d read_vector(const ConfigNode& n, const std::string& key);
+
 }  // namespace tunica::solver

@@ -301,6 +301,62 @@ TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
   }
 }
 
+// outputs.slices (issue 26 Deliver 6): the lumen's section at z = L/2 on the
+// moving mesh (the cut through the fluid tetrahedra) against the polygon
+// the interface triangles cut by the same plane enclose, computed here from
+// results.h5's displacement (the section is star-shaped about the axis):
+// equal to round-off at every output step, the wall widening; slices.json
+// sums up fsi.csv's column; a slice whose point is outside the lumen exits
+// 1 naming its key.
+TEST_F(FsiScene, ASliceMeasuresTheWideningLumensSection) {
+  WaveTube w;
+  w.dt = 2.5e-3, w.steps = 4;
+  w.solver = "{linear: direct}";
+  w.flow_inlet = true;
+  const std::string text = wave_case(w) + "outputs:\n  slices:\n    mid: {point: [0, 0, 2.5], normal: [0, 0, 2]}\n";
+  const std::string out = *root_ / "slice";
+  const RunResult r = solve("slice", text, out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto fsi = read_columns(out + "/fsi.csv");
+  const auto& area = fsi.at("slice_mid_area");
+  ASSERT_EQ(area.size(), 5u);
+  EXPECT_NEAR(area[0], M_PI * kR * kR, 0.02 * M_PI * kR * kR);  // the faceted lumen
+  const data::TetMesh mesh = io::read_msh(mesh_file());
+  auto enclosed = [&](size_t k) {
+    const auto u = io::read_h5_dataset(out + "/results.h5", "/displacement/" + std::to_string(k));
+    auto x = [&](int v) { return Eigen::Vector3d(mesh.nodes[size_t(v)] + Eigen::Vector3d(&u[3 * size_t(v)])); };
+    double a = 0;
+    for (const auto& t : mesh.faces.at("interface")) {
+      std::vector<Eigen::Vector3d> cut;
+      for (int e = 0; e < 3; ++e) {
+        const Eigen::Vector3d p = x(t[size_t(e)]), q = x(t[size_t((e + 1) % 3)]);
+        if ((p.z() - 2.5) * (q.z() - 2.5) < 0) cut.push_back(p + (2.5 - p.z()) / (q.z() - p.z()) * (q - p));
+      }
+      if (cut.size() == 2) a += 0.5 * std::abs(cut[0].x() * cut[1].y() - cut[0].y() * cut[1].x());
+    }
+    return a;
+  };
+  for (size_t k = 0; k < area.size(); ++k) {
+    const double here = enclosed(k);
+    std::printf("t = %g s: slice area %.9f cm^2, enclosed by the interface's cut %.9f\n", fsi.at("time")[k], area[k],
+                here);
+    EXPECT_NEAR(area[k], here, 1e-9 * here) << "t = " << fsi.at("time")[k];
+  }
+  EXPECT_GT(area.back() / area[0] - 1, 2e-3) << "the section should widen for the test to mean something";
+  const auto j = nlohmann::json::parse(std::ifstream(out + "/slices.json"))["mid"];
+  const double lo = *std::min_element(area.begin(), area.end()), hi = *std::max_element(area.begin(), area.end());
+  EXPECT_NEAR(j["relative_change"].get<double>(), (hi - lo) / lo, 1e-9);
+  EXPECT_NEAR(j["reference_area"].get<double>(), area[0], 1e-9);
+  EXPECT_DOUBLE_EQ(j["normal"][2].get<double>(), 1.0);
+
+  const std::string bad = wave_case(w) + "outputs:\n  slices:\n    mid: {point: [0, 0.7, 2.5], normal: [0, 0, 1]}\n";
+  const RunResult b = solve("slice-bad", bad, *root_ / "slice-bad");
+  EXPECT_EQ(b.code, 1) << b.output;
+  EXPECT_NE(b.output.find("key outputs.slices.mid.point"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("not in the lumen"), std::string::npos) << b.output;
+  EXPECT_FALSE(std::filesystem::exists(*root_ / "slice-bad"));
+}
+
 // Any cap may carry a flow (fluid.flows): the same rescaling holds an
 // outflow through the moving outlet cap at its waveform, here with the
 // pressure at the inlet (the flow inlet's case reversed; the lumen starts
