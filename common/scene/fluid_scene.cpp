@@ -240,6 +240,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   write_wall_traction(in.out_dir + "/wall_traction.vtp", pm, kernels, outlets, state, time,
                       summary.steps.empty() ? start.time : summary.steps.back().time, wss.wss());
   if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
+  if (rank == 0) write_face_cycle(summary.outlets_file, in.out_dir + "/outlets-cycle.json", wss.window_start());
   return summary;
 }
 

@@ -370,25 +370,30 @@ nlohmann::json log_header(const SceneInputs& in, const CaseConfig& config, const
   return header;
 }
 
-// slices.json over the last cycle (time.period, or the inflow's; the whole
-// run when it is shorter), from fsi.csv: its rows before a restart too.
+// The last cycle (time.period, or the inflow's) of a run ending at `end`:
+// TAWSS/OSI's window, the slices' and the outlets' summaries.
+double last_cycle_start(const FsiProblem& p, double end) {
+  return wss_window_start(end, p.time.period > 0 ? p.time.period : p.bc.inlet_value.period(), false);
+}
+
+// slices.json over the last cycle, from fsi.csv: its rows before a restart too.
 void write_slices(const std::string& file, const FsiProblem& p, const FsiRunSummary& summary) {
-  std::ifstream in(summary.fsi_file);
-  std::string line;
-  std::getline(in, line);  // the header: the slices' columns are the last ones
-  const size_t first = std::count(line.begin(), line.end(), ',') + 1 - p.slices.size();
-  std::vector<double> times;
-  std::vector<std::vector<double>> areas;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> v;
-    for (std::string cell; std::getline(row, cell, ',');) v.push_back(std::stod(cell));
-    times.push_back(v.at(0));
-    areas.emplace_back(v.begin() + long(first), v.end());
+  const io::CsvTable fsi = io::read_csv_table(summary.fsi_file);
+  const std::vector<double> times = fsi.numbers("time");
+  std::vector<std::vector<double>> areas(times.size());
+  for (const auto& s : p.slices) {
+    const std::vector<double> a = fsi.numbers("slice_" + s.name + "_area");
+    for (size_t k = 0; k < times.size(); ++k) areas[k].push_back(a[k]);
   }
-  const double period = p.time.period > 0 ? p.time.period : p.bc.inlet_value.period();
-  const double end = times.empty() ? 0 : times.back();
-  write_slice_summary(file, p.slices, times, areas, period > 0 ? end - period : -INFINITY);
+  write_slice_summary(file, p.slices, times, areas, last_cycle_start(p, times.empty() ? 0 : times.back()));
+}
+
+// The run's last-cycle summaries and its outlets' plot (rank 0).
+void write_summaries(const std::string& out_dir, const FsiProblem& p, const FsiRunSummary& summary) {
+  io::plot_outlets_csv(summary.outlets_file, out_dir + "/outlets.png", p.plot_units);
+  if (!p.slices.empty()) write_slices(out_dir + "/slices.json", p, summary);
+  write_face_cycle(summary.outlets_file, out_dir + "/outlets-cycle.json",
+                   last_cycle_start(p, summary.measures.empty() ? 0 : summary.measures.back().time));
 }
 
 // Exit 2 when an element of the moved fluid mesh or of the wall has turned over.
@@ -507,8 +512,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   // WSS on the moving wall (the fluid's side of the interface), TAWSS and
   // OSI over the last cycle, as the fluid scene's.
   WallShearOutput wss(pm, {"interface"}, materials.fluid.viscosity(),
-                      wss_window_start(time.steps * time.dt, time.period > 0 ? time.period : bc.inlet_value.period(),
-                                       false));
+                      last_cycle_start(problem, time.steps * time.dt));
   checkpoint.add_values("wall_shear", [&] { return wss.state(); }, [&](const auto& v) { wss.restore(v); });
   if (!in.restart) set_initial_fluid(state, pm, sm, problem);
   const ResumePoint start = in.restart ? checkpoint.read(state) : ResumePoint{};
@@ -576,8 +580,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   report_mesh_motion(log, motion, mesh_solves, mesh_iterations, block, rank);
   log.write("completed", "", assembler);
   wss.finish(in.out_dir + "/wall_shear_cycle.vtp");
-  if (rank == 0) io::plot_outlets_csv(summary.outlets_file, in.out_dir + "/outlets.png", problem.plot_units);
-  if (rank == 0 && !problem.slices.empty()) write_slices(in.out_dir + "/slices.json", problem, summary);
+  if (rank == 0) write_summaries(in.out_dir, problem, summary);
   return summary;
 }
 

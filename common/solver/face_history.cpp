@@ -5,7 +5,12 @@
 #include <fstream>
 #include <optional>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
+
 #include "core/atomic_output.hpp"
+#include "core/units.hpp"
+#include "io/curve_plot.hpp"
 #include "solver/checkpoint.hpp"
 
 namespace tunica::solver {
@@ -61,6 +66,47 @@ void FaceHistory::record(const fem::PartitionedMesh& pm, double t, Vec u, Vec y)
     std::ofstream(out.add(file_)) << csv_;
     out.commit();
   }
+}
+
+namespace {
+
+// Smallest, largest (with their times) and trapezoidal time mean of v over
+// the rows k >= first.
+nlohmann::json extremes(const std::vector<double>& t, const std::vector<double>& v, size_t first) {
+  size_t lo = first, hi = first;
+  double integral = 0;
+  for (size_t k = first; k < t.size(); ++k) {
+    if (v[k] < v[lo]) lo = k;
+    if (v[k] > v[hi]) hi = k;
+    if (k > first) integral += 0.5 * (v[k] + v[k - 1]) * (t[k] - t[k - 1]);
+  }
+  const double span = t.back() - t[first];
+  return {{"min", v[lo]}, {"min_time", t[lo]}, {"max", v[hi]}, {"max_time", t[hi]},
+          {"mean", span > 0 ? integral / span : v[first]}};
+}
+
+}  // namespace
+
+void write_face_cycle(const std::string& csv, const std::string& file, double window_start) {
+  const io::CsvTable table = io::read_csv_table(csv);
+  const std::vector<double> t = table.numbers("time");
+  if (t.empty()) return;
+  size_t first = 0;
+  while (first + 1 < t.size() && t[first] < window_start - 1e-12) ++first;
+  const double mmhg = parse_quantity("1 mmHg", Dimension::kPressure, csv, "");
+  nlohmann::json j = {{"window", {t[first], t.back()}}, {"faces", nlohmann::json::object()}};
+  for (const std::string& name : table.names) {
+    const std::string suffix = "_flow";
+    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string face = name.substr(0, name.size() - suffix.size());
+    nlohmann::json p = extremes(t, table.numbers(face + "_pressure"), first);
+    p["min_mmHg"] = p["min"].get<double>() / mmhg, p["max_mmHg"] = p["max"].get<double>() / mmhg;
+    p["mean_mmHg"] = p["mean"].get<double>() / mmhg;
+    j["faces"][face] = {{"flow", extremes(t, table.numbers(name), first)}, {"pressure", p}};
+  }
+  OutputSet out;
+  std::ofstream(out.add(file)) << j.dump(2) << "\n";
+  out.commit();
 }
 
 }  // namespace tunica::solver

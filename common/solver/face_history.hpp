@@ -22,6 +22,13 @@ struct FaceMeasure {
 /// assembler's layout; u null: the reference geometry). Collective.
 FaceMeasure measure_face(const fem::PartitionedMesh& pm, const std::string& face, Vec u, Vec y);
 
+/// The last cycle of a FaceHistory file `csv`: per face over the rows from
+/// `window_start` on, the smallest, largest and time-mean flow (cm^3/s) and
+/// mean pressure (dyn/cm^2, and mmHg), with the times of the pressure's
+/// extremes, written as JSON to `file` (rank 0's job): e.g. the systolic
+/// and diastolic pressure of an RCR outlet (paper Sec. 3.3).
+void write_face_cycle(const std::string& csv, const std::string& file, double window_start);
+
 class FaceHistory {
  public:
   /// Columns time, then <face>_flow, <face>_pressure, <face>_area per face.

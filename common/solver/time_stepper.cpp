@@ -86,11 +86,19 @@ void inject_fault(int rank, int step) {
 
 }  // namespace
 
-std::string progress_line(int step, int steps, double t, double wall, int done, int to_do) {
+std::string progress_line(int step, int steps, double t, double wall, int done, int to_do, double period,
+                          double dt) {
   const double left = Progress::eta(wall, done, to_do);
-  char buf[96];
+  const bool cycles = period > 0 && dt > 0;
+  char buf[128];
   std::snprintf(buf, sizeof buf, "step %d/%d t = %.6g s, ", step, steps, t);
-  return buf + format_seconds(wall) + " elapsed, " + (left >= 0 ? format_seconds(left) : std::string("?")) + " left";
+  if (cycles) {  // the cycle t lies in (a step ending a cycle belongs to it)
+    const int cycle = int(std::ceil(t / period - 1e-9)), of = int(std::ceil(steps * dt / period - 1e-9));
+    std::snprintf(buf, sizeof buf, "step %d/%d t = %.6g s (cycle %d/%d), ", step, steps, t, std::max(cycle, 1), of);
+  }
+  std::string line = buf + format_seconds(wall) + " elapsed, " + (left >= 0 ? format_seconds(left) : std::string("?")) + " left";
+  if (cycles && done > 0) line += ", " + format_seconds(wall / done * period / dt) + " a cycle";
+  return line;
 }
 
 TimeStepper::TimeStepper(const fem::Assembler& assembler, UnifiedState& state, TimeSettings time,
@@ -156,7 +164,7 @@ void TimeStepper::run(const std::function<void(const StepRecord&)>& on_step, con
     record.level = level;
     record.seconds = MPI_Wtime() - start;
     const std::string line = progress_line(n + 1, time_.steps, t, MPI_Wtime() - run_start, n + 1 - from.step,
-                                           time_.steps - from.step);
+                                           time_.steps - from.step, time_.period, time_.dt);
     // The step's line (one per attempt): in place on a terminal.
     if (root)
       for (const auto& r : record.newton) log_status(line + ": " + describe(r));

@@ -113,7 +113,10 @@ std::string describe(const NewtonReport& r);
 /// A step's progress, the head of its log line: "step 3/5 t = 0.003 s,
 /// 1.2 s elapsed, 0.8 s left": the step of all, the simulated time, the wall
 /// time of this run and the time left at its pace (`done` of `to_do` steps
-/// this run: a resumed run counts from where it resumed).
-std::string progress_line(int step, int steps, double t, double wall, int done, int to_do);
+/// this run: a resumed run counts from where it resumed). With a cardiac
+/// `period` (and the step `dt`): "step 1500/2000 t = 1.5 s (cycle 2/2), ...
+/// left, 4 min 10 s a cycle", the cycle of all and the wall time a cycle takes.
+std::string progress_line(int step, int steps, double t, double wall, int done, int to_do, double period = 0,
+                          double dt = 0);
 
 }  // namespace tunica::solver

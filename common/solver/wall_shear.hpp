@@ -109,6 +109,8 @@ class WallShearOutput {
   void write(double t);
   /// TAWSS, OSI into `vtp_file` (rank 0, atomically). Collective.
   void finish(const std::string& vtp_file) const;
+  /// The start of the statistics' window (the last cycle).
+  double window_start() const { return window_start_; }
   /// The statistics' state, for the checkpoint.
   std::vector<double> state() const;
   void restore(const std::vector<double>& state);

@@ -13,6 +13,7 @@
 //   flow on every cap (no pressure anywhere): exit 1 naming the key, no output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,21 @@ TEST_F(FlowCaps, ABranchPassesItsPrescribedOutflowAndTheOutletTheRest) {
   }
   std::printf("tee: branch outflow vs its waveform, worst relative error %.2e; mass balance %.2e of the inflow\n",
               worst_branch, worst_balance);
+  // outlets-cycle.json over the last cycle (the run is shorter: all of it),
+  // against the rows of outlets.csv summed up here.
+  const auto cycle = nlohmann::json::parse(std::ifstream(*dir_ / "tee/outlets-cycle.json"));
+  for (const std::string face : {"inlet", "branch", "outlet"}) {
+    const auto &p = c.at(face + "_pressure"), &q = c.at(face + "_flow");
+    double mean = 0;
+    for (size_t k = 1; k < t.size(); ++k) mean += 0.5 * (q[k] + q[k - 1]) * (t[k] - t[k - 1]) / (t.back() - t[0]);
+    const auto& j = cycle["faces"][face];
+    EXPECT_DOUBLE_EQ(j["pressure"]["max"].get<double>(), *std::max_element(p.begin(), p.end())) << face;
+    EXPECT_DOUBLE_EQ(j["pressure"]["min"].get<double>(), *std::min_element(p.begin(), p.end())) << face;
+    EXPECT_NEAR(j["pressure"]["max_mmHg"].get<double>() * 1333.22387415, j["pressure"]["max"].get<double>(),
+                1e-9 * std::abs(j["pressure"]["max"].get<double>()));
+    EXPECT_NEAR(j["flow"]["mean"].get<double>(), mean, 1e-12 * std::abs(mean) + 1e-15) << face;
+  }
+  EXPECT_DOUBLE_EQ(cycle["window"][0].get<double>(), 0.0);
   const auto log = nlohmann::json::parse(std::ifstream(*dir_ / "tee/solver-log.json"));
   EXPECT_EQ(log["physics"]["flows"]["branch"]["direction"], "out");
   EXPECT_EQ(log["physics"]["flows"]["inlet"]["direction"], "in");
