@@ -156,9 +156,7 @@ FluidRunSummary run_fluid(const SceneInputs& in, MPI_Comm comm) {
   for (const auto& w : bc.walls)
     for (const auto& t : mesh.faces.at(w))
       for (int v : t) constraints.fix(v);
-  const std::vector<std::set<int>> cap_nodes = flow_cap_nodes(mesh, bc);  // the flow caps' Dirichlet nodes
-  for (const auto& nodes : cap_nodes)
-    for (int v : nodes) constraints.fix(v);
+  const std::vector<std::set<int>> cap_nodes = constrain_flow_caps(mesh, bc, constraints);  // Dirichlet nodes
   const std::vector<OutletSpec> faces = outlet_faces(bc);
   const OutletConditions outlets(faces, materials.fluid.density(), time.quasi_static);
   const fem::FluidKernel kernel(materials.fluid, problem.stabilization);

@@ -454,9 +454,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   fem::NodalConstraints constraints(int(sm.nodes.size()));
   add_at_velocity_nodes(build_constraints(problem.bcs, sm), split, constraints);
   // The flow caps' Dirichlet nodes: off the interface (a cap's rim moves with the wall).
-  const std::vector<std::set<int>> cap_nodes = flow_cap_nodes(sm, bc, interface);
-  for (const auto& nodes : cap_nodes)
-    for (int v : nodes) constraints.fix(v);
+  const std::vector<std::set<int>> cap_nodes = constrain_flow_caps(sm, bc, constraints, interface);
 
   // Per tetrahedron of the mesh; the wall's from fibers.h5 and prestress.h5.
   const std::vector<material::FiberPair> fibers = on_every_tet(sm, problem.wall_fibers);

@@ -133,6 +133,14 @@ std::vector<std::set<int>> flow_cap_nodes(const data::TetMesh& mesh, const Fluid
   return nodes;
 }
 
+std::vector<std::set<int>> constrain_flow_caps(const data::TetMesh& mesh, const FluidBoundary& bc,
+                                               fem::NodalConstraints& constraints, const std::set<int>& moving) {
+  std::vector<std::set<int>> nodes = flow_cap_nodes(mesh, bc, moving);
+  for (const auto& cap : nodes)
+    for (int v : cap) constraints.fix(v);
+  return nodes;
+}
+
 namespace {
 
 // v = Q(t) w (-n_out) of one cap at `nodes`: its prescription index.

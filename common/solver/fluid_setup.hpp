@@ -19,6 +19,7 @@
 #include "data/tet_mesh.hpp"
 #include "fem/assembly.hpp"
 #include "fem/fluid_kernel.hpp"
+#include "fem/nodal_constraints.hpp"
 #include "solver/fluid_boundary.hpp"
 #include "solver/outlets.hpp"
 #include "solver/unified_state.hpp"
@@ -46,6 +47,9 @@ std::vector<std::string> measured_faces(const FluidBoundary& bc);
 /// less those in `moving` (the FSI interface, whose rim moves with the wall).
 std::vector<std::set<int>> flow_cap_nodes(const data::TetMesh& mesh, const FluidBoundary& bc,
                                           const std::set<int>& moving = {});
+/// The same, each of them fixed in `constraints`.
+std::vector<std::set<int>> constrain_flow_caps(const data::TetMesh& mesh, const FluidBoundary& bc,
+                                               fem::NodalConstraints& constraints, const std::set<int>& moving = {});
 /// Per flow cap k: v = Q_k(t) w_k (-n_out) prescribed at `nodes[k]` (mesh
 /// ids; they must be constrained), w_k the cap's unit-flux inflow_profile.
 /// Returns each cap's prescription index in `state` (scale_prescribed).
