@@ -27,13 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The rows (time, flow) of a waveform table: '#' comments and the header skipped.
 std::pair<std::vector<double>, std::vector<double>> table_rows(const fs::path& file) {
   std::ifstream in(file);
@@ -60,7 +53,7 @@ TEST(AbdominalAorta, TheWaveformsAreWhatTheirGeneratorWrites) {
       ++files;
       const fs::path ours = fs::path(shipped) / e.path().filename();
       ASSERT_TRUE(fs::exists(ours)) << ours;
-      EXPECT_EQ(read_text(e.path()), read_text(ours)) << ours << " is not make_flows.py's output";
+      EXPECT_EQ(file_text(e.path()), file_text(ours)) << ours << " is not make_flows.py's output";
       const auto [t, q] = table_rows(ours);
       ASSERT_EQ(t.size(), 101u) << ours;
       EXPECT_DOUBLE_EQ(t.back() - t.front(), 1.0) << ours;
@@ -77,7 +70,7 @@ TEST(AbdominalAorta, TheInitialFlowPassesThePrescribedOutflowsAndTheRestLeavesTh
   // A copy of the case whose initialization flow runs 2 steps (of 100).
   fs::copy(std::string(TUNICA_SOURCE_DIR) + "/cases/abdominal-aorta", dir / "abdominal-aorta",
            fs::copy_options::recursive);
-  std::string text = read_text(dir / "abdominal-aorta/case.yaml");
+  std::string text = file_text(dir / "abdominal-aorta/case.yaml");
   const std::string steps = "time: {dt: 1e-3 s, steps: 100}";
   ASSERT_NE(text.find(steps), std::string::npos);
   text.replace(text.find(steps), steps.size(), "time: {dt: 1e-3 s, steps: 2}");

@@ -18,12 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(StudyHarness, WritesTheFrontAndSurvivesAnInterruption) {
   TempDir dir("study");
@@ -34,23 +28,23 @@ TEST(StudyHarness, WritesTheFrontAndSurvivesAnInterruption) {
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string doc = out + "/docs/accuracy-vs-cost.md", png = out + "/docs/accuracy-vs-cost/inflation-nh.png",
                     csv = out + "/bench/results/study-inflation-nh.csv";
-  const std::string text = slurp(doc);
+  const std::string text = file_text(doc);
   EXPECT_NE(text.find("<!-- study:inflation-nh -->"), std::string::npos);
   EXPECT_NE(text.find("<!-- /study:inflation-nh -->"), std::string::npos);
   EXPECT_NE(text.find("| 0.05 |"), std::string::npos) << text;
   EXPECT_NE(text.find("5 % error:"), std::string::npos);
-  EXPECT_EQ(slurp(png).substr(1, 3), "PNG");
-  std::istringstream rows(slurp(csv));
+  EXPECT_EQ(file_text(png).substr(1, 3), "PNG");
+  std::istringstream rows(file_text(csv));
   int lines = 0;
   for (std::string line; std::getline(rows, line);) ++lines;
   EXPECT_EQ(lines, 3);  // header + 2 rungs
 
   // Again, interrupted while the second rung runs: nothing changes.
-  const std::string before_doc = slurp(doc), before_png = slurp(png), before_csv = slurp(csv);
+  const std::string before_doc = file_text(doc), before_png = file_text(png), before_csv = file_text(csv);
   const std::string pid_file = dir / "pid";
   ASSERT_EQ(run("(" + study + " > " + (dir / "second.log") + " 2>&1 & echo $! > " + pid_file + ")").code, 0);
   const std::string pid = [&] {
-    std::string p = slurp(pid_file);
+    std::string p = file_text(pid_file);
     while (!p.empty() && (p.back() == '\n' || p.back() == ' ')) p.pop_back();
     return p;
   }();
@@ -59,14 +53,14 @@ TEST(StudyHarness, WritesTheFrontAndSurvivesAnInterruption) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     second_rung = fs::exists(work + "/inflation-nh/rung-1");
   }
-  ASSERT_TRUE(second_rung) << slurp(dir / "second.log");
+  ASSERT_TRUE(second_rung) << file_text(dir / "second.log");
   run("kill -TERM " + pid);
   for (int k = 0; k < 200 && run("kill -0 " + pid).code == 0; ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_NE(run("kill -0 " + pid).code, 0) << "the study did not stop";
-  EXPECT_EQ(slurp(doc), before_doc);
-  EXPECT_EQ(slurp(png), before_png);
-  EXPECT_EQ(slurp(csv), before_csv);
+  EXPECT_EQ(file_text(doc), before_doc);
+  EXPECT_EQ(file_text(png), before_png);
+  EXPECT_EQ(file_text(csv), before_csv);
   for (const auto& folder : {out + "/docs", out + "/docs/accuracy-vs-cost", out + "/bench/results"})
     for (const auto& e : fs::directory_iterator(folder))
       EXPECT_EQ(e.path().filename().string().rfind(".tmp-", 0), std::string::npos) << e.path();

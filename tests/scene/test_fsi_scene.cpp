@@ -273,6 +273,33 @@ TEST_F(FsiScene, AnOutletPressureStepConvergesInAFewNewtonIterations) {
   EXPECT_LT(residual[1].get<double>(), 1e-2 * residual[0].get<double>()) << "the first correction gains two digits";
 }
 
+// The wave tube widening under 3 mL/s in against 10 mmHg, 4 steps of 2.5 ms.
+WaveTube widening_tube() {
+  WaveTube w;
+  w.dt = 2.5e-3, w.steps = 4;
+  w.solver = "{linear: direct}";
+  w.flow_inlet = true;
+  return w;
+}
+
+// A run's flux through `face` at each step against the 10 ms cosine ramp to
+// 3 mL/s (5e-3 of it; `sign` -1 for an inflow, whose flux is negative);
+// returns the cap's area growth over the run.
+double expect_cap_flux(const RunResult& r, const std::string& out, const std::string& face, double sign) {
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto c = read_columns(out + "/outlets.csv");
+  const auto &t = c.at("time"), &flow = c.at(face + "_flow"), &area = c.at(face + "_area");
+  EXPECT_EQ(t.size(), 5u);
+  const double growth = area.back() / area.front() - 1;
+  std::printf("%s: cap area +%.2f %%, flow at t = %g s %.5f mL/s for 3\n", face.c_str(), 100 * growth, t.back(),
+              sign * flow.back());
+  for (size_t k = 1; k < t.size(); ++k) {
+    const double Q = 3 * 0.5 * (1 - std::cos(M_PI * t[k] / 0.01));  // the cosine ramp
+    EXPECT_NEAR(sign * flow[k], Q, 5e-3 * 3) << face << " at t = " << t[k];
+  }
+  return growth;
+}
+
 // A flow inlet on a widening tube: the Dirichlet profile is given on the
 // reference inlet cap, whose nodes slide outward with the wall; kept as it
 // is, the same velocities on a larger cap pass more than Q(t) (measured:
@@ -281,24 +308,10 @@ TEST_F(FsiScene, AnOutletPressureStepConvergesInAFewNewtonIterations) {
 // Q(t) up to the rim's own motion on the slightly non-planar cap (the
 // mesher's cap leans by ~2e-3 cm over its radius).
 TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
-  WaveTube w;
-  w.dt = 2.5e-3, w.steps = 4;
-  w.solver = "{linear: direct}";
-  w.flow_inlet = true;
+  const WaveTube w = widening_tube();
   const std::string out = *root_ / "inlet-flux";
-  const RunResult r = solve("inlet-flux", wave_case(w), out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto c = read_columns(out + "/outlets.csv");
-  const auto &t = c.at("time"), &flow = c.at("inlet_flow"), &area = c.at("inlet_area");
-  ASSERT_EQ(t.size(), 5u);
-  const double growth = area.back() / area.front() - 1;
-  std::printf("flow inlet: cap area +%.2f %%, inflow at t = %g s %.5f mL/s for 3\n", 100 * growth, t.back(),
-              -flow.back());
+  const double growth = expect_cap_flux(solve("inlet-flux", wave_case(w), out), out, "inlet", -1);
   EXPECT_GT(growth, 0.03) << "the cap should widen for the test to mean something";
-  for (size_t k = 1; k < t.size(); ++k) {
-    const double Q = 3 * 0.5 * (1 - std::cos(M_PI * t[k] / 0.01));  // the cosine ramp
-    EXPECT_NEAR(-flow[k], Q, 5e-3 * 3) << "t = " << t[k];
-  }
 }
 
 // outputs.slices (issue 26 Deliver 6): the lumen's section at z = L/2 on the
@@ -309,10 +322,7 @@ TEST_F(FsiScene, AFlowInletPassesItsFlowThroughTheWideningCap) {
 // sums up fsi.csv's column; a slice whose point is outside the lumen exits
 // 1 naming its key.
 TEST_F(FsiScene, ASliceMeasuresTheWideningLumensSection) {
-  WaveTube w;
-  w.dt = 2.5e-3, w.steps = 4;
-  w.solver = "{linear: direct}";
-  w.flow_inlet = true;
+  const WaveTube w = widening_tube();
   const std::string text = wave_case(w) + "outputs:\n  slices:\n    mid: {point: [0, 0, 2.5], normal: [0, 0, 2]}\n";
   const std::string out = *root_ / "slice";
   const RunResult r = solve("slice", text, out);
@@ -362,10 +372,7 @@ TEST_F(FsiScene, ASliceMeasuresTheWideningLumensSection) {
 // pressure at the inlet (the flow inlet's case reversed; the lumen starts
 // at that pressure, so the whole unprestressed wall widens at once).
 TEST_F(FsiScene, AnOutflowCapPassesItsFlowThroughTheMovingCap) {
-  WaveTube w;
-  w.dt = 2.5e-3, w.steps = 4;
-  w.solver = "{linear: direct}";
-  w.flow_inlet = true;
+  const WaveTube w = widening_tube();
   std::string text = wave_case(w);
   const std::string inlet = "{face: inlet, flow: 3 mL/s, ramp: 0.01 s}",
                     outlets = "\n  outlets:\n    outlet_tube: {type: pressure, value: 10 mmHg}";
@@ -375,21 +382,10 @@ TEST_F(FsiScene, AnOutflowCapPassesItsFlowThroughTheMovingCap) {
   text.replace(text.find(outlets), outlets.size(),
                "\n  initial_pressure: 10 mmHg\n  flows:\n    outlet_tube: {outflow: 3 mL/s, ramp: 0.01 s}");
   const std::string out = *root_ / "outflow-cap";
-  const RunResult r = solve("outflow-cap", text, out);
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto c = read_columns(out + "/outlets.csv");
-  const auto &t = c.at("time"), &flow = c.at("outlet_tube_flow"), &area = c.at("outlet_tube_area");
-  ASSERT_EQ(t.size(), 5u);
-  const double growth = area.back() / area.front() - 1;
-  std::printf("outflow cap: cap area +%.2f %%, outflow at t = %g s %.5f mL/s for 3\n", 100 * growth, t.back(),
-              flow.back());
+  const double growth = expect_cap_flux(solve("outflow-cap", text, out), out, "outlet_tube", 1);
   // Unscaled, the profile would pass about growth x Q too much (measured
-  // +1.97 %: 0.06 mL/s, four times the tolerance below).
+  // +1.97 %: 0.06 mL/s, four times the tolerance).
   EXPECT_GT(growth, 0.015) << "the cap should widen for the test to mean something";
-  for (size_t k = 1; k < t.size(); ++k) {
-    const double Q = 3 * 0.5 * (1 - std::cos(M_PI * t[k] / 0.01));  // the cosine ramp
-    EXPECT_NEAR(flow[k], Q, 5e-3 * 3) << "t = " << t[k];
-  }
 }
 
 // The paper's initialization (Sec. 2.4): the wall prestressed by

@@ -42,16 +42,21 @@ struct RunResult {
 };
 
 /// Runs a shell command, capturing its output and exit code.
+/// The whole content of `file` ("" if it cannot be read).
+inline std::string file_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 inline RunResult run(const std::string& command) {
   RunResult r;
   const std::string log = std::filesystem::temp_directory_path() /
                           ("tunica-run-" + std::to_string(::getpid()) + ".log");
   const int status = std::system((command + " >" + log + " 2>&1").c_str());
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  r.output = s.str();
+  r.output = file_text(log);
   std::filesystem::remove(log);
   return r;
 }
