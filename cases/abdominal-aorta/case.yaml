@@ -94,25 +94,28 @@ solver: {linear: reused-lu, newton: {rtol: 1e-6}}
 outputs:
   slices:
     infrarenal: {point: [0, 0, -10], normal: [0, 0, 1]}
-# The paper's initialization (Sec. 2.4; docs/prestress.md): a rigid-wall
-# flow at the waveforms' values at t = 0 (ramped together, so the flows
-# balance at every step) against the RCR's pressure at t = 0 (R_p and the
-# capacitor's periodic-state pressure), the prestress under its traction,
-# then the FSI run from that flow. Tolerance: 1e-4 of the wall's mean
-# thickness (0.094 cm at coarse).
+# The paper's initialization (Sec. 2.4; docs/prestress.md): the steady
+# rigid-wall flow at the waveforms' values at t = 0 (four load steps of a
+# steady Navier-Stokes solve, every flow ramped together, so they balance at
+# each) against R_p and the capacitor's pressure at t = 0, the prestress
+# under its traction, then the FSI run from that flow. Steady, not a time
+# run: the aorta's slowest viscous mode decays in R^2/(nu j0^2) = 4.6 s, so
+# 0.1 s of flow at dt 1 ms was still developing (3 Newton iterations a step
+# at its end). Tolerance 5e-5 cm: 5e-4 of the mean wall thickness (0.094 cm
+# at coarse); the GOH wall needs relaxation 0.4 and about 65 iterations.
 prestress:
-  tolerance: 1e-5 cm
-  max_iterations: 60
+  tolerance: 5e-5 cm
+  max_iterations: 100
   relaxation: 0.4
   flow:
-    fluid.inlet: {face: inlet, flow: 27.971304 mL/s, ramp: 0.05 s}
+    fluid.inlet: {face: inlet, flow: 27.971304 mL/s, ramp: {duration: 4 s, shape: linear}}
     fluid.flows:
-      outlet_celiac: {outflow: 8.875649 mL/s, ramp: 0.05 s}
-      outlet_sma: {outflow: 5.379181 mL/s, ramp: 0.05 s}
-      outlet_left_renal: {outflow: 5.821043 mL/s, ramp: 0.05 s}
-      outlet_right_renal: {outflow: 5.821043 mL/s, ramp: 0.05 s}
+      outlet_celiac: {outflow: 8.875649 mL/s, ramp: {duration: 4 s, shape: linear}}
+      outlet_sma: {outflow: 5.379181 mL/s, ramp: {duration: 4 s, shape: linear}}
+      outlet_left_renal: {outflow: 5.821043 mL/s, ramp: {duration: 4 s, shape: linear}}
+      outlet_right_renal: {outflow: 5.821043 mL/s, ramp: {duration: 4 s, shape: linear}}
     fluid.outlets: {outlet_aorta: {type: resistance, R: 330.69, P_d: 96247.2}}
-    time: {dt: 1e-3 s, steps: 100}
+    time: {dt: 1 s, steps: 4, quasi_static: true}
 # The paper's four wall models (its AA table): one mesh, one solve each
 # (make -f Makefile.cases CASE=abdominal-aorta VARIANT=nh-1 all).
 variants:

@@ -60,15 +60,15 @@ boundary_conditions:
 time: {dt: 1e-3 s, end_time: 2 s, output_every: 10, period: 1 s}
 solver: {linear: reused-lu, newton: {rtol: 1e-6}}
 prestress:
-  tolerance: 1e-5 cm
-  max_iterations: 60
+  tolerance: 5e-5 cm
+  max_iterations: 100
   relaxation: 0.4
   flow:
-    fluid.inlet: {face: inlet, flow: 2.074388 mL/s, ramp: 0.05 s}
+    fluid.inlet: {face: inlet, flow: 2.074388 mL/s, ramp: {duration: 4 s, shape: linear}}
     fluid.outlets:
       outlet_aorta: {type: resistance, R: 740.38, P_d: 96247.2}
       outlet_right_iliac: {type: resistance, R: 597.61, P_d: 96247.2}
-    time: {dt: 1e-3 s, steps: 100}
+    time: {dt: 1 s, steps: 4, quasi_static: true}
 variants:
   goh-k0: {material.wall.kappa: 0}
   goh-k0.226: {}

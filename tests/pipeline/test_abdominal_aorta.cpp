@@ -2,10 +2,10 @@
 // - the waveforms in cases/abdominal-aorta/flows and
 //   cases/simvascular-demo/flows are what make_flows.py writes (same bytes),
 //   and each table closes its one-second period;
-// - the case's initialization flow (prestress.flow: the rigid-wall flow that
-//   loads the prestress and starts the FSI run) on its own coarse mesh, two
-//   steps of the ramp: the four visceral outlets pass their prescribed
-//   outflows (the cosine ramp, written out here) to 1e-6, the inflow its
+// - the case's initialization flow (prestress.flow: the steady rigid-wall
+//   flow that loads the prestress and starts the FSI run) on its own coarse
+//   mesh, its first load step: the four visceral outlets pass their
+//   prescribed outflows (the linear ramp, written out here) to 1e-6, the inflow its
 //   sum, the infrarenal outlet the rest (mass balance of the rigid lumen),
 //   its pressure R_p Q + P_c(0).
 // The whole case (initial flow, prestress, two cardiac cycles of FSI, four
@@ -62,18 +62,18 @@ TEST(AbdominalAorta, TheWaveformsAreWhatTheirGeneratorWrites) {
   EXPECT_EQ(files, 6);
 }
 
-// Q(t) of a flow ramped to `to` by the cosine over 0.05 s (prestress.flow's).
-double ramped(double t, double to) { return to * 0.5 * (1 - std::cos(M_PI * std::min(t, 0.05) / 0.05)); }
+// Q(t) of a flow ramped to `to` linearly over 4 s (prestress.flow's load steps).
+double ramped(double t, double to) { return to * std::min(t, 4.0) / 4; }
 
 TEST(AbdominalAorta, TheInitialFlowPassesThePrescribedOutflowsAndTheRestLeavesThroughTheRcrOutlet) {
   const TempDir dir("aa-initial-flow");
-  // A copy of the case whose initialization flow runs 2 steps (of 100).
+  // A copy of the case whose steady initialization flow runs its first load step (of 4).
   fs::copy(std::string(TUNICA_SOURCE_DIR) + "/cases/abdominal-aorta", dir / "abdominal-aorta",
            fs::copy_options::recursive);
   std::string text = file_text(dir / "abdominal-aorta/case.yaml");
-  const std::string steps = "time: {dt: 1e-3 s, steps: 100}";
+  const std::string steps = "time: {dt: 1 s, steps: 4, quasi_static: true}";
   ASSERT_NE(text.find(steps), std::string::npos);
-  text.replace(text.find(steps), steps.size(), "time: {dt: 1e-3 s, steps: 2}");
+  text.replace(text.find(steps), steps.size(), "time: {dt: 1 s, steps: 1, quasi_static: true}");
   write_file(dir / "abdominal-aorta/case.yaml", text);
   const std::string runs = dir / "runs", case_dir = dir / "abdominal-aorta";
   RunResult r = run(make(runs, "CASE=" + case_dir + " LEVEL=coarse mesh"));
@@ -84,7 +84,7 @@ TEST(AbdominalAorta, TheInitialFlowPassesThePrescribedOutflowsAndTheRestLeavesTh
   ASSERT_EQ(r.code, 0) << r.output;
   const auto c = read_columns(out + "/outlets.csv");
   const auto& t = c.at("time");
-  ASSERT_EQ(t.size(), 3u);
+  ASSERT_EQ(t.size(), 2u);
   const std::map<std::string, double> outflow = {{"outlet_celiac", 8.875649}, {"outlet_sma", 5.379181},
                                                  {"outlet_left_renal", 5.821043}, {"outlet_right_renal", 5.821043}};
   for (size_t k = 1; k < t.size(); ++k) {
