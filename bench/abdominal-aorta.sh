@@ -1,28 +1,27 @@
 #!/usr/bin/env bash
 # The paper's Sec. 3.3 set-up end to end at coarse (a bench, not CI): a copy
 # of cases/abdominal-aorta (or CASE=simvascular-demo) whose FSI run lasts
-# FSI_TIME (default 10 ms of the first cycle) and whose initialization flow
-# takes INIT_STEPS steps (default 100, the case's), through `make` stage by
-# stage: wall time and peak memory of each, then the run's summaries
+# FSI_TIME (default 10 ms of the first cycle), through `make` stage by stage
+# (mesh, fibers, prestress with its steady initialization flow, the FSI
+# solve): wall time and peak memory of each, then the run's summaries
 # (outlets-cycle.json, slices.json, the prestress's iterations).
-# Usage: [CASE=abdominal-aorta] [VARIANT=goh-k0] [FSI_TIME=0.01] [INIT_STEPS=100] [OUT=/tmp/tunica-aa] bench/abdominal-aorta.sh
+# Usage: [CASE=abdominal-aorta] [VARIANT=goh-k0] [FSI_TIME=0.01] [OUT=/tmp/tunica-aa] bench/abdominal-aorta.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 CASE=${CASE:-abdominal-aorta}
 FSI_TIME=${FSI_TIME:-0.01}
-INIT_STEPS=${INIT_STEPS:-100}
 OUT=${OUT:-/tmp/tunica-aa}
 VARIANT=${VARIANT:-}
 mkdir -p "$OUT"
 rm -rf "$OUT/$CASE"
 cp -r "cases/$CASE" "$OUT/$CASE"
-python3 - "$OUT/$CASE/case.yaml" "$FSI_TIME" "$INIT_STEPS" <<'PY'
-import re, sys
-path, end, steps = sys.argv[1], sys.argv[2], sys.argv[3]
+python3 - "$OUT/$CASE/case.yaml" "$FSI_TIME" <<'PY'
+import sys
+path, end = sys.argv[1], sys.argv[2]
 text = open(path).read()
-text = text.replace("time: {dt: 1e-3 s, end_time: 2 s,", "time: {dt: 1e-3 s, end_time: %s s," % end, 1)
-text = text.replace("time: {dt: 1e-3 s, steps: 100}", "time: {dt: 1e-3 s, steps: %s}" % steps, 1)
-open(path, "w").write(text)
+old = "time: {dt: 1e-3 s, end_time: 2 s,"
+assert old in text, "the case's time section changed"
+open(path, "w").write(text.replace(old, "time: {dt: 1e-3 s, end_time: %s s," % end, 1))
 PY
 CSV="$OUT/$CASE-stages.csv"
 echo "stage,wall_s,peak_rss_mb" > "$CSV"
