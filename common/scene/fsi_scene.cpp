@@ -55,15 +55,6 @@ void add_at_velocity_nodes(const fem::NodalConstraints& wall, const fem::Interfa
       for (int k = 0; k < b->n_constrained; ++k) into.constrain(split.velocity_node[size_t(v)], b->Q.col(k));
 }
 
-Vector3d mean_normal(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& tris) {
-  Vector3d n = Vector3d::Zero();
-  for (const auto& t : tris) {
-    const Vector3d a = (mesh.nodes[size_t(t[1])] - mesh.nodes[size_t(t[0])])
-                           .cross(mesh.nodes[size_t(t[2])] - mesh.nodes[size_t(t[0])]);
-    n += n.dot(a) < 0 ? Vector3d(-a) : a;
-  }
-  return n.normalized();
-}
 
 // The per-step measures of fsi.csv that come from the volume mesh: the
 // deformed lumen volume, the smallest J per region, the interface slip.

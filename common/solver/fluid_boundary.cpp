@@ -14,19 +14,29 @@ namespace tunica::solver {
 
 using Eigen::Vector3d;
 
+Vector3d mean_normal(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& tris) {
+  Vector3d n = Vector3d::Zero();
+  for (const auto& t : tris) {
+    const Vector3d a = (mesh.nodes[size_t(t[1])] - mesh.nodes[size_t(t[0])])
+                           .cross(mesh.nodes[size_t(t[2])] - mesh.nodes[size_t(t[0])]);
+    n += n.dot(a) < 0 ? Vector3d(-a) : a;
+  }
+  return n.normalized();
+}
+
 double face_flatness(const data::TetMesh& mesh, const std::string& face) {
   const auto& tris = mesh.faces.at(face);
-  Vector3d normal = Vector3d::Zero(), centroid = Vector3d::Zero();
+  Vector3d centroid = Vector3d::Zero();
   double area = 0;
   for (const auto& t : tris) {
     const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
-    const Vector3d a = (x1 - x0).cross(x2 - x0);  // triangles need not be oriented alike
-    normal += normal.dot(a) < 0 ? Vector3d(-a) : a;
-    area += 0.5 * a.norm();
-    centroid += 0.5 * a.norm() * (x0 + x1 + x2) / 3;
+    const double a = 0.5 * (x1 - x0).cross(x2 - x0).norm();
+    area += a;
+    centroid += a * (x0 + x1 + x2) / 3;
   }
   if (!(area > 0)) return 0;
-  normal.normalize(), centroid /= area;
+  centroid /= area;
+  const Vector3d normal = mean_normal(mesh, tris);
   double off = 0;
   for (const auto& t : tris)
     for (int v : t) off = std::max(off, std::abs((mesh.nodes[size_t(v)] - centroid).dot(normal)));

@@ -20,6 +20,9 @@
 //
 // Waveforms and ramps: waveform.hpp; outlets: outlets.hpp.
 #pragma once
+#include <Eigen/Core>
+
+#include <array>
 #include <string>
 #include <vector>
 
@@ -55,6 +58,10 @@ struct FluidBoundary {
 /// naming the key and listing the mesh's faces), none named twice, a flow
 /// face must be a cap, and some face must carry a pressure (see above).
 FluidBoundary read_fluid_boundary(const ConfigNode& fluid, const data::TetMesh& mesh);
+
+/// The unit mean normal of triangles `tris` (their area vectors summed, each
+/// turned to agree with the sum so far: the triangles need not be oriented alike).
+Eigen::Vector3d mean_normal(const data::TetMesh& mesh, const std::vector<std::array<int, 3>>& tris);
 
 /// How far the face's nodes lie from its mean plane, relative to its
 /// equivalent radius sqrt(area/pi): 0 for a planar cap (InputError-free;

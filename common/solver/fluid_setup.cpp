@@ -52,17 +52,11 @@ std::vector<double> inflow_profile(const data::TetMesh& mesh, const std::vector<
   // The velocity is w along the face's mean normal n; an inlet that is not
   // exactly planar (the boundary layer's side ring tilts its rim triangles)
   // passes int w (n . n_t) dA through it, the projected area, exact for P1.
-  Vector3d mean_normal = Vector3d::Zero();
-  for (const auto& t : faces) {
-    const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
-    const Vector3d a = (x1 - x0).cross(x2 - x0);  // the triangles need not be oriented alike
-    mean_normal += mean_normal.dot(a) < 0 ? Vector3d(-a) : a;
-  }
-  mean_normal.normalize();
+  const Vector3d normal = mean_normal(mesh, faces);
   double flux = 0;
   for (const auto& t : faces) {
     const Vector3d &x0 = mesh.nodes[size_t(t[0])], &x1 = mesh.nodes[size_t(t[1])], &x2 = mesh.nodes[size_t(t[2])];
-    const double A = 0.5 * std::abs((x1 - x0).cross(x2 - x0).dot(mean_normal));
+    const double A = 0.5 * std::abs((x1 - x0).cross(x2 - x0).dot(normal));
     for (int v : t)
       if (index[size_t(v)] >= 0) flux += A / 3 * w[index[size_t(v)]];
   }

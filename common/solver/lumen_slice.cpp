@@ -78,15 +78,16 @@ void reference_section(const data::TetMesh& mesh, int fluid, SlicePlane& s, cons
   if (seed < 0)
     throw InputError(node.file(), "key " + node.key_path("point"),
                      "not in the lumen (no tetrahedron of region 'fluid' of " + mesh.file + " holds it)");
+  auto face = [&](int tet, int skip) {  // the face opposite vertex `skip`, sorted
+    std::array<int, 3> f;
+    for (int a = 0, j = 0; a < 4; ++a)
+      if (a != skip) f[size_t(j++)] = mesh.tets[size_t(tet)][size_t(a)];
+    std::sort(f.begin(), f.end());
+    return f;
+  };
   std::map<std::array<int, 3>, std::vector<int>> by_face;  // sorted face -> indices into cut
   for (size_t i = 0; i < cut.size(); ++i)
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f;
-      for (int a = 0, j = 0; a < 4; ++a)
-        if (a != skip) f[size_t(j++)] = mesh.tets[size_t(cut[i])][size_t(a)];
-      std::sort(f.begin(), f.end());
-      by_face[f].push_back(int(i));
-    }
+    for (int skip = 0; skip < 4; ++skip) by_face[face(cut[i], skip)].push_back(int(i));
   std::vector<char> seen(cut.size(), 0);
   std::vector<int> stack{seed};
   seen[size_t(seed)] = 1;
@@ -98,14 +99,9 @@ void reference_section(const data::TetMesh& mesh, int fluid, SlicePlane& s, cons
     const auto poly = cut_polygon(x, s.point, s.normal);
     s.reference_area += polygon_area(poly, s.normal);
     for (const auto& q : poly) s.reach = std::max(s.reach, (q - s.point).norm());
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f;
-      for (int a = 0, j = 0; a < 4; ++a)
-        if (a != skip) f[size_t(j++)] = mesh.tets[size_t(cut[size_t(i)])][size_t(a)];
-      std::sort(f.begin(), f.end());
-      for (int k : by_face[f])
+    for (int skip = 0; skip < 4; ++skip)
+      for (int k : by_face[face(cut[size_t(i)], skip)])
         if (!seen[size_t(k)]) seen[size_t(k)] = 1, stack.push_back(k);
-    }
   }
   s.reach *= 1.5;  // room for the wall's motion, short of a neighbouring vessel
 }
