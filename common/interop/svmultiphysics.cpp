@@ -17,6 +17,8 @@
 #include "io/fiber_file.hpp"
 #include "io/msh_reader.hpp"
 #include "io/vtk_io.hpp"
+#include "material/fiber_dispersion.hpp"
+#include "material/fiber_switch.hpp"
 #include "material/material_config.hpp"
 #include "mesh/export_simvascular.hpp"
 #include "solver/boundary_conditions.hpp"
@@ -161,7 +163,14 @@ void add_wall_domain(tinyxml2::XMLElement* eq, Problem& p) {
   add(d, "Equation", "struct");
   if (p.wall_model == "goh") {
     tinyxml2::XMLElement* m = add_named(d, "Constitutive_model", "type", "HGO");
-    const double k1 = w.quantity("k1", Dimension::kPressure), k2 = w.number("k2", 0), kappa = w.number("kappa", 0);
+    const double k1 = w.quantity("k1", Dimension::kPressure), k2 = w.number("k2", 0);
+    const material::FiberDispersion dispersion = material::read_fiber_dispersion(w);
+    const double kappa = 0.5 * (dispersion.kappa_ip + dispersion.kappa_op);
+    if (!dispersion.symmetric())
+      p.not_carried.push_back("the non-symmetric fibre dispersion: svMultiPhysics' HGO is rotationally symmetric; "
+                              "exported with kappa = (kappa_ip + kappa_op) / 2");
+    if (material::read_fiber_switch(w).active())
+      p.not_carried.push_back("tension_only: svMultiPhysics' HGO fibres act in compression too");
     add(m, "a4", number(k1)), add(m, "b4", number(k2)), add(m, "a6", number(k1)), add(m, "b6", number(k2));
     add(m, "kappa", number(kappa));
     p.not_carried.push_back("GOH fibre term: svMultiPhysics' HGO uses the J^-2/3-scaled invariants I1~, I4~ in "

@@ -46,6 +46,8 @@ std::vector<material::FiberPair> read_fiber_file(const std::string& file, const 
   const WallQuadratureFile f(file, kFormat, "fibre", mesh);
   const auto a = vectors(f.read("/fiber_a0", 3));
   const auto b = vectors(f.read("/fiber_b0", 3));
+  // The wall normal, for a non-symmetric dispersion (FiberPair::n0 stays 0 without it).
+  const auto n = f.has("/e_r") ? vectors(f.read("/e_r", 3)) : std::vector<Eigen::Vector3d>(a.size(), Eigen::Vector3d::Zero());
   std::vector<material::FiberPair> fibers(a.size());
   for (size_t i = 0; i < a.size(); ++i) {
     for (const auto& [name, v] : {std::make_pair("fiber_a0", &a[i]), std::make_pair("fiber_b0", &b[i])})
@@ -53,7 +55,7 @@ std::vector<material::FiberPair> read_fiber_file(const std::string& file, const 
         throw InputError(file, std::string("dataset ") + name + " [tet " + std::to_string(i / kPoints) + ", point " +
                                    std::to_string(i % kPoints) + "]",
                          "not a unit vector (length " + std::to_string(v->norm()) + ")");
-    fibers[i] = {a[i], b[i]};
+    fibers[i] = {a[i], b[i], n[i]};
   }
   return fibers;
 }

@@ -41,6 +41,7 @@ void write_fiber_file(const std::string& file, const FiberField& field);
 /// naming the file for: not a fibers.h5, another quadrature rule, a
 /// signature that differs from the mesh's ("fibres written for another
 /// mesh"), wrong dataset shapes, directions that are not unit vectors.
+/// FiberPair::n0 is /e_r where the file has it, else zero.
 std::vector<material::FiberPair> read_fiber_file(const std::string& file, const data::TetMesh& mesh);
 
 }  // namespace tunica::io

@@ -11,6 +11,9 @@ namespace tunica::material {
 struct FiberPair {
   Vec3 a0 = Vec3::UnitX();
   Vec3 b0 = Vec3::UnitX();
+  /// The wall normal e_r the families' out-of-plane dispersion is measured
+  /// against (zero where unknown: fibres from a file without /e_r).
+  Vec3 n0 = Vec3::Zero();
 };
 
 /// The two families disposed symmetrically about the axial direction, from the
@@ -23,6 +26,7 @@ struct FiberPair {
 /// The paper prints these formulas with sin(gamma) and cos(gamma) swapped,
 /// i.e. gamma measured from e_r, yet tabulates gamma = 0 for in-plane fibres
 /// (Table 1); we follow the table: gamma here is 90 deg minus the printed one.
+/// n0 is e_r.
 FiberPair goh_fiber_pair(const Vec3& e_c, const Vec3& e_a, const Vec3& e_r, double theta,
                          double gamma = 0.0);
 

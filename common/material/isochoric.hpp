@@ -27,6 +27,8 @@ class IsochoricModel {
   /// Small-strain shear modulus of the model at C = I (for wave speeds, tau).
   virtual double shear_modulus() const = 0;
   virtual bool uses_fibers() const { return false; }
+  /// Whether it needs FiberPair::n0, the wall normal (a non-symmetric dispersion).
+  virtual bool uses_fiber_normals() const { return false; }
   virtual std::string name() const = 0;
   /// The argument of each fibre family's energy (for output; the paper's
   /// I = kappa I1 + (1 - 3 kappa) I4 - 1 for GOH): fills I[0..n) and returns

@@ -20,6 +20,7 @@ class MixedSolid {
   const VolumetricModel& volumetric() const { return *volumetric_; }
   double rho0() const { return volumetric_->rho0(); }
   bool uses_fibers() const { return isochoric_->uses_fibers(); }
+  bool uses_fiber_normals() const { return isochoric_->uses_fiber_normals(); }
   bool incompressible() const { return volumetric_->incompressible(); }
 
   /// Wave speed of the solid tau (formulation.md 2.3): sqrt((K + 4 mu/3)/rho0)

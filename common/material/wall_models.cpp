@@ -8,7 +8,7 @@ namespace tunica::material {
 const std::vector<WallModel>& wall_models() {
   static const std::vector<WallModel> models = {
       {"neo-hookean", false, {"mu"}, &read_neo_hookean},
-      {"goh", true, {"mu", "k1", "k2", "kappa", "theta", "gamma"}, &read_goh},
+      {"goh", true, {"mu", "k1", "k2", "kappa", "kappa_ip", "kappa_op", "tension_only", "theta", "gamma"}, &read_goh},
   };
   return models;
 }

@@ -12,7 +12,12 @@ std::vector<material::FiberPair> read_wall_fibers(const material::Materials& mat
   if (fibers_file.empty())
     throw InputError(case_file, "key material.wall.model",
                      "goh needs fibre directions: pass --fibers fibers.h5 (written by tunica-fiber)");
-  return io::read_fiber_file(fibers_file, mesh);
+  std::vector<material::FiberPair> fibers = io::read_fiber_file(fibers_file, mesh);
+  if (materials.wall->uses_fiber_normals() && !fibers.empty() && fibers.front().n0.isZero())
+    throw InputError(fibers_file, "dataset /e_r",
+                     "missing: the wall's non-symmetric dispersion (kappa_ip != kappa_op) needs the wall normal "
+                     "(re-run tunica-fiber)");
+  return fibers;
 }
 
 std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const data::TetMesh& mesh) {

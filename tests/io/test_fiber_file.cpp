@@ -41,7 +41,13 @@ TEST_F(io_fiber_file, RoundTripAndSignature) {
   for (size_t i = 0; i < back.size(); ++i) {
     EXPECT_EQ(back[i].a0, f.fibers[i].a0);
     EXPECT_EQ(back[i].b0, f.fibers[i].b0);
+    EXPECT_TRUE(back[i].n0.isZero());  // no /e_r in this file
   }
+  // With the local basis, each pair carries its wall normal e_r.
+  f.e_r.assign(f.fibers.size(), Eigen::Vector3d(0, 0.6, 0.8));
+  f.e_c = f.e_a = f.e_r;
+  write_fiber_file(at("fibers.h5"), f);
+  for (const auto& p : read_fiber_file(at("fibers.h5"), wall)) EXPECT_EQ(p.n0, Eigen::Vector3d(0, 0.6, 0.8));
   std::vector<size_t> dims;
   read_h5_dataset(at("fibers.h5"), "/fiber_a0", &dims);
   EXPECT_EQ(dims, (std::vector<size_t>{2, 5, 3}));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -40,7 +41,9 @@ TEST(MaterialConfig, GohWallAndFluidParseWithUnits) {
   EXPECT_DOUBLE_EQ(goh->mu(), 4.14e5);  // dyn/cm^2
   EXPECT_DOUBLE_EQ(goh->k1(), 2.0188e7);
   EXPECT_DOUBLE_EQ(goh->k2(), 20);
-  EXPECT_DOUBLE_EQ(goh->kappa(), 0.226);
+  EXPECT_DOUBLE_EQ(goh->dispersion().kappa_ip, 0.226);
+  EXPECT_TRUE(goh->dispersion().symmetric());
+  EXPECT_FALSE(goh->tension_switch().active());  // default: the paper's fibres bear compression
   const auto* vol = dynamic_cast<const SimoTaylorVolumetric*>(&m.wall->volumetric());
   ASSERT_NE(vol, nullptr);
   EXPECT_DOUBLE_EQ(vol->bulk_modulus(), 6.762e6);
@@ -81,7 +84,26 @@ TEST(MaterialConfig, OutOfPlaneAngleAndPlainCgsNumbers) {
   EXPECT_DOUBLE_EQ(a.theta, 0.5);
   EXPECT_NEAR(a.gamma, -10 * kDeg, 1e-15);
   const MixedSolid solid = read_wall_material(wall);
-  EXPECT_DOUBLE_EQ(dynamic_cast<const GOH&>(solid.isochoric()).kappa(), 0.0);  // default: HGO
+  EXPECT_DOUBLE_EQ(dynamic_cast<const GOH&>(solid.isochoric()).dispersion().kappa_op, 0.0);  // default: HGO
+}
+
+TEST(MaterialConfig, GohReadsTheDispersionWeightsAndTheTensionSwitch) {
+  const MixedSolid solid = read_wall_material(section(
+      "{model: goh, mu: 1 kPa, k1: 1 kPa, k2: 20, theta: 40 deg, bulk_modulus: 1 MPa, kappa_ip: 0.25, kappa_op: 0.02,"
+      " tension_only: {criterion: I4, form: smooth, width: 0.02}}"));
+  const auto& goh = dynamic_cast<const GOH&>(solid.isochoric());
+  EXPECT_EQ(goh.dispersion().kappa_ip, 0.25);
+  EXPECT_EQ(goh.dispersion().kappa_op, 0.02);
+  EXPECT_TRUE(solid.uses_fiber_normals());
+  EXPECT_EQ(goh.tension_switch().criterion, FiberSwitch::Criterion::kI4);
+  EXPECT_EQ(goh.tension_switch().form, FiberSwitch::Form::kSmooth);
+  EXPECT_EQ(goh.tension_switch().width, 0.02);
+  const MixedSolid sharp = read_wall_material(
+      section("{model: goh, mu: 1 kPa, k1: 1 kPa, k2: 20, theta: 40 deg, bulk_modulus: 1 MPa, tension_only: {criterion: E}}"));
+  const auto& s = dynamic_cast<const GOH&>(sharp.isochoric()).tension_switch();
+  EXPECT_EQ(s.criterion, FiberSwitch::Criterion::kE);
+  EXPECT_EQ(s.form, FiberSwitch::Form::kSharp);  // the default form
+  EXPECT_FALSE(sharp.uses_fiber_normals());
 }
 
 TEST(MaterialConfig, LinearElasticEitherLameOrYoungPoisson) {
@@ -154,6 +176,23 @@ const Bad kBad[] = {
      "bulk_modulus: 1 MPa}", "material.wall.k1"},
     {"typo", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kapa: 0.1, bulk_modulus: 1 MPa"),
      "material.wall.kapa"},
+    {"kappa_and_kappa_ip", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kappa: 0.1, kappa_ip: 0.1, kappa_op: 0, bulk_modulus: 1 MPa"),
+     "material.wall.kappa"},
+    {"kappa_ip_alone", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kappa_ip: 0.1, bulk_modulus: 1 MPa"), "material.wall.kappa_op"},
+    {"negative_kappa_op", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kappa_ip: 0.1, kappa_op: -0.1, bulk_modulus: 1 MPa"),
+     "material.wall.kappa_op"},
+    {"dispersion_past_the_mean", GOH_WALL("mu: 1 kPa, k1: 1 kPa, kappa_ip: 0.45, kappa_op: 0.2, bulk_modulus: 1 MPa"),
+     "material.wall.kappa_op"},
+    {"tension_only_not_a_map", GOH_WALL("mu: 1 kPa, k1: 1 kPa, tension_only: true, bulk_modulus: 1 MPa"),
+     "material.wall.tension_only"},
+    {"tension_only_without_criterion", GOH_WALL("mu: 1 kPa, k1: 1 kPa, tension_only: {form: smooth}, bulk_modulus: 1 MPa"),
+     "material.wall.tension_only.criterion"},
+    {"tension_only_unknown_criterion", GOH_WALL("mu: 1 kPa, k1: 1 kPa, tension_only: {criterion: I6}, bulk_modulus: 1 MPa"),
+     "material.wall.tension_only.criterion"},
+    {"tension_only_width_of_sharp", GOH_WALL("mu: 1 kPa, k1: 1 kPa, tension_only: {criterion: E, width: 0.1}, bulk_modulus: 1 MPa"),
+     "material.wall.tension_only.width"},
+    {"tension_only_zero_width", GOH_WALL("mu: 1 kPa, k1: 1 kPa, tension_only: {criterion: E, form: smooth, width: 0}, bulk_modulus: 1 MPa"),
+     "material.wall.tension_only.width"},
     {"negative_viscosity", "fluid: {viscosity: -0.04 P}", "material.fluid.viscosity"},
     {"viscosity_not_a_viscosity", "fluid: {viscosity: 0.04 kPa}", "material.fluid.viscosity"},
     {"zero_fluid_density", "fluid: {density: 0}", "material.fluid.density"},
@@ -189,14 +228,25 @@ TEST(MaterialConfig, MessagesSayWhatIsWrong) {
 // to the table with a key this test has no value for fails here first.
 TEST(WallModels, EveryModelReadsItsKeysAndNoOther) {
   const std::map<std::string, std::string> sample = {{"mu", "40 kPa"},    {"k1", "2000 kPa"},   {"k2", "20"},
-                                                     {"kappa", "0.2"},    {"theta", "40 deg"},  {"gamma", "5 deg"}};
+                                                     {"kappa", "0.2"},    {"theta", "40 deg"},  {"gamma", "5 deg"},
+                                                     {"kappa_ip", "0.2"}, {"kappa_op", "0.1"},
+                                                     {"tension_only", "{criterion: E}"}};
+  // Keys that are another form of one already given (kappa or kappa_ip and
+  // kappa_op): the sample takes the first form, and the second in its place.
+  const std::map<std::string, std::string> second_form = {{"kappa_ip", "kappa"}, {"kappa_op", "kappa"}};
   ASSERT_GE(wall_models().size(), 2u);
   for (const WallModel& m : wall_models()) {
-    std::string yaml = "wall: {model: " + m.name + ", bulk_modulus: 600 kPa";
+    std::string yaml = "wall: {model: " + m.name + ", bulk_modulus: 600 kPa", other = yaml;
     for (const std::string& k : m.keys) {
       ASSERT_TRUE(sample.count(k)) << m.name << ": no sample value for key " << k << ": add one to this test";
-      yaml += ", " + k + ": " + sample.at(k);
+      const bool second = second_form.count(k) > 0;
+      const bool replaced = std::any_of(second_form.begin(), second_form.end(), [&](const auto& kv) {
+        return kv.second == k && std::count(m.keys.begin(), m.keys.end(), kv.first);
+      });
+      if (!second) yaml += ", " + k + ": " + sample.at(k);
+      if (!replaced) other += ", " + k + ": " + sample.at(k);
     }
+    if (other != yaml) EXPECT_NO_THROW(read_materials(section(other + "}"))) << other;
     const Materials read = read_materials(section(yaml + "}"));
     ASSERT_TRUE(read.wall) << m.name;
     EXPECT_EQ(read.wall->isochoric().name(), m.name);
