@@ -23,6 +23,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of provenance.json
 find_package(GTest REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonComputationalGeometry IOXML IOLegacy IOImage RenderingCore
              RenderingFreeType)  # the last three: PNG plots without a display (io/curve_plot)
@@ -55,7 +56,7 @@ set(TUNICA_USES_solver core data material fem io)
 set(TUNICA_USES_fiber core data material fem io geometry mesh centerline)
 set(TUNICA_USES_scene core data material fem io solver fiber geometry mesh centerline)
 set(TUNICA_USES_interop core data material fem io geometry mesh solver)
-set(TUNICA_EXTERNAL Eigen3::Eigen yaml-cpp CGAL::CGAL gmsh::gmsh nlohmann_json::nlohmann_json ${TINYXML2_LIBRARY}
+set(TUNICA_EXTERNAL Eigen3::Eigen yaml-cpp CGAL::CGAL gmsh::gmsh nlohmann_json::nlohmann_json OpenSSL::Crypto ${TINYXML2_LIBRARY}
     ${VTK_LIBRARIES} PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 foreach(folder ${TUNICA_LAYERS})
   # A layer may use only what lies below it: the list is checked here.
@@ -86,6 +87,20 @@ foreach(folder ${TUNICA_LAYERS})
   target_link_libraries(tunica_${folder} PUBLIC ${used_targets} ${TUNICA_EXTERNAL})
   vtk_module_autoinit(TARGETS tunica_${folder} MODULES ${VTK_LIBRARIES})
 endforeach()
+# provenance.json's version: `git describe` of the source tree, refreshed at
+# each commit (CMake re-runs when .git/logs/HEAD changes); only
+# core/provenance.cpp sees it, so a commit recompiles that one file.
+set(TUNICA_GIT_DESCRIBE "")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                  OUTPUT_VARIABLE TUNICA_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
+  endif()
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/common/core/provenance.cpp PROPERTIES
+                            COMPILE_DEFINITIONS TUNICA_GIT_DESCRIBE="${TUNICA_GIT_DESCRIBE}")
 # The table for the test that no folder sees a higher one (tests/architecture).
 set(layers_file "set(TUNICA_LAYERS ${TUNICA_LAYERS})\n")
 foreach(folder ${TUNICA_LAYERS})

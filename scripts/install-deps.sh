@@ -8,6 +8,7 @@ PACKAGES=(
   g++ cmake pkg-config make git libgtest-dev
   libgmsh-dev gmsh petsc-dev libcgal-dev libvtk9-dev libyaml-cpp-dev
   libeigen3-dev libhdf5-openmpi-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev libnanoflann-dev
+  libssl-dev  # SHA-256 for provenance.json
   python3 python3-matplotlib python3-numpy python3-vtk9
   bsdutils  # script(1): the tests' pseudo-terminal for the in-place progress line
   # An optimized BLAS/LAPACK for MUMPS's dense fronts (Debian's alternatives

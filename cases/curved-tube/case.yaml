@@ -97,5 +97,16 @@ variants:
   goh-t46-k0.333: {material.wall.theta: 46 deg, material.wall.kappa: 1/3}
   goh-t48-k0.333: {material.wall.theta: 48 deg, material.wall.kappa: 1/3}
   goh-t50-k0.333: {material.wall.theta: 50 deg, material.wall.kappa: 1/3}
+  # Fibres that bear no compression (the paper's Sec. 4; docs/material.md
+  # "Tension-only fibres"; bench/tension-switch.sh measures their Newton
+  # iterations): case 3 (kappa 0, where the I4 and E criteria coincide) and
+  # kappa 2/9, each criterion sharp and smooth.
+  goh-tension-sharp: {material.wall.tension_only: {criterion: I4}}
+  goh-tension-smooth: {material.wall.tension_only: {criterion: I4, form: smooth}}
+  goh-k0.222: {material.wall.kappa: 2/9}
+  goh-k0.222-tension-I4-sharp: {material.wall.kappa: 2/9, material.wall.tension_only: {criterion: I4}}
+  goh-k0.222-tension-I4-smooth: {material.wall.kappa: 2/9, material.wall.tension_only: {criterion: I4, form: smooth}}
+  goh-k0.222-tension-E-sharp: {material.wall.kappa: 2/9, material.wall.tension_only: {criterion: E}}
+  goh-k0.222-tension-E-smooth: {material.wall.kappa: 2/9, material.wall.tension_only: {criterion: E, form: smooth}}
   # The wall alone (the solid scene), inflated by the lumen's pressure.
   inflation: {boundary_conditions.interface: {type: pressure, value: 80 mmHg, ramp: 5 ms}}

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 
 namespace tunica {
 
@@ -42,6 +43,11 @@ int run_tool(const std::string& name, const std::string& description, int argc, 
   }
   try {
     run();
+    try {
+      record_provenance(name, app);
+    } catch (const std::exception& e) {  // the outputs are whole; only their record is missing
+      std::cerr << "warning: " << name << ": provenance.json not written: " << e.what() << std::endl;
+    }
     return kExitOk;
   } catch (const InputError& e) {
     report();

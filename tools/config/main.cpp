@@ -12,6 +12,7 @@
 #include "core/atomic_output.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "core/progress.hpp"
 #include "core/tool.hpp"
 #include "centerline/centerlines.hpp"
@@ -44,13 +45,6 @@ std::string join_words(const std::vector<std::string>& words) {
   std::string s;
   for (const auto& w : words) s += (s.empty() ? "" : " ") + w;
   return s;
-}
-
-std::string section_text(const tunica::CaseConfig& config, const std::string& name) {
-  YAML::Emitter e;
-  e << config.section(name).yaml();
-  return std::string("# ") + name + " of " + config.file() +
-         (config.variant().empty() ? "" : " (variant " + config.variant() + ")") + "\n" + e.c_str() + "\n";
 }
 
 // Every section a stage of the scene reads, read now with that stage's own
@@ -93,7 +87,7 @@ int main(int argc, char** argv) {
         const auto config = tunica::CaseConfig::load(case_file, level, variant);
         if (!section.empty()) {
           if (out.empty()) throw tunica::InputError(case_file, "", "--section needs --out");
-          write_if_changed(out, section_text(config, section));
+          write_if_changed(out, tunica::section_stamp(config, section));
         }
         if (!scene_make.empty()) {
           check_stage_sections(config);

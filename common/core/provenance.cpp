@@ -1,0 +1,163 @@
+#include "core/provenance.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <openssl/evp.h>
+#include <sys/file.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "core/atomic_output.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace tunica {
+namespace {
+
+// One SHA-256 over chunks fed by `feed` (OpenSSL's EVP interface).
+template <class Feed>
+std::string sha256(Feed feed) {
+  EVP_MD_CTX* ctx = EVP_MD_CTX_new();
+  EVP_DigestInit_ex(ctx, EVP_sha256(), nullptr);
+  feed([&](const char* data, size_t n) { EVP_DigestUpdate(ctx, data, n); });
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_DigestFinal_ex(ctx, digest, &len);
+  EVP_MD_CTX_free(ctx);
+  std::string hex;
+  char b[3];
+  for (unsigned i = 0; i < len; ++i) std::snprintf(b, sizeof b, "%02x", digest[i]), hex += b;
+  return hex;
+}
+
+// A file or each file under a folder (sorted, at most kMaxFiles), by path.
+constexpr size_t kMaxFiles = 2000;
+void add_path(const fs::path& p, nlohmann::json& files) {
+  if (fs::is_regular_file(p)) {
+    files[p.lexically_normal().string()] = file_sha256(p.string());
+    return;
+  }
+  std::set<fs::path> under;
+  for (const auto& e : fs::recursive_directory_iterator(p))
+    if (e.is_regular_file() && under.size() < kMaxFiles) under.insert(e.path());
+  for (const fs::path& f : under) files[f.lexically_normal().string()] = file_sha256(f.string());
+}
+
+// Every scalar of the case that names a file or folder beside case.yaml.
+void add_named_files(const CaseConfig& config, const YAML::Node& n, nlohmann::json& files) {
+  if (n.IsMap())
+    for (const auto& kv : n) add_named_files(config, kv.second, files);
+  else if (n.IsSequence())
+    for (const auto& item : n) add_named_files(config, item, files);
+  else if (n.IsScalar() && !n.Scalar().empty() && n.Scalar().find('\n') == std::string::npos) {
+    const fs::path p = config.resolve(n.Scalar());
+    std::error_code ec;
+    if (fs::exists(p, ec) && fs::absolute(p) != fs::absolute(config.file()) && fs::absolute(p) != fs::absolute(config.folder()))
+      add_path(p, files);
+  }
+}
+
+nlohmann::json case_entry(const std::string& file, const std::string& level, const std::string& variant) {
+  const CaseConfig config = CaseConfig::load(file, level, variant);
+  nlohmann::json c = {{"file", config.file()}, {"level", level}, {"variant", variant}};
+  c["sections"] = nlohmann::json::object();
+  for (const std::string& name : case_sections())
+    if (config.section(name).defined()) c["sections"][name] = text_sha256(section_stamp(config, name));
+  c["files"] = nlohmann::json::object();
+  add_named_files(config, config.root().yaml(), c["files"]);
+  return c;
+}
+
+std::string option_value(const CLI::App& app, const std::string& name) {
+  const CLI::Option* o = app.get_option_no_throw(name);
+  return o && o->count() > 0 && !o->results().empty() ? o->results().front() : "";
+}
+
+// Merges `entry` under `tool` into folder/provenance.json, holding a lock
+// on folder/.provenance.lock (two tools of one folder may run at once).
+void merge_entry(const fs::path& folder, const std::string& tool, const nlohmann::json& entry) {
+  const int lock = ::open((folder / ".provenance.lock").c_str(), O_CREAT | O_RDWR, 0644);
+  if (lock >= 0) ::flock(lock, LOCK_EX);
+  nlohmann::json all = nlohmann::json::object();
+  const fs::path file = folder / "provenance.json";
+  if (std::ifstream in(file); in) {
+    try {
+      all = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      all = nlohmann::json::object();  // not ours: start again
+    }
+    if (!all.is_object()) all = nlohmann::json::object();
+  }
+  all[tool] = entry;
+  OutputSet out;
+  std::ofstream(out.add(file.string())) << all.dump(2) << "\n";
+  out.commit();
+  if (lock >= 0) ::close(lock);  // releases the lock
+}
+
+}  // namespace
+
+std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot be read (for its checksum)");
+  return sha256([&](auto update) {
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) update(buffer, size_t(in.gcount()));
+  });
+}
+
+std::string text_sha256(const std::string& text) {
+  return sha256([&](auto update) { update(text.data(), text.size()); });
+}
+
+std::string provenance_version() {
+  const std::string git = TUNICA_GIT_DESCRIBE;
+  return std::string(TUNICA_VERSION) + (git.empty() ? "" : " (git " + git + ")");
+}
+
+std::string section_stamp(const CaseConfig& config, const std::string& name) {
+  YAML::Emitter e;
+  e << config.section(name).yaml();
+  return std::string("# ") + name + " of " + config.file() +
+         (config.variant().empty() ? "" : " (variant " + config.variant() + ")") + "\n" + e.c_str() + "\n";
+}
+
+void record_provenance(const std::string& tool, const CLI::App& app) {
+  // Under MPI the first rank writes for all (the launchers' rank variables).
+  for (const char* rank : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
+    if (const char* r = std::getenv(rank); r && std::string(r) != "0") return;
+  const std::string out = option_value(app, "--out");
+  if (out.empty() || !fs::is_directory(out)) return;
+  nlohmann::json entry = {{"version", provenance_version()}};
+  entry["command"] = nlohmann::json::array();
+  entry["inputs"] = nlohmann::json::object();
+  for (const CLI::Option* o : app.get_options()) {
+    if (o->count() == 0 || o->get_name() == "--help" || o->get_name() == "--version") continue;
+    if (o->get_items_expected_max() == 0) {  // a flag
+      entry["command"].push_back(o->get_name());
+      continue;
+    }
+    for (const std::string& v : o->results()) {
+      entry["command"].push_back(o->get_name());
+      entry["command"].push_back(v);
+      if (o->get_name() != "--out" && fs::exists(v)) add_path(v, entry["inputs"]);
+    }
+  }
+  const std::string case_file = option_value(app, "--case");
+  if (!case_file.empty()) {
+    const std::string level = option_value(app, "--level");
+    entry["case"] = case_entry(case_file, level.empty() ? "coarse" : level, option_value(app, "--variant"));
+  }
+  merge_entry(out, tool, entry);
+}
+
+}  // namespace tunica
