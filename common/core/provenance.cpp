@@ -99,7 +99,7 @@ void merge_entry(const fs::path& folder, const std::string& tool, const nlohmann
   }
   all[tool] = entry;
   OutputSet out;
-  std::ofstream(out.add(file.string())) << all.dump(2) << "\n";
+  write_text_file(out.add(file.string()), all.dump(2) + "\n");
   out.commit();
   if (lock >= 0) ::close(lock);  // releases the lock
 }

@@ -164,7 +164,7 @@ void StepLog::write_json(const std::string& file) const {
                       {"peak_memory_mb", mb(peak)},
                       {"max_memory_mb", max_bytes_ > 0 ? nlohmann::json(mb(max_bytes_)) : nlohmann::json(nullptr)}};
   OutputSet out;
-  std::ofstream(out.add(file)) << j.dump(1) << '\n';
+  write_text_file(out.add(file), j.dump(1) + "\n");
   out.commit();
 }
 

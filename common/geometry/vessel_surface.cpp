@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "io/vtk_io.hpp"
@@ -144,7 +145,7 @@ void write_vessel_surface(const VesselSurface& s, const std::string& vtp_file,
     }
     faces.push_back(f);
   }
-  std::ofstream(faces_file) << nlohmann::json{{"faces", faces}}.dump(2) << "\n";
+  write_text_file(faces_file, nlohmann::json{{"faces", faces}}.dump(2) + "\n");
 }
 
 }  // namespace tunica::geometry

@@ -96,6 +96,7 @@ void write_series(const std::string& file, const std::function<double(double)>& 
     const double t = end * i / (rows - 1);
     out << number(t) << " " << number(f(t)) << "\n";
   }
+  close_checked(out, file);
 }
 
 tinyxml2::XMLElement* add(tinyxml2::XMLElement* parent, const char* name, const std::string& text = "") {
@@ -370,7 +371,7 @@ SvMultiPhysicsCase export_svmultiphysics(const CaseConfig& config, const std::st
   result.not_carried = p.not_carried;
   std::vector<std::string> relative;
   for (const auto& f : result.files) relative.push_back(f.substr(dir.size() + 1));
-  std::ofstream(out.add(dir + "/README.md")) << readme(p, relative);
+  write_text_file(out.add(dir + "/README.md"), readme(p, relative));
   result.files.push_back(dir + "/README.md");
   out.commit();
   return result;

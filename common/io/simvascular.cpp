@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 
 namespace tunica::io {
@@ -166,7 +167,7 @@ std::string num(double v) {
 class Writer {
  public:
   explicit Writer(const std::string& file) : file_(file), out_(file) {
-    if (!out_) throw std::runtime_error("cannot write " + file);
+    if (!out_) write_error(file);
     out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n";
   }
 
@@ -206,8 +207,7 @@ class Writer {
     close();
   }
   void finish() {
-    out_.close();
-    if (!out_) throw std::runtime_error("cannot write " + file_);
+    close_checked(out_, file_);
   }
 
  private:

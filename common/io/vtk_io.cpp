@@ -18,12 +18,15 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <vtkErrorCode.h>
 
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 
 namespace tunica::io {
@@ -121,7 +124,12 @@ void write_xml(Writer* writer, vtkDataObject* data, const std::string& file) {
   writer->SetFileName(file.c_str());
   writer->SetInputData(data);
   writer->SetDataModeToAppended();
-  if (writer->Write() != 1) throw std::runtime_error("cannot write " + file);
+  // VTK reports a full disk in the error code, not always in Write()'s value.
+  errno = 0;
+  const int ok = writer->Write();
+  const unsigned long code = writer->GetErrorCode();
+  if (code == vtkErrorCode::OutOfDiskSpaceError) write_error(file, "out of disk space");
+  if (ok != 1 || code != vtkErrorCode::NoError) write_error(file, "the VTK writer failed");
 }
 
 // Runs `reader` on `file`; InputError if the file is missing or VTK reports an error.

@@ -367,12 +367,7 @@ void XdmfWriter::write_xdmf() const {
   x += "    </Grid>\n  </Domain>\n</Xdmf>\n";
   OutputSet out;
   const std::string tmp = out.add(xdmf_file());
-  {
-    std::ofstream f(tmp);
-    f << x;
-    f.close();
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-  }
+  write_text_file(tmp, x);
   out.commit();
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/gmsh_session.hpp"
 #include "core/progress.hpp"
@@ -171,7 +172,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
   if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
   if (mesh.bridge_tets > 0) j["bridge_tetrahedra"] = mesh.bridge_tets;
   if (mesh.wall_layers > 0) j["wall_layers"] = mesh.wall_layers;
-  std::ofstream(file) << j.dump(2) << "\n";
+  write_text_file(file, j.dump(2) + "\n");
 }
 
 }  // namespace tunica::mesh

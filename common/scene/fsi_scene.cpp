@@ -170,7 +170,7 @@ class FsiHistory {
     csv_ += "\n";
     if (rank != 0) return;
     OutputSet out;
-    std::ofstream(out.add(file_)) << csv_;
+    write_text_file(out.add(file_), csv_);
     out.commit();
   }
 

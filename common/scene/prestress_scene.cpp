@@ -243,7 +243,7 @@ void write_prestress(const PrestressInputs& in, const CaseConfig& config, const 
           {{"displacement_inf", it.displacement}, {"newton_iterations", it.newton_iterations}, {"seconds", it.seconds}});
     log.update(case_json(config));
     OutputSet out;
-    std::ofstream(out.add(summary.log_file)) << log.dump(2) << "\n";
+    write_text_file(out.add(summary.log_file), log.dump(2) + "\n");
     io::write_prestress_file(in.out_file, io::wall_mesh_signature(p.mesh), sigma0);
     out.commit();
   }

@@ -63,7 +63,7 @@ void FaceHistory::record(const fem::PartitionedMesh& pm, double t, Vec u, Vec y)
   csv_ += "\n";
   if (pm.rank() == 0) {
     OutputSet out;
-    std::ofstream(out.add(file_)) << csv_;
+    write_text_file(out.add(file_), csv_);
     out.commit();
   }
 }
@@ -105,7 +105,7 @@ void write_face_cycle(const std::string& csv, const std::string& file, double wi
     j["faces"][face] = {{"flow", extremes(t, table.numbers(name), first)}, {"pressure", p}};
   }
   OutputSet out;
-  std::ofstream(out.add(file)) << j.dump(2) << "\n";
+  write_text_file(out.add(file), j.dump(2) + "\n");
   out.commit();
 }
 

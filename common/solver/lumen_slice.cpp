@@ -158,7 +158,7 @@ void write_slice_summary(const std::string& file, const std::vector<SlicePlane>&
                  {"relative_change", lo > 0 ? (hi - lo) / lo : 0.0}};
   }
   OutputSet out;
-  std::ofstream(out.add(file)) << j.dump(2) << "\n";
+  write_text_file(out.add(file), j.dump(2) + "\n");
   out.commit();
 }
 

@@ -117,7 +117,7 @@ void RunLog::write(const std::string& status, const std::string& error, const fe
   if (!error.empty()) log_["error"] = error;
   if (rank != 0) return;
   OutputSet out;
-  std::ofstream(out.add(file_)) << log_.dump(1) << '\n';
+  write_text_file(out.add(file_), log_.dump(1) + "\n");
   out.commit();
 }
 

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
         } else {
           const auto overrides = parse_sets(kind, sets);
           branches = g::make_idealized(kind, overrides);
-          std::ofstream(files.add(out + "/case.yaml")) << g::idealized_case_yaml(kind, overrides);
+          tunica::write_text_file(files.add(out + "/case.yaml"), g::idealized_case_yaml(kind, overrides));
         }
         g::write_branches(out, branches, files);
         files.commit();

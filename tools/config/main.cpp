@@ -37,7 +37,7 @@ std::string read_text(const std::string& file) {
 void write_if_changed(const std::string& file, const std::string& text) {
   if (read_text(file) == text) return;
   tunica::OutputSet out;
-  std::ofstream(out.add(file)) << text;
+  tunica::write_text_file(out.add(file), text);
   out.commit();
 }
 
