@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "core/error.hpp"
@@ -57,6 +58,10 @@ int run_tool(const std::string& name, const std::string& description, int argc, 
     report();
     std::cerr << "numerical error: " << e.what() << std::endl;
     return kExitNumerical;
+  } catch (const std::filesystem::filesystem_error& e) {  // a folder that cannot be made or read: the user's
+    report();
+    std::cerr << "error: " << e.what() << std::endl;
+    return kExitBadInput;
   } catch (const YAML::ParserException& e) {  // YAML read outside CaseConfig
     report();
     std::cerr << "error: " << e.what() << std::endl;
