@@ -108,7 +108,7 @@ ifdef SCENE_FILE
 # ---- stage 3: FSI mesher (needs the scene: a rigid wall meshes the lumen only) --
 RIGID := $(filter rigid,$(SCENE_WALL))
 MESH := $(RUN)/mesh.msh $(RUN)/mesh.vtu $(RUN)/mesh-faces.vtp $(RUN)/mesh-quality.json
-$(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL)) $(SECTIONS)/mesh.yaml $(RUN)/scene.mk $(BIN)/tunica-mesh
+$(MESH) &: $(LUMEN) $(if $(RIGID),,$(WALL) $(SECTIONS)/wall.yaml) $(SECTIONS)/mesh.yaml $(RUN)/scene.mk $(BIN)/tunica-mesh
 	$(BIN)/tunica-mesh --case $(CASE_YAML) --level $(LEVEL) --lumen $(RUN)/lumen.vtp \
 	  $(if $(RIGID),--lumen-only,--exterior $(RUN)/exterior.vtp) --out $(RUN)
 mesh-scene: $(MESH)

@@ -32,6 +32,11 @@ struct TetMesh {
   std::vector<int> original_node;
   std::size_t n_original_nodes = 0;
   std::vector<std::size_t> node_tags;     ///< per node: its gmsh tag
+  /// A layered wall (physical volumes wall_<layer>, read as the region
+  /// "wall"): the layers from the lumen out, and per tet its layer (-1 in
+  /// the fluid). Both empty for a one-layer wall.
+  std::vector<std::string> layer_names;
+  std::vector<int> tet_layer;
 
   /// Index of region `name` in region_names, -1 if absent.
   int region_index(const std::string& name) const;

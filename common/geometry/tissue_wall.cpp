@@ -37,7 +37,7 @@ void ThicknessRatio::check_names(const std::vector<data::Branch>& branches,
 }
 
 ThicknessRatio read_thickness_ratio(const ConfigNode& wall) {
-  wall.allow_only({"delta", "branches", "contours"});
+  wall.allow_only({"delta", "branches", "contours", "layers"});  // layers: the mesher's (mesh/tissue_layers.hpp)
   auto positive = [&](const ConfigNode& node, const std::string& key) {
     const double d = node.number(key, 0.0);
     if (!(d > 0))

@@ -3,6 +3,7 @@
 #include <gmsh.h>
 
 #include <algorithm>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -57,6 +58,30 @@ std::vector<std::string> names_of(const std::vector<Group>& groups) {
   return n;
 }
 
+// A layered wall's physical volumes wall_<layer> (mesh/tissue_layers.hpp)
+// read as the one region "wall", each entity's layer kept: every reader
+// of the wall sees it whole. Unchanged when the file has a "wall" volume.
+std::vector<Group> merge_tissue_layers(std::vector<Group> volumes, TetMesh& mesh, std::map<int, int>& entity_layer) {
+  const auto is_layer = [](const Group& g) { return g.name.rfind("wall_", 0) == 0; };
+  if (std::any_of(volumes.begin(), volumes.end(), [](const Group& g) { return g.name == "wall"; }) ||
+      std::none_of(volumes.begin(), volumes.end(), is_layer))
+    return volumes;
+  std::vector<Group> out;
+  Group wall{3, 0, "wall", {}};
+  for (const Group& g : volumes) {
+    if (!is_layer(g)) {
+      out.push_back(g);
+      continue;
+    }
+    if (wall.tag == 0) wall.tag = g.tag;
+    for (int e : g.entities) entity_layer[e] = int(mesh.layer_names.size()), wall.entities.push_back(e);
+    mesh.layer_names.push_back(g.name.substr(5));
+  }
+  out.push_back(wall);
+  std::sort(out.begin(), out.end(), [](const Group& a, const Group& b) { return a.tag < b.tag; });
+  return out;
+}
+
 // Requested names must all be present; empty request = all.
 std::vector<const Group*> select(const std::vector<Group>& groups, const std::vector<std::string>& wanted,
                                  const std::string& file, const std::string& kind) {
@@ -106,7 +131,7 @@ struct RawTets {
 };
 
 RawTets read_tets(const std::vector<Group>& volumes, const std::vector<const Group*>& kept,
-                  const std::string& file, TetMesh& mesh) {
+                  const std::map<int, int>& entity_layer, const std::string& file, TetMesh& mesh) {
   // An entity in two physical volumes would make a tet both fluid and wall.
   std::map<int, std::string> owner;
   for (const auto& g : volumes)
@@ -123,9 +148,11 @@ RawTets read_tets(const std::vector<Group>& volumes, const std::vector<const Gro
     mesh.region_tags.push_back(g->tag);
     for (int e : g->entities) {
       const auto n = element_nodes(3, e, kTetrahedron, file, g->name);
+      const auto layer = entity_layer.find(e);
       for (std::size_t i = 0; i + 3 < n.size(); i += 4) {
         raw.tets.push_back({n[i], n[i + 1], n[i + 2], n[i + 3]});
         raw.region.push_back(index);
+        if (!entity_layer.empty()) mesh.tet_layer.push_back(layer == entity_layer.end() ? -1 : layer->second);
       }
     }
   }
@@ -260,10 +287,11 @@ TetMesh read_msh(const std::string& file, const MshReadOptions& options) {
     throw InputError(file, "", std::string("gmsh cannot read it: ") + e.what());
   }
   try {
-    const auto volumes = physical_groups(3);
+    std::map<int, int> entity_layer;
+    const auto volumes = merge_tissue_layers(physical_groups(3), mesh, entity_layer);
     if (volumes.empty()) throw InputError(file, "", "no tetrahedra: the file has no physical volume");
     const auto kept = select(volumes, options.regions, file, "physical volume");
-    const RawTets raw = read_tets(volumes, kept, file, mesh);
+    const RawTets raw = read_tets(volumes, kept, entity_layer, file, mesh);
     build_nodes(raw, volumes, file, mesh);
     read_faces(physical_groups(2), options, file, mesh);
   } catch (const std::string& e) {

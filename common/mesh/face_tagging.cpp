@@ -32,7 +32,7 @@ Numbering number_tets(const RawMesh& raw, FsiMesh& result) {
   };
   const double scale = std::pow(result.min_size, 3);
   static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  for (const auto& [t, region, prism] : raw.tets) {
+  for (const auto& [t, region, prism, layer] : raw.tets) {
     std::array<int, 4> ids;
     for (int k = 0; k < 4; ++k) ids[size_t(k)] = node(t[size_t(k)]);
     const auto& N = result.nodes;
@@ -44,6 +44,7 @@ Numbering number_tets(const RawMesh& raw, FsiMesh& result) {
     result.tets.push_back(ids);
     result.region.push_back(region);
     result.from_prism.push_back(char(prism));
+    if (!result.tissue_layers.empty()) result.tissue_layer.push_back(region == 2 ? layer : -1);
     for (const auto& f : faces)
       ++out.face_count[sorted({t[size_t(f[0])], t[size_t(f[1])], t[size_t(f[2])]})][size_t(region - 1)];
   }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -82,14 +83,17 @@ void write_msh(const std::string& file, const FsiMesh& mesh) {
   core::GmshSession session;
   try {
     gmsh::model::add("tunica-mesh");
-    const bool wall = std::count(mesh.region.begin(), mesh.region.end(), 2) > 0;
-    gmsh::model::addDiscreteEntity(3, 1);
-    if (wall) gmsh::model::addDiscreteEntity(3, 2);
-    std::vector<int> owner(mesh.nodes.size(), 2);
+    // Volume entities: 1 the fluid, 2 the wall or 2 + l its tissue layer l.
+    const bool layered = !mesh.tissue_layers.empty();
+    auto entity = [&](size_t e) { return mesh.region[e] == 1 ? 1 : layered ? 2 + mesh.tissue_layer[e] : 2; };
+    const int entities = std::count(mesh.region.begin(), mesh.region.end(), 2) == 0 ? 1
+                         : layered ? 1 + int(mesh.tissue_layers.size())
+                                   : 2;
+    for (int v = 1; v <= entities; ++v) gmsh::model::addDiscreteEntity(3, v);
+    std::vector<int> owner(mesh.nodes.size(), entities + 1);  // the lowest entity using a node
     for (size_t e = 0; e < mesh.tets.size(); ++e)
-      if (mesh.region[e] == 1)
-        for (int n : mesh.tets[e]) owner[size_t(n)] = 1;
-    for (int v = 1; v <= (wall ? 2 : 1); ++v) {
+      for (int n : mesh.tets[e]) owner[size_t(n)] = std::min(owner[size_t(n)], entity(e));
+    for (int v = 1; v <= entities; ++v) {
       std::vector<size_t> tags;
       std::vector<double> xyz;
       for (size_t n = 0; n < mesh.nodes.size(); ++n)
@@ -100,10 +104,11 @@ void write_msh(const std::string& file, const FsiMesh& mesh) {
       gmsh::model::mesh::addNodes(3, v, tags, xyz);
       std::vector<size_t> conn;
       for (size_t e = 0; e < mesh.tets.size(); ++e)
-        if (mesh.region[e] == v)
+        if (entity(e) == v)
           for (int n : mesh.tets[e]) conn.push_back(size_t(n) + 1);
       gmsh::model::mesh::addElementsByType(v, 4, {}, conn);
-      gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {v}, v), v == 1 ? "fluid" : "wall");
+      const std::string name = v == 1 ? "fluid" : layered ? "wall_" + mesh.tissue_layers[size_t(v - 2)] : "wall";
+      gmsh::model::setPhysicalName(3, gmsh::model::addPhysicalGroup(3, {v}, v), name);
     }
     for (size_t i = 0; i < mesh.face_names.size(); ++i) {
       const int tag = int(i) + 1;
@@ -137,6 +142,7 @@ void write_vtu(const std::string& file, const FsiMesh& mesh) {
   g.points = mesh.nodes;
   g.tetrahedra = mesh.tets;
   g.cell_data["Region"] = integer_array(mesh.region);
+  if (!mesh.tissue_layers.empty()) g.cell_data["TissueLayer"] = integer_array(mesh.tissue_layer);
   io::write_vtu(file, g);
 }
 

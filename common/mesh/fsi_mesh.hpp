@@ -50,10 +50,17 @@ struct FsiMesh {
                                          ///< Delaunay fill at a wall bridge, bridge_fill.hpp), "delaunay", "" (no wall)
   long bridge_tets = 0;                  ///< tetrahedra of the bridge fill
   int wall_layers = 0;                   ///< layers of an extruded wall
+  /// A layered tissue wall (tissue_layers.hpp), empty for one layer: the
+  /// layers' names and fractions from the lumen out, and per tet its layer
+  /// (-1 in the fluid). Written as physical volumes wall_<name> instead of wall.
+  std::vector<std::string> tissue_layers;
+  std::vector<double> tissue_fractions;
+  std::vector<int> tissue_layer;
 };
 
-/// Writers: gmsh 4.1 .msh with physical groups (volumes fluid, wall; the
-/// surfaces of face_names); .vtu with cell data Region; .vtp of the tagged
+/// Writers: gmsh 4.1 .msh with physical groups (volumes fluid, wall or
+/// wall_<layer> per tissue layer; the surfaces of face_names); .vtu with
+/// cell data Region (and TissueLayer, 0-based, -1 in the fluid); .vtp of the tagged
 /// faces with cell data FaceTag (field data FaceNames); quality .json.
 void write_msh(const std::string& file, const FsiMesh& mesh);
 void write_vtu(const std::string& file, const FsiMesh& mesh);

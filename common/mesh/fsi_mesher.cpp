@@ -14,6 +14,7 @@
 #include "core/step_log.hpp"
 #include "geometry/surface_ops.hpp"
 #include "mesh/mesher_steps.hpp"
+#include "mesh/tissue_layers.hpp"
 #include "mesh/node_relocation.hpp"
 #include "mesh/wall_refinement.hpp"
 
@@ -140,6 +141,13 @@ std::string mesh_once(const MesherInput& in, const SizeField& sizes, bool extrud
   number_and_tag(raw, model, in, result);
   phase.then("elements across the wall, node relocation");
   improve_quality(result, in.wall, exterior);
+  if (!result.tissue_layers.empty()) {
+    phase.then("tissue layers");
+    layer_by_depth(result.tissue_fractions, in.lumen_wall, in.exterior_wall, result);
+    const long faces = tag_layer_interfaces(result);
+    log_info("wall: " + std::to_string(result.tissue_layers.size()) + " tissue layers, " + std::to_string(faces) +
+             " triangles between them");
+  }
   return "";
 }
 
@@ -214,13 +222,18 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
   step.then("size field (local radius, wall thickness)");
   FsiMesh plan;
   plan.wall_elements = in.wall ? options.wall_elements : 0;
+  double thinnest = 1;  // the thinnest tissue layer's share
+  for (const TissueLayer& l : in.wall ? options.tissue_layers : std::vector<TissueLayer>{}) {
+    plan.tissue_layers.push_back(l.name), plan.tissue_fractions.push_back(l.fraction);
+    thinnest = std::min(thinnest, l.fraction);
+  }
   bool extrude = in.wall;
   std::unique_ptr<const SizeField> sizes;
   auto new_size_field = [&] {
     sizes = std::make_unique<const SizeField>(in.lumen_wall, in.exterior_wall,
                                               SizeRule{options.size, options.relative_size, options.min_size,
                                                        options.max_size, plan.wall_elements, extrude,
-                                                       options.wall_layer_aspect});
+                                                       options.wall_layer_aspect, thinnest});
     plan.size = sizes->max_size(), plan.min_size = sizes->min_size();
   };
   new_size_field();
@@ -241,7 +254,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
       result.heights = layer_heights(options.layers, options.ratio, result.bl_thickness);
     }
     result.wall_mesh = !in.wall ? "" : extrude ? "layers" : "delaunay";
-    result.wall_layers = sizes->wall_layers();
+    result.wall_layers = sizes->wall_layers() * int(std::max<size_t>(1, plan.tissue_layers.size()));
     std::string failure;
     try {
       failure = mesh_once(in, *sizes, extrude, interface_algorithm, exterior_projector.get(), result);

@@ -2,11 +2,18 @@
 // the memory bound; from case.yaml's `mesh` section (docs/mesh.md).
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/config.hpp"
 
 namespace tunica::mesh {
+
+/// One layer of a layered tissue wall (tissue_layers.hpp).
+struct TissueLayer {
+  std::string name;   ///< media, adventitia, ...: physical volume wall_<name>
+  double fraction;    ///< of the local wall thickness, in (0, 1); all sum to 1
+};
 
 struct MeshOptions {
   double size = 0;            ///< element size, cm; <= 0: relative_size x the local radius
@@ -20,6 +27,9 @@ struct MeshOptions {
   double bl_relative = 0;   ///< <= 0: max(0.15, enough for h_1 >= 0.2 x the element size)
   bool lumen_only = false;  ///< rigid wall: fluid only, no wall.* groups
   std::int64_t max_memory = 0;  ///< bytes; past it the mesher stops, exit 2 (0: 80 % of the machine's)
+  /// wall.layers (read_tissue_layers): empty for one layer; else each gets
+  /// wall_elements (or the automatic count) across.
+  std::vector<TissueLayer> tissue_layers;
 };
 
 /// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,

@@ -69,6 +69,7 @@ struct RawTet {
   std::array<long, 4> n;  ///< gmsh node tags
   int region;             ///< 1 fluid, 2 wall
   bool prism;             ///< one of the 3 tets of a split prism
+  int tissue_layer = -1;  ///< an extruded wall tet's tissue layer (tissue_layers.hpp); -1: none or not known
 };
 /// The volume elements before numbering.
 struct RawMesh {

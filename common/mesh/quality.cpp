@@ -459,6 +459,21 @@ nlohmann::json quality_report(const FsiMesh& mesh, const QualityOptions& options
     r["min_scaled_jacobian"] = q.min_scaled_jacobian;
     r["scaled_jacobian_histogram"] = q.scaled_jacobian.to_json();
   }
+  if (!mesh.tissue_layers.empty()) {  // each tissue layer as a region of its own
+    std::vector<int> layer_of(mesh.tissue_layer.size());
+    for (size_t e = 0; e < layer_of.size(); ++e) layer_of[e] = mesh.tissue_layer[e] + 1;  // 0: the fluid
+    for (size_t l = 0; l < mesh.tissue_layers.size(); ++l) {
+      const auto q = region_quality(mesh.nodes, mesh.tets, layer_of, int(l) + 1);
+      auto& r = j["tissue_layers"][mesh.tissue_layers[l]];
+      r["order"] = l;
+      r["fraction"] = mesh.tissue_fractions[l];
+      r["tetrahedra"] = q.tets;
+      r["volume"] = q.volume;
+      r["min_dihedral_deg"] = q.min_dihedral_deg;
+      r["dihedral_histogram_10deg"] = q.dihedral.counts;
+      r["min_scaled_jacobian"] = q.min_scaled_jacobian;
+    }
+  }
   if (wall) {
     const auto w = wall_elements_across(mesh, options.wall_stride);
     const std::string every = options.wall_stride == 1 ? "every interface node"

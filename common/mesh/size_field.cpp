@@ -148,7 +148,7 @@ double SizeField::fluid_size(size_t v) const {
 double SizeField::wall_size(size_t v) const {
   const double fluid = fluid_size(v);
   if (thickness_[v] <= 0) return fluid;
-  if (rule_.wall_layers) return std::min(fluid, thickness_[v] / (layers_ * rule_.layer_aspect));
+  if (rule_.wall_layers) return std::min(fluid, rule_.thinnest_layer * thickness_[v] / (layers_ * rule_.layer_aspect));
   if (rule_.wall_elements <= 0) return fluid;
   // A Delaunay wall is sized for one element across: the bisection of
   // wall_refinement.hpp makes the count asked. Sized for n across instead

@@ -36,6 +36,8 @@ struct SizeRule {
                              ///< when that is 0, about one fluid element size thick: the size only keeps
                              ///< the layers from getting flat (layer_aspect)
   double layer_aspect = kWallLayerShare;  ///< least wall layer thickness / interface size
+  double thinnest_layer = 1;  ///< the thinnest tissue layer's share of the thickness (1: one layer), each
+                              ///< extruded in wall_layers() steps
 };
 
 /// Triangles crossed by a radial segment through a layer of tets of size h

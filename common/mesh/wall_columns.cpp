@@ -11,6 +11,7 @@
 #include "core/step_log.hpp"
 #include "mesh/bridge_fill.hpp"
 #include "mesh/mesher_steps.hpp"
+#include "mesh/tissue_layers.hpp"
 #include "mesh/wall_extrusion.hpp"
 
 namespace tunica::mesh {
@@ -50,14 +51,16 @@ void interface_triangles(const ModelEntities& model, const RawMesh& raw, WallExt
   for (long v : nodes) in.node_tags.push_back(v), in.node_xyz.push_back(x.at(size_t(v)));
 }
 
-// The wall in `layers` layers over the interface.
-WallExtrusion extrude_columns(const ModelEntities& model, const MesherInput& in, const RawMesh& raw, int layers) {
+// The wall in `levels` over the interface.
+WallExtrusion extrude_columns(const ModelEntities& model, const MesherInput& in, const RawMesh& raw,
+                              const ColumnLevels& levels) {
   WallExtrusionInput extrusion;
   interface_triangles(model, raw, extrusion);
   extrusion.exterior = &in.exterior_wall;
   extrusion.lumen = &in.lumen_wall;
   extrusion.caps = in.caps();
-  extrusion.layers = layers;
+  extrusion.layers = int(levels.layer.size());
+  extrusion.levels = levels.level;
   extrusion.first_tag = raw.next_tag();
   extrusion.bridges = true;
   return extrude_wall(extrusion);
@@ -71,7 +74,12 @@ void add_nodes(const std::vector<long>& tags, const std::vector<Vector3d>& xyz, 
 
 std::string add_wall_columns(const ModelEntities& model, const MesherInput& in, const SizeField& sizes, RawMesh& raw,
                              FsiMesh& result) {
-  const auto columns = extrude_columns(model, in, raw, sizes.wall_layers());
+  // Each tissue layer in wall_layers() steps, a level on every boundary.
+  std::vector<TissueLayer> tissue;
+  for (size_t l = 0; l < result.tissue_layers.size(); ++l) tissue.push_back({result.tissue_layers[l], result.tissue_fractions[l]});
+  if (tissue.empty()) tissue.push_back({"wall", 1.0});
+  const ColumnLevels levels = column_levels(tissue, sizes.wall_layers());
+  const auto columns = extrude_columns(model, in, raw, levels);
   if (!columns.failure.empty()) return columns.failure;
   add_nodes(columns.new_tags, columns.new_xyz, raw);
   BridgeFill bridge;
@@ -89,7 +97,8 @@ std::string add_wall_columns(const ModelEntities& model, const MesherInput& in, 
     bridge = fill_bridge(fill);
     if (!bridge.failure.empty()) return bridge.failure;
   }
-  for (const auto& t : columns.tets) raw.tets.push_back({t, 2, true});
+  for (size_t i = 0; i < columns.tets.size(); ++i)
+    raw.tets.push_back({columns.tets[i], 2, true, levels.layer[size_t(columns.tet_step[i])]});
   for (const auto& t : columns.exterior) raw.named_faces.push_back({t, "exterior"});
   const auto& caps = in.caps();
   for (size_t k = 0; k < caps.size(); ++k)
@@ -100,7 +109,7 @@ std::string add_wall_columns(const ModelEntities& model, const MesherInput& in, 
   for (const auto& t : bridge.exterior) raw.named_faces.push_back({t, "exterior"});
   result.wall_mesh = "layers+bridge";
   result.bridge_tets = long(bridge.tets.size());
-  log_info("wall: columns of " + std::to_string(sizes.wall_layers()) + " layers; " +
+  log_info("wall: columns of " + std::to_string(levels.layer.size()) + " layers; " +
            std::to_string(columns.bridge_nodes) + " interface nodes at a wall bridge between two lumens, " +
            std::to_string(bridge.rims) + " region(s) filled by Delaunay (" + std::to_string(bridge.tets.size()) +
            " tetrahedra)");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "geometry/surface_ops.hpp"
@@ -95,9 +96,9 @@ class Columns {
   std::vector<char> with_rings(std::vector<char> set, int rings) const;
   void widen_bridge(const std::vector<char>& seed, int rings);
   long tag(int v, int k) const { return k == 0 ? in_.node_tags[size_t(v)] : in_.first_tag + long(v) * n_ + (k - 1); }
-  Vector3d position(int v, int k) const {
-    return X_[size_t(v)] + (double(k) / n_) * length_[size_t(v)] * dir_[size_t(v)];
-  }
+  // Level k's share of the column: k/n, or the given levels (a layered wall's).
+  double level(int k) const { return in_.levels.empty() ? double(k) / n_ : in_.levels[size_t(k)]; }
+  Vector3d position(int v, int k) const { return X_[size_t(v)] + level(k) * length_[size_t(v)] * dir_[size_t(v)]; }
   bool column_prisms(const std::array<int, 3>& t, bool keep, std::string* first_bad, double threshold, double& worst);
   std::vector<char> build(bool keep, std::string* first_bad, double threshold);
   bool every_group_near_bridge(const std::vector<char>& failed) const;
@@ -110,6 +111,8 @@ class Columns {
 
 Columns::Columns(const WallExtrusionInput& in)
     : in_(in), n_(std::max(1, in.layers)), nv_(in.node_tags.size()), length_(nv_, INFINITY), bridge_(nv_, 0) {
+  if (!in.levels.empty() && in.levels.size() != size_t(n_) + 1)
+    throw std::invalid_argument("extrude_wall: need layers + 1 levels");
   std::unordered_map<long, int> local;
   for (size_t i = 0; i < nv_; ++i) local[in.node_tags[i]] = int(i);
   surface_.points = in.node_xyz;
@@ -274,6 +277,7 @@ bool Columns::column_prisms(const std::array<int, 3>& t, bool keep, std::string*
       if (keep) {
         if (sign < 0) std::swap(tet[2], tet[3]);
         out_.tets.push_back(tet);
+        out_.tet_step.push_back(k);
       }
     }
   }

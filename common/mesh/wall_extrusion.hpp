@@ -44,6 +44,9 @@ struct WallExtrusionInput {
   const data::PolyData* lumen = nullptr;         ///< lumen wall faces (caps dropped): a column may not re-enter it
   std::vector<SurfaceFace> caps;               ///< the exterior caps (planes), in cap order
   int layers = 1;
+  /// Each level's share of its column, 0 to 1 (layers + 1 of them,
+  /// increasing); empty: equal steps k / layers.
+  std::vector<double> levels;
   long first_tag = 0;                          ///< ids of new nodes start here
   double target_dihedral_deg = 10;             ///< columns of flatter tets are smoothed, up to smoothing_rounds times
   double min_dihedral_deg = 5;                 ///< then flatter (or inverted) tets count as failures
@@ -55,6 +58,7 @@ struct WallExtrusion {
   std::vector<long> new_tags;                 ///< the nodes added (layers 1..n of every column)
   std::vector<Eigen::Vector3d> new_xyz;
   std::vector<std::array<long, 4>> tets;      ///< positive volume
+  std::vector<int> tet_step;                  ///< per tet: its step k (between levels k and k + 1)
   std::vector<std::array<long, 3>> exterior;  ///< top triangles
   std::vector<std::vector<std::array<long, 3>>> cap_faces;  ///< per cap: the lateral faces of the rim columns
   double min_dihedral_deg = 180;

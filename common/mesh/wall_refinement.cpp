@@ -137,6 +137,7 @@ void bisect(Round& r, const Cut& cut) {
     m.tets.push_back(replaced(t, cut.a, mid));
     m.region.push_back(m.region[size_t(s)]);
     if (!m.from_prism.empty()) m.from_prism.push_back(m.from_prism[size_t(s)]);
+    if (!m.tissue_layer.empty()) m.tissue_layer.push_back(m.tissue_layer[size_t(s)]);
     r.touched[size_t(s)] = 1, r.touched.push_back(1);
     auto& at_d = r.adj.tets[size_t(cut.d)];
     std::replace(at_d.begin(), at_d.end(), s, half);

@@ -49,8 +49,12 @@ void expect_conforming_mesh(const tunica::data::TetMesh& m, bool rigid) {
     }
   }
   EXPECT_EQ(m.region_names.size(), rigid ? 1u : 2u);
+  // One tissue layer (no case here has wall.layers): no layer volumes or faces.
+  EXPECT_TRUE(m.layer_names.empty());
+  EXPECT_TRUE(m.tet_layer.empty());
   std::set<Face> tagged;
   for (const auto& [name, tris] : m.faces) {
+    EXPECT_NE(name.rfind("layer_", 0), 0u) << "a one-layer wall with the face " << name;
     if (rigid) EXPECT_TRUE(name.rfind("wall_", 0) != 0 && name != "exterior") << "rigid wall mesh has " << name;
     for (const auto& tri : tris) {
       Face f = {tri[0], tri[1], tri[2]};

@@ -22,6 +22,7 @@
 #include "material/material_config.hpp"
 #include "material/wall_models.hpp"
 #include "mesh/fsi_mesher.hpp"
+#include "mesh/tissue_layers.hpp"
 #include "solver/solver_settings.hpp"
 
 namespace {
@@ -56,6 +57,7 @@ void check_stage_sections(const tunica::CaseConfig& config) {
   tunica::geometry::read_surface_settings(config.section("lumen"));
   if (!rigid) tunica::geometry::read_thickness_ratio(config.section("wall"));
   tunica::mesh::read_mesh_options(config.section("mesh"));
+  if (!rigid) tunica::mesh::read_tissue_layers(config.section("wall"));
   if (tunica::material::scene_needs_fibres(config)) {
     tunica::centerline::read_centerline_settings(config.section("centerline"));
     tunica::fiber::read_fiber_settings(config);

@@ -24,6 +24,7 @@
 #include "io/vtk_io.hpp"
 #include "mesh/export_simvascular.hpp"
 #include "mesh/fsi_mesher.hpp"
+#include "mesh/tissue_layers.hpp"
 
 namespace {
 std::string shortest(double v) {
@@ -74,8 +75,11 @@ int main(int argc, char** argv) {
       [&] {
         // Settings: the case's mesh section for the level, then each flag over
         // it as the key it stands for, read and checked as the case's is.
-        if (!case_file.empty())
-          options = tunica::mesh::read_mesh_options(tunica::CaseConfig::load(case_file, level).section("mesh"));
+        if (!case_file.empty()) {
+          const tunica::CaseConfig config = tunica::CaseConfig::load(case_file, level);
+          options = tunica::mesh::read_mesh_options(config.section("mesh"));
+          options.tissue_layers = tunica::mesh::read_tissue_layers(config.section("wall"));  // wall.layers
+        }
         auto over = [&](const std::string& flag, const YAML::Node& section) {
           options = tunica::mesh::read_mesh_options(tunica::ConfigNode(section, flag, "mesh", level), options);
         };
