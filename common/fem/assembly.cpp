@@ -108,6 +108,8 @@ ElementState Assembler::gather(int tet, const PetscScalar* u, const PetscScalar*
   }
   s.fibers = fibers_ ? fibers_ + size_t(tet) * kWallQuadraturePoints : nullptr;
   s.prestress = prestress_ ? prestress_ + size_t(tet) * kWallQuadraturePoints : nullptr;
+  const auto& layers = mesh_.mesh().tet_layer;
+  if (!layers.empty()) s.layer = layers[size_t(tet)];
   return s;
 }
 

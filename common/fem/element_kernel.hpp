@@ -54,6 +54,8 @@ struct ElementState {
   /// The prestress sigma0 (Cauchy, reference configuration) at the wall
   /// quadrature points, or null (none; paper Sec. 2.4, formulation.md 2.3).
   const Mat3* prestress = nullptr;
+  /// The tissue layer of a layered wall's element (data::TetMesh::tet_layer), -1 otherwise.
+  int layer = -1;
 };
 
 /// Quantities per element for output, averaged over the element's volume

@@ -16,48 +16,76 @@ std::array<Triangle, 4> tet_faces(const std::array<int, 4>& t) {
   return {sorted({t[1], t[2], t[3]}), sorted({t[0], t[2], t[3]}), sorted({t[0], t[1], t[3]}),
           sorted({t[0], t[1], t[2]})};
 }
-}  // namespace
 
-InterfaceSplit split_interface_pressure(const data::TetMesh& mesh, const std::string& solid) {
-  InterfaceSplit out;
-  out.mesh = mesh;
+// Splits `in` along the nodes shared by tets of side 1 and of side 0 (side
+// -1: neither): the side-1 tets and the faces of side-1 tets only move to
+// the twins; each twin's velocity node is its original's.
+InterfaceSplit split_pressure(InterfaceSplit in, const std::vector<int>& side) {
+  const data::TetMesh mesh = in.mesh;
   const int n = int(mesh.nodes.size());
-  out.velocity_node.resize(size_t(n));
-  for (int v = 0; v < n; ++v) out.velocity_node[size_t(v)] = v;
-  const int s = mesh.region_index(solid);
-  if (s < 0) return out;
-
-  // Interface nodes: on a solid and on a non-solid tetrahedron.
-  std::vector<char> on_solid(size_t(n), 0), on_other(size_t(n), 0);
+  std::vector<char> on_one(size_t(n), 0), on_zero(size_t(n), 0);
   for (size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int v : mesh.tets[t]) (mesh.tet_region[t] == s ? on_solid : on_other)[size_t(v)] = 1;
+    if (side[t] >= 0)
+      for (int v : mesh.tets[t]) (side[t] == 1 ? on_one : on_zero)[size_t(v)] = 1;
   std::vector<int> twin(size_t(n), -1);
   for (int v = 0; v < n; ++v)
-    if (on_solid[size_t(v)] && on_other[size_t(v)]) {
-      twin[size_t(v)] = int(out.mesh.nodes.size());
-      out.mesh.nodes.push_back(mesh.nodes[size_t(v)]);
-      out.mesh.original_node.push_back(mesh.original_node.empty() ? v : mesh.original_node[size_t(v)]);
-      if (!mesh.node_tags.empty()) out.mesh.node_tags.push_back(mesh.node_tags[size_t(v)]);
-      out.velocity_node.push_back(v);
-      ++out.n_twins;
+    if (on_one[size_t(v)] && on_zero[size_t(v)]) {
+      twin[size_t(v)] = int(in.mesh.nodes.size());
+      in.mesh.nodes.push_back(mesh.nodes[size_t(v)]);
+      in.mesh.original_node.push_back(mesh.original_node.empty() ? v : mesh.original_node[size_t(v)]);
+      if (!mesh.node_tags.empty()) in.mesh.node_tags.push_back(mesh.node_tags[size_t(v)]);
+      in.velocity_node.push_back(in.velocity_node[size_t(v)]);
+      ++in.n_twins;
     }
-  if (out.n_twins == 0) return out;
+  if (std::none_of(twin.begin(), twin.end(), [](int t) { return t >= 0; })) return in;
   auto to_twin = [&](int v) { return twin[size_t(v)] >= 0 ? twin[size_t(v)] : v; };
-
-  // Faces of solid and of other tetrahedra (original numbering), for the surfaces.
-  std::set<Triangle> solid_faces, other_faces;
+  std::set<Triangle> one_faces, other_faces;
   for (size_t t = 0; t < mesh.tets.size(); ++t)
-    for (const Triangle& f : tet_faces(mesh.tets[t])) (mesh.tet_region[t] == s ? solid_faces : other_faces).insert(f);
+    for (const Triangle& f : tet_faces(mesh.tets[t])) (side[t] == 1 ? one_faces : other_faces).insert(f);
   for (size_t t = 0; t < mesh.tets.size(); ++t)
-    if (mesh.tet_region[t] == s)
-      for (int& v : out.mesh.tets[t]) v = to_twin(v);
-  for (auto& [name, tris] : out.mesh.faces)
+    if (side[t] == 1)
+      for (int& v : in.mesh.tets[t]) v = to_twin(v);
+  for (auto& [name, tris] : in.mesh.faces)
     for (Triangle& tri : tris) {
       const Triangle key = sorted(tri);
-      if (solid_faces.count(key) && !other_faces.count(key))
+      if (one_faces.count(key) && !other_faces.count(key))
         for (int& v : tri) v = to_twin(v);
     }
+  return in;
+}
+
+}  // namespace
+
+InterfaceSplit unsplit(const data::TetMesh& mesh) {
+  InterfaceSplit out;
+  out.mesh = mesh;
+  out.velocity_node.resize(mesh.nodes.size());
+  for (size_t v = 0; v < mesh.nodes.size(); ++v) out.velocity_node[v] = int(v);
   return out;
+}
+
+InterfaceSplit split_interface_pressure(const data::TetMesh& mesh, const std::string& solid) {
+  const int s = mesh.region_index(solid);
+  if (s < 0) return unsplit(mesh);
+  std::vector<int> side(mesh.tets.size());
+  for (size_t t = 0; t < mesh.tets.size(); ++t) side[t] = mesh.tet_region[t] == s ? 1 : 0;
+  return split_pressure(unsplit(mesh), side);
+}
+
+InterfaceSplit split_layer_pressure(InterfaceSplit split) {
+  const auto& layer = split.mesh.tet_layer;
+  for (int l = 1; l < int(split.mesh.layer_names.size()); ++l) {
+    std::vector<int> side(layer.size());
+    for (size_t t = 0; t < layer.size(); ++t) side[t] = layer[t] < 0 ? -1 : layer[t] >= l ? 1 : 0;
+    split = split_pressure(std::move(split), side);
+  }
+  return split;
+}
+
+void constrain_at_velocity_nodes(const NodalConstraints& on_split, const InterfaceSplit& split, NodalConstraints& into) {
+  for (int v = 0; v < on_split.n_nodes(); ++v)
+    if (const NodeBasis* b = on_split.basis(v))
+      for (int k = 0; k < b->n_constrained; ++k) into.constrain(split.velocity_node[size_t(v)], b->Q.col(k));
 }
 
 }  // namespace tunica::fem

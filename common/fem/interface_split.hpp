@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "data/tet_mesh.hpp"
+#include "fem/nodal_constraints.hpp"
 
 namespace tunica::fem {
 
@@ -23,11 +24,23 @@ struct InterfaceSplit {
   bool is_twin(int node) const { return velocity_node[size_t(node)] != node; }
 };
 
+/// `mesh` as it is: every node its own velocity node, no twins.
+InterfaceSplit unsplit(const data::TetMesh& mesh);
+
 /// Splits `mesh` along the nodes shared by region `solid` and any other
 /// region (the `interface`). Faces: the triangles of a physical surface
 /// that are faces of solid tetrahedra only move to the twins; those shared
 /// by both sides (the interface itself) keep the fluid-side nodes. A mesh
 /// with no shared nodes comes back unchanged (every node its own velocity node).
 InterfaceSplit split_interface_pressure(const data::TetMesh& mesh, const std::string& solid = "wall");
+
+/// The pressure is discontinuous across a layered wall's layer interfaces
+/// too (the mean stress jumps with the law, the traction does not): `split`
+/// split again along each, the outer layer's tets on twins whose velocity
+/// nodes are their originals'. Unchanged for a wall of one layer.
+InterfaceSplit split_layer_pressure(InterfaceSplit split);
+
+/// Constraints given on the nodes of a split mesh, put on their velocity nodes.
+void constrain_at_velocity_nodes(const NodalConstraints& on_split, const InterfaceSplit& split, NodalConstraints& into);
 
 }  // namespace tunica::fem

@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "fem/quadrature.hpp"
 
@@ -188,7 +190,26 @@ bool finite(const ElementVector& R, const ElementMatrix* K) {
 }  // namespace
 
 SolidKernel::SolidKernel(const material::MixedSolid& solid, SolidStabilization stabilization)
-    : solid_(solid), stab_(stabilization) {}
+    : solids_{&solid}, stab_(stabilization) {}
+
+SolidKernel::SolidKernel(std::vector<const material::MixedSolid*> layers, SolidStabilization stabilization)
+    : solids_(std::move(layers)), stab_(stabilization) {
+  if (solids_.empty()) throw std::invalid_argument("SolidKernel: no wall law");
+}
+
+const material::MixedSolid& SolidKernel::solid(const ElementState& s) const {
+  if (solids_.size() == 1) return *solids_.front();
+  if (s.layer < 0 || size_t(s.layer) >= solids_.size())
+    throw std::out_of_range("SolidKernel: an element of tissue layer " + std::to_string(s.layer) + " of " +
+                            std::to_string(solids_.size()));
+  return *solids_[size_t(s.layer)];
+}
+
+bool SolidKernel::uses_fibers() const {
+  for (const auto* m : solids_)
+    if (m->uses_fibers()) return true;
+  return false;
+}
 
 bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, ElementVector& R,
                            ElementMatrix* K) const {
@@ -196,18 +217,19 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
   if (K) K->setZero();
   const Kinematics k = kinematics(s);
   if (!(k.J > 0)) return false;
+  const material::MixedSolid& law = solid(s);
 
   Mat3 S_int;
   Mat9 CC_int;
-  integrate_isochoric(solid_.isochoric(), k, s.fibers, S_int, K ? &CC_int : nullptr);
+  integrate_isochoric(law.isochoric(), k, s.fibers, S_int, K ? &CC_int : nullptr);
   add_stress_terms(k, S_int, &CC_int, c, R, K);
 
   const double J = k.J;
   const bool dynamic = c.inertia;
   // tau of the pressure stabilization (see the header): dynamic tau_M J
   // (tau_M itself ~ J), or quasi-static tau_u J.
-  const double tau_J = dynamic ? stab_.c_m * k.h / solid_.wave_speed() * J / solid_.rho0() * J
-                               : stab_.c_u * k.h * k.h / solid_.isochoric().shear_modulus() * J;
+  const double tau_J = dynamic ? stab_.c_m * k.h / law.wave_speed() * J / law.rho0() * J
+                               : stab_.c_u * k.h * k.h / law.isochoric().shear_modulus() * J;
   const int J_power = dynamic ? 2 : 1;  // phi ~ J^J_power through tau and R_M
 
   const TetQuadrature& quad = wall_quadrature();
@@ -216,7 +238,7 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
     const TetShape& N = quad.shape[size_t(q)];
     const double w = 6.0 * k.V0 * quad.weight[size_t(q)];
     const double p = N.dot(s.p), pdot = N.dot(s.pdot);
-    const material::VolumetricState vol = solid_.volumetric().evaluate(p);
+    const material::VolumetricState vol = law.volumetric().evaluate(p);
     const Vec3 a = dynamic ? Vec3(s.vdot * N) : Vec3::Zero();  // vdot at the point
 
     // Fine-scale flux phi, stab_A = g_A . phi, and its spatial-gradient part psi.
@@ -239,7 +261,7 @@ bool SolidKernel::evaluate(const ElementState& s, const StageCoefficients& c, El
 
 void SolidKernel::quadrature_stress(const ElementState& s, Mat3* sigma) const {
   const Kinematics k = kinematics(s);
-  const material::IsochoricModel& model = solid_.isochoric();
+  const material::IsochoricModel& model = solid(s).isochoric();
   const TetQuadrature& quad = wall_quadrature();
   Mat3 S;
   if (!model.uses_fibers()) model.evaluate(k.C, nullptr, S, nullptr);
@@ -251,10 +273,11 @@ void SolidKernel::quadrature_stress(const ElementState& s, Mat3* sigma) const {
 
 ElementOutput SolidKernel::output(const ElementState& s) const {
   const Kinematics k = kinematics(s);
+  const material::MixedSolid& law = solid(s);
   ElementOutput out;
   out.J = k.J;
   Mat3 S_int;
-  integrate_isochoric(solid_.isochoric(), k, s.fibers, S_int, nullptr);
+  integrate_isochoric(law.isochoric(), k, s.fibers, S_int, nullptr);
   const TetQuadrature& quad = wall_quadrature();
   double p_int = 0;
   Mat3 sigma0_int = Mat3::Zero();
@@ -264,7 +287,7 @@ ElementOutput SolidKernel::output(const ElementState& s) const {
     if (s.prestress) sigma0_int += w * s.prestress[q];
     if (s.fibers) {
       double I[2];
-      const int n = solid_.isochoric().fiber_invariants(k.C, s.fibers[q], I);
+      const int n = law.isochoric().fiber_invariants(k.C, s.fibers[q], I);
       for (int f = 0; f < n; ++f) out.fiber_invariant[f] += w * I[f] / k.V0;
     }
   }

@@ -32,6 +32,8 @@
 // the residual in tests/fem/test_solid_kernel.cpp.
 #pragma once
 #include "fem/element_kernel.hpp"
+#include <vector>
+
 #include "material/mixed_solid.hpp"
 
 namespace tunica::fem {
@@ -45,16 +47,22 @@ class SolidKernel : public VolumeKernel {
  public:
   /// `solid` is lent: it must outlive the kernel.
   SolidKernel(const material::MixedSolid& solid, SolidStabilization stabilization = {});
+  /// A layered wall (mesh/tissue_layers.hpp): the law of each tissue layer,
+  /// lumen first, picked by ElementState::layer (lent, as above).
+  SolidKernel(std::vector<const material::MixedSolid*> layers, SolidStabilization stabilization = {});
   bool evaluate(const ElementState& s, const StageCoefficients& c, ElementVector& R,
                 ElementMatrix* K) const override;
   ElementOutput output(const ElementState& s) const override;
   /// sigma_d(u) - p I at each wall quadrature point (sigma0 left out): the
   /// increment of the prestress in Algorithm 3 (tunica-prestress).
   void quadrature_stress(const ElementState& s, Mat3* sigma) const;
-  bool uses_fibers() const override { return solid_.uses_fibers(); }
+  bool uses_fibers() const override;
 
  private:
-  const material::MixedSolid& solid_;
+  /// The element's law: its layer's (std::out_of_range for a layer the
+  /// kernel was not given), the one law otherwise.
+  const material::MixedSolid& solid(const ElementState& s) const;
+  std::vector<const material::MixedSolid*> solids_;
   SolidStabilization stab_;
 };
 

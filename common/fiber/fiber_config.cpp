@@ -23,7 +23,7 @@ std::string degrees(double rad) {
 FiberSettings read_fiber_settings(const CaseConfig& config) {
   FiberSettings s;
   const ConfigNode f = config.section("fiber");
-  f.allow_only({"method", "theta", "gamma", "branches", "phi", "radial", "stress"});
+  f.allow_only({"method", "theta", "gamma", "branches", "layers", "phi", "radial", "stress"});
   // The fibre angles: this section, else a goh wall's material section.
   const ConfigNode wall = config.section("material").child("wall");
   const material::WallModel* model = wall.defined() ? material::find_wall_model(wall.text("model", "")) : nullptr;
@@ -43,6 +43,19 @@ FiberSettings read_fiber_settings(const CaseConfig& config) {
     const ConfigNode b = branches.child(name);
     b.allow_only({"theta", "gamma"});
     s.branch_angles[name] = material::read_fiber_angles(b, &s.angles);
+  }
+  // A layered wall (material.wall: layer -> law): each goh layer's angles
+  // from its law, then fiber.layers.<layer> over them.
+  if (wall.defined() && wall.yaml().IsMap() && !wall.has("model"))
+    for (const auto& name : wall.keys())
+      if (wall.child(name).yaml().IsMap() && wall.child(name).has("theta"))
+        s.layer_angles[name] = material::read_fiber_angles(wall.child(name), &s.angles);
+  const ConfigNode layers = f.child("layers");
+  for (const auto& name : layers.keys()) {
+    const ConfigNode l = layers.child(name);
+    l.allow_only({"theta", "gamma"});
+    const auto it = s.layer_angles.find(name);
+    s.layer_angles[name] = material::read_fiber_angles(l, it != s.layer_angles.end() ? &it->second : &s.angles);
   }
   s.method = method_from_name(f.choice("method", method_names(), method_name(s.method)));
   const ConfigNode phi = f.child("phi");

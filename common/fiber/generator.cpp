@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -115,6 +116,14 @@ WallFibers generate_fibers(const data::TetMesh& mesh, const std::vector<centerli
       throw InputError(centerlines_file, "key fiber.branches." + branch,
                        "no centerline ends at outlet_" + branch + " (a fiber.branches entry names a branch)");
   }
+  // Per tissue layer of the mesh: its own angles, if the case gives them.
+  std::vector<std::optional<material::FiberAngles>> layer_angles(mesh.layer_names.size());
+  for (size_t l = 0; l < mesh.layer_names.size(); ++l)
+    if (const auto it = s.layer_angles.find(mesh.layer_names[l]); it != s.layer_angles.end()) layer_angles[l] = it->second;
+  for (const auto& [name, a] : s.layer_angles)
+    if (std::find(mesh.layer_names.begin(), mesh.layer_names.end(), name) == mesh.layer_names.end())
+      throw InputError(mesh.file, "tissue layers", "the case gives fibre angles for layer '" + name +
+                                                       "', which the mesh does not have (wall.layers)");
   std::vector<int> wall_tets;
   for (size_t e = 0; e < mesh.tets.size(); ++e)
     if (mesh.tet_region[e] == wall) wall_tets.push_back(int(e));
@@ -129,8 +138,9 @@ WallFibers generate_fibers(const data::TetMesh& mesh, const std::vector<centerli
   out.field.e_r.resize(n), out.field.e_c.resize(n), out.field.e_a.resize(n), out.field.points.resize(n);
   out.association.resize(n);
   std::atomic<size_t> fallbacks{0};
-  auto fibre = [&](const LocalBasis& b, int line) {
-    const auto& a = angles[size_t(line)];
+  auto fibre = [&](const LocalBasis& b, int line, int tet = -1) {  // tet -1: at a node, the line's angles
+    const int layer = tet < 0 || mesh.tet_layer.empty() ? -1 : mesh.tet_layer[size_t(tet)];
+    const auto& a = layer >= 0 && layer_angles[size_t(layer)] ? *layer_angles[size_t(layer)] : angles[size_t(line)];
     return material::goh_fiber_pair(b.e_c, b.e_a, b.e_r, a.theta, a.gamma);
   };
   const auto start = std::chrono::steady_clock::now();
@@ -153,7 +163,7 @@ WallFibers generate_fibers(const data::TetMesh& mesh, const std::vector<centerli
         if (stress) r.basis = principal_basis((*tet_stress)[size_t(k)], r.basis);
         out.field.points[i] = qp[size_t(q)];
         out.field.e_r[i] = r.basis.e_r, out.field.e_c[i] = r.basis.e_c, out.field.e_a[i] = r.basis.e_a;
-        out.field.fibers[i] = fibre(r.basis, r.association.line);
+        out.field.fibers[i] = fibre(r.basis, r.association.line, wall_tets[size_t(k)]);
         out.association[i] = r.association;
       }
     }

@@ -44,6 +44,9 @@ struct FiberSettings {
   material::FiberAngles angles{47.0 * kPi / 180.0, 0.0};  ///< the paper's theta = 47 deg
   /// Per branch (the centerline of outlet_<branch> the point is associated with).
   std::map<std::string, material::FiberAngles> branch_angles;
+  /// A layered wall's angles per tissue layer (over the case's and the
+  /// branches'); a layer not named keeps those.
+  std::map<std::string, material::FiberAngles> layer_angles;
   ScalingFunction phi;
   RadialOptions radial;
   StressSettings stress;

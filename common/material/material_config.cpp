@@ -103,11 +103,32 @@ LinearElastic read_linear_elastic(const ConfigNode& node) {
   return {lambda, mu};
 }
 
+// A layered wall: no `model` key, and every value a map (a layer's law).
+static bool is_layered_wall(const ConfigNode& wall) {
+  if (!wall.defined() || !wall.yaml().IsMap() || wall.has("model") || wall.yaml().size() == 0) return false;
+  for (const auto& kv : wall.yaml())
+    if (!kv.second.IsMap()) return false;
+  return true;
+}
+
 Materials read_materials(const ConfigNode& material) {
   material.allow_only({"wall", "fluid"});
   Materials m;
   const ConfigNode wall = material.child("wall");
-  if (wall.defined()) {
+  if (is_layered_wall(wall)) {
+    ConfigNode first, with_fibres;  // the stand-in: the first layer with fibres, else the first
+    for (const std::string& name : wall.keys()) {
+      const ConfigNode layer = wall.child(name);
+      WallLayerLaw l{name, std::make_shared<const MixedSolid>(read_wall_material(layer)), std::nullopt};
+      if (l.law->uses_fibers()) l.fiber_angles = read_fiber_angles(layer);
+      if (!first.defined()) first = layer;
+      if (l.law->uses_fibers() && !with_fibres.defined()) with_fibres = layer;
+      m.wall_layers.push_back(std::move(l));
+    }
+    const ConfigNode& stand_in = with_fibres.defined() ? with_fibres : first;
+    m.wall = std::make_unique<MixedSolid>(read_wall_material(stand_in));
+    if (m.wall->uses_fibers()) m.fiber_angles = read_fiber_angles(stand_in);
+  } else if (wall.defined()) {
     m.wall = std::make_unique<MixedSolid>(read_wall_material(wall));
     if (m.wall->uses_fibers()) m.fiber_angles = read_fiber_angles(wall);
   }

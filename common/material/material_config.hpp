@@ -9,6 +9,8 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "material/linear_elastic.hpp"
@@ -38,12 +40,25 @@ NewtonianFluid read_fluid_material(const ConfigNode& fluid);
 /// A linear-elastic section: {lambda, mu} or {youngs_modulus, poisson_ratio}.
 LinearElastic read_linear_elastic(const ConfigNode& node);
 
+/// One tissue layer's law of a layered wall (mesh/tissue_layers.hpp).
+struct WallLayerLaw {
+  std::string name;                         ///< the layer (wall.layers' name)
+  std::shared_ptr<const MixedSolid> law;
+  std::optional<FiberAngles> fiber_angles;  ///< for a goh layer
+};
+
 struct Materials {
-  std::unique_ptr<MixedSolid> wall;         // null when the case has no wall section
-  std::optional<FiberAngles> fiber_angles;  // for a goh wall
+  /// The wall's law; null when the case has no wall section. For a layered
+  /// wall, the law of its first layer with fibres (else its first layer),
+  /// standing for the wall where one law is asked (are fibres needed?).
+  std::unique_ptr<MixedSolid> wall;
+  std::optional<FiberAngles> fiber_angles;  // for a goh wall (of that layer)
+  /// material.wall as a map layer -> law, lumen first; empty for one law.
+  std::vector<WallLayerLaw> wall_layers;
   NewtonianFluid fluid{kBloodDensity, kBloodViscosity};
 };
-/// The whole `material` section (keys wall, fluid).
+/// The whole `material` section (keys wall, fluid). `wall` is one law
+/// ({model: ..}) or, for a layered wall, a map of layer name -> law.
 Materials read_materials(const ConfigNode& material);
 /// The same for a scene that needs the wall (`who`: "the solid scene", ...):
 /// InputError naming material.wall when it is missing.

@@ -46,16 +46,6 @@ using Eigen::Vector3d;
 
 namespace {
 
-// The wall's constraints of the split mesh (some on twins) moved to the
-// velocity nodes, where the assembler looks them up, merged into `into`.
-void add_at_velocity_nodes(const fem::NodalConstraints& wall, const fem::InterfaceSplit& split,
-                           fem::NodalConstraints& into) {
-  for (int v = 0; v < wall.n_nodes(); ++v)
-    if (const fem::NodeBasis* b = wall.basis(v))
-      for (int k = 0; k < b->n_constrained; ++k) into.constrain(split.velocity_node[size_t(v)], b->Q.col(k));
-}
-
-
 // The per-step measures of fsi.csv that come from the volume mesh: the
 // deformed lumen volume, the smallest J per region, the interface slip.
 FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState& state, int fluid,
@@ -231,6 +221,7 @@ FsiProblem read_fsi_problem(const SceneInputs& in, const CaseConfig& config) {
   if (!mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the FSI scene couples across it");
   p.wall_fibers = read_wall_fibers(p.materials, in.fibers_file, mesh, config.file());
+  wall_laws(p.materials.wall.get(), p.materials.wall_layers, mesh, config.file());  // the layers' laws match
   p.wall_prestress = read_wall_prestress(in.prestress_file, mesh);
   const ConfigNode fl = config.section("fluid");
   if (!fl.defined()) throw InputError(config.file(), "key fluid", "missing: the FSI scene needs `fluid: {inlet: ...}`");
@@ -435,7 +426,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   // 2. The split mesh (pressure twins), its partition, constraints and kernels.
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const fem::InterfaceSplit split = fem::split_interface_pressure(mesh, "wall");
+  const fem::InterfaceSplit split = fem::split_layer_pressure(fem::split_interface_pressure(mesh, "wall"));
   const data::TetMesh& sm = split.mesh;
   const fem::PartitionedMesh pm(sm, comm, split.velocity_node);
   const int fluid = sm.region_index("fluid"), wall = sm.region_index("wall");
@@ -443,7 +434,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   for (const auto& t : sm.faces.at("interface")) interface.insert(t.begin(), t.end());
 
   fem::NodalConstraints constraints(int(sm.nodes.size()));
-  add_at_velocity_nodes(build_constraints(problem.bcs, sm), split, constraints);
+  fem::constrain_at_velocity_nodes(build_constraints(problem.bcs, sm), split, constraints);
   // The flow caps' Dirichlet nodes: off the interface (a cap's rim moves with the wall).
   const std::vector<std::set<int>> cap_nodes = constrain_flow_caps(sm, bc, constraints, interface);
 
@@ -455,7 +446,8 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   std::vector<fem::FaceLoad> loads = outlets.loads();
   loads.insert(loads.end(), wall_loads.loads.begin(), wall_loads.loads.end());
   const fem::FluidKernel fluid_kernel(materials.fluid, problem.stabilization);
-  const fem::SolidKernel wall_kernel(*materials.wall, settings.stabilization);
+  const fem::SolidKernel wall_kernel(wall_laws(materials.wall.get(), materials.wall_layers, mesh, config.file()),
+                                     settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(sm.region_names.size(), nullptr);
   kernels[size_t(fluid)] = &fluid_kernel;
   kernels[size_t(wall)] = &wall_kernel;

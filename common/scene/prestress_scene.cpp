@@ -13,6 +13,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "fem/interface_split.hpp"
 #include "fem/quadrature.hpp"
 #include "fem/face_kernels.hpp"
 #include "fem/solid_kernel.hpp"
@@ -135,7 +136,8 @@ std::string iterations_left(const std::vector<PrestressIteration>& its, double t
 struct PrestressProblem {
   material::Materials materials;
   PrestressSettings ps;
-  data::TetMesh mesh;  ///< the wall alone
+  data::TetMesh mesh;  ///< the wall alone (a layered wall's split, fem/interface_split.hpp)
+  fem::InterfaceSplit split;  ///< its velocity nodes
   std::vector<material::FiberPair> fibers;
   std::vector<BoundaryCondition> bcs;  ///< the wall's faces, without pressure loads
   std::vector<double> flow_traction;  ///< the flow's wall traction, from --flow (empty: prestress.pressure)
@@ -150,8 +152,14 @@ PrestressProblem read_prestress_problem(const PrestressInputs& in, const CaseCon
   if (!p.mesh.faces.count("interface"))
     throw InputError(in.mesh_file, "physical surface interface", "missing: the lumen's pressure loads it");
   p.fibers = read_wall_fibers(p.materials, in.fibers_file, p.mesh, config.file());
+  wall_laws(p.materials.wall.get(), p.materials.wall_layers, p.mesh, config.file());  // the layers' laws match
   p.bcs = without_pressure_loads(read_boundary_conditions(config.section("boundary_conditions"), p.mesh));
   if (!in.flow_file.empty()) p.flow_traction = flow_traction(in.flow_file, in.mesh_file, p.mesh);
+  // A layered wall's pressure is discontinuous across its layer interfaces;
+  // the twins (appended) are off the lumen, so carry no flow traction.
+  p.split = fem::split_layer_pressure(fem::unsplit(p.mesh));
+  p.mesh = p.split.mesh;
+  if (!p.flow_traction.empty()) p.flow_traction.resize(3 * p.mesh.nodes.size(), 0.0);
   p.settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
   if (in.out_file.empty()) throw InputError("--out", "", "an output file (prestress.h5) is needed");
@@ -262,15 +270,17 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   // 2. The wall alone, as the solid scene, with sigma0 in its stress.
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const fem::PartitionedMesh pm(mesh, comm);
-  const fem::NodalConstraints constraints = build_constraints(problem.bcs, mesh);
+  const fem::PartitionedMesh pm(mesh, comm, problem.split.velocity_node);
+  fem::NodalConstraints constraints(int(mesh.nodes.size()));
+  fem::constrain_at_velocity_nodes(build_constraints(problem.bcs, mesh), problem.split, constraints);
   const FaceLoads loads = build_face_loads(problem.bcs);
   const fem::FollowerPressure lumen_pressure(in.flow_file.empty() ? ps.pressure : 0.0, fem::ramp(0, false));
   const fem::NodalTraction flow_load(problem.flow_traction);
   std::vector<fem::FaceLoad> face_loads = loads.loads;
   face_loads.push_back({"interface", in.flow_file.empty() ? static_cast<const fem::FaceKernel*>(&lumen_pressure)
                                                            : static_cast<const fem::FaceKernel*>(&flow_load)});
-  const fem::SolidKernel kernel(*problem.materials.wall, problem.settings.stabilization);
+  const fem::SolidKernel kernel(wall_laws(problem.materials.wall.get(), problem.materials.wall_layers, mesh, in.case_file),
+                                problem.settings.stabilization);
   std::vector<const fem::VolumeKernel*> kernels(mesh.region_names.size(), nullptr);
   kernels[size_t(mesh.region_index("wall"))] = &kernel;
   fem::Assembler assembler(pm, kernels, face_loads, constraints, problem.fibers.empty() ? nullptr : problem.fibers.data());

@@ -8,6 +8,7 @@
 #include "core/progress.hpp"
 #include "fem/rank_failure.hpp"
 #include "fem/quadrature.hpp"
+#include "fem/interface_split.hpp"
 #include "fem/solid_kernel.hpp"
 #include "solver/face_history.hpp"
 #include "io/fiber_file.hpp"
@@ -31,7 +32,13 @@ SolidProblem read_solid_problem(const SceneInputs& in, const CaseConfig& config)
   p.mesh = io::read_msh(in.mesh_file, {{"wall"}, {}});
   p.fibers = read_wall_fibers(materials, in.fibers_file, p.mesh, config.file());
   p.prestress = read_wall_prestress(in.prestress_file, p.mesh);
+  wall_laws(materials.wall.get(), materials.wall_layers, p.mesh, config.file());  // the layers' laws match
+  // A layered wall's pressure is discontinuous across its layer interfaces.
+  fem::InterfaceSplit split = fem::split_layer_pressure(fem::unsplit(p.mesh));
+  p.mesh = std::move(split.mesh);
+  p.velocity_node = std::move(split.velocity_node);
   p.wall = std::move(materials.wall);
+  p.wall_layers = materials.wall_layers;
   p.bcs = read_boundary_conditions(config.section("boundary_conditions"), p.mesh);
   p.time = read_time_settings(config.section("time"));
   p.settings = read_solver_settings(config.section("solver"));
@@ -47,13 +54,22 @@ std::vector<const fem::VolumeKernel*> wall_kernel(const data::TetMesh& mesh, con
   return kernels;
 }
 
+// The boundary conditions' constraints, a twin's on its velocity node.
+fem::NodalConstraints velocity_constraints(const SolidProblem& p) {
+  fem::InterfaceSplit split;
+  split.velocity_node = p.velocity_node;
+  fem::NodalConstraints into(int(p.mesh.nodes.size()));
+  fem::constrain_at_velocity_nodes(build_constraints(p.bcs, p.mesh), split, into);
+  return into;
+}
+
 }  // namespace
 
 SolidSystem::SolidSystem(const SolidProblem& p, MPI_Comm comm)
-    : pm(p.mesh, comm),
-      constraints(build_constraints(p.bcs, p.mesh)),
+    : pm(p.mesh, comm, p.velocity_node),
+      constraints(velocity_constraints(p)),
       loads(build_face_loads(p.bcs)),
-      kernel(*p.wall, p.settings.stabilization),
+      kernel(wall_laws(p.wall.get(), p.wall_layers, p.mesh, ""), p.settings.stabilization),
       kernels_(wall_kernel(p.mesh, kernel)),
       assembler(pm, kernels_, loads.loads, constraints, p.fibers.empty() ? nullptr : p.fibers.data()),
       state(assembler),

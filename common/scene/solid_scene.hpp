@@ -24,6 +24,7 @@
 #include "fem/partitioned_mesh.hpp"
 #include "fem/solid_kernel.hpp"
 #include "material/fibers.hpp"
+#include "material/material_config.hpp"
 #include "material/mixed_solid.hpp"
 #include "scene/scene_inputs.hpp"
 #include "solver/boundary_conditions.hpp"
@@ -36,8 +37,10 @@ namespace tunica::scene {
 
 /// A solid problem on the wall region, every input read and checked.
 struct SolidProblem {
-  data::TetMesh mesh;                          ///< the wall region
+  data::TetMesh mesh;                          ///< the wall region (a layered wall's split, fem/interface_split.hpp)
+  std::vector<int> velocity_node;              ///< per node of `mesh`: itself, or a pressure twin's original
   std::shared_ptr<const material::MixedSolid> wall;
+  std::vector<material::WallLayerLaw> wall_layers;  ///< a layered wall's laws (Materials::wall_layers)
   std::vector<material::FiberPair> fibers;     ///< per wall quadrature point, empty without
   std::vector<Eigen::Matrix3d> prestress;      ///< sigma0 per wall quadrature point, empty without
   std::vector<solver::BoundaryCondition> bcs;

@@ -21,6 +21,16 @@ namespace tunica::solver {
 std::vector<material::FiberPair> read_wall_fibers(const material::Materials& materials, const std::string& fibers_file,
                                                   const data::TetMesh& mesh, const std::string& case_file);
 
+/// The wall's law of each tissue layer of `mesh` (the SolidKernel's
+/// layers): the layers of a layered material.wall, matched to the mesh's by
+/// name and order; `wall` for every layer of a layered mesh with one law;
+/// that one law for a one-layer wall. InputError naming material.wall when
+/// the material's layers are not the mesh's. The laws are lent from `wall`
+/// and `layers` (Materials::wall, ::wall_layers).
+std::vector<const material::MixedSolid*> wall_laws(const material::MixedSolid* wall,
+                                                   const std::vector<material::WallLayerLaw>& layers,
+                                                   const data::TetMesh& mesh, const std::string& case_file);
+
 /// sigma0 from `prestress_file` (kWallQuadraturePoints per wall tetrahedron
 /// of `mesh`), none if the name is empty; InputError as read_prestress_file.
 std::vector<Eigen::Matrix3d> read_wall_prestress(const std::string& prestress_file, const data::TetMesh& mesh);

@@ -77,6 +77,66 @@ inline void write_quarter_tube(const std::string& file, const TubeWall& t, doubl
   gmsh::finalize();
 }
 
+/// The same quarter tube in two tissue layers split at R_m (mesh/tissue_layers.hpp's
+/// names): volumes `wall_media` (R_i..R_m) and `wall_adventitia` (R_m..R_o)
+/// meshed conforming (OpenCASCADE fragments), the surface between them
+/// `layer_media_adventitia`, the other faces as above.
+inline void write_layered_quarter_tube(const std::string& file, const TubeWall& t, double Rm, double h) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("layered-quarter-tube");
+  namespace occ = gmsh::model::occ;
+  std::vector<gmsh::vectorpair> map;
+  auto quarter_ring = [&](double r0, double r1) {
+    gmsh::vectorpair ring, quarter;
+    occ::cut({{3, occ::addCylinder(0, 0, 0, 0, 0, t.L, r1)}}, {{3, occ::addCylinder(0, 0, 0, 0, 0, t.L, r0)}}, ring, map);
+    occ::intersect(ring, {{3, occ::addBox(0, 0, 0, 1.1 * t.Ro, 1.1 * t.Ro, t.L)}}, quarter, map);
+    return quarter;
+  };
+  const gmsh::vectorpair media = quarter_ring(t.Ri, Rm), adventitia = quarter_ring(Rm, t.Ro);
+  gmsh::vectorpair out;
+  occ::fragment(media, adventitia, out, map);
+  occ::synchronize();
+  const double eps = 1e-6;
+  std::map<std::string, std::vector<int>> faces;
+  gmsh::vectorpair surfaces, volumes;
+  gmsh::model::getEntities(surfaces, 2);
+  for (const auto& [dim, tag] : surfaces) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+    std::string name;
+    if (z1 < eps) name = "wall_inlet";
+    else if (z0 > t.L - eps) name = "wall_outlet";
+    else if (x1 < eps) name = "sym_x";
+    else if (y1 < eps) name = "sym_y";
+    else if (x1 < t.Ri + eps) name = "interface";
+    else if (x1 < Rm + eps) name = "layer_media_adventitia";
+    else name = "exterior";
+    faces[name].push_back(tag);
+  }
+  gmsh::model::getEntities(volumes, 3);
+  for (const auto& [dim, tag] : volumes) {
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
+    const bool inner = x1 < Rm + eps;
+    gmsh::model::addPhysicalGroup(3, {tag}, inner ? 2 : 3);
+    gmsh::model::setPhysicalName(3, inner ? 2 : 3, inner ? "wall_media" : "wall_adventitia");
+  }
+  int tag = 10;
+  for (const auto& [name, tags] : faces) {
+    gmsh::model::addPhysicalGroup(2, tags, tag);
+    gmsh::model::setPhysicalName(2, tag++, name);
+  }
+  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
+  gmsh::option::setNumber("General.NumThreads", 1);
+  gmsh::model::mesh::generate(3);
+  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+  gmsh::write(file);
+  gmsh::finalize();
+}
+
 /// Analytic fibres of a straight tube along z: at each wall quadrature point
 /// e_r radial, e_c = e_z x e_r, e_a = e_z, then goh_fiber_pair at +-theta.
 inline void write_tube_fibers(const std::string& fibers_file, const std::string& mesh_file, double theta) {
