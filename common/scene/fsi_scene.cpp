@@ -454,9 +454,8 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   fem::Assembler assembler(pm, kernels, loads, constraints, fibers.empty() ? nullptr : fibers.data(),
                            outlets.coupled());
   if (!prestress.empty()) assembler.set_prestress(prestress.data());
-  // The block preconditioner keeps K as sparse as the mesh (an outlet's dense
-  // block would dominate AMG's set-up); the Jacobian-free operator holds the
-  // outlets' coupling exactly.
+  // The block preconditioner keeps K as sparse as the mesh (an outlet's dense block would
+  // dominate AMG's set-up); the Jacobian-free operator holds the outlets' coupling exactly.
   const bool block = settings.linear == LinearSolverKind::kBlock;
   if (block && settings.newton.jacobian_free) assembler.set_coupled_tangent(false);
 

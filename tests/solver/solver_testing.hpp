@@ -27,41 +27,29 @@ struct TubeWall {
   double Ri = 0.3, Ro = 0.45, L = 0.1;
 };
 
-/// The wall R_i <= r <= R_o, x >= 0, y >= 0, 0 <= z <= L, tetrahedra of size
-/// h, written as gmsh 4.1 with the mesher's names: volume `wall`, surfaces
-/// `interface` (r = R_i), `exterior` (r = R_o), `wall_inlet` (z = 0),
-/// `wall_outlet` (z = L), and the symmetry planes `sym_x` (x = 0), `sym_y` (y = 0).
-inline void write_quarter_tube(const std::string& file, const TubeWall& t, double h) {
-  gmsh::initialize();
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::model::add("quarter-tube");
-  namespace occ = gmsh::model::occ;
-  const int outer = occ::addCylinder(0, 0, 0, 0, 0, t.L, t.Ro);
-  const int inner = occ::addCylinder(0, 0, 0, 0, 0, t.L, t.Ri);
-  gmsh::vectorpair ring, quarter;
-  std::vector<gmsh::vectorpair> map;
-  occ::cut({{3, outer}}, {{3, inner}}, ring, map);
-  const int box = occ::addBox(0, 0, 0, 1.1 * t.Ro, 1.1 * t.Ro, t.L);
-  occ::intersect(ring, {{3, box}}, quarter, map);
-  occ::synchronize();
+// The quarter tube's surface `tag` by its bounding box (R_m: a layer
+// boundary, or 0 for none).
+inline std::string quarter_tube_face(const TubeWall& t, double Rm, int tag) {
+  const double eps = 1e-6;
+  double x0, y0, z0, x1, y1, z1;
+  gmsh::model::getBoundingBox(2, tag, x0, y0, z0, x1, y1, z1);
+  if (z1 < eps) return "wall_inlet";
+  if (z0 > t.L - eps) return "wall_outlet";
+  if (x1 < eps) return "sym_x";
+  if (y1 < eps) return "sym_y";
+  if (x1 < t.Ri + eps) return "interface";
+  if (Rm > 0 && x1 < Rm + eps) return "layer_media_adventitia";
+  return "exterior";
+}
+
+// The model's surfaces as physical groups by name (tags from 10), its
+// tetrahedra of size h (Delaunay on one thread: the same mesh every run),
+// written as gmsh 4.1.
+inline void name_faces_mesh_and_write(const std::string& file, const TubeWall& t, double Rm, double h) {
   std::map<std::string, std::vector<int>> faces;
   gmsh::vectorpair surfaces;
   gmsh::model::getEntities(surfaces, 2);
-  const double eps = 1e-6;
-  for (const auto& [dim, tag] : surfaces) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-    std::string name;
-    if (z1 < eps) name = "wall_inlet";
-    else if (z0 > t.L - eps) name = "wall_outlet";
-    else if (x1 < eps) name = "sym_x";
-    else if (y1 < eps) name = "sym_y";
-    else if (x1 < t.Ri + eps) name = "interface";
-    else name = "exterior";
-    faces[name].push_back(tag);
-  }
-  gmsh::model::addPhysicalGroup(3, {quarter[0].second}, 2);
-  gmsh::model::setPhysicalName(3, 2, "wall");
+  for (const auto& [dim, tag] : surfaces) faces[quarter_tube_face(t, Rm, tag)].push_back(tag);
   int tag = 10;
   for (const auto& [name, tags] : faces) {
     gmsh::model::addPhysicalGroup(2, tags, tag);
@@ -77,6 +65,31 @@ inline void write_quarter_tube(const std::string& file, const TubeWall& t, doubl
   gmsh::finalize();
 }
 
+// The quarter of the ring r0 <= r <= r1 (OpenCASCADE, not synchronized).
+inline gmsh::vectorpair quarter_ring(const TubeWall& t, double r0, double r1) {
+  namespace occ = gmsh::model::occ;
+  std::vector<gmsh::vectorpair> map;
+  gmsh::vectorpair ring, quarter;
+  occ::cut({{3, occ::addCylinder(0, 0, 0, 0, 0, t.L, r1)}}, {{3, occ::addCylinder(0, 0, 0, 0, 0, t.L, r0)}}, ring, map);
+  occ::intersect(ring, {{3, occ::addBox(0, 0, 0, 1.1 * t.Ro, 1.1 * t.Ro, t.L)}}, quarter, map);
+  return quarter;
+}
+
+/// The wall R_i <= r <= R_o, x >= 0, y >= 0, 0 <= z <= L, tetrahedra of size
+/// h, written as gmsh 4.1 with the mesher's names: volume `wall`, surfaces
+/// `interface` (r = R_i), `exterior` (r = R_o), `wall_inlet` (z = 0),
+/// `wall_outlet` (z = L), and the symmetry planes `sym_x` (x = 0), `sym_y` (y = 0).
+inline void write_quarter_tube(const std::string& file, const TubeWall& t, double h) {
+  gmsh::initialize();
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("quarter-tube");
+  const gmsh::vectorpair quarter = quarter_ring(t, t.Ri, t.Ro);
+  gmsh::model::occ::synchronize();
+  gmsh::model::addPhysicalGroup(3, {quarter[0].second}, 2);
+  gmsh::model::setPhysicalName(3, 2, "wall");
+  name_faces_mesh_and_write(file, t, 0, h);
+}
+
 /// The same quarter tube in two tissue layers split at R_m (mesh/tissue_layers.hpp's
 /// names): volumes `wall_media` (R_i..R_m) and `wall_adventitia` (R_m..R_o)
 /// meshed conforming (OpenCASCADE fragments), the surface between them
@@ -85,56 +98,20 @@ inline void write_layered_quarter_tube(const std::string& file, const TubeWall& 
   gmsh::initialize();
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::model::add("layered-quarter-tube");
-  namespace occ = gmsh::model::occ;
-  std::vector<gmsh::vectorpair> map;
-  auto quarter_ring = [&](double r0, double r1) {
-    gmsh::vectorpair ring, quarter;
-    occ::cut({{3, occ::addCylinder(0, 0, 0, 0, 0, t.L, r1)}}, {{3, occ::addCylinder(0, 0, 0, 0, 0, t.L, r0)}}, ring, map);
-    occ::intersect(ring, {{3, occ::addBox(0, 0, 0, 1.1 * t.Ro, 1.1 * t.Ro, t.L)}}, quarter, map);
-    return quarter;
-  };
-  const gmsh::vectorpair media = quarter_ring(t.Ri, Rm), adventitia = quarter_ring(Rm, t.Ro);
   gmsh::vectorpair out;
-  occ::fragment(media, adventitia, out, map);
-  occ::synchronize();
-  const double eps = 1e-6;
-  std::map<std::string, std::vector<int>> faces;
-  gmsh::vectorpair surfaces, volumes;
-  gmsh::model::getEntities(surfaces, 2);
-  for (const auto& [dim, tag] : surfaces) {
-    double x0, y0, z0, x1, y1, z1;
-    gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-    std::string name;
-    if (z1 < eps) name = "wall_inlet";
-    else if (z0 > t.L - eps) name = "wall_outlet";
-    else if (x1 < eps) name = "sym_x";
-    else if (y1 < eps) name = "sym_y";
-    else if (x1 < t.Ri + eps) name = "interface";
-    else if (x1 < Rm + eps) name = "layer_media_adventitia";
-    else name = "exterior";
-    faces[name].push_back(tag);
-  }
+  std::vector<gmsh::vectorpair> map;
+  gmsh::model::occ::fragment(quarter_ring(t, t.Ri, Rm), quarter_ring(t, Rm, t.Ro), out, map);
+  gmsh::model::occ::synchronize();
+  gmsh::vectorpair volumes;
   gmsh::model::getEntities(volumes, 3);
   for (const auto& [dim, tag] : volumes) {
     double x0, y0, z0, x1, y1, z1;
     gmsh::model::getBoundingBox(dim, tag, x0, y0, z0, x1, y1, z1);
-    const bool inner = x1 < Rm + eps;
+    const bool inner = x1 < Rm + 1e-6;
     gmsh::model::addPhysicalGroup(3, {tag}, inner ? 2 : 3);
     gmsh::model::setPhysicalName(3, inner ? 2 : 3, inner ? "wall_media" : "wall_adventitia");
   }
-  int tag = 10;
-  for (const auto& [name, tags] : faces) {
-    gmsh::model::addPhysicalGroup(2, tags, tag);
-    gmsh::model::setPhysicalName(2, tag++, name);
-  }
-  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
-  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);
-  gmsh::option::setNumber("General.NumThreads", 1);
-  gmsh::model::mesh::generate(3);
-  gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
-  gmsh::write(file);
-  gmsh::finalize();
+  name_faces_mesh_and_write(file, t, Rm, h);
 }
 
 /// Analytic fibres of a straight tube along z: at each wall quadrature point
