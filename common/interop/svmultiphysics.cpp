@@ -158,7 +158,16 @@ void add_fluid_domain(tinyxml2::XMLElement* parent, const Problem& p, bool domai
 
 // The wall: E and nu from K and mu; GOH as HGO.
 void add_wall_domain(tinyxml2::XMLElement* eq, Problem& p) {
-  const ConfigNode w = p.config.section("material").child("wall");
+  ConfigNode w = p.config.section("material").child("wall");
+  // A layered wall: svMultiPhysics' one wall domain takes the stand-in layer's
+  // law (material_config.hpp, Materials::wall).
+  for (const auto& layer : p.materials.wall_layers)
+    if (layer.law->uses_fibers() == p.materials.wall->uses_fibers() &&
+        layer.law->isochoric().name() == p.materials.wall->isochoric().name()) {
+      p.not_carried.push_back("a layered wall: exported as one domain with the law of its layer " + layer.name);
+      w = w.child(layer.name);
+      break;
+    }
   const double mu = w.quantity("mu", Dimension::kPressure), K = w.quantity("bulk_modulus", Dimension::kPressure, 0.0);
   tinyxml2::XMLElement* d = add_named(eq, "Domain", "id", "1");
   add(d, "Equation", "struct");
