@@ -47,8 +47,10 @@ void add_path(const fs::path& p, nlohmann::json& files) {
     return;
   }
   std::set<fs::path> under;
-  for (const auto& e : fs::recursive_directory_iterator(p))
-    if (e.is_regular_file() && under.size() < kMaxFiles) under.insert(e.path());
+  for (const auto& e : fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied)) {
+    if (under.size() == kMaxFiles) break;  // a folder this large is named, not read whole
+    if (e.is_regular_file()) under.insert(e.path());
+  }
   for (const fs::path& f : under) files[f.lexically_normal().string()] = file_sha256(f.string());
 }
 
