@@ -82,10 +82,11 @@ InterfaceSplit split_layer_pressure(InterfaceSplit split) {
   return split;
 }
 
-void constrain_at_velocity_nodes(const NodalConstraints& on_split, const InterfaceSplit& split, NodalConstraints& into) {
+void constrain_at_velocity_nodes(const NodalConstraints& on_split, const std::vector<int>& velocity_node,
+                                 NodalConstraints& into) {
   for (int v = 0; v < on_split.n_nodes(); ++v)
     if (const NodeBasis* b = on_split.basis(v))
-      for (int k = 0; k < b->n_constrained; ++k) into.constrain(split.velocity_node[size_t(v)], b->Q.col(k));
+      for (int k = 0; k < b->n_constrained; ++k) into.constrain(velocity_node[size_t(v)], b->Q.col(k));
 }
 
 }  // namespace tunica::fem

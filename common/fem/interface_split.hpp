@@ -40,7 +40,9 @@ InterfaceSplit split_interface_pressure(const data::TetMesh& mesh, const std::st
 /// nodes are their originals'. Unchanged for a wall of one layer.
 InterfaceSplit split_layer_pressure(InterfaceSplit split);
 
-/// Constraints given on the nodes of a split mesh, put on their velocity nodes.
-void constrain_at_velocity_nodes(const NodalConstraints& on_split, const InterfaceSplit& split, NodalConstraints& into);
+/// Constraints given on the nodes of a split mesh, put on their velocity
+/// nodes (InterfaceSplit::velocity_node).
+void constrain_at_velocity_nodes(const NodalConstraints& on_split, const std::vector<int>& velocity_node,
+                                 NodalConstraints& into);
 
 }  // namespace tunica::fem

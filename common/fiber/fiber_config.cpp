@@ -46,9 +46,9 @@ FiberSettings read_fiber_settings(const CaseConfig& config) {
   }
   // A layered wall (material.wall: layer -> law): each goh layer's angles
   // from its law, then fiber.layers.<layer> over them.
-  if (wall.defined() && wall.yaml().IsMap() && !wall.has("model"))
+  if (material::is_layered_wall(wall))
     for (const auto& name : wall.keys())
-      if (wall.child(name).yaml().IsMap() && wall.child(name).has("theta"))
+      if (wall.child(name).has("theta"))
         s.layer_angles[name] = material::read_fiber_angles(wall.child(name), &s.angles);
   const ConfigNode layers = f.child("layers");
   for (const auto& name : layers.keys()) {

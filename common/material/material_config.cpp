@@ -103,8 +103,7 @@ LinearElastic read_linear_elastic(const ConfigNode& node) {
   return {lambda, mu};
 }
 
-// A layered wall: no `model` key, and every value a map (a layer's law).
-static bool is_layered_wall(const ConfigNode& wall) {
+bool is_layered_wall(const ConfigNode& wall) {
   if (!wall.defined() || !wall.yaml().IsMap() || wall.has("model") || wall.yaml().size() == 0) return false;
   for (const auto& kv : wall.yaml())
     if (!kv.second.IsMap()) return false;

@@ -57,6 +57,8 @@ struct Materials {
   std::vector<WallLayerLaw> wall_layers;
   NewtonianFluid fluid{kBloodDensity, kBloodViscosity};
 };
+/// Whether `material.wall` is layered: no `model` key, every value a map (a layer's law).
+bool is_layered_wall(const ConfigNode& wall);
 /// The whole `material` section (keys wall, fluid). `wall` is one law
 /// ({model: ..}) or, for a layered wall, a map of layer name -> law.
 Materials read_materials(const ConfigNode& material);

@@ -434,7 +434,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   for (const auto& t : sm.faces.at("interface")) interface.insert(t.begin(), t.end());
 
   fem::NodalConstraints constraints(int(sm.nodes.size()));
-  fem::constrain_at_velocity_nodes(build_constraints(problem.bcs, sm), split, constraints);
+  fem::constrain_at_velocity_nodes(build_constraints(problem.bcs, sm), split.velocity_node, constraints);
   // The flow caps' Dirichlet nodes: off the interface (a cap's rim moves with the wall).
   const std::vector<std::set<int>> cap_nodes = constrain_flow_caps(sm, bc, constraints, interface);
 

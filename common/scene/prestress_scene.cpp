@@ -137,7 +137,7 @@ struct PrestressProblem {
   material::Materials materials;
   PrestressSettings ps;
   data::TetMesh mesh;  ///< the wall alone (a layered wall's split, fem/interface_split.hpp)
-  fem::InterfaceSplit split;  ///< its velocity nodes
+  std::vector<int> velocity_node;  ///< per node of `mesh`: itself, or a pressure twin's original
   std::vector<material::FiberPair> fibers;
   std::vector<BoundaryCondition> bcs;  ///< the wall's faces, without pressure loads
   std::vector<double> flow_traction;  ///< the flow's wall traction, from --flow (empty: prestress.pressure)
@@ -157,8 +157,9 @@ PrestressProblem read_prestress_problem(const PrestressInputs& in, const CaseCon
   if (!in.flow_file.empty()) p.flow_traction = flow_traction(in.flow_file, in.mesh_file, p.mesh);
   // A layered wall's pressure is discontinuous across its layer interfaces;
   // the twins (appended) are off the lumen, so carry no flow traction.
-  p.split = fem::split_layer_pressure(fem::unsplit(p.mesh));
-  p.mesh = p.split.mesh;
+  fem::InterfaceSplit split = fem::split_layer_pressure(fem::unsplit(p.mesh));
+  p.mesh = std::move(split.mesh);
+  p.velocity_node = std::move(split.velocity_node);
   if (!p.flow_traction.empty()) p.flow_traction.resize(3 * p.mesh.nodes.size(), 0.0);
   p.settings = read_solver_settings(config.section("solver"));
   add_default_petsc_options(p.settings.petsc_options, config.file(), "solver.petsc_options");
@@ -270,9 +271,9 @@ PrestressSummary run_prestress(const PrestressInputs& in, MPI_Comm comm) {
   // 2. The wall alone, as the solid scene, with sigma0 in its stress.
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const fem::PartitionedMesh pm(mesh, comm, problem.split.velocity_node);
+  const fem::PartitionedMesh pm(mesh, comm, problem.velocity_node);
   fem::NodalConstraints constraints(int(mesh.nodes.size()));
-  fem::constrain_at_velocity_nodes(build_constraints(problem.bcs, mesh), problem.split, constraints);
+  fem::constrain_at_velocity_nodes(build_constraints(problem.bcs, mesh), problem.velocity_node, constraints);
   const FaceLoads loads = build_face_loads(problem.bcs);
   const fem::FollowerPressure lumen_pressure(in.flow_file.empty() ? ps.pressure : 0.0, fem::ramp(0, false));
   const fem::NodalTraction flow_load(problem.flow_traction);

@@ -56,10 +56,8 @@ std::vector<const fem::VolumeKernel*> wall_kernel(const data::TetMesh& mesh, con
 
 // The boundary conditions' constraints, a twin's on its velocity node.
 fem::NodalConstraints velocity_constraints(const SolidProblem& p) {
-  fem::InterfaceSplit split;
-  split.velocity_node = p.velocity_node;
   fem::NodalConstraints into(int(p.mesh.nodes.size()));
-  fem::constrain_at_velocity_nodes(build_constraints(p.bcs, p.mesh), split, into);
+  fem::constrain_at_velocity_nodes(build_constraints(p.bcs, p.mesh), p.velocity_node, into);
   return into;
 }
 
