@@ -54,7 +54,7 @@ find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 # its own headers and those of the folders it may use (a view of symlinks in
 # the build tree), so an include from a higher layer fails to build; the
 # targets link in the same order.
-set(TUNICA_LAYERS core data material fem io geometry mesh centerline solver fiber scene interop)
+set(TUNICA_LAYERS core data material fem io geometry mesh centerline solver fiber scene interop report)
 set(TUNICA_USES_core)
 set(TUNICA_USES_data)
 set(TUNICA_USES_material core)
@@ -67,6 +67,7 @@ set(TUNICA_USES_solver core data material fem io)
 set(TUNICA_USES_fiber core data material fem io geometry mesh centerline)
 set(TUNICA_USES_scene core data material fem io solver fiber geometry mesh centerline)
 set(TUNICA_USES_interop core data material fem io geometry mesh solver)
+set(TUNICA_USES_report core data io mesh)
 set(TUNICA_EXTERNAL Eigen3::Eigen yaml-cpp CGAL::CGAL gmsh::gmsh nlohmann_json::nlohmann_json OpenSSL::Crypto ${TINYXML2_LIBRARY}
     ${VTK_LIBRARIES} PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 foreach(folder ${TUNICA_LAYERS})
@@ -121,7 +122,7 @@ file(WRITE ${CMAKE_BINARY_DIR}/layers/table.cmake "${layers_file}")
 # Tools and tests see the whole library.
 add_library(tunica INTERFACE)
 target_include_directories(tunica INTERFACE ${CMAKE_SOURCE_DIR}/common)
-target_link_libraries(tunica INTERFACE tunica_scene tunica_interop)
+target_link_libraries(tunica INTERFACE tunica_scene tunica_interop tunica_report)
 
 # ---- Executables: tools/<stage>/main.cpp -> bin/tunica-<stage> ----
 file(GLOB TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/tools/*)

@@ -226,6 +226,16 @@ render-scene: $(BIN)/tunica-render
 	@echo "[tunica] rendered $(RENDER_FIELDS) in $(VRUN)/solve/render-*.png"
 endif
 
+# ---- the case report (docs/report.md) ---------------------------------------
+# report: `all`, then one page, <variant>/report/index.html, with every
+# stage's output drawn and its time, memory and warnings; REPORT_TIMES
+# ("0.1 0.25", s) picks the results' steps shown (default: the last).
+REPORT_TIMES ?=
+.PHONY: report
+report: all $(BIN)/tunica-report
+	$(BIN)/tunica-report --run $(RUN) $(if $(VARIANT),--variant-run $(VRUN) --variant $(VARIANT)) \
+	  --case $(CASE_YAML) --level $(LEVEL) $(foreach t,$(REPORT_TIMES),--time $(t)) --out $(VRUN)/report
+
 # ---- executables: CMake builds them (a no-op when up to date); a stage re-runs
 # only when its executable was actually relinked (make re-reads the mtime).
 $(BIN)/tunica-%: build ;

@@ -11,6 +11,7 @@ PACKAGES=(
   libssl-dev  # SHA-256 for provenance.json
   python3 python3-matplotlib python3-numpy python3-vtk9
   bsdutils  # script(1): the tests' pseudo-terminal for the in-place progress line
+  chromium fonts-liberation  # headless: the case report's test opens its page (docs/report.md)
   # An optimized BLAS/LAPACK for MUMPS's dense fronts (Debian's alternatives
   # switch libblas.so.3 to it): the t-junction's LU 190 s -> 33 s. Serial, so
   # that MPI ranks do not oversubscribe the cores with BLAS threads.

@@ -15,6 +15,7 @@ namespace {
 // every other line until the next status replaces it; "" when none.
 std::mutex g_terminal;
 std::string g_status;
+std::vector<std::string> g_warnings;  // log_warning's, guarded by g_terminal
 const void* g_status_owner = nullptr;  // who showed it (a Progress), or null
 
 bool stderr_is_terminal() {
@@ -97,6 +98,19 @@ double Progress::eta(double elapsed, long count, long total) {
 }
 
 void log_info(const std::string& message) { emit(message); }
+
+void log_warning(const std::string& message) {
+  {
+    std::lock_guard<std::mutex> lock(g_terminal);
+    g_warnings.push_back(message);
+  }
+  emit("warning: " + message);
+}
+
+std::vector<std::string> logged_warnings() {
+  std::lock_guard<std::mutex> lock(g_terminal);
+  return g_warnings;
+}
 
 void log_status(const std::string& message, const void* owner) {
   if (!stderr_is_terminal()) return emit(message);

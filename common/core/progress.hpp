@@ -2,6 +2,7 @@
 #pragma once
 #include <chrono>
 #include <string>
+#include <vector>
 
 namespace tunica {
 
@@ -33,6 +34,12 @@ std::string format_seconds(double seconds);
 
 /// One-line log message on stderr prefixed with the tool name.
 void log_info(const std::string& message);
+/// log_info("warning: " + message), and kept: run_tool writes the
+/// warnings of a run into its folder's tool-log.json (core/run_log.hpp),
+/// where the case report shows them.
+void log_warning(const std::string& message);
+/// The warnings this process logged, in order.
+std::vector<std::string> logged_warnings();
 
 /// A line of progress: on a terminal it replaces the previous one in place
 /// (and stays the last line, below every log_info, until the next; a

@@ -41,15 +41,23 @@ std::string sha256(Feed feed) {
 
 // A file or each file under a folder (sorted, at most kMaxFiles), by path.
 constexpr size_t kMaxFiles = 2000;
-void add_path(const fs::path& p, nlohmann::json& files) {
+// A file, or the files under a folder but those under `outputs` (the
+// tool's own: tunica-report's folder inside the run it reads).
+void add_path(const fs::path& p, nlohmann::json& files, const fs::path& outputs = {}) {
   if (fs::is_regular_file(p)) {
     files[p.lexically_normal().string()] = file_sha256(p.string());
     return;
   }
   std::set<fs::path> under;
-  for (const auto& e : fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied)) {
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(p, fs::directory_options::skip_permission_denied);
+       it != fs::recursive_directory_iterator(); ++it) {
     if (under.size() == kMaxFiles) break;  // a folder this large is named, not read whole
-    if (e.is_regular_file()) under.insert(e.path());
+    if (!outputs.empty() && it->is_directory() && fs::equivalent(it->path(), outputs, ec)) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file()) under.insert(it->path());
   }
   for (const fs::path& f : under) files[f.lexically_normal().string()] = file_sha256(f.string());
 }
@@ -85,13 +93,28 @@ std::string option_value(const CLI::App& app, const std::string& name) {
   return o && o->count() > 0 && !o->results().empty() ? o->results().front() : "";
 }
 
-// Merges `entry` under `tool` into folder/provenance.json, holding a lock
-// on folder/.provenance.lock (two tools of one folder may run at once).
-void merge_entry(const fs::path& folder, const std::string& tool, const nlohmann::json& entry) {
+}  // namespace
+
+std::string file_sha256(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot be read (for its checksum)");
+  return sha256([&](auto update) {
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) update(buffer, size_t(in.gcount()));
+  });
+}
+
+std::string text_sha256(const std::string& text) {
+  return sha256([&](auto update) { update(text.data(), text.size()); });
+}
+
+void merge_tool_entry(const std::string& folder_name, const std::string& file_name, const std::string& tool,
+                      const nlohmann::json& entry) {
+  const fs::path folder = folder_name;
   const int lock = ::open((folder / ".provenance.lock").c_str(), O_CREAT | O_RDWR, 0644);
   if (lock >= 0) ::flock(lock, LOCK_EX);
   nlohmann::json all = nlohmann::json::object();
-  const fs::path file = folder / "provenance.json";
+  const fs::path file = folder / file_name;
   if (std::ifstream in(file); in) {
     try {
       all = nlohmann::json::parse(in);
@@ -107,20 +130,6 @@ void merge_entry(const fs::path& folder, const std::string& tool, const nlohmann
   if (lock >= 0) ::close(lock);  // releases the lock
 }
 
-}  // namespace
-
-std::string file_sha256(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot be read (for its checksum)");
-  return sha256([&](auto update) {
-    char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) update(buffer, size_t(in.gcount()));
-  });
-}
-
-std::string text_sha256(const std::string& text) {
-  return sha256([&](auto update) { update(text.data(), text.size()); });
-}
 
 std::string provenance_version() {
   const std::string git = TUNICA_GIT_DESCRIBE;
@@ -141,6 +150,8 @@ nlohmann::json provenance_entry(const CLI::App& app) {
   nlohmann::json entry = {{"version", provenance_version()}};
   entry["command"] = nlohmann::json::array();
   entry["inputs"] = nlohmann::json::object();
+  const std::string out = option_value(app, "--out");
+  const fs::path outputs = !out.empty() && fs::is_directory(out) ? fs::path(out) : fs::path();
   for (const CLI::Option* o : app.get_options()) {
     if (o->count() == 0 || o->get_name() == "--help" || o->get_name() == "--version") continue;
     if (o->get_items_expected_max() == 0) {  // a flag
@@ -150,7 +161,7 @@ nlohmann::json provenance_entry(const CLI::App& app) {
     for (const std::string& v : o->results()) {
       entry["command"].push_back(o->get_name());
       entry["command"].push_back(v);
-      if (o->get_name() != "--out" && fs::exists(v)) add_path(v, entry["inputs"]);
+      if (o->get_name() != "--out" && fs::exists(v)) add_path(v, entry["inputs"], outputs);
     }
   }
   const std::string case_file = option_value(app, "--case");
@@ -172,13 +183,19 @@ std::string inputs_digest(const CLI::App& app) {
   return text_sha256(entry.dump());
 }
 
+bool is_first_rank() {
+  for (const char* rank : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})  // the launchers' rank variables
+    if (const char* r = std::getenv(rank); r && std::string(r) != "0") return false;
+  return true;
+}
+
+std::string out_option(const CLI::App& app) { return option_value(app, "--out"); }
+
 void record_provenance(const std::string& tool, const CLI::App& app) {
-  // Under MPI the first rank writes for all (the launchers' rank variables).
-  for (const char* rank : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
-    if (const char* r = std::getenv(rank); r && std::string(r) != "0") return;
+  if (!is_first_rank()) return;  // under MPI the first rank writes for all
   const std::string out = option_value(app, "--out");
   if (out.empty() || !fs::is_directory(out)) return;
-  merge_entry(out, tool, provenance_entry(app));
+  merge_tool_entry(out, "provenance.json", tool, provenance_entry(app));
 }
 
 }  // namespace tunica

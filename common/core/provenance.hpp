@@ -15,6 +15,8 @@
 // No time stamps: the same inputs give the same bytes. Tools in one folder
 // (mesh and centerlines) merge their entries under a lock. docs/reliability.md.
 #pragma once
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -45,6 +47,16 @@ std::string section_stamp(const CaseConfig& config, const std::string& name);
 /// SHA-256; a checkpoint marked with it belongs to the same run
 /// (tunica-solve --resume).
 std::string inputs_digest(const CLI::App& app);
+
+/// Merges `entry` under the key `tool` into folder/file_name (a JSON
+/// object; one that does not parse is started again), atomically, under a
+/// lock on folder/.provenance.lock: two tools of one folder may run at once.
+void merge_tool_entry(const std::string& folder, const std::string& file_name, const std::string& tool,
+                      const nlohmann::json& entry);
+/// False on the ranks but the first of an MPI launch (which writes for all).
+bool is_first_rank();
+/// The value of the app's --out option ("" without one).
+std::string out_option(const CLI::App& app);
 
 /// After a successful run of `tool` with the parsed `app`: when the app has
 /// an --out option naming a folder, merges the tool's entry into that

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/exceptions.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/provenance.hpp"
+#include "core/tool_log.hpp"
 
 namespace tunica {
 
@@ -43,11 +45,13 @@ int run_tool(const std::string& name, const std::string& description, int argc, 
     return app.exit(e) == 0 ? kExitOk : kExitBadInput;
   }
   try {
+    const auto start = std::chrono::steady_clock::now();
     run();
     try {
       record_provenance(name, app);
+      record_run_log(name, app, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     } catch (const std::exception& e) {  // the outputs are whole; only their record is missing
-      std::cerr << "warning: " << name << ": provenance.json not written: " << e.what() << std::endl;
+      std::cerr << "warning: " << name << ": provenance.json or tool-log.json not written: " << e.what() << std::endl;
     }
     return kExitOk;
   } catch (const InputError& e) {

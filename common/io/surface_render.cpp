@@ -63,70 +63,92 @@ void write_surface_png(const std::string& file, const SurfaceScene& scene, const
   render_surface(scene, view).write(file);
 }
 
-Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view) {
-  const bool per_point = scene.values.size() == scene.points.size() && scene.values.size() != scene.triangles.size();
-  if (!per_point && scene.values.size() != scene.triangles.size())
-    throw std::invalid_argument("write_surface_png: " + std::to_string(scene.values.size()) + " values for " +
-                                std::to_string(scene.triangles.size()) + " triangles and " +
-                                std::to_string(scene.points.size()) + " points");
-  const Vector3d d = view.direction.normalized();
-  Vector3d e2 = view.up - view.up.dot(d) * d;
-  if (!(d.allFinite() && e2.norm() > 1e-12)) throw std::invalid_argument("write_surface_png: degenerate view");
-  e2.normalize();
-  const Vector3d e1 = d.cross(e2);  // image right: (right, up, toward the viewer) right-handed
+namespace {
 
+// The colour bar's range: the scene's, or the 1st and 99th percentiles of
+// the finite values (triangles' and segments'): a few extreme cells clipped.
+std::array<double, 2> colour_range(const SurfaceScene& scene) {
   double lo = scene.lo, hi = scene.hi;
-  if (!std::isfinite(lo) || !std::isfinite(hi)) {  // the 1st and 99th percentiles: a few extreme cells clipped
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
     std::vector<double> sorted;
     for (double v : scene.values)
       if (std::isfinite(v)) sorted.push_back(v);
+    for (const auto& s : scene.segments)
+      if (std::isfinite(s.value)) sorted.push_back(s.value);
     std::sort(sorted.begin(), sorted.end());
     auto quantile = [&](double q) { return sorted.empty() ? 0.0 : sorted[size_t(q * double(sorted.size() - 1))]; };
     if (!std::isfinite(lo)) lo = quantile(0.01);
     if (!std::isfinite(hi)) hi = quantile(0.99);
   }
   if (!(hi > lo)) hi = lo + (lo == 0 ? 1 : 1e-6 * std::abs(lo));  // a constant field
-  double tick_lo = lo, tick_hi = hi;  // widened to round values; only those inside are drawn
-  const std::vector<double> tick_values = ticks(tick_lo, tick_hi);
+  return {lo, hi};
+}
 
-  Canvas canvas(view.width, view.height);
-  const int left = 20, top = 50, right = view.width - 170, bottom = view.height - 20;
-  // The view's extent, fitted into the plot area with equal scales.
+// The orthographic projection of the view onto the plot area
+// [left, right] x [top, bottom], the scene's extent fitted with equal scales.
+struct Projection {
+  Vector3d d, e1, e2;  // towards the scene; image right, image up
+  double scale = 1, cu = 0, cv = 0, cx = 0, cy = 0;
+  double X(const Vector3d& p) const { return cx + scale * (p.dot(e1) - cu); }
+  double Y(const Vector3d& p) const { return cy - scale * (p.dot(e2) - cv); }
+};
+
+Projection fit_projection(const SurfaceScene& scene, const SurfaceView& view, int left, int top, int right,
+                          int bottom) {
+  Projection P;
+  P.d = view.direction.normalized();
+  Vector3d e2 = view.up - view.up.dot(P.d) * P.d;
+  if (!(P.d.allFinite() && e2.norm() > 1e-12)) throw std::invalid_argument("write_surface_png: degenerate view");
+  P.e2 = e2.normalized();
+  P.e1 = P.d.cross(P.e2);  // (right, up, toward the viewer) right-handed
   double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
-  for (const auto& p : scene.points) {
-    u0 = std::min(u0, p.dot(e1)), u1 = std::max(u1, p.dot(e1));
-    v0 = std::min(v0, p.dot(e2)), v1 = std::max(v1, p.dot(e2));
-  }
+  auto extend = [&](const Vector3d& p) {
+    u0 = std::min(u0, p.dot(P.e1)), u1 = std::max(u1, p.dot(P.e1));
+    v0 = std::min(v0, p.dot(P.e2)), v1 = std::max(v1, p.dot(P.e2));
+  };
+  for (const auto& p : scene.points) extend(p);
+  for (const auto& s : scene.segments) extend(s.a), extend(s.b);
   if (!(u1 >= u0)) u0 = v0 = 0, u1 = v1 = 1;
-  const double scale = 0.95 * std::min((right - left) / std::max(u1 - u0, 1e-300), (bottom - top) / std::max(v1 - v0, 1e-300));
-  const double cu = 0.5 * (u0 + u1), cv = 0.5 * (v0 + v1), cx = 0.5 * (left + right), cy = 0.5 * (top + bottom);
-  auto X = [&](const Vector3d& p) { return cx + scale * (p.dot(e1) - cu); };
-  auto Y = [&](const Vector3d& p) { return cy - scale * (p.dot(e2) - cv); };
+  P.scale = 0.95 * std::min((right - left) / std::max(u1 - u0, 1e-300), (bottom - top) / std::max(v1 - v0, 1e-300));
+  P.cu = 0.5 * (u0 + u1), P.cv = 0.5 * (v0 + v1), P.cx = 0.5 * (left + right), P.cy = 0.5 * (top + bottom);
+  return P;
+}
 
-  // Supersampled colour and depth buffers over the plot area.
-  constexpr int kSs = 2;
-  const int W = (right - left) * kSs, H = (bottom - top) * kSs;
-  std::vector<double> depth(size_t(W) * size_t(H), 1e300);
-  std::vector<Color> colour(size_t(W) * size_t(H), Color{1, 1, 1});
-  auto level = [&](double v) { return hi > lo ? (v - lo) / (hi - lo) : 0.5; };
+// Supersampled colour and depth buffers over the plot area (pixel (x, y)
+// of the canvas is samples (x - left) * kSs ... + kSs - 1).
+constexpr int kSs = 2;
+struct Raster {
+  int left, top, W, H;
+  std::vector<double> depth;
+  std::vector<Color> colour;
+  Raster(int left_, int top_, int w, int h)
+      : left(left_), top(top_), W(w * kSs), H(h * kSs), depth(size_t(W) * size_t(H), 1e300),
+        colour(size_t(W) * size_t(H), Color{1, 1, 1}) {}
+};
+
+// Each triangle with a depth test, Lambert-shaded from the viewer (two-sided),
+// its value interpolated from its points' or constant.
+void fill_triangles(const SurfaceScene& scene, const Projection& P, std::array<double, 2> range, Raster& R) {
+  const bool per_point = scene.values.size() == scene.points.size() && scene.values.size() != scene.triangles.size();
+  auto level = [&](double v) { return (v - range[0]) / (range[1] - range[0]); };
   for (size_t t = 0; t < scene.triangles.size(); ++t) {
     const auto& tri = scene.triangles[t];
     Vector3d p[3];
     double sx[3], sy[3], z[3], val[3];
     for (int k = 0; k < 3; ++k) {
       p[k] = scene.points[size_t(tri[size_t(k)])];
-      sx[k] = (X(p[k]) - left) * kSs, sy[k] = (Y(p[k]) - top) * kSs, z[k] = p[k].dot(d);
+      sx[k] = (P.X(p[k]) - R.left) * kSs, sy[k] = (P.Y(p[k]) - R.top) * kSs, z[k] = p[k].dot(P.d);
       val[k] = per_point ? scene.values[size_t(tri[size_t(k)])] : scene.values[t];
     }
     const Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]);
     if (!(n.norm() > 0)) continue;
-    const double shade = 0.35 + 0.65 * std::abs(n.normalized().dot(d));
+    const double shade = 0.35 + 0.65 * std::abs(n.normalized().dot(P.d));
     const double area = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
     if (std::abs(area) < 1e-12) continue;  // edge-on
     const int xa = std::max(0, int(std::floor(std::min({sx[0], sx[1], sx[2]})))),
-              xb = std::min(W - 1, int(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
+              xb = std::min(R.W - 1, int(std::ceil(std::max({sx[0], sx[1], sx[2]}))));
     const int ya = std::max(0, int(std::floor(std::min({sy[0], sy[1], sy[2]})))),
-              yb = std::min(H - 1, int(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
+              yb = std::min(R.H - 1, int(std::ceil(std::max({sy[0], sy[1], sy[2]}))));
     for (int y = ya; y <= yb; ++y)
       for (int x = xa; x <= xb; ++x) {
         const double px = x + 0.5, py = y + 0.5;
@@ -137,26 +159,49 @@ Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view) {
         }
         if (b[0] < 0 || b[1] < 0 || b[2] < 0) continue;
         const double zz = b[0] * z[0] + b[1] * z[1] + b[2] * z[2];
-        const size_t at = size_t(y) * size_t(W) + size_t(x);
-        if (zz >= depth[at]) continue;
-        depth[at] = zz;
+        const size_t at = size_t(y) * size_t(R.W) + size_t(x);
+        if (zz >= R.depth[at]) continue;
+        R.depth[at] = zz;
         const Color c = colour_map(level(b[0] * val[0] + b[1] * val[1] + b[2] * val[2]));
-        for (int k = 0; k < 3; ++k) colour[at][size_t(k)] = shade * c[size_t(k)];
+        for (int k = 0; k < 3; ++k) R.colour[at][size_t(k)] = shade * c[size_t(k)];
       }
   }
-  for (int y = 0; y < H / kSs; ++y)
-    for (int x = 0; x < W / kSs; ++x) {
-      Color c{0, 0, 0};
-      for (int j = 0; j < kSs; ++j)
-        for (int i = 0; i < kSs; ++i)
-          for (int k = 0; k < 3; ++k) c[size_t(k)] += colour[size_t(y * kSs + j) * size_t(W) + size_t(x * kSs + i)][size_t(k)];
-      for (auto& ck : c) ck /= kSs * kSs;
-      canvas.blend(left + x, top + y, c, 1);
-    }
-  for (const auto& s : scene.outline) canvas.line(X(s[0]), Y(s[0]), X(s[1]), Y(s[1]), kBlack, 1.2);
+}
 
-  // Title and colour bar.
-  canvas.text(scene.title, 0.5 * (left + right), 14, Align::kCenter, Align::kStart, 15);
+// Each segment as a round-ended stroke of its value's colour, its samples
+// hidden where the surface is nearer by more than the scene's slack.
+constexpr Color kEdge{0.15, 0.15, 0.15};  // a segment without a value (a mesh edge)
+
+void draw_segments(const SurfaceScene& scene, const Projection& P, std::array<double, 2> range, Raster& R) {
+  const double r = 0.5 * scene.segment_width * kSs;
+  std::vector<int> drawn(R.colour.size(), -1);  // the last segment that drew each sample: once each
+  for (size_t id = 0; id < scene.segments.size(); ++id) {
+    const auto& s = scene.segments[id];
+    const bool edge = !std::isfinite(s.value);
+    const Color c = edge ? kEdge : colour_map((s.value - range[0]) / (range[1] - range[0]));
+    const double alpha = edge ? 0.6 : 1;  // a mesh's edges let its colours through
+    const double ax = (P.X(s.a) - R.left) * kSs, ay = (P.Y(s.a) - R.top) * kSs, bx = (P.X(s.b) - R.left) * kSs,
+                 by = (P.Y(s.b) - R.top) * kSs, za = s.a.dot(P.d), zb = s.b.dot(P.d);
+    const int steps = std::max(1, int(std::ceil(std::hypot(bx - ax, by - ay) / 0.5)));
+    for (int k = 0; k <= steps; ++k) {
+      const double f = double(k) / steps, x0 = ax + f * (bx - ax), y0 = ay + f * (by - ay), z = za + f * (zb - za);
+      for (int y = std::max(0, int(y0 - r)); y <= std::min(R.H - 1, int(y0 + r)); ++y)
+        for (int x = std::max(0, int(x0 - r)); x <= std::min(R.W - 1, int(x0 + r)); ++x) {
+          if (std::hypot(x + 0.5 - x0, y + 0.5 - y0) > r) continue;
+          const size_t at = size_t(y) * size_t(R.W) + size_t(x);
+          if (z > R.depth[at] + scene.segment_depth_slack || drawn[at] == int(id)) continue;
+          drawn[at] = int(id);
+          for (int j = 0; j < 3; ++j) R.colour[at][size_t(j)] = alpha * c[size_t(j)] + (1 - alpha) * R.colour[at][size_t(j)];
+        }
+    }
+  }
+}
+
+void draw_colour_bar(Canvas& canvas, const SurfaceScene& scene, std::array<double, 2> range, int right, int top,
+                     int bottom) {
+  const double lo = range[0], hi = range[1];
+  double tick_lo = lo, tick_hi = hi;  // widened to round values; only those inside are drawn
+  const std::vector<double> tick_values = ticks(tick_lo, tick_hi);
   const int bx = right + 30, bw = 22, by0 = top + 20, by1 = bottom - 40;
   for (int y = by0; y <= by1; ++y) {
     const Color c = colour_map(double(by1 - y) / double(by1 - by0));
@@ -168,11 +213,40 @@ Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view) {
   canvas.line(bx + bw, by0, bx + bw, by1, kBlack, 1);
   for (double t : tick_values) {
     if (t < lo - 1e-12 * (hi - lo) || t > hi + 1e-12 * (hi - lo)) continue;
-    const double y = by1 - level(t) * (by1 - by0);
+    const double y = by1 - (t - lo) / (hi - lo) * (by1 - by0);
     canvas.line(bx + bw, y, bx + bw + 5, y, kBlack, 1);
     canvas.text(tick_label(t, hi - lo), bx + bw + 8, y, Align::kStart, Align::kCenter, 12);
   }
   canvas.text(scene.label, bx + 0.5 * bw, by0 - 8, Align::kCenter, Align::kEnd, 13);
+}
+
+}  // namespace
+
+Canvas render_surface(const SurfaceScene& scene, const SurfaceView& view) {
+  const bool per_point = scene.values.size() == scene.points.size() && scene.values.size() != scene.triangles.size();
+  if (!per_point && scene.values.size() != scene.triangles.size())
+    throw std::invalid_argument("write_surface_png: " + std::to_string(scene.values.size()) + " values for " +
+                                std::to_string(scene.triangles.size()) + " triangles and " +
+                                std::to_string(scene.points.size()) + " points");
+  Canvas canvas(view.width, view.height);
+  const int left = 20, top = 50, right = view.width - 170, bottom = view.height - 20;
+  const Projection P = fit_projection(scene, view, left, top, right, bottom);
+  const std::array<double, 2> range = colour_range(scene);
+  Raster R(left, top, right - left, bottom - top);
+  fill_triangles(scene, P, range, R);
+  draw_segments(scene, P, range, R);
+  for (int y = 0; y < R.H / kSs; ++y)  // the supersamples' mean
+    for (int x = 0; x < R.W / kSs; ++x) {
+      Color c{0, 0, 0};
+      for (int j = 0; j < kSs; ++j)
+        for (int i = 0; i < kSs; ++i)
+          for (int k = 0; k < 3; ++k) c[size_t(k)] += R.colour[size_t(y * kSs + j) * size_t(R.W) + size_t(x * kSs + i)][size_t(k)];
+      for (auto& ck : c) ck /= kSs * kSs;
+      canvas.blend(left + x, top + y, c, 1);
+    }
+  for (const auto& s : scene.outline) canvas.line(P.X(s[0]), P.Y(s[0]), P.X(s[1]), P.Y(s[1]), kBlack, 1.2);
+  canvas.text(scene.title, 0.5 * (left + right), 14, Align::kCenter, Align::kStart, 15);
+  draw_colour_bar(canvas, scene, range, right, top, bottom);
   return canvas;
 }
 
@@ -304,28 +378,37 @@ SurfaceScene results_scene(const ResultsView& view, double* step_time) {
   } else {
     throw InputError(h5, "field " + view.field, "neither a node nor a cell field");
   }
-  if (view.slice && view.outline) {  // the section's rims: edges of one triangle only
-    std::map<std::pair<int, int>, int> uses;
-    for (const auto& t : scene.triangles)
-      for (int j = 0; j < 3; ++j) ++uses[std::minmax(t[size_t(j)], t[size_t((j + 1) % 3)])];
-    for (const auto& [e, n] : uses)
-      if (n == 1) scene.outline.push_back({scene.points[size_t(e.first)], scene.points[size_t(e.second)]});
-  } else if (view.outline) {  // feature edges of the reference surface: normals apart by more than 45 deg
-    std::map<std::pair<int, int>, std::vector<Vector3d>> edge_normals;
-    for (const auto& t : scene.triangles) {
-      const Vector3d n = (reference[size_t(t[1])] - reference[size_t(t[0])])
-                             .cross(reference[size_t(t[2])] - reference[size_t(t[0])])
-                             .normalized();
-      for (int j = 0; j < 3; ++j) {
-        const int a = t[size_t(j)], b = t[size_t((j + 1) % 3)];
-        edge_normals[{std::min(a, b), std::max(a, b)}].push_back(n);
-      }
-    }
-    for (const auto& [e, normals] : edge_normals)
-      if (normals.size() != 2 || normals[0].dot(normals[1]) < std::cos(kPi / 4))
-        scene.outline.push_back({reference[size_t(e.first)], reference[size_t(e.second)]});
-  }
+  if (view.slice && view.outline)
+    scene.outline = rim_edges(scene.triangles, scene.points);
+  else if (view.outline)
+    scene.outline = feature_edges(scene.triangles, reference);
   return scene;
+}
+
+std::vector<std::array<Vector3d, 2>> rim_edges(const std::vector<std::array<int, 3>>& triangles,
+                                               const std::vector<Vector3d>& points) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& t : triangles)
+    for (int j = 0; j < 3; ++j) ++uses[std::minmax(t[size_t(j)], t[size_t((j + 1) % 3)])];
+  std::vector<std::array<Vector3d, 2>> rims;
+  for (const auto& [e, n] : uses)
+    if (n == 1) rims.push_back({points[size_t(e.first)], points[size_t(e.second)]});
+  return rims;
+}
+
+std::vector<std::array<Vector3d, 2>> feature_edges(const std::vector<std::array<int, 3>>& triangles,
+                                                   const std::vector<Vector3d>& points, double angle_deg) {
+  std::map<std::pair<int, int>, std::vector<Vector3d>> edge_normals;
+  for (const auto& t : triangles) {
+    const Vector3d n =
+        (points[size_t(t[1])] - points[size_t(t[0])]).cross(points[size_t(t[2])] - points[size_t(t[0])]).normalized();
+    for (int j = 0; j < 3; ++j) edge_normals[std::minmax(t[size_t(j)], t[size_t((j + 1) % 3)])].push_back(n);
+  }
+  std::vector<std::array<Vector3d, 2>> edges;
+  for (const auto& [e, normals] : edge_normals)
+    if (normals.size() != 2 || normals[0].dot(normals[1]) < std::cos(angle_deg * kPi / 180))
+      edges.push_back({points[size_t(e.first)], points[size_t(e.second)]});
+  return edges;
 }
 
 SurfaceView face_on_view(const std::vector<Vector3d>& points) {

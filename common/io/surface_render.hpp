@@ -23,6 +23,18 @@ struct SurfaceScene {
   std::vector<double> values;
   /// Black segments drawn over the surface (e.g. the reference position's rims).
   std::vector<std::array<Eigen::Vector3d, 2>> outline;
+  /// Coloured segments over the surface (centerlines by radius, fibre
+  /// directions), each with a value on the colour bar; hidden where the
+  /// surface lies nearer the viewer by more than `segment_depth_slack`
+  /// (model units); a NaN value draws it dark grey (a mesh edge).
+  /// Triangles whose value is NaN are drawn grey: a backdrop.
+  struct Segment {
+    Eigen::Vector3d a, b;
+    double value = 0;
+  };
+  std::vector<Segment> segments;
+  double segment_width = 2;  ///< pixels
+  double segment_depth_slack = 0;
   std::string title, label;
   /// The colour bar's range (values beyond it take its end colours); NaN:
   /// the values' 1st and 99th percentiles.
@@ -86,6 +98,16 @@ struct ResultsView {
 /// InputError naming the file and the field or step for a bad request;
 /// `step_time` receives the time of the step shown.
 SurfaceScene results_scene(const ResultsView& view, double* step_time = nullptr);
+
+/// The edges of `triangles` that only one of them has (a section's or an
+/// open surface's rims), as segments.
+std::vector<std::array<Eigen::Vector3d, 2>> rim_edges(const std::vector<std::array<int, 3>>& triangles,
+                                                      const std::vector<Eigen::Vector3d>& points);
+/// The feature edges: those whose two triangles' normals are more than
+/// `angle_deg` apart, and those not shared by exactly two (rims).
+std::vector<std::array<Eigen::Vector3d, 2>> feature_edges(const std::vector<std::array<int, 3>>& triangles,
+                                                          const std::vector<Eigen::Vector3d>& points,
+                                                          double angle_deg = 45);
 
 /// The view along the normal of the points' best-fit plane (the smallest
 /// principal axis), up along the largest: a planar vessel seen face-on.

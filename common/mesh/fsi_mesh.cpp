@@ -170,7 +170,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
       std::ostringstream where;
       where << " (" << across["under_requested"].get<long>() << " of " << across["samples"].get<long>()
             << " rays fewer, e.g. from (" << at[0] << ", " << at[1] << ", " << at[2] << "))";
-      log_info("warning: " + std::to_string(mesh.wall_elements) + " elements across the wall were asked; the " +
+      log_warning(std::to_string(mesh.wall_elements) + " elements across the wall were asked; the " +
                mesh.wall_mesh + " wall has at least " + std::to_string(across["min"].get<int>()) +
                " along the lumen normals, mean " + std::to_string(across["mean"].get<double>()) + where.str());
     }

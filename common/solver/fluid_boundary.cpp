@@ -130,7 +130,7 @@ void warn_on_net_outflow(const FluidBoundary& b) {
   if (b.flows.size() > 1 && net < 0 && !b.inlet_pressure) {
     char msg[200];
     std::snprintf(msg, sizeof msg, "%.4g cm^3/s", -net);
-    log_info(std::string("warning: the prescribed flows take out ") + msg +
+    log_warning(std::string("the prescribed flows take out ") + msg +
              " more than they bring in (mean over a period): the outlets must supply it as backflow");
   }
 }

@@ -134,6 +134,37 @@ TEST(SurfaceRender, PixelsShowTheNearestSurfaceWithItsValue) {
   for (double x : {0.1, 0.5, 0.9}) EXPECT_LT(distance(mirrored(x, 0.5), io::colour_map(1)), 6) << x;
 }
 
+// Strokes over a grey backdrop (a unit square at z = 0, values NaN), the
+// viewer along -z: one in front (z = 0.1) in its value's colour, one behind
+// (z = -0.5) hidden, the same behind within the depth slack shown, and an
+// edge (no value) dark grey blended over the square.
+TEST(SurfaceRender, SegmentsShowTheirColourWhereNoSurfaceHidesThem) {
+  io::SurfaceScene s;
+  s.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  s.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.values = {NAN, NAN};
+  s.lo = 0, s.hi = 1;
+  s.segments = {{{0.2, 0.5, 0.1}, {0.8, 0.5, 0.1}, 1.0},
+                {{0.2, 0.2, -0.5}, {0.8, 0.2, -0.5}, 0.0},
+                {{0.5, 0.1, 0}, {0.5, 0.3, 0}, NAN}};
+  io::SurfaceView v;
+  v.width = 900, v.height = 600;
+  // The layout of PixelsShowTheNearestSurfaceWithItsValue: a 1 x 1 extent.
+  const double scale = 0.95 * std::min(710.0, 530.0), cx = 375, cy = 315;
+  auto at = [&](const io::Canvas& c, double x, double y) {
+    return c.pixel(int(cx + scale * (x - 0.5)), int(cy - scale * (y - 0.5)));
+  };
+  const io::Canvas hidden = io::render_surface(s, v);
+  EXPECT_LT(distance(at(hidden, 0.5, 0.5), io::colour_map(1)), 6) << "the stroke in front";
+  EXPECT_LT(distance(at(hidden, 0.35, 0.2), io::colour_map(NAN)), 6) << "the stroke behind is hidden";
+  EXPECT_LT(distance(at(hidden, 0.7, 0.7), io::colour_map(NAN)), 6) << "a NaN triangle is the grey backdrop";
+  const auto edge = at(hidden, 0.5, 0.2);  // 60 % dark grey over the backdrop
+  EXPECT_NEAR(edge[0], 255 * (0.6 * 0.15 + 0.4 * 0.75), 6) << "an edge stroke";
+  s.segment_depth_slack = 1;
+  const io::Canvas shown = io::render_surface(s, v);
+  EXPECT_LT(distance(at(shown, 0.35, 0.2), io::colour_map(0)), 6) << "within the slack: shown";
+}
+
 TEST(SurfaceRender, AResultsStepBecomesTheMovedSurfaceOfItsRegion) {
   TempDir dir("surface-render-results");
   // Two tetrahedra sharing the face (1, 2, 3): region 1 and region 2.

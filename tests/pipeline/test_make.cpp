@@ -10,6 +10,7 @@
 
 #include "../support/testing.hpp"
 #include "make_testing.hpp"
+#include "report_testing.hpp"
 #include "io/msh_reader.hpp"
 
 #include <Eigen/Geometry>
@@ -171,6 +172,19 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
       EXPECT_NE(first_run.find("adventitia: theta 28 deg"), std::string::npos) << first_run;
       EXPECT_NE(first_run.find("media: theta 61 deg"), std::string::npos) << first_run;
     }
+  }
+  // The case report (issue 29 D3): `make report` after `all` runs no stage
+  // again; its page names every stage that ran and opens in Chromium.
+  if (kind == "curved-tube") {
+    r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse report"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output.find("tunica-solve"), std::string::npos) << "re-ran the solver:\n" << r.output;
+    std::ifstream in(run_dir + "/report/index.html");
+    const std::string html{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    for (const char* tool : {"tunica-spline", "tunica-wall", "tunica-mesh", "tunica-centerline", "tunica-fiber",
+                             "tunica-solve"})
+      EXPECT_NE(html.find(std::string("<td>") + tool + "</td>"), std::string::npos) << tool << " not in the stages";
+    expect_report_opens_in_chromium(run_dir + "/report", runs / "report.png");
   }
 }
 
