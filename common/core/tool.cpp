@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "core/provenance.hpp"
 #include "core/tool_log.hpp"
 
@@ -46,10 +47,12 @@ int run_tool(const std::string& name, const std::string& description, int argc, 
   }
   try {
     const auto start = std::chrono::steady_clock::now();
+    const size_t first_warning = logged_warnings().size();
     run();
     try {
       record_provenance(name, app);
-      record_run_log(name, app, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      record_run_log(name, app, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                     first_warning);
     } catch (const std::exception& e) {  // the outputs are whole; only their record is missing
       std::cerr << "warning: " << name << ": provenance.json or tool-log.json not written: " << e.what() << std::endl;
     }

@@ -6,6 +6,7 @@
 // (whose bytes follow from the inputs alone). Under MPI: the first rank's
 // time and memory.
 #pragma once
+#include <cstddef>
 #include <string>
 
 namespace CLI {
@@ -18,10 +19,11 @@ namespace tunica {
 long long peak_resident_bytes();
 
 /// After a successful run of `tool` that took `seconds`: merges its entry
-/// (the seconds, the peak memory, logged_warnings()) into tool-log.json of
+/// (the seconds, the peak memory, logged_warnings() from the
+/// `first_warning`-th on: the run's) into tool-log.json of
 /// the --out folder, or of the folder of an --out file (tunica-prestress'
 /// prestress.h5), unless that folder is hidden (make's .sections/).
 /// Nothing without an --out.
-void record_run_log(const std::string& tool, const CLI::App& app, double seconds);
+void record_run_log(const std::string& tool, const CLI::App& app, double seconds, size_t first_warning = 0);
 
 }  // namespace tunica

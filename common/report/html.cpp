@@ -79,8 +79,8 @@ std::string HtmlPage::text() const {
          "th { background: #f2f2f2; }\n"
          ".row { display: flex; flex-wrap: wrap; gap: 1em; }\n"
          "figure { margin: 0.5em 0; }\n"
-         "figure img { max-width: 800px; width: 100%; border: 1px solid #ddd; }\n"
-         "figcaption { font-size: 0.9em; color: #555; max-width: 800px; }\n"
+         "figure img { max-width: 660px; width: 100%; border: 1px solid #ddd; }\n"
+         "figcaption { font-size: 0.9em; color: #555; max-width: 660px; }\n"
          "</style>\n</head>\n<body>\n<h1>" +
          escape_html(title_) + "</h1>\n" + nav + body_ + "</body>\n</html>\n";
 }

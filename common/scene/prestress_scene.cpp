@@ -186,29 +186,31 @@ std::vector<Eigen::Matrix3d> summed(const std::vector<Eigen::Matrix3d>& sigma0, 
 }
 
 // Algorithm 3's state between iterations, for a killed run: sigma0 so far
-// in <stem>-checkpoint.h5 (as prestress.h5) and the iterations done with the
-// run's inputs digest in <stem>-checkpoint.json, every checkpoint_interval
+// in <stem>-checkpoint-<n>.h5 (as prestress.h5, after n iterations) and the
+// iterations done with the run's inputs digest and that file's name in
+// <stem>-checkpoint.json, every checkpoint_interval
 // of wall time (rank 0's clock decides). Each iteration starts from rest
 // with sigma0 alone, so a run resumed from one repeats the uninterrupted one.
 class PrestressCheckpoint {
  public:
   PrestressCheckpoint(const PrestressInputs& in, const data::TetMesh& mesh, double interval, MPI_Comm comm)
       : mesh_(mesh), clock_(interval), inputs_(in.inputs_digest), comm_(comm) {
-    const std::string stem = std::filesystem::path(in.out_file).replace_extension("").string();
-    h5_ = stem + "-checkpoint.h5", marks_ = stem + "-checkpoint.json";
+    stem_ = std::filesystem::path(in.out_file).replace_extension("").string();
+    marks_ = stem_ + "-checkpoint.json";
   }
 
   // --resume: sigma0 (this rank's tetrahedra, `own` visits them) and the
-  // iterations done, if the marks are of these inputs; else both files go.
+  // iterations done, if the marks are of these inputs; else the checkpoint goes.
   bool resume(const fem::Assembler& own, std::vector<Eigen::Matrix3d>& sigma0, PrestressSummary& summary) {
     std::ifstream in(marks_);
     const nlohmann::json marks = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
     MPI_Barrier(comm_);  // every rank has read before rank 0 may remove
-    if (!marks.is_object() || marks.value("inputs", "") != inputs_ || !std::filesystem::exists(h5_)) {
+    const std::string h5 = marks.is_object() ? sibling(marks.value("checkpoint", "")) : "";
+    if (!marks.is_object() || marks.value("inputs", "") != inputs_ || h5.empty() || !std::filesystem::exists(h5)) {
       remove();
       return false;
     }
-    const std::vector<Eigen::Matrix3d> all = io::read_prestress_file(h5_, mesh_);
+    const std::vector<Eigen::Matrix3d> all = io::read_prestress_file(h5, mesh_);
     constexpr int nq = fem::kWallQuadraturePoints;
     UnifiedState rest(own);
     own.visit_elements(rest.u(), rest.y(), rest.ydot(), [&](int tet, const fem::ElementState&, const fem::VolumeKernel&) {
@@ -219,18 +221,25 @@ class PrestressCheckpoint {
     return true;
   }
 
-  // Collective: after an iteration, when the interval has passed.
+  // Collective: after an iteration, when the interval has passed. sigma0
+  // goes to a file named by the iteration count, then the marks naming it,
+  // then the previous file: a kill at any point leaves marks that name a
+  // whole sigma0 of their own iteration count.
   void maybe_write(const std::vector<Eigen::Matrix3d>& sigma0, const PrestressSummary& summary) {
     if (!clock_.passed(comm_)) return;
     const std::vector<Eigen::Matrix3d> all = summed(sigma0, comm_);
     if (rank() == 0) {
-      nlohmann::json marks = {{"inputs", inputs_}, {"iterations", nlohmann::json::array()}};
+      const std::string h5 = stem_ + "-checkpoint-" + std::to_string(summary.iterations.size()) + ".h5";
+      nlohmann::json marks = {{"inputs", inputs_},
+                              {"checkpoint", std::filesystem::path(h5).filename().string()},
+                              {"iterations", nlohmann::json::array()}};
       for (const PrestressIteration& it : summary.iterations)
         marks["iterations"].push_back({it.displacement, it.newton_iterations, it.seconds});
-      io::write_prestress_file(h5_, io::wall_mesh_signature(mesh_), all);  // whole or not at all
-      OutputSet out;  // the marks after the checkpoint: they never name a missing one
+      io::write_prestress_file(h5, io::wall_mesh_signature(mesh_), all);  // whole or not at all
+      OutputSet out;
       write_text_file(out.add(marks_), marks.dump(1) + "\n");
       out.commit();
+      remove_files_but(h5);
     }
     MPI_Barrier(comm_);
     clock_.restart();
@@ -239,8 +248,8 @@ class PrestressCheckpoint {
   // The run is done: its checkpoint goes.
   void remove() const {
     if (rank() != 0) return;
+    remove_files_but("");
     std::error_code ec;
-    std::filesystem::remove(h5_, ec);
     std::filesystem::remove(marks_, ec);
   }
 
@@ -250,9 +259,27 @@ class PrestressCheckpoint {
     MPI_Comm_rank(comm_, &r);
     return r;
   }
+  // A file named in the marks, in the folder of the output.
+  std::string sibling(const std::string& name) const {
+    if (name.empty() || name.find('/') != std::string::npos) return "";
+    return (std::filesystem::path(stem_).parent_path() / name).string();
+  }
+  // Every <stem>-checkpoint-<n>.h5 but `keep`.
+  void remove_files_but(const std::string& keep) const {
+    const std::filesystem::path stem(stem_);
+    const std::filesystem::path folder = stem.parent_path().empty() ? "." : stem.parent_path();
+    const std::string prefix = stem.filename().string() + "-checkpoint-";
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(folder, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind(prefix, 0) == 0 && e.path().extension() == ".h5" &&
+          !(std::filesystem::exists(keep) && std::filesystem::equivalent(e.path(), keep, ec)))
+        std::filesystem::remove(e.path(), ec);
+    }
+  }
   const data::TetMesh& mesh_;
   CheckpointClock clock_;  // since the last write
-  std::string inputs_, h5_, marks_;
+  std::string inputs_, stem_, marks_;
   MPI_Comm comm_;
 };
 

@@ -12,9 +12,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "core/config.hpp"
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "core/tool.hpp"
 
 namespace fs = std::filesystem;
@@ -117,6 +119,55 @@ TEST(Provenance, NothingForAFailedRunOrWithoutAnOutputFolder) {
   EXPECT_EQ(run("tunica-a", {"t", "--out", (d / "file.txt").string()}), 0);  // not a folder
   EXPECT_EQ(run("tunica-a", {"t"}), 0);
   EXPECT_FALSE(fs::exists(d / "provenance.json"));
+  fs::remove_all(d);
+}
+
+// tool-log.json (core/tool_log.hpp): the run's time, peak memory and its
+// own warnings; an --out file's folder; none in a hidden folder (make's
+// .sections/) or for a failed run.
+TEST(ToolLog, RecordsTheRunsTimeMemoryAndWarnings) {
+  const fs::path d = scratch("tool-log");
+  tunica::log_warning("a warning of an earlier run in this process");
+  ASSERT_EQ(run("tunica-a", {"t", "--out", d.string()},
+                [] {
+                  tunica::log_warning("3 elements across the wall were asked");
+                  std::this_thread::sleep_for(std::chrono::milliseconds(120));
+                }),
+            0);
+  const nlohmann::json e = nlohmann::json::parse(read(d / "tool-log.json")).at("tunica-a");
+  EXPECT_GE(e.at("seconds").get<double>(), 0.12);
+  EXPECT_LT(e.at("seconds").get<double>(), 60);
+  EXPECT_GT(e.at("peak_memory_mb").get<double>(), 1) << "a process holds more than a megabyte";
+  EXPECT_EQ(e.at("warnings"), nlohmann::json::array({"3 elements across the wall were asked"}));
+  EXPECT_FALSE(e.contains("output"));
+  fs::create_directories(d / "sub" / ".sections");
+  ASSERT_EQ(run("tunica-b", {"t", "--out", (d / "sub" / "prestress.h5").string()}), 0);
+  EXPECT_EQ(nlohmann::json::parse(read(d / "sub" / "tool-log.json")).at("tunica-b").at("output"), "prestress.h5");
+  ASSERT_EQ(run("tunica-c", {"t", "--out", (d / "sub" / ".sections" / "mesh.yaml").string()}), 0);
+  EXPECT_FALSE(fs::exists(d / "sub" / ".sections" / "tool-log.json")) << "make's bookkeeping";
+  EXPECT_EQ(run("tunica-d", {"t", "--out", (d / "failed").string()}, [&] {
+              fs::create_directories(d / "failed");
+              throw tunica::NumericalError("diverged");
+            }),
+            2);
+  EXPECT_FALSE(fs::exists(d / "failed" / "tool-log.json"));
+  fs::remove_all(d);
+}
+
+// A tool that reads a folder holding its own output folder (tunica-report
+// of a run, into the run's report/) does not hash its own outputs.
+TEST(Provenance, AnOutputFolderInsideAnInputFolderIsNotAnInput) {
+  const fs::path d = scratch("nested");
+  write(d / "mesh.msh", "mesh");
+  fs::create_directories(d / "report");
+  write(d / "report" / "old.png", "picture");
+  ASSERT_EQ(run("tunica-a", {"t", "--in", d.string(), "--out", (d / "report").string()}), 0);
+  const std::string first = read(d / "report" / "provenance.json");
+  const nlohmann::json inputs = nlohmann::json::parse(first).at("tunica-a").at("inputs");
+  EXPECT_TRUE(inputs.contains((d / "mesh.msh").string())) << inputs.dump(1);
+  for (const auto& [file, digest] : inputs.items()) EXPECT_EQ(file.find("/report/"), std::string::npos) << file;
+  ASSERT_EQ(run("tunica-a", {"t", "--in", d.string(), "--out", (d / "report").string()}), 0);
+  EXPECT_EQ(read(d / "report" / "provenance.json"), first) << "its own outputs changed its record";
   fs::remove_all(d);
 }
 

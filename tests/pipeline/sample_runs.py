@@ -22,7 +22,7 @@ import tempfile
 import time
 
 # Stages in the order their samples depend on each other.
-ORDER = ["case", "config", "spline", "wall", "centerline", "mesh", "fiber", "export", "prestress", "solve", "render", "plot"]
+ORDER = ["case", "config", "spline", "wall", "centerline", "mesh", "fiber", "export", "prestress", "solve", "render", "plot", "report"]
 
 # The copy's edits: (case, pattern, replacement), each must match once.
 COARSER = [

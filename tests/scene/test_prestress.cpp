@@ -242,10 +242,11 @@ TEST_F(solver_prestress, relaxation_keeps_the_balance) {
 }
 
 // Issue 27 D1: a prestress killed (SIGKILL) between its iterations goes on
-// with --resume from <stem>-checkpoint.h5 (prestress.checkpoint_interval,
+// with --resume from <stem>-checkpoint-<n>.h5 (prestress.checkpoint_interval,
 // here after every iteration) and ends with the uninterrupted run's sigma0
-// to 1e-12 relative and its iteration count; a finished run leaves no
-// checkpoint.
+// to 1e-12 relative and its iteration count (a kill between sigma0's file
+// and the marks once gave one iteration fewer: the marks now name their
+// file); a finished run leaves no checkpoint.
 TEST_F(solver_prestress, a_killed_run_resumes_from_its_checkpoint) {
   ASSERT_EQ(result_->code, 0) << result_->output;
   const TempDir& d = *dir_;
@@ -254,8 +255,13 @@ TEST_F(solver_prestress, a_killed_run_resumes_from_its_checkpoint) {
                                                              "checkpoint_interval: 1 ms}"));
   const RunResult whole = prestress(d / "resumable.yaml", d / "tube.msh", d / "whole.h5");
   ASSERT_EQ(whole.code, 0) << whole.output;
-  EXPECT_FALSE(fs::exists(d / "whole-checkpoint.h5"));
-  EXPECT_FALSE(fs::exists(d / "whole-checkpoint.json"));
+  auto checkpoints = [&](const std::string& stem) {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(d.str()))
+      n += e.path().filename().string().rfind(stem + "-checkpoint", 0) == 0;
+    return n;
+  };
+  EXPECT_EQ(checkpoints("whole"), 0);
   const std::string command = bin("tunica-prestress") + " --case " + (d / "resumable.yaml") + " --mesh " +
                               (d / "tube.msh") + " --out " + (d / "killed.h5") + " --resume";
   ASSERT_EQ(std::system(("setsid sh -c '" + command + " > " + (d / "killed.log") + " 2>&1' & echo $! > " +
@@ -293,7 +299,7 @@ TEST_F(solver_prestress, a_killed_run_resumes_from_its_checkpoint) {
   std::ifstream(d / "whole-log.json") >> wlog;
   std::ifstream(d / "killed-log.json") >> klog;
   EXPECT_EQ(klog["iterations"].size(), wlog["iterations"].size());
-  EXPECT_FALSE(fs::exists(d / "killed-checkpoint.h5"));
+  EXPECT_EQ(checkpoints("killed"), 0);
 }
 
 TEST_F(solver_prestress, two_ranks_give_the_same_prestress) {
