@@ -114,8 +114,7 @@ foreach(folder ${TUNICA_LAYERS})
   vtk_module_autoinit(TARGETS tunica_${folder} MODULES ${VTK_LIBRARIES})
 endforeach()
 # provenance.json's version: `git describe` of the source tree, refreshed at
-# each commit (CMake re-runs when .git/logs/HEAD changes); only
-# core/provenance.cpp sees it, so a commit recompiles that one file.
+# each commit (CMake re-runs when .git/logs/HEAD changes).
 set(TUNICA_GIT_DESCRIBE "")
 find_package(Git QUIET)
 if(GIT_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
@@ -125,8 +124,11 @@ if(GIT_FOUND AND EXISTS ${CMAKE_SOURCE_DIR}/.git)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/.git/logs/HEAD)
   endif()
 endif()
-set_source_files_properties(${CMAKE_SOURCE_DIR}/common/core/provenance.cpp PROPERTIES
-                            COMPILE_DEFINITIONS TUNICA_GIT_DESCRIBE="${TUNICA_GIT_DESCRIBE}")
+# In a generated source of its own, rewritten only when it changes (a
+# per-source define would sit in the target's flags, and every file of
+# core/ would recompile at each commit).
+configure_file(${CMAKE_SOURCE_DIR}/common/core/git_describe.cpp.in ${CMAKE_BINARY_DIR}/generated/git_describe.cpp @ONLY)
+target_sources(tunica_core PRIVATE ${CMAKE_BINARY_DIR}/generated/git_describe.cpp)
 # The table for the test that no folder sees a higher one (tests/architecture).
 set(layers_file "set(TUNICA_LAYERS ${TUNICA_LAYERS})\n")
 foreach(folder ${TUNICA_LAYERS})

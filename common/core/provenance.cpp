@@ -131,8 +131,10 @@ void merge_tool_entry(const std::string& folder_name, const std::string& file_na
 }
 
 
+const char* git_describe();  // generated: CMakeLists.txt, core/git_describe.cpp.in
+
 std::string provenance_version() {
-  const std::string git = TUNICA_GIT_DESCRIBE;
+  const std::string git = git_describe();
   return std::string(TUNICA_VERSION) + (git.empty() ? "" : " (git " + git + ")");
 }
 
