@@ -147,7 +147,7 @@ TEST(ToolLog, RecordsTheRunsTimeMemoryAndWarnings) {
   EXPECT_FALSE(fs::exists(d / "sub" / ".sections" / "tool-log.json")) << "make's bookkeeping";
   EXPECT_EQ(run("tunica-d", {"t", "--out", (d / "failed").string()}, [&] {
               fs::create_directories(d / "failed");
-              throw tunica::NumericalError("diverged");
+              throw tunica::NumericalError("step 1", 1e3, "diverged");
             }),
             2);
   EXPECT_FALSE(fs::exists(d / "failed" / "tool-log.json"));
