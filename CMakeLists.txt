@@ -17,6 +17,18 @@ if(TUNICA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets of every reader of outside input (tests/fuzz/; clang:
+# cmake -DCMAKE_CXX_COMPILER=clang++ -DTUNICA_FUZZ=ON; make ... fuzz).
+option(TUNICA_FUZZ "build the libFuzzer targets (clang), the library instrumented with ASan and UBSan" OFF)
+if(TUNICA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TUNICA_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)  # as TUNICA_SANITIZE, for libgmsh's Eigen
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -149,6 +161,20 @@ foreach(dir ${TOOL_DIRS})
     target_link_libraries(tunica-${stage} PRIVATE tunica)
   endif()
 endforeach()
+
+# ---- Fuzz targets: one libFuzzer driver per reader (tests/fuzz/fuzz_targets.hpp) ----
+if(TUNICA_FUZZ)
+  foreach(target case_yaml simvascular_pth simvascular_ctgr faces_json mesh_msh waveform_table fibers_h5 prestress_h5
+                 results_xdmf)
+    add_executable(fuzz-${target} ${CMAKE_SOURCE_DIR}/tests/fuzz/libfuzzer/driver.cpp)
+    target_compile_definitions(fuzz-${target} PRIVATE TUNICA_FUZZ_TARGET="${target}")
+    # The layers the readers live in, not the whole library: less to build.
+    target_include_directories(fuzz-${target} PRIVATE ${CMAKE_SOURCE_DIR}/common)
+    target_link_libraries(fuzz-${target} PRIVATE tunica_solver tunica_mesh)
+    target_link_options(fuzz-${target} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(fuzz-${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endforeach()
+endif()
 
 # ---- Tests: tests/<module>/*.cpp -> one GoogleTest binary per module ----
 enable_testing()

@@ -12,6 +12,7 @@ PACKAGES=(
   python3 python3-matplotlib python3-numpy python3-vtk9
   bsdutils  # script(1): the tests' pseudo-terminal for the in-place progress line
   chromium fonts-liberation  # headless: the case report's test opens its page (docs/report.md)
+  clang  # libFuzzer for make fuzz (docs/reliability.md "Fuzzing")
   # An optimized BLAS/LAPACK for MUMPS's dense fronts (Debian's alternatives
   # switch libblas.so.3 to it): the t-junction's LU 190 s -> 33 s. Serial, so
   # that MPI ranks do not oversubscribe the cores with BLAS threads.

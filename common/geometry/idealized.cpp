@@ -394,7 +394,9 @@ Values values_of(const Kind& kind, const Values& overrides, const std::string& f
     v[p.name] = p.value;
     valid += (valid.empty() ? "" : ", ") + p.name;
   }
-  for (const auto& [name, value] : overrides) {
+  for (const auto& entry : overrides) {
+    const std::string& name = entry.first;  // not a structured binding: lambdas capture it (clang)
+    const double value = entry.second;
     const auto error = [&](const std::string& what) { return InputError(file, record + name, what); };
     auto it = std::find_if(kind.parameters.begin(), kind.parameters.end(),
                            [&](const IdealizedParameter& p) { return p.name == name; });

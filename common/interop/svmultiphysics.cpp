@@ -257,13 +257,19 @@ void add_wall_bcs(tinyxml2::XMLElement* eq, Problem& p) {
   }
 }
 
+// svMultiPhysics' generalized-alpha at rho_inf exactly 0: NaN residuals at
+// its first Newton iteration (measured on the exported curved tube, its
+// build of 2026-12; bench/peers/svmultiphysics.sh); 0.001, the same damping
+// to the third digit, converges.
+double svmp_rho_inf(double rho_inf) { return rho_inf > 0 ? rho_inf : 1e-3; }
+
 void add_general(tinyxml2::XMLElement* root, const Problem& p) {
   tinyxml2::XMLElement* g = add(root, "GeneralSimulationParameters");
   add(g, "Continue_previous_simulation", "false");
   add(g, "Number_of_spatial_dimensions", "3");
   add(g, "Number_of_time_steps", std::to_string(p.time.steps));
   add(g, "Time_step_size", number(p.time.dt));
-  add(g, "Spectral_radius_of_infinite_time_step", number(p.time.scheme.rho_inf));
+  add(g, "Spectral_radius_of_infinite_time_step", number(svmp_rho_inf(p.time.scheme.rho_inf)));
   add(g, "Searched_file_name_to_trigger_stop", "STOP_SIM");
   add(g, "Save_results_to_VTK_format", "true");
   add(g, "Name_prefix_of_saved_VTK_files", "result");
@@ -305,6 +311,8 @@ SvMultiPhysicsCase export_svmultiphysics(const CaseConfig& config, const std::st
   p.bc = solver::read_fluid_boundary(config.section("fluid"), m);
   p.time = solver::read_time_settings(config.section("time"));
   if (p.time.quasi_static) p.not_carried.push_back("time.quasi_static: exported as a time-dependent run");
+  if (!(p.time.scheme.rho_inf > 0))
+    p.not_carried.push_back("time.rho_inf 0: written as 0.001 (svMultiPhysics' generalized-alpha gives NaN at exactly 0)");
   if (p.fsi) p.wall_bcs = solver::read_boundary_conditions(config.section("boundary_conditions"), m);
   if (!prestress_file.empty()) p.not_carried.push_back("the prestress sigma0 (" + prestress_file + ")");
   if (config.section("prestress").defined() && config.section("prestress").has("flow"))

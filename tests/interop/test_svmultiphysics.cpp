@@ -188,6 +188,7 @@ TEST_F(SvMultiPhysicsExport, ARigidWallCaseBecomesAFluidRunWithItsRcr) {
   const std::string resistance = "{type: resistance, R: 4000, P_d: 1000}";
   rigid.replace(rigid.find(resistance), resistance.size(),
                 "{type: rcr, R_p: 121, C: 1.5e-5, R_d: 1212, P_d: 10, initial_pressure: 500}");
+  rigid.replace(rigid.find("rho_inf: 0.2"), 12, "rho_inf: 0");  // svMultiPhysics' NaN at exactly 0
   write_file(*dir_ / "rigid.yaml", rigid);
   const std::string out = *dir_ / "svmp-rigid";
   const RunResult r = run(bin("tunica-export") + " --to svmultiphysics --case " + (*dir_ / "rigid.yaml") + " --mesh " +
@@ -206,6 +207,12 @@ TEST_F(SvMultiPhysicsExport, ARigidWallCaseBecomesAFluidRunWithItsRcr) {
   EXPECT_DOUBLE_EQ(value(rcr, "Distal_resistance"), 1212);
   EXPECT_DOUBLE_EQ(value(rcr, "Distal_pressure"), 10);
   EXPECT_DOUBLE_EQ(value(rcr, "Initial_pressure"), 500);
+  // rho_inf 0 goes out as 0.001, and the README says so.
+  EXPECT_DOUBLE_EQ(value(root->FirstChildElement("GeneralSimulationParameters"), "Spectral_radius_of_infinite_time_step"),
+                   1e-3);
+  std::ifstream readme(out + "/README.md");
+  const std::string notes{std::istreambuf_iterator<char>(readme), std::istreambuf_iterator<char>()};
+  EXPECT_NE(notes.find("time.rho_inf 0: written as 0.001"), std::string::npos) << notes;
 }
 
 TEST_F(SvMultiPhysicsExport, AGohWallWithoutFibresExitsOneAndWritesNothing) {
