@@ -89,7 +89,11 @@ for r in rows:
           f"{r['first_residual_drop_dB']} | {r['nan']} | {r['result_file']} | {r['seconds']} |")
 print("\nBefore the export wrote `Spectral_radius_of_infinite_time_step` 0.001 for Tunica's rho_inf 0 (the "
       "curved tube's), svMultiPhysics' first FSI iteration gave NaN residuals and ran its linear solver to "
-      "its iteration bound (300 s, stopped); with 0.001 it converges (the README of the export says so).")
+      "its iteration bound (300 s, stopped); with 0.001 it converges (the README of the export says so). "
+      "Its parser reads `Effective_direction` as integers (a mask of coordinate directions): the wave tube's "
+      "fixed_axial outlet, exported as the unit vector (1.9e-16, 2.4e-16, -1), stopped it at once (\\"the size "
+      "of the effective direction (1) does not equal the number of space dimensions (3)\\"); the export now "
+      "writes (0, 0, 1) for a cap on a coordinate axis and holds any other fixed, saying so in its README.")
 print("<!-- svmp-load:end -->")
 PY
 /usr/bin/python3 bench/lib/doc_section.py svmp-load "$OUT/section.md" docs/solver-io.md

@@ -240,13 +240,32 @@ void add_fluid_bcs(tinyxml2::XMLElement* eq, Problem& p,
   }
 }
 
+// "(0, 0, 1)" for an axis within 1e-9 of a coordinate axis, else "".
+std::string axis_mask(const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d a = axis.normalized().cwiseAbs();
+  for (int k = 0; k < 3; ++k)
+    if (a[k] > 1 - 1e-9) return k == 0 ? "(1, 0, 0)" : k == 1 ? "(0, 1, 0)" : "(0, 0, 1)";
+  return "";
+}
+
 void add_wall_bcs(tinyxml2::XMLElement* eq, Problem& p) {
   for (const auto& b : p.wall_bcs) {
     const std::string name = mesh::simvascular_face_name(b.face, 2);
     if (b.type == solver::BoundaryType::kFixed || b.type == solver::BoundaryType::kFixedAxial) {
       tinyxml2::XMLElement* bc = add_named(eq, "Add_BC", "name", name);
       add(bc, "Type", "Dir"), add(bc, "Value", "0.0");
-      if (b.type == solver::BoundaryType::kFixedAxial) add(bc, "Effective_direction", vec(b.axis));
+      if (b.type == solver::BoundaryType::kFixedAxial) {
+        // svMultiPhysics reads Effective_direction as integers, a mask of
+        // the coordinate directions held (a unit vector such as
+        // (1.9e-16, 2.4e-16, -1) fails its parser, measured): a cap whose
+        // axis is a coordinate axis keeps that one; any other is held fixed.
+        const std::string mask = axis_mask(b.axis);
+        if (!mask.empty())
+          add(bc, "Effective_direction", mask);
+        else
+          p.not_carried.push_back(b.face + ": fixed_axial along an axis no coordinate axis: exported as fixed "
+                                           "(svMultiPhysics' Effective_direction holds coordinate directions only)");
+      }
       if (!b.line_nodes.empty()) p.not_carried.push_back(b.face + ": the radial line (radial_line)");
     } else if (b.type == solver::BoundaryType::kRobin) {
       tinyxml2::XMLElement* bc = add_named(eq, "Add_BC", "name", name);

@@ -149,7 +149,9 @@ TEST_F(SvMultiPhysicsExport, EveryValueOfTheFsiCaseIsInSolverXml) {
   EXPECT_EQ(text(outlet->FirstChildElement("Time_dependence")), "Resistance");
   EXPECT_DOUBLE_EQ(value(outlet, "Value"), 4000);
   EXPECT_EQ(text(named(fsi, "Add_BC", "name", "wall_inlet")->FirstChildElement("Type")), "Dir");
-  EXPECT_NE(named(fsi, "Add_BC", "name", "wall_outlet_tube")->FirstChildElement("Effective_direction"), nullptr);
+  // fixed_axial on the straight tube's outlet (axis z): svMultiPhysics' integer mask of the z direction.
+  EXPECT_EQ(text(named(fsi, "Add_BC", "name", "wall_outlet_tube")->FirstChildElement("Effective_direction")),
+            "(0, 0, 1)");
   const XMLElement* mesh_eq = named(root, "Add_equation", "type", "mesh");
   for (const char* cap : {"inlet", "outlet_tube"}) EXPECT_NE(named(mesh_eq, "Add_BC", "name", cap), nullptr);
 
