@@ -91,8 +91,8 @@ print("\nBefore the export wrote `Spectral_radius_of_infinite_time_step` 0.001 f
       "curved tube's), svMultiPhysics' first FSI iteration gave NaN residuals and ran its linear solver to "
       "its iteration bound (300 s, stopped); with 0.001 it converges (the README of the export says so). "
       "Its parser reads `Effective_direction` as integers (a mask of coordinate directions): the wave tube's "
-      "fixed_axial outlet, exported as the unit vector (1.9e-16, 2.4e-16, -1), stopped it at once (\\"the size "
-      "of the effective direction (1) does not equal the number of space dimensions (3)\\"); the export now "
+      "fixed_axial outlet, exported as the unit vector (1.9e-16, 2.4e-16, -1), stopped it at once ('the size "
+      "of the effective direction (1) does not equal the number of space dimensions (3)'); the export now "
       "writes (0, 0, 1) for a cap on a coordinate axis and holds any other fixed, saying so in its README.")
 print("<!-- svmp-load:end -->")
 PY
