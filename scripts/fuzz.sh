@@ -41,10 +41,10 @@ for d in "$here"/tests/fuzz/regressions/*/; do seed "$(basename "$d")" "$d"*; do
 failed=0
 for t in "${targets[@]}"; do
   mkdir -p "$build/crashes/$t"
-  echo "[tunica] fuzz: $t for $seconds s ($(ls "$build/corpus/$t" | wc -l) inputs in its corpus)"
+  echo "[tunica] fuzz: $t for $seconds s ($(ls "$build/corpus/$t" | wc -l) inputs in its corpus, and for the HDF5 files a seed of their own)"
   # -timeout: an input read for 10 s counts as a hang; -rss_limit_mb: a
   # reader that allocates without bound is a finding too.
-  if ! "$build/bin/fuzz-$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  if ! TUNICA_FUZZ_H5_SEEDS="$build/corpus" "$build/bin/fuzz-$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
        -artifact_prefix="$build/crashes/$t/" "$build/corpus/$t" > "$build/fuzz-$t.log" 2>&1; then
     echo "[tunica] fuzz: $t found an input that fails: $(ls "$build/crashes/$t" | head -3) (log: $build/fuzz-$t.log)"
     failed=1

@@ -9,6 +9,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -154,6 +155,24 @@ inline void results_xdmf(const std::string& dir, const std::uint8_t* data, std::
     std::vector<std::size_t> dims;
     io::read_xdmf_field(file, steps.back(), name, &dims);
   }
+}
+
+/// Valid inputs for the HDF5 targets, written for two_tet_wall() (fibres at
+/// 30 degrees, a uniform sigma0): seeds mutations can start from, where a
+/// run's own file would be refused at its mesh signature.
+inline void write_h5_seeds(const std::string& fibers_file, const std::string& prestress_file) {
+  const data::TetMesh& mesh = two_tet_wall();
+  io::FiberField field;
+  field.signature = io::fiber_mesh_signature(mesh);
+  const Eigen::Vector3d a(0.5, 0, std::sqrt(0.75)), b(-0.5, 0, std::sqrt(0.75));
+  for (size_t k = 0; k < mesh.tets.size() * 5; ++k) {
+    material::FiberPair f;
+    f.a0 = a, f.b0 = b;
+    field.fibers.push_back(f);
+  }
+  io::write_fiber_file(fibers_file, field);
+  io::write_prestress_file(prestress_file, io::wall_mesh_signature(mesh),
+                           std::vector<Eigen::Matrix3d>(mesh.tets.size() * 5, 1e4 * Eigen::Matrix3d::Identity()));
 }
 
 using Target = std::function<void(const std::string&, const std::uint8_t*, std::size_t)>;

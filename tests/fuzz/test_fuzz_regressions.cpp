@@ -62,6 +62,13 @@ TEST(FuzzRegressions, TheShippedFilesAreReadAndTheirCutsRefused) {
     for (size_t cut : {bytes.size() / 2, bytes.size() / 3, size_t(1)})
       EXPECT_NO_THROW(read(target, dir.str(), bytes.substr(0, cut))) << target << ": " << file << " cut at " << cut;
   }
+  // The HDF5 targets' own seeds (written for the mesh they read them with) are read.
+  fuzz::write_h5_seeds(dir / "seed-fibers.h5", dir / "seed-prestress.h5");
+  EXPECT_TRUE(read("fibers_h5", dir.str(), bytes_of(dir / "seed-fibers.h5")));
+  EXPECT_TRUE(read("prestress_h5", dir.str(), bytes_of(dir / "seed-prestress.h5")));
+  const std::string fibres = bytes_of(dir / "seed-fibers.h5");
+  for (size_t cut : {fibres.size() / 2, size_t(100)})
+    EXPECT_NO_THROW(read("fibers_h5", dir.str(), fibres.substr(0, cut))) << "cut at " << cut;
   // An empty data file is refused; an empty case.yaml is a case of no
   // sections (each stage then names the section it lacks).
   for (const auto& [target, run] : fuzz::targets())

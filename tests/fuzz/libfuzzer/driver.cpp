@@ -4,12 +4,21 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "../fuzz_targets.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // HDF5's error stack on every refused file is noise here
+  // scripts/fuzz.sh: the HDF5 targets' seeds, for the mesh the targets read them with.
+  if (const char* corpus = std::getenv("TUNICA_FUZZ_H5_SEEDS")) {
+    const std::filesystem::path c(corpus);
+    std::filesystem::create_directories(c / "fibers_h5");
+    std::filesystem::create_directories(c / "prestress_h5");
+    tunica::fuzz::write_h5_seeds((c / "fibers_h5" / "seed-two-tets.h5").string(),
+                                 (c / "prestress_h5" / "seed-two-tets.h5").string());
+  }
   return 0;
 }
 
