@@ -13,6 +13,7 @@
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "core/markup.hpp"
 
 namespace tunica::io {
 
@@ -143,19 +144,7 @@ std::string stem(const std::string& file) { return fs::path(file).stem().string(
 
 // ---- Writing --------------------------------------------------------------
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& s) { return escape_markup(s); }
 
 std::string num(double v) {
   char buf[32];

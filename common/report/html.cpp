@@ -1,23 +1,12 @@
 #include "report/html.hpp"
 
+#include "core/markup.hpp"
+
 #include <cctype>
 
 namespace tunica::report {
 
-std::string escape_html(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape_html(const std::string& text) { return escape_markup(text); }
 
 HtmlPage::HtmlPage(const std::string& title) : title_(title) {}
 
