@@ -38,6 +38,11 @@ seed prestress_h5 "$here"/runs/*/coarse/prestress.h5 "$here"/runs/*/coarse/varia
 seed results_xdmf "$here"/runs/*/coarse/solve/results.xdmf
 for d in "$here"/tests/fuzz/regressions/*/; do seed "$(basename "$d")" "$d"*; done
 
+# As in production, an allocation past the machine returns null (HDF5 then
+# refuses the file) instead of ASan's abort; HDF5's own leaks on refused
+# files are suppressed (tests/fuzz/lsan.supp says which and why).
+export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/tests/fuzz/lsan.supp}
 failed=0
 for t in "${targets[@]}"; do
   mkdir -p "$build/crashes/$t"

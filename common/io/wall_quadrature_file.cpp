@@ -49,7 +49,8 @@ bool read_string_attribute(hid_t loc, const char* name, std::string& value) {
   if (H5Aexists(loc, name) <= 0) return false;
   H5Handle attr{H5Aopen(loc, name, H5P_DEFAULT), H5Aclose};
   H5Handle type{H5Aget_type(attr.id), H5Tclose};
-  if (H5Tget_class(type.id) != H5T_STRING) return false;
+  // A header string of a megabyte is a corrupt file, not a format name.
+  if (H5Tget_class(type.id) != H5T_STRING || H5Tget_size(type.id) > (1u << 20)) return false;
   std::vector<char> buf(H5Tget_size(type.id) + 1, '\0');
   H5Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
   H5Tset_size(mem.id, buf.size());
