@@ -4,6 +4,7 @@
 // screenshot of the page must not be blank.
 #pragma once
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -30,7 +31,11 @@ inline std::set<std::string> page_images(const std::string& html) {
 
 inline std::string chromium_command(const std::string& args) {
   // As root (CI) Chromium's sandbox cannot start; the page is our own file.
-  return "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars " + args + " 2>/dev/null";
+  // A profile of its own in the temp folder, not the user's ~/.config.
+  static const std::string profile =
+      (std::filesystem::temp_directory_path() / ("tunica-chromium-" + std::to_string(::getpid()))).string();
+  return "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir=" + profile + " " + args +
+         " 2>/dev/null";
 }
 
 /// {images on the page, images that did not load}, as Chromium sees them

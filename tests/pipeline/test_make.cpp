@@ -185,6 +185,7 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
                              "tunica-solve"})
       EXPECT_NE(html.find(std::string("<td>") + tool + "</td>"), std::string::npos) << tool << " not in the stages";
     expect_report_opens_in_chromium(run_dir + "/report", runs / "report.png");
+    std::filesystem::remove_all(std::filesystem::temp_directory_path() / ("tunica-chromium-" + std::to_string(::getpid())));
   }
 }
 
