@@ -173,7 +173,9 @@ if(TUNICA_FUZZ)
     target_link_libraries(fuzz-${target} PRIVATE tunica_solver tunica_mesh)
     target_link_options(fuzz-${target} PRIVATE -fsanitize=fuzzer)
     set_target_properties(fuzz-${target} PROPERTIES EXCLUDE_FROM_ALL ON)
+    list(APPEND fuzz_drivers fuzz-${target})
   endforeach()
+  add_custom_target(fuzz-all DEPENDS ${fuzz_drivers})
 endif()
 
 # ---- Tests: tests/<module>/*.cpp -> one GoogleTest binary per module ----

@@ -15,8 +15,9 @@ set -euo pipefail
 build=$1 seconds=$2
 shift 2
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(case_yaml simvascular_pth simvascular_ctgr faces_json mesh_msh waveform_table
-                                      fibers_h5 prestress_h5 results_xdmf)
+if [ ${#targets[@]} -eq 0 ]; then  # every driver the build has (CMakeLists.txt lists them)
+  for f in "$build"/bin/fuzz-*; do targets+=("${f##*/fuzz-}"); done
+fi
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 seed() {  # seed TARGET FILES...: copies the files that exist into the target's corpus
