@@ -5,6 +5,8 @@
 
 #include <gmsh.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/section.hpp"
@@ -152,18 +154,31 @@ inline std::vector<double> distances_to_brep_walls(const std::string& brep,
   gmsh::model::occ::synchronize();
   gmsh::vectorpair faces;
   gmsh::model::getEntities(faces, 2);
-  std::vector<int> walls;
+  struct Wall {
+    int tag;
+    Eigen::AlignedBox3d box;
+  };
+  std::vector<Wall> walls;
   for (auto [d, t] : faces) {
     std::string type;
     gmsh::model::getType(2, t, type);
-    if (type != "Plane") walls.push_back(t);
+    if (type == "Plane") continue;
+    double x0, y0, z0, x1, y1, z1;
+    gmsh::model::getBoundingBox(2, t, x0, y0, z0, x1, y1, z1);
+    walls.push_back({t, Eigen::AlignedBox3d(Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1))});
   }
+  // A face's box is never farther than the face: faces by box distance,
+  // the projection skipped once a box lies beyond the nearest point found.
   std::vector<double> out;
+  std::vector<std::pair<double, int>> order(walls.size());
   for (const auto& x : xs) {
+    for (size_t w = 0; w < walls.size(); ++w) order[w] = {walls[w].box.exteriorDistance(x), walls[w].tag};
+    std::sort(order.begin(), order.end());
     double best = INFINITY;
-    for (int w : walls) {
+    for (auto [box_distance, tag] : order) {
+      if (box_distance >= best) break;
       std::vector<double> c, uv;
-      gmsh::model::getClosestPoint(2, w, {x.x(), x.y(), x.z()}, c, uv);
+      gmsh::model::getClosestPoint(2, tag, {x.x(), x.y(), x.z()}, c, uv);
       best = std::min(best, (Eigen::Vector3d(c[0], c[1], c[2]) - x).norm());
     }
     out.push_back(best);
