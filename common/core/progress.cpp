@@ -44,6 +44,8 @@ void emit(const std::string& line) {
 
 }  // namespace
 
+bool status_line_in_place() { return stderr_is_terminal(); }
+
 std::string format_seconds(double s) {
   char buf[48];
   if (s < 60)

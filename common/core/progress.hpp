@@ -47,6 +47,9 @@ std::vector<std::string> logged_warnings();
 /// a plain line like log_info's. `owner`: who shows it (a Progress), so
 /// that its finish_status replaces it.
 void log_status(const std::string& message, const void* owner = nullptr);
+/// Whether log_status replaces its line in place (stderr is a terminal and
+/// TUNICA_PLAIN_LOG is not 1); a caller that updates often asks first.
+bool status_line_in_place();
 /// A final line: it replaces the status line `owner` showed; another
 /// owner's stays, on a line of its own.
 void finish_status(const std::string& message, const void* owner = nullptr);

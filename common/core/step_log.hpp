@@ -4,6 +4,9 @@
 // own writes it), its end with elapsed time and peak memory; and a memory
 // bound: past it the process ends with exit 2 and a message naming the step,
 // instead of swapping the machine to a standstill.
+// Steps given an expected time (expect(), from a cost model) show the time
+// left, in the step and in all (issue 29, Deliver 4); on a terminal a status
+// line says it every second, in a log the heartbeat does.
 //
 //   StepLog log("tunica-mesh", max_memory_bytes);
 //   { auto s = log.step("boundary layer"); ... }
@@ -15,6 +18,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace tunica {
@@ -34,6 +38,7 @@ class StepLog {
     std::string name;
     double seconds = 0;
     std::int64_t peak_bytes = 0;
+    double expected = -1;  ///< seconds on the reference machine (expect()); < 0: none
   };
 
   /// `max_bytes` <= 0: no bound.
@@ -63,6 +68,25 @@ class StepLog {
   Scope step(const std::string& name) { return Scope(this, name); }
 
   const std::vector<Record>& records() const { return records_; }
+
+  /// The expected seconds, on the reference machine of the cost model, of
+  /// steps in the order they run: a step done or running by that name and
+  /// with no expectation yet takes its own now, the others when they begin
+  /// (those passed over then are skipped). A new call replaces the steps
+  /// still to come: a stage that goes over its steps again calls it again.
+  void expect(const std::vector<std::pair<std::string, double>>& steps);
+  /// How much slower than the reference this machine runs: the seconds of
+  /// the finished steps over their expected seconds, once those reach
+  /// `kSpeedBasis`, within [1/4, 4]; 1 before.
+  double speed() const;
+  static constexpr double kSpeedBasis = 0.5;
+  /// Seconds left in the running (innermost) step and in all, at speed();
+  /// < 0 where no step has an expectation.
+  struct TimeLeft {
+    double in_step = -1, in_all = -1;
+  };
+  TimeLeft time_left() const;
+
   std::int64_t max_bytes() const { return max_bytes_; }
   /// {"steps": [{name, seconds, peak_memory_mb}], "peak_memory_mb", "max_memory_mb"}, atomically.
   void write_json(const std::string& file) const;
@@ -76,16 +100,20 @@ class StepLog {
   size_t begin(const std::string& name);
   void end(size_t record);
   void watch();  // the heartbeat thread
+  TimeLeft time_left_locked(std::chrono::steady_clock::time_point now) const;
+  double speed_locked() const;
+  std::string running_line(std::chrono::steady_clock::time_point now) const;
 
   std::string tool_;
   std::int64_t max_bytes_;
-  std::chrono::duration<double> heartbeat_;
+  std::chrono::duration<double> heartbeat_;  // TUNICA_HEARTBEAT=<seconds> overrides it
   std::vector<Record> records_;
   struct Open {
     size_t record;
     std::chrono::steady_clock::time_point start;
   };
   std::vector<Open> open_;  // the open (nested) steps, innermost last
+  std::vector<std::pair<std::string, double>> to_come_;  // expected steps not begun
   std::chrono::steady_clock::time_point start_, last_line_;
   std::mutex mutex_;
   std::condition_variable wake_;

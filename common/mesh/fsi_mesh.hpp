@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_forecast.hpp"
+
 namespace tunica::mesh {
 
 /// A face of a `<surface>.faces.json`: id (ModelFaceID), name, and for caps
@@ -56,6 +58,7 @@ struct FsiMesh {
   std::vector<std::string> tissue_layers;
   std::vector<double> tissue_fractions;
   std::vector<int> tissue_layer;
+  MeshForecast forecast;  ///< the counts expected from the size field, before meshing
 };
 
 /// Writers: gmsh 4.1 .msh with physical groups (volumes fluid, wall or

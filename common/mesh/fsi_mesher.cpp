@@ -125,24 +125,24 @@ void improve_quality(FsiMesh& result, bool wall, const geometry::SurfaceProjecto
 // the wall's columns failed.
 std::string mesh_once(const MesherInput& in, const SizeField& sizes, bool extrude, int interface_algorithm,
                       const geometry::SurfaceProjector* exterior, FsiMesh& result) {
-  auto phase = StepLog::mark("surface classification (gmsh)");
+  auto phase = StepLog::mark(steps::classification);
   ModelEntities model = classify_surfaces(in, in.wall && !extrude);
-  phase.then("boundary layer, core and volume meshes (gmsh)");
+  phase.then(steps::volumes);
   add_volumes(in, result, sizes.radii(), model);
   mesh_volumes(model, sizes, result, interface_algorithm);
   RawMesh raw = collect_tets(model);
   result.prisms = raw.prisms;
   if (extrude) {
-    phase.then("wall columns");
+    phase.then(steps::columns);
     const std::string failure = add_wall_columns(model, in, sizes, raw, result);
     if (!failure.empty()) return failure;
   }
-  phase.then("tetrahedra and face tags");
+  phase.then(steps::tags);
   number_and_tag(raw, model, in, result);
-  phase.then("elements across the wall, node relocation");
+  phase.then(steps::quality);
   improve_quality(result, in.wall, exterior);
   if (!result.tissue_layers.empty()) {
-    phase.then("tissue layers");
+    phase.then(steps::tissue_layers);
     layer_by_depth(result.tissue_fractions, in.lumen_wall, in.exterior_wall, result);
     const long faces = tag_layer_interfaces(result);
     log_info("wall: " + std::to_string(result.tissue_layers.size()) + " tissue layers, " + std::to_string(faces) +
@@ -214,12 +214,12 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
                        const std::string& lumen_file, const data::PolyData& exterior,
                        const std::vector<SurfaceFace>& exterior_faces, const std::string& exterior_file,
                        const MeshOptions& options) {
-  auto step = StepLog::mark("checks of the input surfaces");
+  auto step = StepLog::mark(steps::checks);
   const MesherInput in =
       prepare_input(lumen, lumen_faces, lumen_file, exterior, exterior_faces, exterior_file, !options.lumen_only);
   // Elements across the wall: n extruded layers (wall_extrusion.hpp), or,
   // where the extrusion fails, a Delaunay wall at the size that gives them.
-  step.then("size field (local radius, wall thickness)");
+  step.then(steps::size_field);
   FsiMesh plan;
   plan.wall_elements = in.wall ? options.wall_elements : 0;
   double thinnest = 1;  // the thinnest tissue layer's share
@@ -236,8 +236,15 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
                                                        options.wall_layer_aspect, thinnest});
     plan.size = sizes->max_size(), plan.min_size = sizes->min_size();
   };
+  // The counts to come, and from them each step's time (mesh_forecast.hpp).
+  auto forecast = [&] {
+    plan.forecast = forecast_mesh(in, *sizes, plan, extrude);
+    log_info("mesh: about " + std::to_string(std::lround(plan.forecast.fluid_tetrahedra)) + " fluid and " +
+             std::to_string(std::lround(plan.forecast.wall_tetrahedra)) + " wall tetrahedra expected");
+  };
   new_size_field();
   plan_boundary_layer(options, *sizes, in, plan);
+  forecast();
   step.close();
   const auto exterior_projector = in.wall ? std::make_unique<const geometry::SurfaceProjector>(in.exterior_wall) : nullptr;
   core::GmshSession session;
@@ -248,6 +255,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
   int interface_algorithm = kMeshAdapt, quality_tries = 0;
   std::optional<FsiMesh> best;
   for (;;) {
+    if (StepLog* log = StepLog::current()) log->expect(forecast_step_seconds(plan.forecast));
     FsiMesh result = plan;
     if (halvings > 0) {
       result.bl_thickness = plan.bl_thickness * std::pow(0.5, halvings);
@@ -271,6 +279,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
       log_info("wall extrusion: " + failure + "; meshing the wall by Delaunay instead");
       extrude = false;
       new_size_field();
+      forecast();
       continue;
     }
     const double worst = smallest_dihedral(result);
@@ -282,6 +291,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
                " deg with the columns and a bridge fill; meshing the wall by Delaunay instead");
       extrude = false;
       new_size_field();
+      forecast();
       quality_tries = 0;
       continue;
     }

@@ -15,6 +15,7 @@
 #include "data/poly_data.hpp"
 #include "mesh/fsi_mesh.hpp"
 #include "mesh/input_surfaces.hpp"
+#include "mesh/mesh_forecast.hpp"
 #include "mesh/mesh_options.hpp"
 #include "mesh/size_field.hpp"
 
@@ -54,6 +55,10 @@ struct ModelEntities {
   int core = -1, wall_volume = -1;
   std::vector<int> annular;                     ///< per cap: the wall's annular cap (gmsh wall)
 };
+
+/// Step 2b: the counts the plan will give (the wall extruded or not), from
+/// the size field over the lumen wall (mesh_forecast.cpp).
+MeshForecast forecast_mesh(const MesherInput& in, const SizeField& sizes, const FsiMesh& plan, bool extrude);
 
 /// Step 3a: a fresh gmsh model of the wall faces, classified into patches,
 /// with the rims of every cap; tries feature angles 40, 20, 60, 80 deg.

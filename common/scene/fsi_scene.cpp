@@ -47,12 +47,13 @@ using Eigen::Vector3d;
 namespace {
 
 // The per-step measures of fsi.csv that come from the volume mesh: the
-// deformed lumen volume, the smallest J per region, the interface slip.
+// deformed lumen volume, the smallest J per region, the interface slip, the
+// wall's largest displacement.
 FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState& state, int fluid,
                              const std::vector<int>& interface_nodes) {
   const data::TetMesh& mesh = pm.mesh();
   FsiStepMeasure m;
-  double local[4] = {0, std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
+  double local[5] = {0, std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0, 0};
   {
     const fem::GhostedRead U(state.u());
     for (int t : pm.local_tets()) {
@@ -63,6 +64,7 @@ FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState&
         const int n = nodes[size_t(a)];
         const PetscScalar* u = U.data() + 4 * pm.local_index(pm.velocity_node(n));
         const Vector3d Xa = mesh.nodes[size_t(n)], xa = Xa + Vector3d(u[0], u[1], u[2]);
+        if (mesh.tet_region[size_t(t)] != fluid) local[4] = std::max(local[4], Vector3d(u[0], u[1], u[2]).norm());
         if (a == 0) {
           X0 = Xa, x0 = xa;
           continue;
@@ -91,6 +93,7 @@ FsiStepMeasure measure_state(const fem::PartitionedMesh& pm, const UnifiedState&
   MPI_Allreduce(&local[1], &m.min_J_fluid, 1, MPI_DOUBLE, MPI_MIN, pm.comm());
   MPI_Allreduce(&local[2], &m.min_J_wall, 1, MPI_DOUBLE, MPI_MIN, pm.comm());
   MPI_Allreduce(&local[3], &m.interface_slip, 1, MPI_DOUBLE, MPI_MAX, pm.comm());
+  MPI_Allreduce(&local[4], &m.max_displacement_wall, 1, MPI_DOUBLE, MPI_MAX, pm.comm());
   return m;
 }
 
@@ -141,7 +144,7 @@ class FsiHistory {
   FsiHistory(std::string file, double resume_time, const std::vector<SlicePlane>& slices) : file_(std::move(file)) {
     std::string header =
         "time,lumen_volume,volume_rate,net_inflow,min_J_fluid,min_J_wall,interface_slip,max_von_mises_wall,"
-        "p99_von_mises_wall";
+        "p99_von_mises_wall,max_displacement_wall";
     for (const auto& s : slices) header += ",slice_" + s.name + "_area";
     csv_ = resume_time >= 0 ? csv_rows_up_to(file_, resume_time) : header + "\n";
   }
@@ -152,9 +155,9 @@ class FsiHistory {
     previous_ = m;
     if (!write) return;
     char row[256];
-    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g,%.10g", m.time,
+    std::snprintf(row, sizeof row, "%.10g,%.15g,%.10g,%.10g,%.10g,%.10g,%.3g,%.10g,%.10g,%.10g", m.time,
                   m.lumen_volume, rate, m.net_inflow, m.min_J_fluid, m.min_J_wall, m.interface_slip,
-                  m.max_von_mises_wall, m.p99_von_mises_wall);
+                  m.max_von_mises_wall, m.p99_von_mises_wall, m.max_displacement_wall);
     csv_ += row;
     for (double a : m.slice_area) std::snprintf(row, sizeof row, ",%.12g", a), csv_ += row;
     csv_ += "\n";

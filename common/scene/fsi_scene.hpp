@@ -43,6 +43,7 @@ struct FsiStepMeasure {
   double interface_slip = 0;      ///< max |vhat_{n+am} - v_{n+af}| over interface nodes
   double max_von_mises_wall = 0;  ///< largest von Mises stress of the wall's elements (dyn/cm^2)
   double p99_von_mises_wall = 0;  ///< the von Mises stress exceeded in 1 % of the wall's volume
+  double max_displacement_wall = 0;  ///< largest |u| of the wall's nodes (cm)
   std::vector<double> slice_area; ///< per outputs.slices entry: the lumen's section (cm^2)
 };
 

@@ -17,7 +17,9 @@
 #include <array>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
+#include <sstream>
 
 using namespace tunica::testing;
 namespace fs = std::filesystem;
@@ -100,7 +102,8 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
   // scale: here its stages up to the fibres; tests/pipeline/test_abdominal_aorta.cpp
   // runs its initial flow's first steps.
   const std::string target = kind == "abdominal-aorta" ? "fibers" : "all";
-  auto r = run(make(runs.str(), "CASE=" + kind + " LEVEL=coarse " + target));
+  // The mesher's status every half second (issue 29 D4): a plain line in a log.
+  auto r = run("TUNICA_HEARTBEAT=0.5 " + make(runs.str(), "CASE=" + kind + " LEVEL=coarse " + target));
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string first_run = r.output;
   const std::string run_dir = runs / (kind + "/coarse");
@@ -128,6 +131,28 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
     // Issue 4: at least 5 degrees on every generated case at every level.
     EXPECT_GE(q["min_dihedral_deg"].get<double>(), 5.0) << region << "\n" << quality["worst_tetrahedra"].dump(1);
     EXPECT_GT(q["min_scaled_jacobian"].get<double>(), 0.0) << region;
+  }
+  // The forecast the time left rests on (mesh_forecast.hpp): the counts the
+  // size field gave before gmsh ran, against gmsh's.
+  for (const char* region : {"fluid", "wall"}) {
+    if (!quality["regions"].contains(region)) continue;
+    const double made = quality["regions"][region]["tetrahedra"].get<double>();
+    const double forecast = quality["forecast"][std::string(region) + "_tetrahedra"].get<double>();
+    std::cout << kind << " " << region << ": " << forecast << " tetrahedra forecast, " << made << " made\n";
+    EXPECT_NEAR(forecast / made, 1.0, 0.2) << region;  // 0.89-1.07 on the shipped cases
+  }
+  // While gmsh meshes the volumes (seconds on curved-tube and visceral-aorta),
+  // the line says the time left in the step and in all.
+  if (kind == "curved-tube" || kind == "visceral-aorta") {
+    const std::string t = "([0-9.]+ s|[0-9]+ min [0-9]+ s|[0-9]+ h [0-9]+ min)";
+    const std::regex running(".*tunica-mesh: boundary layer, core and volume meshes \\(gmsh\\): " + t + " \\(" + t +
+                             " in all\\), (about " + t + " left of it|past the expected " + t + "), about " + t +
+                             " left in all, memory .*");
+    std::istringstream lines(first_run);
+    int shown = 0;
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("volume meshes (gmsh): ") != std::string::npos) shown += std::regex_match(line, running) ? 1 : -100;
+    EXPECT_GT(shown, 0) << first_run;
   }
   // Issue 4, wall resolution: the requested elements across the wall, along
   // the normal from every interface node (rays leaving through a wall cap are

@@ -100,8 +100,7 @@ int main(int argc, char** argv) {
         // Every step logged with its time and peak memory; past the bound, exit 2.
         tunica::StepLog steps("tunica-mesh", options.max_memory > 0 ? options.max_memory
                                                                      : std::int64_t(0.8 * double(tunica::physical_memory_bytes())));
-        tunica::Progress progress("meshing", 1);
-        auto step = steps.step("read the surfaces");
+        auto step = steps.step(tunica::mesh::steps::read);
         const auto lumen = tunica::io::read_vtp(lumen_file);
         const auto lumen_faces = tunica::mesh::read_faces(faces_file(lumen_file));
         tunica::data::PolyData exterior;
@@ -113,9 +112,7 @@ int main(int argc, char** argv) {
         step.close();
         const auto mesh = tunica::mesh::build_fsi_mesh(lumen, lumen_faces, lumen_file, exterior, exterior_faces,
                                                        exterior_file, options);
-        progress.step();
-        progress.done();
-        step.then("write the mesh");
+        step.then(tunica::mesh::steps::write);
         tunica::OutputSet out;
         tunica::mesh::write_msh(out.add(out_dir + "/mesh.msh"), mesh);
         tunica::mesh::write_vtu(out.add(out_dir + "/mesh.vtu"), mesh);

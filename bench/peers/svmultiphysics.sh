@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Head-to-head with svMultiPhysics (issue 30, Deliver 7; a report, not a
+# test): the pressure-wave tube (bench/fsi-wave-case.yaml) meshed at 0.1 cm,
+# the same mesh for both (`tunica-export --to svmultiphysics`: its
+# mesh-complete folders and an FSI input with the same neo-Hookean wall,
+# inlet pressure pulse, outlet resistance, fixed wall rings, dt, step count
+# and Newton tolerance), run back to back on 1 and 2 ranks: time per step
+# (the first apart: Tunica factors its LU there), Newton iterations per
+# step, peak memory (/usr/bin/time, the largest rank), and the wall's
+# largest displacement at the last step (Tunica's fsi.csv
+# max_displacement_wall; svMultiPhysics' Displacement range in its last
+# result file, the mesh motion of the fluid nodes included, which is never
+# larger than the wall's). Writes bench/results/svmultiphysics.csv and the
+# section "Head-to-head with svMultiPhysics" of docs/benchmarks.md.
+#
+#   SVMP=/path/to/svmultiphysics [STEPS=10] [RANKS="1 2"] bench/peers/svmultiphysics.sh
+#
+# Without SVMP it says how to get one and exits 0 (how to build it: the
+# header of bench/peers/svmultiphysics-load.sh).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+if [ -z "${SVMP:-}" ] || [ ! -x "${SVMP:-}" ]; then
+  echo "[bench] svMultiPhysics: skipped: give SVMP=<the svmultiphysics executable> (how to build it: bench/peers/svmultiphysics-load.sh)"
+  exit 0
+fi
+BIN=${BIN:-build/bin}
+OUT=${OUT:-/tmp/tunica-bench-svmp}
+STEPS=${STEPS:-10}
+RANKS=${RANKS:-"1 2"}
+CSV=bench/results/svmultiphysics.csv
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mkdir -p bench/results "$OUT/wave"
+cp bench/fsi-wave-case.yaml "$OUT/wave/case.yaml"
+sed -i "s/^time: .*/time: {dt: 1e-4, steps: $STEPS}/" "$OUT/wave/case.yaml"
+/usr/bin/python3 - "$OUT/wave/pulse.csv" <<'PY'
+import math, sys
+rows = ["%g, %g" % (0.003 * k / 12, 1.3332e4 * math.sin(math.pi * k / 12) ** 2) for k in range(13)] + ["0.5, 0"]
+open(sys.argv[1], "w").write("\n".join(rows) + "\n")
+PY
+make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs" \
+  CASE="$OUT/wave" LEVEL=medium mesh > "$OUT/mesh.log"
+mesh="$OUT/runs/wave/medium/mesh.msh"
+"$BIN/tunica-export" --to svmultiphysics --case "$OUT/wave/case.yaml" --level medium --mesh "$mesh" \
+  --out "$OUT/export" > "$OUT/export.log" 2>&1
+
+echo "solver,ranks,fluid_tets,wall_tets,steps,first_step_s,s_per_step,newton_per_step,peak_mb,max_displacement_wall" > "$CSV"
+for ranks in $RANKS; do
+  launch=""
+  [ "$ranks" -gt 1 ] && launch="mpirun --oversubscribe -np $ranks"
+  out="$OUT/tunica-np$ranks"
+  echo "[bench] Tunica, $ranks rank(s)"
+  /usr/bin/time -f "%M" -o "$out.time" $launch "$BIN/tunica-solve" --scene fsi --case "$OUT/wave/case.yaml" \
+    --level medium --mesh "$mesh" --out "$out" > "$out.log" 2>&1
+  /usr/bin/python3 - "$out" "$ranks" "$OUT/runs/wave/medium/mesh-quality.json" >> "$CSV" <<'PY'
+import csv, json, sys
+out, ranks, quality = sys.argv[1:]
+q = json.load(open(quality))["regions"]
+steps = json.load(open(f"{out}/solver-log.json"))["steps"]
+last = list(csv.DictReader(open(f"{out}/fsi.csv")))[-1]
+later = steps[1:] or steps
+print(",".join(map(str, ["tunica", ranks, q["fluid"]["tetrahedra"], q["wall"]["tetrahedra"], len(steps),
+                         round(steps[0]["seconds"], 3), round(sum(s["seconds"] for s in later) / len(later), 3),
+                         round(sum(s["newton_iterations"] for s in steps) / len(steps), 2),
+                         int(open(f"{out}.time").read().split()[-1]) // 1024, last["max_displacement_wall"]])))
+PY
+  tail -1 "$CSV"
+  dir="$OUT/svmp-np$ranks"
+  rm -rf "$dir"; cp -r "$OUT/export" "$dir"
+  echo "[bench] svMultiPhysics, $ranks rank(s)"
+  (cd "$dir" && /usr/bin/time -f "%M" -o svmp.time $launch "$SVMP" solver.xml > svmultiphysics.log 2>&1)
+  /usr/bin/python3 - "$dir" "$ranks" "$OUT/runs/wave/medium/mesh-quality.json" "$STEPS" >> "$CSV" <<'PY'
+import glob, json, re, sys
+folder, ranks, quality, steps = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+q = json.load(open(quality))["regions"]
+log = open(folder + "/svmultiphysics.log").read()
+# Its FSI Newton lines, " FS <step>-<iteration>[s]  <elapsed s>  [dB ...]": the last of each step ends it.
+lines = re.findall(r"^ FS (\d+)-(\d+)s?\s+(\S+)\s+\[", log, re.M)
+end = {}
+iterations = {}
+for step, it, t in lines:
+    end[int(step)] = float(t)
+    iterations[int(step)] = max(iterations.get(int(step), 0), int(it))
+n = max(end)
+later = (end[n] - end[1]) / (n - 1) if n > 1 else end[1]
+result = sorted(glob.glob(folder + "/*-procs/result_*.vtu"))[-1]
+head = open(result, "rb").read(4000).decode("latin-1")
+u = re.search(r'Name="Displacement"[^>]*RangeMax="([^"]+)"', head).group(1)
+print(",".join(map(str, ["svmultiphysics", ranks, q["fluid"]["tetrahedra"], q["wall"]["tetrahedra"], n,
+                         round(end[1], 3), round(later, 3), round(sum(iterations.values()) / n, 2),
+                         int(open(folder + "/svmp.time").read().split()[-1]) // 1024, float(u)])))
+PY
+  tail -1 "$CSV"
+done
+
+/usr/bin/python3 - "$CSV" > "$OUT/section.md" <<'PY'
+import csv, datetime, subprocess, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+cpu = subprocess.run("lscpu | sed -n 's/^Model name: *//p'", shell=True, capture_output=True, text=True).stdout.strip()
+print("<!-- svmp-head-to-head:begin -->")
+print("## Head-to-head with svMultiPhysics\n")
+r0 = rows[0]
+print(f"Measured by `bench/peers/svmultiphysics.sh` ({datetime.date.today()}, {cpu}, 2 cores), one run: the "
+      f"pressure-wave tube at 0.1 cm ({r0['fluid_tets']} fluid + {r0['wall_tets']} wall tetrahedra), the same "
+      "mesh and physics for both (`tunica-export --to svmultiphysics`), the first "
+      f"{r0['steps']} steps of the inlet pulse at dt = 1e-4 s. Tunica: `reused-lu` (the FSI scene's default); "
+      "svMultiPhysics: built from its public source, its own FSILS linear solver and defaults. First step: "
+      "its wall time (Tunica factors its LU there; svMultiPhysics' figure includes its set-up); s/step: the "
+      "mean of the later steps. Peak: /usr/bin/time's largest resident set (of one rank under mpirun). "
+      "Displacement: the wall's largest |u| at the last step.\n")
+print("| solver | ranks | first step (s) | s/step | Newton/step | peak (MB) | max wall displacement (cm) |")
+print("|---|---|---|---|---|---|---|")
+for r in rows:
+    print(f"| {r['solver']} | {r['ranks']} | {r['first_step_s']} | {r['s_per_step']} | {r['newton_per_step']} | "
+          f"{r['peak_mb']} | {float(r['max_displacement_wall']):.4g} |")
+by = {(r["solver"], r["ranks"]): r for r in rows}
+notes = []
+for ranks in sorted({r["ranks"] for r in rows}):
+    t, s = by.get(("tunica", ranks)), by.get(("svmultiphysics", ranks))
+    if t and s:
+        du = float(t["max_displacement_wall"]) / float(s["max_displacement_wall"]) - 1
+        notes.append(f"{ranks} rank(s): Tunica's time per step {float(t['s_per_step']) / float(s['s_per_step']):.2f}x "
+                     f"svMultiPhysics', its peak memory {float(t['peak_mb']) / float(s['peak_mb']):.1f}x, "
+                     f"the displacements {100 * du:+.1f} % apart")
+print("\n" + "; ".join(notes) + ".")
+print("<!-- svmp-head-to-head:end -->")
+PY
+/usr/bin/python3 bench/lib/doc_section.py svmp-head-to-head "$OUT/section.md" docs/benchmarks.md
+echo "[bench] wrote $CSV and the head-to-head section of docs/benchmarks.md"
