@@ -86,10 +86,16 @@ data::UnstructuredGrid fiber_grid(const mesh::FsiMesh& m, const std::vector<mate
 }
 
 // A temporal values file of svMultiPhysics: "<points> <Fourier modes>",
-// then "t value" rows over the run (the ramp included).
+// then "t value" rows over the run (the ramp included) and a tenth past it,
+// at least 2 steps: svMultiPhysics fits a linear trend and Fourier modes
+// over [t_first, t_last] and wraps the time by that span (fmod), so a table
+// that ended at the run's last time gave the value of its start there (the
+// wave tube's inlet pressure fell to 0 at its last step: its wall's
+// displacement 7.9 % under Tunica's, 1.2 % the step before).
 void write_series(const std::string& file, const std::function<double(double)>& f, double dt, int steps) {
-  const int rows = std::min(steps, 4000) + 1;
-  const double end = dt * steps;
+  const int span = steps + std::max(2, steps / 10);
+  const int rows = std::min(span, 4000) + 1;
+  const double end = dt * span;
   std::ofstream out(file);
   out << rows << " " << std::min((rows - 1) / 2, 256) << "\n";
   for (int i = 0; i < rows; ++i) {
@@ -110,8 +116,6 @@ tinyxml2::XMLElement* add_named(tinyxml2::XMLElement* parent, const char* tag, c
   e->SetAttribute(attribute, value.c_str());
   return e;
 }
-
-std::string vec(const Eigen::Vector3d& v) { return "(" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ")"; }
 
 struct Problem {
   const CaseConfig& config;

@@ -136,7 +136,7 @@ TEST_F(SvMultiPhysicsExport, EveryValueOfTheFsiCaseIsInSolverXml) {
   std::ifstream flow(out + "/" + text(inlet->FirstChildElement("Temporal_values_file_path")));
   int rows = 0, modes = 0;
   flow >> rows >> modes;
-  EXPECT_EQ(rows, 21);
+  EXPECT_EQ(rows, 23);  // the 20 steps and 2 past them: svMultiPhysics wraps time by the table's span
   EXPECT_GT(modes, 0);
   for (int i = 0; i < rows; ++i) {
     double t, q;
