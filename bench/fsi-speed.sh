@@ -15,14 +15,9 @@ STEPS=${STEPS:-10}
 RUNS=${RUNS:-"coarse:reused-lu:1 coarse:direct:1 coarse:reused-lu:2 medium:reused-lu:1 medium:reused-lu:2"}
 CSV=bench/results/fsi-speed.csv
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-mkdir -p bench/results "$OUT/case"
-cp bench/fsi-wave-case.yaml "$OUT/case/case.yaml"
-/usr/bin/python3 - "$OUT/case/pulse.csv" <<'PY'
-import math, sys
-rows = ["%g, %g" % (0.003 * k / 12, 1.3332e4 * math.sin(math.pi * k / 12) ** 2) for k in range(13)] + ["0.5, 0"]
-open(sys.argv[1], "w").write("\n".join(rows) + "\n")
-PY
-sed -i "s/^time: .*/time: {dt: 1e-4, steps: $STEPS}/" "$OUT/case/case.yaml"
+source bench/lib/wave_case.sh
+mkdir -p bench/results
+wave_case "$OUT/case" "$STEPS"
 echo "level,linear,ranks,nodes,twins,tets,steps,s_per_step,newton_per_step,linear_per_step,assembly_s,linear_s,wall_s" > "$CSV"
 for run in $RUNS; do
   IFS=: read -r level linear ranks <<< "$run"

@@ -20,10 +20,8 @@
 # svMultiPhysics-build/bin/svmultiphysics.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-if [ -z "${SVMP:-}" ] || [ ! -x "${SVMP:-}" ]; then
-  echo "[bench] svMultiPhysics: skipped: give SVMP=<the svmultiphysics executable> (how to build it: the header of $0)"
-  exit 0
-fi
+source bench/lib/wave_case.sh
+require_svmp
 BIN=${BIN:-build/bin}
 OUT=${OUT:-/tmp/tunica-bench-svmp-load}
 CSV=bench/results/svmultiphysics-load.csv
@@ -32,12 +30,7 @@ runs() { make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname
 
 echo "[bench] the curved tube at coarse, to its fibres; the wave tube at medium (0.1 cm), its mesh"
 runs CASE=curved-tube LEVEL=coarse fibers > "$OUT/curved-tube.log"
-cp bench/fsi-wave-case.yaml "$OUT/wave/case.yaml"
-/usr/bin/python3 - "$OUT/wave/pulse.csv" <<'PY'
-import math, sys
-rows = ["%g, %g" % (0.003 * k / 12, 1.3332e4 * math.sin(math.pi * k / 12) ** 2) for k in range(13)] + ["0.5, 0"]
-open(sys.argv[1], "w").write("\n".join(rows) + "\n")
-PY
+wave_case "$OUT/wave"
 runs CASE="$OUT/wave" LEVEL=medium mesh > "$OUT/wave.log"
 
 echo "case,fluid_tets,wall_tets,exit,newton_iterations,first_residual_drop_dB,nan,result_file,seconds" > "$CSV"

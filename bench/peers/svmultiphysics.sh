@@ -22,10 +22,8 @@
 # header of bench/peers/svmultiphysics-load.sh).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-if [ -z "${SVMP:-}" ] || [ ! -x "${SVMP:-}" ]; then
-  echo "[bench] svMultiPhysics: skipped: give SVMP=<the svmultiphysics executable> (how to build it: bench/peers/svmultiphysics-load.sh)"
-  exit 0
-fi
+source bench/lib/wave_case.sh
+require_svmp
 BIN=${BIN:-build/bin}
 OUT=${OUT:-/tmp/tunica-bench-svmp}
 STEPS=${STEPS:-10}
@@ -33,14 +31,8 @@ RANKS=${RANKS:-"1 2"}
 LINEARS=${LINEARS:-"reused-lu block"}
 CSV=bench/results/svmultiphysics.csv
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-mkdir -p bench/results "$OUT/wave"
-cp bench/fsi-wave-case.yaml "$OUT/wave/case.yaml"
-sed -i "s/^time: .*/time: {dt: 1e-4, steps: $STEPS}/" "$OUT/wave/case.yaml"
-/usr/bin/python3 - "$OUT/wave/pulse.csv" <<'PY'
-import math, sys
-rows = ["%g, %g" % (0.003 * k / 12, 1.3332e4 * math.sin(math.pi * k / 12) ** 2) for k in range(13)] + ["0.5, 0"]
-open(sys.argv[1], "w").write("\n".join(rows) + "\n")
-PY
+mkdir -p bench/results
+wave_case "$OUT/wave" "$STEPS"
 make --no-print-directory -f Makefile.cases NO_BUILD=1 BUILD="$(dirname "$BIN")" RUNS="$OUT/runs" \
   CASE="$OUT/wave" LEVEL=medium mesh > "$OUT/mesh.log" 2>&1
 mesh="$OUT/runs/wave/medium/mesh.msh"

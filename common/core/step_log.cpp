@@ -177,12 +177,12 @@ StepLog::TimeLeft StepLog::time_left_locked(std::chrono::steady_clock::time_poin
 }
 
 double StepLog::speed() const {
-  std::lock_guard<std::mutex> lock(const_cast<std::mutex&>(mutex_));
+  std::lock_guard<std::mutex> lock(mutex_);
   return speed_locked();
 }
 
 StepLog::TimeLeft StepLog::time_left() const {
-  std::lock_guard<std::mutex> lock(const_cast<std::mutex&>(mutex_));
+  std::lock_guard<std::mutex> lock(mutex_);
   return time_left_locked(std::chrono::steady_clock::now());
 }
 

@@ -115,7 +115,7 @@ class StepLog {
   std::vector<Open> open_;  // the open (nested) steps, innermost last
   std::vector<std::pair<std::string, double>> to_come_;  // expected steps not begun
   std::chrono::steady_clock::time_point start_, last_line_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
   std::thread watcher_;
