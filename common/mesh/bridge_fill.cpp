@@ -461,10 +461,16 @@ void mesh_inside(const TaggedShell& shell, const BridgeFillInput& in, int mesher
     }
     out.tets.push_back(t);
   }
+  // In the order of their sorted nodes: gmsh's optimizer leaves its own.
+  auto key = [](std::array<long, 4> t) {
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  std::sort(out.tets.begin(), out.tets.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
 }
 
-// Step 6: by HXT, else by gmsh's Delaunay (HXT's boundary recovery gives up
-// on some valid shells); the caller's gmsh model and options restored.
+// Step 6: by gmsh's Delaunay (reproducible, as the volumes: gmsh_model.cpp),
+// else by HXT; the caller's gmsh model and options restored.
 void mesh_volume(const TaggedShell& shell, const BridgeFillInput& in, BridgeFill& out) {
   std::string previous;
   gmsh::model::getCurrent(previous);
@@ -479,7 +485,7 @@ void mesh_volume(const TaggedShell& shell, const BridgeFillInput& in, BridgeFill
     gmsh::model::setCurrent(previous);
   };
   std::string failure;
-  for (const int mesher : {10, 1}) {
+  for (const int mesher : {1, 10}) {
     BridgeFill volume = out;
     try {
       mesh_inside(shell, in, mesher, volume);

@@ -52,6 +52,7 @@ struct FsiMesh {
                                          ///< Delaunay fill at a wall bridge, bridge_fill.hpp), "delaunay", "" (no wall)
   long bridge_tets = 0;                  ///< tetrahedra of the bridge fill
   int wall_layers = 0;                   ///< layers of an extruded wall
+  std::string volume_mesher = "delaunay";  ///< gmsh's mesher of the Delaunay volumes (MeshOptions)
   /// A layered tissue wall (tissue_layers.hpp), empty for one layer: the
   /// layers' names and fractions from the lumen out, and per tet its layer
   /// (-1 in the fluid). Written as physical volumes wall_<name> instead of wall.

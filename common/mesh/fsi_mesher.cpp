@@ -222,6 +222,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
   step.then(steps::size_field);
   FsiMesh plan;
   plan.wall_elements = in.wall ? options.wall_elements : 0;
+  plan.volume_mesher = options.volume_mesher;
   double thinnest = 1;  // the thinnest tissue layer's share
   for (const TissueLayer& l : in.wall ? options.tissue_layers : std::vector<TissueLayer>{}) {
     plan.tissue_layers.push_back(l.name), plan.tissue_fractions.push_back(l.fraction);

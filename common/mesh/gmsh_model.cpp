@@ -2,6 +2,7 @@
 // classified input surfaces to the volume meshes.
 #include <gmsh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -223,9 +224,13 @@ void mesh_volumes(const ModelEntities& model, const SizeField& sizes, const FsiM
   // Sizes come from the callback alone: extending the fine interface size
   // into the core would fill the whole lumen at the wall size.
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-  // HXT: Delaunay with its own sliver removal; the default Delaunay leaves
-  // 1-2 degree slivers against the layer top, and Netgen is not in Debian's gmsh.
-  gmsh::option::setNumber("Mesh.Algorithm3D", 10);
+  // gmsh's Delaunay (1) by default: the same input gives the same mesh. HXT
+  // (10) is faster on large meshes but not reproducible (its refinement's
+  // points differ from run to run on one thread, whatever the heap: 25156
+  // to 25280 fluid tets on the wave tube at 0.1 cm). Either is followed by
+  // gmsh's optimizer and our node relocation: the smallest angles of the
+  // shipped cases came out the same with both (docs/mesh.md).
+  gmsh::option::setNumber("Mesh.Algorithm3D", plan.volume_mesher == "hxt" ? 10 : 1);
   for (int s : model.lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, interface_algorithm);
   generate_mesh(3);
   // Gmsh's own optimizer (node relocation and swaps on tets under quality
@@ -242,8 +247,12 @@ void mesh_volumes(const ModelEntities& model, const SizeField& sizes, const FsiM
 
 namespace {
 
-// The tets of gmsh volume `volume` into `raw`, its prisms split in three.
+// The tets of gmsh volume `volume` into `raw`, its prisms split in three,
+// in the order of their sorted node tags: gmsh's optimizer leaves its
+// elements in an order of its own, which differs between two runs (two tets
+// of curved-tube swapped), and the numbering written follows this order.
 void collect_volume(int volume, int region, RawMesh& raw) {
+  const size_t first = raw.tets.size();
   std::vector<int> types;
   std::vector<std::vector<size_t>> etags, enodes;
   gmsh::model::mesh::getElements(types, etags, enodes, 3, volume);
@@ -265,15 +274,31 @@ void collect_volume(int volume, int region, RawMesh& raw) {
                                std::to_string(volume) + "; only tetrahedra and prisms are handled");
     }
   }
+  auto key = [](const RawTet& t) {
+    std::array<long, 4> k = t.n;
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::sort(raw.tets.begin() + long(first), raw.tets.end(),
+            [&](const RawTet& a, const RawTet& b) { return key(a) < key(b); });
 }
 
 }  // namespace
 
+// gmsh's nodes rounded to a grid of 2^-40 of the model's extent (5e-12 of
+// it, far below any element): two runs on the same input give nodes that
+// differ in their last bits (the boundary layer's extruded rim curves, whose
+// normals gmsh sums in an order of its own: 9 coordinates by 1e-16 on the
+// wave tube), and the mesh written must be the same bytes (docs/reliability.md).
 RawMesh collect_tets(const ModelEntities& model) {
   RawMesh raw;
   std::vector<size_t> tags;
   std::vector<double> coords, params;
   gmsh::model::mesh::getNodes(tags, coords, params, -1, -1, false, false);
+  double extent = 0;
+  for (double c : coords) extent = std::max(extent, std::abs(c));
+  const int exponent = std::ilogb(extent > 0 ? extent : 1.0) - 40;
+  for (double& c : coords) c = std::ldexp(std::nearbyint(std::ldexp(c, -exponent)), exponent);
   for (size_t i = 0; i < tags.size(); ++i)
     raw.position[tags[i]] = Vector3d(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
   for (int v : model.layer_volumes) collect_volume(v, 1, raw);

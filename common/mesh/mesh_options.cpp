@@ -8,7 +8,8 @@
 namespace tunica::mesh {
 
 MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
-  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "wall_layer_aspect", "max_memory"});
+  mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "wall_layer_aspect", "max_memory",
+                   "volume_mesher"});
   const auto size = mesh.length_or_relative("size", {o.size, o.relative_size, o.min_size, o.max_size});
   o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
   o.min_size = size.min, o.max_size = size.max;
@@ -23,6 +24,10 @@ MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
   o.wall_layer_aspect = mesh.number("wall_layer_aspect", o.wall_layer_aspect);
   if (!(o.wall_layer_aspect >= 0.1 && o.wall_layer_aspect <= 1))
     throw InputError(mesh.file(), "key " + mesh.key_path("wall_layer_aspect"), "must be in [0.1, 1]");
+  o.volume_mesher = mesh.text("volume_mesher", o.volume_mesher);
+  if (o.volume_mesher != "delaunay" && o.volume_mesher != "hxt")
+    throw InputError(mesh.file(), "key " + mesh.key_path("volume_mesher"),
+                     "'" + o.volume_mesher + "': delaunay (reproducible) or hxt (faster, not reproducible)");
   if (mesh.has("max_memory")) {
     const std::string text = mesh.text("max_memory");
     try {

@@ -27,13 +27,18 @@ struct MeshOptions {
   double bl_relative = 0;   ///< <= 0: max(0.15, enough for h_1 >= 0.2 x the element size)
   bool lumen_only = false;  ///< rigid wall: fluid only, no wall.* groups
   std::int64_t max_memory = 0;  ///< bytes; past it the mesher stops, exit 2 (0: 80 % of the machine's)
+  /// gmsh's mesher of the Delaunay core (and wall): "delaunay" (gmsh's own:
+  /// the same input gives the same mesh, bit for bit) or "hxt" (its
+  /// parallel one: faster on large meshes, but its refinement inserts
+  /// points in an order that differs from run to run).
+  std::string volume_mesher = "delaunay";
   /// wall.layers (read_tissue_layers): empty for one layer; else each gets
   /// wall_elements (or the automatic count) across.
   std::vector<TissueLayer> tissue_layers;
 };
 
 /// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
-/// wall_elements, wall_layer_aspect, max_memory; each may be a map over levels) over `defaults`:
+/// wall_elements, wall_layer_aspect, max_memory, volume_mesher; each may be a map over levels) over `defaults`:
 /// the one place the options are checked. InputError names the key.
 /// tunica-mesh reads the case's section, then its command line's flags as a
 /// section of their own over it.

@@ -11,6 +11,7 @@
 #include "../support/testing.hpp"
 #include "make_testing.hpp"
 #include "report_testing.hpp"
+#include "core/provenance.hpp"
 #include "io/msh_reader.hpp"
 
 #include <Eigen/Geometry>
@@ -197,6 +198,20 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
       EXPECT_NE(first_run.find("adventitia: theta 28 deg"), std::string::npos) << first_run;
       EXPECT_NE(first_run.find("media: theta 61 deg"), std::string::npos) << first_run;
     }
+  }
+  // Deterministic outputs (issue 27 D6): the stages up to the fibres again, in
+  // another folder, give the same bytes (the logs of times and the
+  // provenance, which names the folders, aside). The solve's are checked by
+  // the resume tests (FaultsInMake), bit for bit against an uninterrupted run.
+  if (kind == "curved-tube") {
+    TempDir again("make-again");
+    r = run(make(again.str(), "CASE=" + kind + " LEVEL=coarse fibers"));
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string again_dir = again / (kind + "/coarse");
+    for (const char* file : {"lumen.vtp", "lumen.faces.json", "lumen.brep", "exterior.vtp", "exterior.faces.json",
+                             "exterior.brep", "mesh.msh", "mesh.vtu", "mesh-faces.vtp", "mesh-quality.json",
+                             "centerlines.vtp", "fibers.h5", "fibers.vtu"})
+      EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again_dir + "/" + file)) << file;
   }
   // The case report (issue 29 D3): `make report` after `all` runs no stage
   // again; its page names every stage that ran and opens in Chromium.

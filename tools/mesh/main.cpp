@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
         app.add_flag("--lumen-only", lumen_only, "rigid wall: mesh the lumen only");
         app.add_option("--max-memory", flags["max_memory"],
                        "mesh.max_memory: stop (exit 2) when the mesher's memory passes this, e.g. \"8 GB\" (default: 80 % of the machine's)");
+        app.add_option("--volume-mesher", flags["volume_mesher"],
+                       "mesh.volume_mesher: delaunay (gmsh's, reproducible; default) or hxt (faster on large meshes, not reproducible)");
       },
       [&] {
         // Settings: the case's mesh section for the level, then each flag over
