@@ -229,7 +229,8 @@ void mesh_volumes(const ModelEntities& model, const SizeField& sizes, const FsiM
   // points differ from run to run on one thread, whatever the heap: 25156
   // to 25280 fluid tets on the wave tube at 0.1 cm). Either is followed by
   // gmsh's optimizer and our node relocation: the smallest angles of the
-  // shipped cases came out the same with both (docs/mesh.md).
+  // shipped cases stay above the floor with both (docs/reliability.md), the
+  // volume step 13 % slower with Delaunay (bench/mesh-cost.sh).
   gmsh::option::setNumber("Mesh.Algorithm3D", plan.volume_mesher == "hxt" ? 10 : 1);
   for (int s : model.lumen_surfaces) gmsh::model::mesh::setAlgorithm(2, s, interface_algorithm);
   generate_mesh(3);
