@@ -1,6 +1,7 @@
 # The FSI speed benchmark (issue 10; bench/fsi-speed.sh): the pressure-wave
 # tube of the FSI acceptance test (tests/scene/wave_case.hpp) meshed at
-# element size 0.1 cm (level medium) or 0.25 cm (coarse, the test's mesh).
+# element size 0.1 cm (level medium), 0.25 cm (coarse, the test's mesh) or
+# 0.047 cm (fine: bench/peers/svmultiphysics.sh).
 name: fsi-wave
 scene:
   wall: neo-hookean
@@ -17,7 +18,7 @@ lumen: {}
 wall:
   delta: 0.2
 mesh:
-  size: {coarse: 0.25 cm, medium: 0.1 cm}
+  size: {coarse: 0.25 cm, medium: 0.1 cm, fine: 0.047 cm}
   wall_elements: 2
   layers: 1
 material:
