@@ -27,6 +27,7 @@
 
 #include "geometry/surface_ops.hpp"
 #include "mesh/gmsh_generate.hpp"
+#include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
 using Eigen::Vector3d;
@@ -462,11 +463,8 @@ void mesh_inside(const TaggedShell& shell, const BridgeFillInput& in, int mesher
     out.tets.push_back(t);
   }
   // In the order of their sorted nodes: gmsh's optimizer leaves its own.
-  auto key = [](std::array<long, 4> t) {
-    std::sort(t.begin(), t.end());
-    return t;
-  };
-  std::sort(out.tets.begin(), out.tets.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  std::sort(out.tets.begin(), out.tets.end(),
+            [](const auto& a, const auto& b) { return sorted_nodes(a) < sorted_nodes(b); });
 }
 
 // Step 6: by gmsh's Delaunay (reproducible, as the volumes: gmsh_model.cpp),

@@ -275,13 +275,8 @@ void collect_volume(int volume, int region, RawMesh& raw) {
                                std::to_string(volume) + "; only tetrahedra and prisms are handled");
     }
   }
-  auto key = [](const RawTet& t) {
-    std::array<long, 4> k = t.n;
-    std::sort(k.begin(), k.end());
-    return k;
-  };
   std::sort(raw.tets.begin() + long(first), raw.tets.end(),
-            [&](const RawTet& a, const RawTet& b) { return key(a) < key(b); });
+            [](const RawTet& a, const RawTet& b) { return sorted_nodes(a.n) < sorted_nodes(b.n); });
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #pragma once
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 
 namespace tunica::mesh {
@@ -20,6 +21,13 @@ double oriented_min_dihedral_deg(const Eigen::Vector3d& a, const Eigen::Vector3d
 /// Splits prism (a,b,c bottom; d,e,f top, d over a) into 3 tets whose quad
 /// faces are cut by the diagonal through their lowest node id.
 std::array<std::array<long, 4>, 3> split_prism(const std::array<long, 6>& p);
+
+/// A tet's node tags in increasing order: the key that puts a mesher's tets
+/// in an order of their own, not the one the mesher left them in.
+inline std::array<long, 4> sorted_nodes(std::array<long, 4> t) {
+  std::sort(t.begin(), t.end());
+  return t;
+}
 
 /// Quad (p, q, r, s), in cyclic order, cut by the diagonal through its
 /// lowest node: the cut split_prism makes of a prism's quad faces.
