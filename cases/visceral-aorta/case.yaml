@@ -38,3 +38,6 @@ mesh:
   size: {coarse: {relative: 0.4}, medium: {relative: 0.25}, fine: {relative: 0.18}}
   layers: {coarse: 1, medium: 3, fine: 3}
   wall_elements: 2
+  # At coarse the bridge region's shell at the renal origins intersects itself
+  # (415 pairs of triangles): the Delaunay wall at once, without the try.
+  wall_mesh: {coarse: delaunay, medium: layers, fine: layers}

@@ -265,21 +265,20 @@ int PointLocator::nearest(const Eigen::Vector3d& q, double* distance) const {
   return int(index);
 }
 
+double SurfaceProjector::ray_hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double skip) const {
+  const Eigen::Vector3d start = origin + skip * direction;
+  const Kernel::Ray_3 ray(Point(start.x(), start.y(), start.z()), Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
+  const auto hit = tree_->aabb.first_intersection(ray);
+  if (!hit) return INFINITY;
+  const Point* p = boost::get<Point>(&hit->first);
+  return p ? skip + (to_eigen(*p) - start).norm() : INFINITY;
+}
+
 std::vector<double> ray_hit_distances(const data::PolyData& surface, const std::vector<Eigen::Vector3d>& origins,
                                       const std::vector<Eigen::Vector3d>& directions, double skip) {
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-  const Mesh mesh = to_mesh(surface);
-  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
-  std::vector<double> out(origins.size(), INFINITY);
-  for (size_t i = 0; i < origins.size(); ++i) {
-    const Eigen::Vector3d start = origins[i] + skip * directions[i];
-    const Kernel::Ray_3 ray(Point(start.x(), start.y(), start.z()),
-                            Kernel::Vector_3(directions[i].x(), directions[i].y(), directions[i].z()));
-    const auto hit = tree.first_intersection(ray);
-    if (!hit) continue;
-    if (const Point* p = boost::get<Point>(&hit->first)) out[i] = skip + (to_eigen(*p) - start).norm();
-  }
+  const SurfaceProjector tree(surface);
+  std::vector<double> out(origins.size());
+  for (size_t i = 0; i < origins.size(); ++i) out[i] = tree.ray_hit(origins[i], directions[i], skip);
   return out;
 }
 

@@ -49,14 +49,17 @@ std::vector<double> distances_to_surface(const data::PolyData& surface,
 /// The nearest point of the surface to each query point (AABB tree).
 std::vector<Eigen::Vector3d> closest_points(const data::PolyData& surface, const std::vector<Eigen::Vector3d>& queries);
 
-/// The nearest point of one surface, for many queries one at a time (the AABB
-/// tree is built once).
+/// The nearest point of one surface, and the first hit of a ray on it, for
+/// many queries one at a time (the AABB tree is built once).
 class SurfaceProjector {
  public:
   explicit SurfaceProjector(const data::PolyData& surface);
   ~SurfaceProjector();
   SurfaceProjector(SurfaceProjector&&) noexcept;
   Eigen::Vector3d closest(const Eigen::Vector3d& x) const;
+  /// The distance along the ray (origin, unit direction) to its first hit
+  /// beyond `skip`; +infinity when it hits nothing.
+  double ray_hit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double skip) const;
 
  private:
   struct Tree;

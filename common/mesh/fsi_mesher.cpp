@@ -228,7 +228,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
     plan.tissue_layers.push_back(l.name), plan.tissue_fractions.push_back(l.fraction);
     thinnest = std::min(thinnest, l.fraction);
   }
-  bool extrude = in.wall;
+  bool extrude = in.wall && options.wall_mesh == "layers";
   std::unique_ptr<const SizeField> sizes;
   auto new_size_field = [&] {
     sizes = std::make_unique<const SizeField>(in.lumen_wall, in.exterior_wall,

@@ -9,7 +9,7 @@ namespace tunica::mesh {
 
 MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
   mesh.allow_only({"size", "layers", "ratio", "bl_thickness", "wall_elements", "wall_layer_aspect", "max_memory",
-                   "volume_mesher"});
+                   "volume_mesher", "wall_mesh"});
   const auto size = mesh.length_or_relative("size", {o.size, o.relative_size, o.min_size, o.max_size});
   o.size = size.absolute, o.relative_size = size.absolute > 0 ? o.relative_size : size.relative;
   o.min_size = size.min, o.max_size = size.max;
@@ -28,6 +28,10 @@ MeshOptions read_mesh_options(const ConfigNode& mesh, MeshOptions o) {
   if (o.volume_mesher != "delaunay" && o.volume_mesher != "hxt")
     throw InputError(mesh.file(), "key " + mesh.key_path("volume_mesher"),
                      "'" + o.volume_mesher + "': delaunay (reproducible) or hxt (faster, not reproducible)");
+  o.wall_mesh = mesh.text("wall_mesh", o.wall_mesh);
+  if (o.wall_mesh != "layers" && o.wall_mesh != "delaunay")
+    throw InputError(mesh.file(), "key " + mesh.key_path("wall_mesh"),
+                     "'" + o.wall_mesh + "': layers (columns, the Delaunay wall where they fail) or delaunay");
   if (mesh.has("max_memory")) {
     const std::string text = mesh.text("max_memory");
     try {

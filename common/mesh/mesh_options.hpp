@@ -32,13 +32,19 @@ struct MeshOptions {
   /// parallel one: faster on large meshes, but its refinement inserts
   /// points in an order that differs from run to run).
   std::string volume_mesher = "delaunay";
+  /// How the wall is meshed: "layers" (columns of wall_elements layers over
+  /// the interface, a Delaunay fill where they meet another lumen, the
+  /// Delaunay wall where they fail) or "delaunay" (the Delaunay wall at once:
+  /// for a model whose columns are known to fail, as at close branch
+  /// origins, it saves the columns' try and the first mesh).
+  std::string wall_mesh = "layers";
   /// wall.layers (read_tissue_layers): empty for one layer; else each gets
   /// wall_elements (or the automatic count) across.
   std::vector<TissueLayer> tissue_layers;
 };
 
 /// The `mesh` section of case.yaml (keys size, layers, ratio, bl_thickness,
-/// wall_elements, wall_layer_aspect, max_memory, volume_mesher; each may be a map over levels) over `defaults`:
+/// wall_elements, wall_layer_aspect, max_memory, volume_mesher, wall_mesh; each may be a map over levels) over `defaults`:
 /// the one place the options are checked. InputError names the key.
 /// tunica-mesh reads the case's section, then its command line's flags as a
 /// section of their own over it.

@@ -84,6 +84,8 @@ class Columns {
   double thickness_ = 0;
   long reentries_ = 0;
   std::vector<char> bridge_;  // no column here (WallExtrusionInput::bridges)
+  // The exterior's and the lumen's AABB trees, once for every round of casts.
+  const geometry::SurfaceProjector exterior_, lumen_;
   WallExtrusion out_;
 
   void topology();
@@ -110,7 +112,13 @@ class Columns {
 };
 
 Columns::Columns(const WallExtrusionInput& in)
-    : in_(in), n_(std::max(1, in.layers)), nv_(in.node_tags.size()), length_(nv_, INFINITY), bridge_(nv_, 0) {
+    : in_(in),
+      n_(std::max(1, in.layers)),
+      nv_(in.node_tags.size()),
+      length_(nv_, INFINITY),
+      bridge_(nv_, 0),
+      exterior_(*in.exterior),
+      lumen_(*in.lumen) {
   if (!in.levels.empty() && in.levels.size() != size_t(n_) + 1)
     throw std::invalid_argument("extrude_wall: need layers + 1 levels");
   std::unordered_map<long, int> local;
@@ -147,10 +155,9 @@ void Columns::topology() {
 // counts the elements across); the wall's median thickness along them.
 bool Columns::measure_thickness() {
   dir_ = vertex_normals(surface_);
-  const auto first = geometry::ray_hit_distances(*in_.exterior, X_, dir_, 0);
   std::vector<double> finite;
-  for (double t : first)
-    if (std::isfinite(t)) finite.push_back(t);
+  for (size_t v = 0; v < nv_; ++v)
+    if (const double t = exterior_.ray_hit(X_[v], dir_[v], 0); std::isfinite(t)) finite.push_back(t);
   if (finite.empty()) {
     out_.failure = "no interface normal meets the exterior";
     return false;
@@ -182,29 +189,23 @@ void Columns::turn_to_caps(size_t v) {
 // crease) or meets the lumen again first takes the column to the nearest
 // exterior point instead.
 void Columns::cast(const std::vector<int>& which) {
-  std::vector<Vector3d> o, d;
-  std::vector<int> free_nodes;
-  for (int v : which) {
-    if (rim_cap_[size_t(v)] >= 0) {
-      const auto cap = size_t(rim_cap_[size_t(v)]);
-      length_[size_t(v)] = ray_to_segments(X_[size_t(v)], dir_[size_t(v)], in_.caps[cap].normal, exterior_rims_[cap]);
-    } else {
-      o.push_back(X_[size_t(v)]), d.push_back(dir_[size_t(v)]), free_nodes.push_back(v);
+  for (int i : which) {
+    const auto v = size_t(i);
+    if (rim_cap_[v] >= 0) {
+      const auto cap = size_t(rim_cap_[v]);
+      length_[v] = ray_to_segments(X_[v], dir_[v], in_.caps[cap].normal, exterior_rims_[cap]);
+      continue;
     }
-  }
-  if (free_nodes.empty()) return;
-  const auto hit = geometry::ray_hit_distances(*in_.exterior, o, d, 0);
-  const auto back = geometry::ray_hit_distances(*in_.lumen, o, d, 0.05 * thickness_);
-  for (size_t i = 0; i < free_nodes.size(); ++i) {
-    const auto v = size_t(free_nodes[i]);
+    const double hit = exterior_.ray_hit(X_[v], dir_[v], 0);
+    const double back = lumen_.ray_hit(X_[v], dir_[v], 0.05 * thickness_);
     const double closest = (nearest_[v] - X_[v]).norm();
-    reentries_ += back[i] < hit[i];
-    if (back[i] < hit[i] && in_.bridges) bridge_[v] = 1;
-    if (back[i] < hit[i] || !(hit[i] <= kRunOff * closest)) {
+    reentries_ += back < hit;
+    if (back < hit && in_.bridges) bridge_[v] = 1;
+    if (back < hit || !(hit <= kRunOff * closest)) {
       dir_[v] = (nearest_[v] - X_[v]) / closest;
       length_[v] = closest;
     } else {
-      length_[v] = hit[i];
+      length_[v] = hit;
     }
   }
 }
@@ -352,13 +353,13 @@ void Columns::relax_ends(const std::vector<int>& moved) {
     mean.push_back(sum / double(count));
     free_nodes.push_back(v);
   }
-  const auto ends = geometry::closest_points(*in_.exterior, mean);
   for (size_t i = 0; i < free_nodes.size(); ++i) {
     const auto v = size_t(free_nodes[i]);
-    const double l = (ends[i] - X_[v]).norm();
+    const Vector3d end = exterior_.closest(mean[i]);
+    const double l = (end - X_[v]).norm();
     if (!(l > 0)) continue;
     length_[v] = l;
-    dir_[v] = (ends[i] - X_[v]) / l;
+    dir_[v] = (end - X_[v]) / l;
   }
 }
 
@@ -460,7 +461,8 @@ void Columns::write_bridge_shell() {
 WallExtrusion Columns::run() {
   if (!measure_thickness()) return out_;
   for (size_t v = 0; v < nv_; ++v) turn_to_caps(v);
-  nearest_ = geometry::closest_points(*in_.exterior, X_);
+  nearest_.resize(nv_);
+  for (size_t v = 0; v < nv_; ++v) nearest_[v] = exterior_.closest(X_[v]);
   std::vector<int> all(nv_);
   for (size_t v = 0; v < nv_; ++v) all[v] = int(v);
   cast(all);

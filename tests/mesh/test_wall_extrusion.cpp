@@ -230,6 +230,40 @@ TEST(WallExtrusion, LeavesAWallBridgeToADelaunayFill) {
   }
 }
 
+// mesh.wall_mesh: delaunay skips the columns: the Delaunay wall, bisected to
+// the count asked (docs/mesh.md step 8), no prism in it, the same wall
+// volume. (A second mesh in the same process differs from the first: see
+// docs/reliability.md, "Deterministic outputs"; MakeCase/abdominal_aorta
+// compares two processes' bytes.)
+TEST(WallExtrusion, StraightTubeDelaunayWallAtOnce) {
+  const auto& tube = straight_tube();
+  ASSERT_TRUE(tube.error.empty()) << tube.error;
+  const std::string lumen = *tube.dir / "out/lumen.vtp", exterior = *tube.dir / "out/exterior.vtp";
+  mesh::MeshOptions o;
+  o.size = kTubeSize;
+  o.bl_thickness = kTubeThickness;
+  o.wall_elements = 2;
+  o.wall_mesh = "delaunay";
+  const auto m = mesh::build_fsi_mesh(io::read_vtp(lumen), mesh::read_faces(*tube.dir / "out/lumen.faces.json"), lumen,
+                                      io::read_vtp(exterior), mesh::read_faces(*tube.dir / "out/exterior.faces.json"),
+                                      exterior, o);
+  EXPECT_EQ(m.wall_mesh, "delaunay");
+  EXPECT_FALSE(m.forecast.extruded_wall);
+  EXPECT_GE(mesh::wall_elements_across(m).min, 2);
+  double wall = 0;
+  long from_prisms = 0;
+  for (size_t e = 0; e < m.tets.size(); ++e) {
+    if (m.region[e] != 2) continue;
+    const auto& t = m.tets[e];
+    const auto& N = m.nodes;
+    wall += fem::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
+    from_prisms += m.from_prism[e];
+  }
+  EXPECT_EQ(from_prisms, 0);
+  const double exact = M_PI * ((1 + kTubeDelta) * (1 + kTubeDelta) - 1) * kTubeRadius * kTubeRadius * kTubeLength;
+  EXPECT_NEAR(wall / exact, 1.0, 0.01);
+}
+
 // Issue 4, wall resolution: at least the requested count across the wall at
 // every sampled interface node, on the straight tube with 3 asked (the wall,
 // 0.03 cm, is half the element size: a Delaunay wall gets 1).

@@ -4,7 +4,7 @@
 //   and each table closes its one-second period;
 // - the case's initialization flow (prestress.flow: the steady rigid-wall
 //   flow that loads the prestress and starts the FSI run) on its own coarse
-//   mesh, its first load step: the four visceral outlets pass their
+//   lumen mesh, its first load step: the four visceral outlets pass their
 //   prescribed outflows (the linear ramp, written out here) to 1e-6, the inflow its
 //   sum, the infrarenal outlet the rest (mass balance of the rigid lumen),
 //   its pressure R_p Q + P_c(0).
@@ -76,11 +76,16 @@ TEST(AbdominalAorta, TheInitialFlowPassesThePrescribedOutflowsAndTheRestLeavesTh
   text.replace(text.find(steps), steps.size(), "time: {dt: 1 s, steps: 1, quasi_static: true}");
   write_file(dir / "abdominal-aorta/case.yaml", text);
   const std::string runs = dir / "runs", case_dir = dir / "abdominal-aorta";
-  RunResult r = run(make(runs, "CASE=" + case_dir + " LEVEL=coarse mesh"));
+  // The rigid-wall flow needs the lumen's mesh only (the case's coarse sizes).
+  RunResult r = run(make(runs, "CASE=" + case_dir + " LEVEL=coarse lumen"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string level = runs + "/abdominal-aorta/coarse";
+  r = run(bin("tunica-mesh") + " --case " + case_dir + "/case.yaml --level coarse --lumen " + level +
+          "/lumen.vtp --lumen-only --out " + level);
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string out = dir / "initial-flow";
-  r = run(bin("tunica-solve") + " --scene fluid --initialization --case " + case_dir + "/case.yaml --mesh " + runs +
-          "/abdominal-aorta/coarse/mesh.msh --out " + out);
+  r = run(bin("tunica-solve") + " --scene fluid --initialization --case " + case_dir + "/case.yaml --mesh " + level +
+          "/mesh.msh --out " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto c = read_columns(out + "/outlets.csv");
   const auto& t = c.at("time");

@@ -213,6 +213,16 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
                              "centerlines.vtp", "fibers.h5", "fibers.vtu"})
       EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again_dir + "/" + file)) << file;
   }
+  // A Delaunay wall (abdominal-aorta at coarse: mesh.wall_mesh delaunay):
+  // the mesher again on the same surfaces, in another process, the same bytes.
+  if (kind == "abdominal-aorta") {
+    TempDir again("mesh-again");
+    r = run(bin("tunica-mesh") + " --case " TUNICA_SOURCE_DIR "/cases/" + kind + "/case.yaml --level coarse --lumen " + run_dir +
+            "/lumen.vtp --exterior " + run_dir + "/exterior.vtp --out " + again.str());
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (const char* file : {"mesh.msh", "mesh.vtu", "mesh-faces.vtp", "mesh-quality.json"})
+      EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again / file)) << file;
+  }
   // The case report (issue 29 D3): `make report` after `all` runs no stage
   // again; its page names every stage that ran and opens in Chromium.
   if (kind == "curved-tube") {

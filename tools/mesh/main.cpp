@@ -73,6 +73,8 @@ int main(int argc, char** argv) {
                        "mesh.max_memory: stop (exit 2) when the mesher's memory passes this, e.g. \"8 GB\" (default: 80 % of the machine's)");
         app.add_option("--volume-mesher", flags["volume_mesher"],
                        "mesh.volume_mesher: delaunay (gmsh's, reproducible; default) or hxt (faster on large meshes, not reproducible)");
+        app.add_option("--wall-mesh", flags["wall_mesh"],
+                       "mesh.wall_mesh: layers (columns across the wall, the Delaunay wall where they fail; default) or delaunay (at once)");
       },
       [&] {
         // Settings: the case's mesh section for the level, then each flag over
