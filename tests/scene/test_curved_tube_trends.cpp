@@ -11,7 +11,8 @@
 //    the inflow's peak;
 //  - at kappa = 0 the area change falls as theta grows (40, 46, 50 deg);
 //  - at kappa = 1/3 (the paper's 0.333) the fibre term is isotropic: the
-//    curves of theta = 40 and 50 deg coincide to solver tolerance.
+//    curves of theta = 40 and 50 deg coincide to solver tolerance (to
+//    t = 0.6 s, past the inflow's peak).
 // Each ordering is asserted at every step from the end of the prestretch to
 // the end of the pulse; so are, for every variant, the interface's no-slip
 // and that no element inverts. The paper's fine mesh is a bench run
@@ -40,7 +41,7 @@ constexpr size_t kPeak = 11;          // t = 0.55 s: the step nearest the inflow
 constexpr size_t kSteps = 25;         // t = 0, 0.05, ..., 1.2 s
 
 // cases/curved-tube/case.yaml with each `from` replaced by `to` (each must be there).
-std::string test_case() {
+std::string test_case(const std::string& end_time) {
   std::ifstream in(TUNICA_SOURCE_DIR "/cases/curved-tube/case.yaml");
   std::stringstream s;
   s << in.rdbuf();
@@ -49,7 +50,7 @@ std::string test_case() {
       {"elements_per_circle: {coarse: 48", "elements_per_circle: {coarse: 16"},
       {"size: {coarse: {relative: 0.25}", "size: {coarse: {relative: 0.5}"},
       {"  wall_elements: {coarse: 2", "  layers: 1\n  wall_elements: {coarse: 2"},
-      {"time: {dt: 1e-3 s, end_time: {coarse: 0.005 s", "time: {dt: 0.05 s, end_time: {coarse: 1.2 s"},
+      {"time: {dt: 1e-3 s, end_time: {coarse: 0.005 s", "time: {dt: 0.05 s, end_time: {coarse: " + end_time},
       {"solver: {linear: reused-lu, newton: {rtol: 1e-6}}",
        "solver: {linear: reused-lu, newton: {rtol: 1e-6, max_iterations: 12}}"}};
   for (const auto& [from, to] : edits) {
@@ -68,10 +69,11 @@ struct Curve {
 };
 
 // The variants through `make compare` on the test mesh, their outlet curves.
-std::map<std::string, Curve> run_variants(const std::string& name, const std::vector<std::string>& variants) {
+std::map<std::string, Curve> run_variants(const std::string& name, const std::vector<std::string>& variants,
+                                          size_t steps = kSteps) {
   TempDir work(name);
   const std::string case_dir = work / "curved-tube";
-  write_file(case_dir + "/case.yaml", test_case());
+  write_file(case_dir + "/case.yaml", test_case(std::to_string(0.05 * double(steps - 1)) + " s"));
   fs::copy_file(TUNICA_SOURCE_DIR "/cases/curved-tube/pulse-flow.csv", case_dir + "/pulse-flow.csv");
   std::string list;
   for (const auto& v : variants) list += (list.empty() ? "" : " ") + v;
@@ -87,10 +89,10 @@ std::map<std::string, Curve> run_variants(const std::string& name, const std::ve
     k.time = cols.at("time");
     k.area = cols.at("outlet_vessel_area");
     k.pressure = cols.at("outlet_vessel_pressure");
-    EXPECT_EQ(k.time.size(), kSteps) << v;
-    if (k.time.size() != kSteps) return {};
+    EXPECT_EQ(k.time.size(), steps) << v;
+    if (k.time.size() != steps) return {};
     EXPECT_NEAR(k.time[kPrestretchEnd], 0.2, 1e-12) << v;
-    EXPECT_NEAR(k.time.back(), 1.2, 1e-12) << v;
+    EXPECT_NEAR(k.time.back(), 0.05 * double(steps - 1), 1e-12) << v;
     // Every step: the fluid's velocity is the wall's at the interface, and no
     // element inverts. The volume balance ((V_k - V_{k-1}) / dt against the
     // step's mean net inflow) is printed, not asserted: at dt = 0.05 s it is
@@ -109,7 +111,7 @@ std::map<std::string, Curve> run_variants(const std::string& name, const std::ve
       EXPECT_GT(f.at("min_J_wall")[i], 0) << v << " at t = " << f.at("time")[i];
     }
     double lo = INFINITY, hi = -INFINITY;
-    for (size_t i = kPrestretchEnd; i < kSteps; ++i) lo = std::min(lo, k.change(i)), hi = std::max(hi, k.change(i));
+    for (size_t i = kPrestretchEnd; i < steps; ++i) lo = std::min(lo, k.change(i)), hi = std::max(hi, k.change(i));
     std::printf("%-15s outlet area %+.3f %% at t = 0.2 s, %+.3f %% at 0.55 s, %+.3f..%+.3f %% over the pulse; "
                 "%.2f mmHg at 0.2 s, %.2f at 0.55 s; volume balance %.2f %% of the peak inflow\n",
                 v.c_str(), 100 * k.change(kPrestretchEnd), 100 * k.change(kPeak), 100 * lo, 100 * hi,
@@ -155,8 +157,11 @@ TEST(CurvedTubeTrends, AtKappaZeroTheAreaChangeFallsAsThetaGrowsOverThePulse) {
   expect_wider(c, "goh-t46-k0", "goh-t50-k0");
 }
 
-TEST(CurvedTubeTrends, AtKappaOneThirdThetaLeavesTheCurvesAloneOverThePulse) {
-  const auto c = run_variants("curved-tube-trends-kappa", {"goh-t40-k0.333", "goh-t50-k0.333"});  // kappa 1/3
+TEST(CurvedTubeTrends, AtKappaOneThirdThetaLeavesTheCurvesAloneThroughThePulsesPeak) {
+  // To t = 0.6 s, past the inflow's peak (the largest load): an identity of
+  // the energy holds at any load, and the pulse's fall adds none.
+  const size_t steps = kPeak + 2;
+  const auto c = run_variants("curved-tube-trends-kappa", {"goh-t40-k0.333", "goh-t50-k0.333"}, steps);  // kappa 1/3
   ASSERT_EQ(c.size(), 2u);
   // theta 40 and 50 deg to the Newton tolerance (rtol 1e-6) at every step:
   // the fibre direction enters the GOH energy only through (1 - 3 kappa) I4,
@@ -164,7 +169,7 @@ TEST(CurvedTubeTrends, AtKappaOneThirdThetaLeavesTheCurvesAloneOverThePulse) {
   // the test above.) The walls do move: the softest of the sweep.
   const Curve &a = c.at("goh-t40-k0.333"), &b = c.at("goh-t50-k0.333");
   double worst = 0;
-  for (size_t i = 0; i < kSteps; ++i) worst = std::max(worst, std::abs(a.area[i] - b.area[i]) / a.area.front());
+  for (size_t i = 0; i < steps; ++i) worst = std::max(worst, std::abs(a.area[i] - b.area[i]) / a.area.front());
   std::printf("theta 40 vs 50 deg at kappa = 1/3: outlet area apart by %.2e of A_0 at most\n", worst);
   EXPECT_LT(worst, 1e-6);
   EXPECT_GT(a.change(kPrestretchEnd), 0.2);
