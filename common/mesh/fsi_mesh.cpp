@@ -176,6 +176,7 @@ void write_quality_json(const std::string& file, const FsiMesh& mesh) {
     }
   }
   if (!mesh.wall_mesh.empty()) j["wall_mesh"] = mesh.wall_mesh;
+  if (!mesh.wall_fallback.empty()) j["wall_fallback"] = mesh.wall_fallback;
   if (mesh.bridge_tets > 0) j["bridge_tetrahedra"] = mesh.bridge_tets;
   if (mesh.wall_layers > 0) j["wall_layers"] = mesh.wall_layers;
   j["volume_mesher"] = mesh.volume_mesher;

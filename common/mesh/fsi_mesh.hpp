@@ -50,6 +50,7 @@ struct FsiMesh {
   int wall_elements = 0;                 ///< requested elements across the wall (0: not asked)
   std::string wall_mesh;                 ///< "layers" (extruded, wall_extrusion.hpp), "layers+bridge" (and a
                                          ///< Delaunay fill at a wall bridge, bridge_fill.hpp), "delaunay", "" (no wall)
+  std::string wall_fallback;             ///< why the columns were given up, "" when they were not
   long bridge_tets = 0;                  ///< tetrahedra of the bridge fill
   int wall_layers = 0;                   ///< layers of an extruded wall
   std::string volume_mesher = "delaunay";  ///< gmsh's mesher of the Delaunay volumes (MeshOptions)

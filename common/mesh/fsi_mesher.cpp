@@ -223,6 +223,7 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
   FsiMesh plan;
   plan.wall_elements = in.wall ? options.wall_elements : 0;
   plan.volume_mesher = options.volume_mesher;
+  plan.wall_fallback = options.wall_fallback;
   double thinnest = 1;  // the thinnest tissue layer's share
   for (const TissueLayer& l : in.wall ? options.tissue_layers : std::vector<TissueLayer>{}) {
     plan.tissue_layers.push_back(l.name), plan.tissue_fractions.push_back(l.fraction);
@@ -277,7 +278,9 @@ FsiMesh build_fsi_mesh(const data::PolyData& lumen, const std::vector<SurfaceFac
       throw NumericalError("gmsh", NAN, e, "try another --size or --bl-thickness");
     }
     if (!failure.empty()) {
+      if (options.restart_for_delaunay_wall) throw WallColumnsFailed(failure);
       log_info("wall extrusion: " + failure + "; meshing the wall by Delaunay instead");
+      plan.wall_fallback = failure;
       extrude = false;
       new_size_field();
       forecast();

@@ -6,6 +6,7 @@
 // Linear tetrahedra only: the boundary-layer prisms are split by the
 // lowest-node-number diagonal rule, so neighbours split shared quads alike.
 #pragma once
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@
 #include "mesh/tet_primitives.hpp"
 
 namespace tunica::mesh {
+
+/// The columns across the wall failed and options.restart_for_delaunay_wall
+/// asked for no second mesh in this process; what() says why.
+struct WallColumnsFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Runs the mesher. `exterior` is ignored with options.lumen_only.
 /// Throws InputError (bad surfaces, naming the file and face) or

@@ -38,6 +38,14 @@ struct MeshOptions {
   /// for a model whose columns are known to fail, as at close branch
   /// origins, it saves the columns' try and the first mesh).
   std::string wall_mesh = "layers";
+  /// Where the columns fail: false, the Delaunay wall in this process (the
+  /// library's default); true, WallColumnsFailed is thrown instead, so that
+  /// tunica-mesh starts itself again with wall_mesh delaunay (a second mesh
+  /// in one process is not reproducible: docs/reliability.md).
+  bool restart_for_delaunay_wall = false;
+  /// Why an earlier process gave the columns up (TUNICA_WALL_FALLBACK):
+  /// kept in mesh-quality.json as wall_fallback.
+  std::string wall_fallback;
   /// wall.layers (read_tissue_layers): empty for one layer; else each gets
   /// wall_elements (or the automatic count) across.
   std::vector<TissueLayer> tissue_layers;

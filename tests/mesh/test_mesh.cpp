@@ -283,6 +283,14 @@ TEST_F(StraightTube, RefusesBadInputWithoutOutput) {
   EXPECT_NE(r.output.find("nearest cap "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("thicker than half the local radius"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(thick + "/mesh.msh"));
+  // A wall mesher that is not one: the key and the choices named.
+  r = run(bin("tunica-mesh") + " --lumen " + (*dir_ / "out/lumen.vtp") + " --exterior " + (*dir_ / "out/exterior.vtp") +
+          " --out " + thick + " --wall-mesh columns");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("'columns': layers (columns, the Delaunay wall where they fail) or delaunay"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(thick + "/mesh.msh"));
 }
 
 TEST_F(StraightTube, LogsEveryStepWithItsTimeAndPeakMemory) {

@@ -213,15 +213,23 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
                              "centerlines.vtp", "fibers.h5", "fibers.vtu"})
       EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again_dir + "/" + file)) << file;
   }
-  // A Delaunay wall (abdominal-aorta at coarse: mesh.wall_mesh delaunay):
-  // the mesher again on the same surfaces, in another process, the same bytes.
+  // A Delaunay wall (abdominal-aorta at coarse: mesh.wall_mesh delaunay) the
+  // same across processes; and where the columns fail (asked for with
+  // --wall-mesh layers: 48 of them at the renal origins) the mesher starts
+  // itself again for the Delaunay wall and gives the same bytes, its reason
+  // in mesh-quality.json.
   if (kind == "abdominal-aorta") {
     TempDir again("mesh-again");
-    r = run(bin("tunica-mesh") + " --case " TUNICA_SOURCE_DIR "/cases/" + kind + "/case.yaml --level coarse --lumen " + run_dir +
-            "/lumen.vtp --exterior " + run_dir + "/exterior.vtp --out " + again.str());
+    r = run(bin("tunica-mesh") + " --case " TUNICA_SOURCE_DIR "/cases/" + kind + "/case.yaml --level coarse --lumen " +
+            run_dir + "/lumen.vtp --exterior " + run_dir + "/exterior.vtp --wall-mesh layers --out " + again.str());
     ASSERT_EQ(r.code, 0) << r.output;
-    for (const char* file : {"mesh.msh", "mesh.vtu", "mesh-faces.vtp", "mesh-quality.json"})
+    EXPECT_NE(r.output.find("meshing the wall by Delaunay, in a fresh process"), std::string::npos) << r.output;
+    for (const char* file : {"mesh.msh", "mesh.vtu", "mesh-faces.vtp"})
       EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again / file)) << file;
+    auto restarted = nlohmann::json::parse(file_text(again / "mesh-quality.json"));
+    EXPECT_NE(restarted.value("wall_fallback", "").find("wall columns stay invalid"), std::string::npos);
+    restarted.erase("wall_fallback");
+    EXPECT_EQ(restarted, nlohmann::json::parse(file_text(run_dir + "/mesh-quality.json")));
   }
   // The case report (issue 29 D3): `make report` after `all` runs no stage
   // again; its page names every stage that ran and opens in Chromium.

@@ -10,8 +10,14 @@
 // 4.1, physical groups), mesh.vtu (cell data Region: 1 fluid, 2 wall),
 // mesh-faces.vtp (cell data FaceTag) and mesh-quality.json, all or nothing;
 // then mesh-log.json: each step's time and peak memory.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -35,6 +41,30 @@ std::string shortest(double v) {
 
 std::string faces_file(const std::string& vtp) {
   return (std::filesystem::path(vtp).parent_path() / std::filesystem::path(vtp).stem()).string() + ".faces.json";
+}
+
+// Why the process before this one gave the wall's columns up.
+constexpr const char* kWallFallback = "TUNICA_WALL_FALLBACK";
+
+// Where the wall's columns fail, the tool starts itself again, the same
+// command with --wall-mesh delaunay: gmsh's second mesh in one process
+// differs from run to run (docs/reliability.md, "Deterministic outputs").
+[[noreturn]] void restart_with_delaunay_wall(int argc, char** argv, const std::string& why) {
+  std::vector<std::string> args;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--wall-mesh") ++i;
+    else if (a.rfind("--wall-mesh=", 0) != 0) args.push_back(a);
+  }
+  args.insert(args.end(), {"--wall-mesh", "delaunay"});
+  std::vector<char*> c;
+  for (auto& a : args) c.push_back(a.data());
+  c.push_back(nullptr);
+  tunica::log_info("wall extrusion: " + why + "; meshing the wall by Delaunay, in a fresh process");
+  ::setenv(kWallFallback, why.c_str(), 1);
+  std::cerr.flush();
+  ::execv("/proc/self/exe", c.data());
+  throw std::runtime_error(std::string("could not start tunica-mesh again: ") + std::strerror(errno));
 }
 }  // namespace
 
@@ -99,6 +129,11 @@ int main(int argc, char** argv) {
         relative["size"]["relative"] = relative_size;
         if (!relative_size.empty() && flags["size"].empty()) over("--relative-size", relative);
         options.lumen_only = lumen_only;
+        options.restart_for_delaunay_wall = true;
+        if (const char* why = std::getenv(kWallFallback)) {
+          if (options.wall_mesh == "delaunay") options.wall_fallback = why;
+          ::unsetenv(kWallFallback);
+        }
         if (!options.lumen_only && exterior_file.empty())
           throw tunica::InputError("--exterior", "", "an exterior surface is needed unless --lumen-only");
         // Every step logged with its time and peak memory; past the bound, exit 2.
@@ -114,8 +149,13 @@ int main(int argc, char** argv) {
           exterior_faces = tunica::mesh::read_faces(faces_file(exterior_file));
         }
         step.close();
-        const auto mesh = tunica::mesh::build_fsi_mesh(lumen, lumen_faces, lumen_file, exterior, exterior_faces,
-                                                       exterior_file, options);
+        tunica::mesh::FsiMesh mesh;
+        try {
+          mesh = tunica::mesh::build_fsi_mesh(lumen, lumen_faces, lumen_file, exterior, exterior_faces, exterior_file,
+                                              options);
+        } catch (const tunica::mesh::WallColumnsFailed& e) {
+          restart_with_delaunay_wall(argc, argv, e.what());
+        }
         step.then(tunica::mesh::steps::write);
         tunica::OutputSet out;
         tunica::mesh::write_msh(out.add(out_dir + "/mesh.msh"), mesh);
