@@ -103,6 +103,7 @@ class Columns {
   Vector3d position(int v, int k) const { return X_[size_t(v)] + level(k) * length_[size_t(v)] * dir_[size_t(v)]; }
   bool column_prisms(const std::array<int, 3>& t, bool keep, std::string* first_bad, double threshold, double& worst);
   std::vector<char> build(bool keep, std::string* first_bad, double threshold);
+  std::pair<std::vector<char>, std::vector<char>> check();
   bool every_group_near_bridge(const std::vector<char>& failed) const;
   bool repair();
   void average_directions(const std::vector<int>& moved);
@@ -301,6 +302,31 @@ std::vector<char> Columns::build(bool keep, std::string* first_bad, double thres
   return bad;
 }
 
+// build(false, nullptr, t) for t = the target and the floor, in one pass
+// over the prisms (each triangle's split tets measured once).
+std::pair<std::vector<char>, std::vector<char>> Columns::check() {
+  std::vector<char> target(nv_, 0), floor(nv_, 0);
+  double worst = 180;
+  for (size_t v = 0; v < nv_; ++v)
+    if (!bridge_[v] && (!std::isfinite(length_[v]) || !(length_[v] > 0))) target[v] = floor[v] = 1;
+  auto any = [](const std::vector<char>& set, const std::array<int, 3>& t) {
+    return set[size_t(t[0])] || set[size_t(t[1])] || set[size_t(t[2])];
+  };
+  for (const auto& t : T_) {
+    if (in_bridge(t)) continue;
+    const bool to_target = any(target, t), to_floor = any(floor, t);
+    double mine = 180;
+    const bool above_floor = (to_target && to_floor) || column_prisms(t, false, nullptr, in_.min_dihedral_deg, mine);
+    worst = std::min(worst, mine);
+    if (to_target || !above_floor || mine < in_.target_dihedral_deg)
+      for (int v : t) target[size_t(v)] = 1;
+    if (to_floor || !above_floor)
+      for (int v : t) floor[size_t(v)] = 1;
+  }
+  out_.min_dihedral_deg = worst;
+  return {target, floor};
+}
+
 // Whether every edge-connected group of failed nodes comes within two
 // rings of the bridge region.
 bool Columns::every_group_near_bridge(const std::vector<char>& failed) const {
@@ -377,9 +403,9 @@ bool Columns::repair() {
   long fewest = long(nv_) + 1;
   int stalled = 0, absorbed = 0, creases = 0;
   for (int round = 0;; ++round) {
-    const auto bad = build(false, nullptr, in_.target_dihedral_deg);
+    const auto [bad, under_floor] = check();
     if (count_set(bad) == 0) break;
-    const long failing = count_set(build(false, nullptr, in_.min_dihedral_deg));
+    const long failing = count_set(under_floor);
     if (failing < fewest) fewest = failing, stalled = 0;
     else if (failing > 0) ++stalled;
     if (round == in_.smoothing_rounds || stalled == kStall) {
