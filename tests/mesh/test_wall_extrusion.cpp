@@ -230,54 +230,62 @@ TEST(WallExtrusion, LeavesAWallBridgeToADelaunayFill) {
   }
 }
 
+// The straight tube's FSI mesh with `wall_elements` asked and `wall_mesh`.
+mesh::FsiMesh straight_tube_mesh(int wall_elements, const std::string& wall_mesh) {
+  const auto& tube = straight_tube();
+  EXPECT_TRUE(tube.error.empty()) << tube.error;
+  const std::string lumen = *tube.dir / "out/lumen.vtp", exterior = *tube.dir / "out/exterior.vtp";
+  mesh::MeshOptions o;
+  o.size = kTubeSize;
+  o.bl_thickness = kTubeThickness;
+  o.wall_elements = wall_elements;
+  o.wall_mesh = wall_mesh;
+  return mesh::build_fsi_mesh(io::read_vtp(lumen), mesh::read_faces(*tube.dir / "out/lumen.faces.json"), lumen,
+                              io::read_vtp(exterior), mesh::read_faces(*tube.dir / "out/exterior.faces.json"), exterior,
+                              o);
+}
+
+struct WallSum {
+  double volume = 0, worst_deg = 180;
+  long tets = 0, from_prisms = 0;
+};
+
+// The wall's volume, smallest dihedral angle, tets and tets of split prisms.
+WallSum wall_sum(const mesh::FsiMesh& m) {
+  WallSum w;
+  const auto& N = m.nodes;
+  for (size_t e = 0; e < m.tets.size(); ++e) {
+    if (m.region[e] != 2) continue;
+    const auto& t = m.tets[e];
+    w.volume += fem::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
+    w.worst_deg =
+        std::min(w.worst_deg, mesh::min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]));
+    ++w.tets, w.from_prisms += m.from_prism[e];
+  }
+  return w;
+}
+
 // mesh.wall_mesh: delaunay skips the columns: the Delaunay wall, bisected to
 // the count asked (docs/mesh.md step 8), no prism in it, the same wall
 // volume. (A second mesh in the same process differs from the first: see
 // docs/reliability.md, "Deterministic outputs"; MakeCase/abdominal_aorta
 // compares two processes' bytes.)
 TEST(WallExtrusion, StraightTubeDelaunayWallAtOnce) {
-  const auto& tube = straight_tube();
-  ASSERT_TRUE(tube.error.empty()) << tube.error;
-  const std::string lumen = *tube.dir / "out/lumen.vtp", exterior = *tube.dir / "out/exterior.vtp";
-  mesh::MeshOptions o;
-  o.size = kTubeSize;
-  o.bl_thickness = kTubeThickness;
-  o.wall_elements = 2;
-  o.wall_mesh = "delaunay";
-  const auto m = mesh::build_fsi_mesh(io::read_vtp(lumen), mesh::read_faces(*tube.dir / "out/lumen.faces.json"), lumen,
-                                      io::read_vtp(exterior), mesh::read_faces(*tube.dir / "out/exterior.faces.json"),
-                                      exterior, o);
+  const auto m = straight_tube_mesh(2, "delaunay");
   EXPECT_EQ(m.wall_mesh, "delaunay");
   EXPECT_FALSE(m.forecast.extruded_wall);
   EXPECT_GE(mesh::wall_elements_across(m).min, 2);
-  double wall = 0;
-  long from_prisms = 0;
-  for (size_t e = 0; e < m.tets.size(); ++e) {
-    if (m.region[e] != 2) continue;
-    const auto& t = m.tets[e];
-    const auto& N = m.nodes;
-    wall += fem::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
-    from_prisms += m.from_prism[e];
-  }
-  EXPECT_EQ(from_prisms, 0);
+  const WallSum w = wall_sum(m);
+  EXPECT_EQ(w.from_prisms, 0);
   const double exact = M_PI * ((1 + kTubeDelta) * (1 + kTubeDelta) - 1) * kTubeRadius * kTubeRadius * kTubeLength;
-  EXPECT_NEAR(wall / exact, 1.0, 0.01);
+  EXPECT_NEAR(w.volume / exact, 1.0, 0.01);
 }
 
 // Issue 4, wall resolution: at least the requested count across the wall at
 // every sampled interface node, on the straight tube with 3 asked (the wall,
 // 0.03 cm, is half the element size: a Delaunay wall gets 1).
 TEST(WallExtrusion, StraightTubeWithThreeElementsAcross) {
-  const auto& tube = straight_tube();
-  ASSERT_TRUE(tube.error.empty()) << tube.error;
-  const std::string lumen = *tube.dir / "out/lumen.vtp", exterior = *tube.dir / "out/exterior.vtp";
-  mesh::MeshOptions o;
-  o.size = kTubeSize;
-  o.bl_thickness = kTubeThickness;
-  o.wall_elements = 3;
-  const auto m = mesh::build_fsi_mesh(io::read_vtp(lumen), mesh::read_faces(*tube.dir / "out/lumen.faces.json"), lumen,
-                                      io::read_vtp(exterior), mesh::read_faces(*tube.dir / "out/exterior.faces.json"),
-                                      exterior, o);
+  const auto m = straight_tube_mesh(3, "layers");
   EXPECT_EQ(m.wall_mesh, "layers");
   EXPECT_EQ(m.wall_layers, 3);
   const auto across = mesh::wall_elements_across(m);
@@ -285,17 +293,9 @@ TEST(WallExtrusion, StraightTubeWithThreeElementsAcross) {
             << " mean " << across.mean << " max " << across.max << "\n";
   EXPECT_GE(across.min, 3);
   EXPECT_GT(across.samples, 0.9 * (across.samples + across.rejected));
-  double wall = 0, worst = 180;
-  long prisms = 0, wall_tets = 0;
-  for (size_t e = 0; e < m.tets.size(); ++e) {
-    if (m.region[e] != 2) continue;
-    const auto& t = m.tets[e];
-    const auto& N = m.nodes;
-    wall += fem::tet_volume(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]);
-    worst = std::min(worst, mesh::min_dihedral_deg(N[size_t(t[0])], N[size_t(t[1])], N[size_t(t[2])], N[size_t(t[3])]));
-    ++wall_tets, prisms += m.from_prism[e];
-  }
-  EXPECT_EQ(prisms, wall_tets);
+  const WallSum w = wall_sum(m);
+  const double wall = w.volume, worst = w.worst_deg;
+  EXPECT_EQ(w.from_prisms, w.tets);
   const double exact = M_PI * ((1 + kTubeDelta) * (1 + kTubeDelta) - 1) * kTubeRadius * kTubeRadius * kTubeLength;
   std::cout << "wall volume " << wall << " (exact " << exact << ", " << 100 * (wall / exact - 1) << " %), min dihedral "
             << worst << " deg\n";
