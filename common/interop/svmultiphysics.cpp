@@ -118,6 +118,7 @@ tinyxml2::XMLElement* add_named(tinyxml2::XMLElement* parent, const char* tag, c
 }
 
 struct Problem {
+  explicit Problem(const CaseConfig& c) : config(c) {}
   const CaseConfig& config;
   bool fsi = false;
   std::string wall_model;  // neo-hookean | goh
