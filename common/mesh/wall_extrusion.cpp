@@ -104,6 +104,7 @@ class Columns {
   bool column_prisms(const std::array<int, 3>& t, bool keep, std::string* first_bad, double threshold, double& worst);
   std::vector<char> build(bool keep, std::string* first_bad, double threshold);
   std::pair<std::vector<char>, std::vector<char>> check();
+  std::vector<char> without_length() const;
   bool every_group_near_bridge(const std::vector<char>& failed) const;
   bool repair();
   void average_directions(const std::vector<int>& moved);
@@ -286,12 +287,18 @@ bool Columns::column_prisms(const std::array<int, 3>& t, bool keep, std::string*
   return true;
 }
 
+// The column nodes off the bridge whose cast found no length.
+std::vector<char> Columns::without_length() const {
+  std::vector<char> none(nv_, 0);
+  for (size_t v = 0; v < nv_; ++v)
+    if (!bridge_[v] && (!std::isfinite(length_[v]) || !(length_[v] > 0))) none[v] = 1;
+  return none;
+}
+
 // Builds (or only checks) the columns off the bridge; the nodes of bad ones.
 std::vector<char> Columns::build(bool keep, std::string* first_bad, double threshold) {
-  std::vector<char> bad(nv_, 0);
+  std::vector<char> bad = without_length();
   double worst = 180;
-  for (size_t v = 0; v < nv_; ++v)
-    if (!bridge_[v] && (!std::isfinite(length_[v]) || !(length_[v] > 0))) bad[v] = 1;
   for (const auto& t : T_) {
     if (in_bridge(t)) continue;
     if (bad[size_t(t[0])] || bad[size_t(t[1])] || bad[size_t(t[2])] ||
@@ -305,10 +312,8 @@ std::vector<char> Columns::build(bool keep, std::string* first_bad, double thres
 // build(false, nullptr, t) for t = the target and the floor, in one pass
 // over the prisms (each triangle's split tets measured once).
 std::pair<std::vector<char>, std::vector<char>> Columns::check() {
-  std::vector<char> target(nv_, 0), floor(nv_, 0);
+  std::vector<char> target = without_length(), floor = target;
   double worst = 180;
-  for (size_t v = 0; v < nv_; ++v)
-    if (!bridge_[v] && (!std::isfinite(length_[v]) || !(length_[v] > 0))) target[v] = floor[v] = 1;
   auto any = [](const std::vector<char>& set, const std::array<int, 3>& t) {
     return set[size_t(t[0])] || set[size_t(t[1])] || set[size_t(t[2])];
   };

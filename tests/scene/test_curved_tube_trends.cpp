@@ -39,6 +39,7 @@ namespace fs = std::filesystem;
 constexpr size_t kPrestretchEnd = 4;  // t = 0.2 s
 constexpr size_t kPeak = 11;          // t = 0.55 s: the step nearest the inflow's peak (7.97 mL/s at 0.536 s)
 constexpr size_t kSteps = 25;         // t = 0, 0.05, ..., 1.2 s
+constexpr double kDt = 0.05;          // s
 
 // cases/curved-tube/case.yaml with each `from` replaced by `to` (each must be there).
 std::string test_case(const std::string& end_time) {
@@ -73,7 +74,7 @@ std::map<std::string, Curve> run_variants(const std::string& name, const std::ve
                                           size_t steps = kSteps) {
   TempDir work(name);
   const std::string case_dir = work / "curved-tube";
-  write_file(case_dir + "/case.yaml", test_case(std::to_string(0.05 * double(steps - 1)) + " s"));
+  write_file(case_dir + "/case.yaml", test_case(std::to_string(kDt * double(steps - 1)) + " s"));
   fs::copy_file(TUNICA_SOURCE_DIR "/cases/curved-tube/pulse-flow.csv", case_dir + "/pulse-flow.csv");
   std::string list;
   for (const auto& v : variants) list += (list.empty() ? "" : " ") + v;
@@ -92,7 +93,7 @@ std::map<std::string, Curve> run_variants(const std::string& name, const std::ve
     EXPECT_EQ(k.time.size(), steps) << v;
     if (k.time.size() != steps) return {};
     EXPECT_NEAR(k.time[kPrestretchEnd], 0.2, 1e-12) << v;
-    EXPECT_NEAR(k.time.back(), 0.05 * double(steps - 1), 1e-12) << v;
+    EXPECT_NEAR(k.time.back(), kDt * double(steps - 1), 1e-12) << v;
     // Every step: the fluid's velocity is the wall's at the interface, and no
     // element inverts. The volume balance ((V_k - V_{k-1}) / dt against the
     // step's mean net inflow) is printed, not asserted: at dt = 0.05 s it is
