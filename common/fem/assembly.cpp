@@ -173,8 +173,31 @@ void Assembler::scatter(const std::array<int, N>& nodes, const Eigen::Matrix<dou
   }
 }
 
+namespace {
+
+// After its first final assembly an AIJ matrix keeps the storage of its whole
+// preallocation, which the mesh graph's 4x4 node blocks overestimate: an
+// interface twin's three unused velocity slots (rows and columns; the wave
+// tube at 0.1 cm: 27 % of the tangent's slots), the mesh motion's zero
+// off-diagonal components (94 %). A copy at the size of the entries held
+// takes its place; MatHeaderReplace keeps the handle, so a solver given K
+// holds the copy. Every assembly inserts the same entries (whole element
+// blocks, zeros too), so the later ones fit the copied pattern.
+void store_at_pattern_size(Mat K) {
+  MatInfo info;
+  TUNICA_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &info));
+  if (info.nz_unneeded <= 0.02 * info.nz_allocated) return;
+  Mat copy;
+  TUNICA_PETSC(MatDuplicate(K, MAT_COPY_VALUES, &copy));
+  TUNICA_PETSC(MatHeaderReplace(K, &copy));
+}
+
+}  // namespace
+
 bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, double time, Vec R, Mat K) const {
   const double start = MPI_Wtime();
+  PetscBool was_assembled = PETSC_TRUE;
+  if (K) TUNICA_PETSC(MatAssembled(K, &was_assembled));
   TUNICA_PETSC(VecZeroEntries(R));
   if (K) TUNICA_PETSC(MatZeroEntries(K));
   const GhostedRead U(u), Y(y), Ydot(ydot);
@@ -241,6 +264,7 @@ bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, dou
   if (K) {
     TUNICA_PETSC(MatAssemblyBegin(K, MAT_FINAL_ASSEMBLY));
     TUNICA_PETSC(MatAssemblyEnd(K, MAT_FINAL_ASSEMBLY));
+    if (!was_assembled) store_at_pattern_size(K);
   }
   int local_ok = ok ? 1 : 0, all_ok = 0;
   MPI_Allreduce(&local_ok, &all_ok, 1, MPI_INT, MPI_MIN, mesh_.comm());

@@ -489,7 +489,9 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
                              -1.0 / measure_face(pm, bc.flows[k].face, uhat, state.prescribed_base(prescribed[k])).flow);
   };
 
-  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear, lagrangian);
+  // The wall's velocity rows are symmetric unless a prestress or a face load acts on it.
+  const bool symmetric_wall = prestress.empty() && wall_loads.loads.empty();
+  fem::PetscKsp ksp = make_linear_solver(pm, settings.linear, lagrangian, symmetric_wall);
   Checkpoint checkpoint = scene_checkpoint(in, pm, time);
   checkpoint.add_lumped(outlets.lumped());
   // WSS on the moving wall (the fluid's side of the interface), TAWSS and
@@ -533,6 +535,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
 
   const nlohmann::json header = log_header(in, config, problem, summary, !fibers.empty(), !prestress.empty());
   RunLog log(summary.log_file, header, comm);
+  if (block) log.set("wall_factor", symmetric_wall ? "mumps-cholesky" : "mumps-lu");
   if (in.restart) log.resume(start.step);
   TimeStepper stepper(assembler, state, time, settings.newton, settings.max_cutbacks, ksp);
   stepper.set_after_update(move_mesh);

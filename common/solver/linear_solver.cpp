@@ -37,8 +37,6 @@ const char* kBlockDefaults =
     "-block_fieldsplit_v_ksp_type preonly "
     "-block_fieldsplit_v_pc_fieldsplit_type multiplicative "
     "-block_fieldsplit_v_fieldsplit_fluid_ksp_type preonly -block_fieldsplit_v_fieldsplit_fluid_pc_type gamg "
-    "-block_fieldsplit_v_fieldsplit_wall_ksp_type preonly -block_fieldsplit_v_fieldsplit_wall_pc_type lu "
-    "-block_fieldsplit_v_fieldsplit_wall_pc_factor_mat_solver_type mumps "
     "-block_fieldsplit_p_ksp_type preonly -block_fieldsplit_p_pc_type hypre "
     "-block_fieldsplit_p_pc_hypre_type boomeramg -block_fieldsplit_p_pc_hypre_boomeramg_coarsen_type HMIS "
     "-block_fieldsplit_p_pc_hypre_boomeramg_interp_type ext+i -block_fieldsplit_p_pc_hypre_boomeramg_strong_threshold 0.5 "
@@ -70,9 +68,11 @@ void count_inner_iterations(KSP outer, KSP inner) {
   TUNICA_PETSC(KSPMonitorSet(inner, count_iterations, count, nullptr));
 }
 
-// Names under which the layout rides on the KSP until prepare_preconditioner.
+// Names under which the layout rides on the KSP until prepare_preconditioner;
+// the wall's rows also under kSymmetricWall where their block is symmetric.
 constexpr const char* kFluidVelocity = "tunica_block_v_fluid";
 constexpr const char* kWallVelocity = "tunica_block_v_wall";
+constexpr const char* kSymmetricWall = "tunica_block_v_wall_symmetric";
 
 // The inner field split of a `block` KSP, or null.
 PC block_field_split(KSP ksp) {
@@ -120,7 +120,8 @@ void attach_rigid_body_modes(IS is, const fem::PartitionedMesh& pm, const std::v
 // p = 3 of every node; within v, the fluid's and the wall's velocity nodes
 // (`wall`, per mesh node; empty or one-sided: no region split). The region
 // split is kept on the KSP (composed) for prepare_preconditioner.
-void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::vector<char>& wall) {
+void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::vector<char>& wall,
+                            bool symmetric_wall) {
   PC pc = block_field_split(ksp);
   if (!pc) return;
   const PetscInt n = pm.n_owned(), first = pm.first_owned();
@@ -144,11 +145,32 @@ void set_field_split_layout(KSP ksp, const fem::PartitionedMesh& pm, const std::
                                     reinterpret_cast<PetscObject>(fluid.get())));
     TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp), kWallVelocity,
                                     reinterpret_cast<PetscObject>(solid.get())));
+    if (symmetric_wall)
+      TUNICA_PETSC(PetscObjectCompose(reinterpret_cast<PetscObject>(ksp), kSymmetricWall,
+                                      reinterpret_cast<PetscObject>(solid.get())));
   } else {  // one region: every owned node is on its side
     attach_rigid_body_modes(is_v, pm, total[1] > 0 ? local[1] : local[0]);
   }
   TUNICA_PETSC(PCFieldSplitSetIS(pc, "v", is_v));
   TUNICA_PETSC(PCFieldSplitSetIS(pc, "p", is_p));
+}
+
+// The wall's velocity rows of the velocity split `v` by one MUMPS
+// factorization: Cholesky (LDL^T of one triangle, half the LU's factor)
+// where the block is symmetric, LU otherwise. Set here, not as an options
+// default, so that each solver gets its own; -block_fieldsplit_v_fieldsplit_wall_
+// options still win (the sub-solver reads them at its set-up).
+void set_wall_factor(PC v, bool symmetric) {
+  PetscInt n = 0;
+  KSP* subs = nullptr;
+  TUNICA_PETSC(PCFieldSplitGetSubKSP(v, &n, &subs));  // [fluid, wall]
+  KSP wall = subs[n - 1];
+  TUNICA_PETSC(PetscFree(subs));
+  TUNICA_PETSC(KSPSetType(wall, KSPPREONLY));
+  PC pc;
+  TUNICA_PETSC(KSPGetPC(wall, &pc));
+  TUNICA_PETSC(PCSetType(pc, symmetric ? PCCHOLESKY : PCLU));
+  TUNICA_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
 }
 
 }  // namespace
@@ -198,7 +220,7 @@ void set_direct_lu(KSP ksp) {
 }
 
 fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind,
-                                 const std::vector<char>& wall_velocity_nodes) {
+                                 const std::vector<char>& wall_velocity_nodes, bool symmetric_wall) {
   fem::PetscKsp ksp;
   TUNICA_PETSC(KSPCreate(pm.comm(), ksp.out()));
   PC pc;
@@ -229,7 +251,7 @@ fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKin
     TUNICA_PETSC(PCFieldSplitSetFields(pc, "p", 1, p, p));
   }
   TUNICA_PETSC(KSPSetFromOptions(ksp));
-  if (kind == LinearSolverKind::kBlock) set_field_split_layout(ksp, pm, wall_velocity_nodes);
+  if (kind == LinearSolverKind::kBlock) set_field_split_layout(ksp, pm, wall_velocity_nodes, symmetric_wall);
   return ksp;
 }
 
@@ -245,7 +267,7 @@ long inner_iterations(KSP ksp) {
 void prepare_preconditioner(KSP ksp) {
   PC pc = block_field_split(ksp);
   if (!pc) return;
-  PetscObject ready = nullptr, fluid = nullptr, wall = nullptr;
+  PetscObject ready = nullptr, fluid = nullptr, wall = nullptr, symmetric = nullptr;
   TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), "tunica_block_ready", &ready));
   if (ready) return;
   PetscInt n = 0;
@@ -256,6 +278,7 @@ void prepare_preconditioner(KSP ksp) {
   TUNICA_PETSC(PetscFree(subs));
   TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kFluidVelocity, &fluid));
   TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kWallVelocity, &wall));
+  TUNICA_PETSC(PetscObjectQuery(reinterpret_cast<PetscObject>(ksp), kSymmetricWall, &symmetric));
   if (fluid && wall) {
     // An AMG V-cycle does not do for the wall's velocity rows (the thin
     // fibre-reinforced wall's soft bending modes; measured on the curved
@@ -267,6 +290,7 @@ void prepare_preconditioner(KSP ksp) {
     TUNICA_PETSC(PCSetType(v, PCFIELDSPLIT));
     TUNICA_PETSC(PCFieldSplitSetIS(v, "fluid", reinterpret_cast<IS>(fluid)));
     TUNICA_PETSC(PCFieldSplitSetIS(v, "wall", reinterpret_cast<IS>(wall)));
+    set_wall_factor(v, symmetric != nullptr);
   } else {
     TUNICA_PETSC(PCSetType(v, PCGAMG));
   }

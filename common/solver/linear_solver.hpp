@@ -64,8 +64,12 @@ const char* linear_solver_name(LinearSolverKind kind);
 /// the system and of the mesh motion.
 void set_direct_lu(KSP ksp);
 
+/// `symmetric_wall`: the wall's velocity rows form a symmetric block (no
+/// prestress and no face load on the wall: the prestress's J sigma0 F^-T and
+/// a follower pressure are not second derivatives), which `block` then
+/// factors by Cholesky, in half the LU's memory.
 fem::PetscKsp make_linear_solver(const fem::PartitionedMesh& pm, LinearSolverKind kind,
-                                 const std::vector<char>& wall_velocity_nodes = {});
+                                 const std::vector<char>& wall_velocity_nodes = {}, bool symmetric_wall = false);
 
 /// Completes a `block` preconditioner once its field split exists (after the
 /// first KSPSetUp): the velocity block's own split or GAMG, then its PETSc

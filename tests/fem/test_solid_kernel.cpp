@@ -151,6 +151,49 @@ TEST_P(fem_solid_kernel, tangent_matches_finite_differences) {
   }
 }
 
+// The largest |K_ij - K_ji| over the velocity rows' block, relative to its largest entry.
+double velocity_block_asymmetry(const ElementMatrix& K) {
+  double scale = 0, asym = 0;
+  for (int r = 0; r < 16; ++r)
+    for (int col = 0; col < 16; ++col)
+      if (r % 4 != 3 && col % 4 != 3) {
+        scale = std::max(scale, std::abs(K(r, col)));
+        asym = std::max(asym, std::abs(K(r, col) - K(col, r)));
+      }
+  return asym / scale;
+}
+
+// The velocity rows' block of the tangent is symmetric, which the block
+// preconditioner's Cholesky factor of the wall's rows relies on (docs/solver.md
+// "Block preconditioner"): the hyperelastic stress, the pressure's geometric
+// term and the mass are second derivatives. Not quite so: the inertia's
+// dJ/du term rho vdot N_A g_B^T, 1e-6 of the block at most here (an
+// acceleration of 20 cm/s^2; a perturbation of the preconditioner, no more);
+// and not at all with a prestress: J sigma0 F^-T has no potential, so the
+// FSI scene factors a prestressed wall by LU.
+TEST_P(fem_solid_kernel, velocity_block_is_symmetric_without_prestress) {
+  const KernelCase& kc = GetParam();
+  const auto solid = kc.goh ? goh(kc.incompressible) : neo_hookean(kc.incompressible);
+  const SolidKernel kernel(*solid);
+  std::array<Mat3, kWallQuadraturePoints> sigma0;
+  for (size_t q = 0; q < sigma0.size(); ++q) sigma0[q] = 1e5 * Mat3::Identity() + 3e4 * double(q + 1) * Mat3::Ones();
+  for (double dt : {1e-5, 1e-1}) {
+    RandomElement e(7, 0.3);
+    StageCoefficients c{5.0 / 6.0, 2.0 / 3.0 * 2.0 / 3.0 * dt, 0, kc.inertia};
+    c.delta_u = c.delta * c.delta / c.alpha_m;
+    ElementVector R;
+    ElementMatrix K;
+    ASSERT_TRUE(kernel.evaluate(e.s, c, R, &K));
+    EXPECT_LT(velocity_block_asymmetry(K), 1e-6) << "dt " << dt;
+    e.s.vdot.setZero();
+    ASSERT_TRUE(kernel.evaluate(e.s, c, R, &K));
+    EXPECT_LT(velocity_block_asymmetry(K), 1e-13) << "dt " << dt << ", at rest";
+    e.s.prestress = sigma0.data();
+    ASSERT_TRUE(kernel.evaluate(e.s, c, R, &K));
+    EXPECT_GT(velocity_block_asymmetry(K), 1e-8) << "dt " << dt << ", prestressed";  // far above rounding
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(cases, fem_solid_kernel,
                          ::testing::Values(KernelCase{"nh_compressible_dynamic", false, false, true},
                                            KernelCase{"nh_incompressible_dynamic", false, true, true},
