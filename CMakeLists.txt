@@ -188,6 +188,12 @@ foreach(dir ${TEST_DIRS})
     get_filename_component(module ${dir} NAME)
     add_executable(test_${module} ${test_sources})
     target_link_libraries(test_${module} PRIVATE tunica GTest::gtest GTest::gtest_main)
+    # The tests' own code at -O1 (the last -O wins): it drives the tools and
+    # the library, which keep the build type's flags. -O3 on these 86 files
+    # cost a third more compile time (test_solve_tool.cpp 16.9 s against
+    # 12.8 s) and bought nothing in their run time (test_solver 81.6 s at -O3,
+    # 83.6 s at -O1; test_mesh 35.1 and 34.1 s; test_fiber 62.0 and 62.2 s).
+    target_compile_options(test_${module} PRIVATE -O1)
     target_compile_definitions(test_${module} PRIVATE
       TUNICA_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
       TUNICA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -414,6 +414,14 @@ void report_mesh_motion(RunLog& log, const MeshMotion& motion, long solves, long
                           {"seconds", motion.seconds()}});
 }
 
+// The files a run writes in `out` (results.xdmf given by its writer).
+void name_output_files(FsiRunSummary& s, const std::string& out, const std::string& results_xdmf) {
+  s.results_file = results_xdmf;
+  s.log_file = out + "/solver-log.json";
+  s.outlets_file = out + "/outlets.csv";
+  s.fsi_file = out + "/fsi.csv";
+}
+
 }  // namespace
 
 FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
@@ -508,10 +516,7 @@ FsiRunSummary run_fsi(const SceneInputs& in, MPI_Comm comm) {
   static_cast<RunSummary&>(summary) = begin_run(mesh, pm, in.out_dir);  // the unsplit mesh's sizes
   summary.n_twins = split.n_twins;
   SolidResults results(in.out_dir + "/results", assembler, !fibers.empty(), {in.restart, start.time});
-  summary.results_file = results.writer().xdmf_file();
-  summary.log_file = in.out_dir + "/solver-log.json";
-  summary.outlets_file = in.out_dir + "/outlets.csv";
-  summary.fsi_file = in.out_dir + "/fsi.csv";
+  name_output_files(summary, in.out_dir, results.writer().xdmf_file());
   FaceHistory history(summary.outlets_file, caps, in.restart ? start.time : -1);
   FsiHistory fsi_history(summary.fsi_file, in.restart ? start.time : -1, problem.slices);
   const std::vector<int> interface_nodes(interface.begin(), interface.end());

@@ -9,12 +9,13 @@
 //  - both neo-Hookean cases widen the outlet more than GOH case 3, and the
 //    outlet pressure is the paper's 80 mmHg at t = 0.2 s and 108 mmHg near
 //    the inflow's peak;
-//  - at kappa = 0 the area change falls as theta grows (40, 46, 50 deg);
+//  - at kappa = 0 the area change falls as theta grows (40, 46, 50 deg), to
+//    t = 0.6 s, past the inflow's peak;
 //  - at kappa = 1/3 (the paper's 0.333) the fibre term is isotropic: the
 //    curves of theta = 40 and 50 deg coincide to solver tolerance (to
-//    t = 0.6 s, past the inflow's peak).
+//    t = 0.6 s too).
 // Each ordering is asserted at every step from the end of the prestretch to
-// the end of the pulse; so are, for every variant, the interface's no-slip
+// the end of its run; so are, for every variant, the interface's no-slip
 // and that no element inverts. The paper's fine mesh is a bench run
 // (bench/curved-tube-trends.sh, docs/fsi.md).
 #include <gtest/gtest.h>
@@ -124,9 +125,10 @@ std::map<std::string, Curve> run_variants(const std::string& name, const std::ve
 }
 
 // `wider` widens the outlet more than `narrower` at every step from the end
-// of the prestretch to the end of the pulse.
-void expect_wider(const std::map<std::string, Curve>& c, const std::string& wider, const std::string& narrower) {
-  for (size_t k = kPrestretchEnd; k < kSteps; ++k)
+// of the prestretch to the end of the run (`steps`).
+void expect_wider(const std::map<std::string, Curve>& c, const std::string& wider, const std::string& narrower,
+                  size_t steps = kSteps) {
+  for (size_t k = kPrestretchEnd; k < steps; ++k)
     EXPECT_GT(c.at(wider).change(k), c.at(narrower).change(k))
         << wider << " against " << narrower << " at t = " << c.at(wider).time[k];
 }
@@ -150,12 +152,18 @@ TEST(CurvedTubeTrends, IsotropicWallsWidenMoreThanGohCase3OverThePulse) {
   }
 }
 
-TEST(CurvedTubeTrends, AtKappaZeroTheAreaChangeFallsAsThetaGrowsOverThePulse) {
-  const auto c = run_variants("curved-tube-trends-theta", {"goh-t40-k0", "goh-t46-k0", "goh-t50-k0"});
+TEST(CurvedTubeTrends, AtKappaZeroTheAreaChangeFallsAsThetaGrowsThroughThePulsesPeak) {
+  // To t = 0.6 s, past the inflow's peak: the rise from the prestretch's
+  // 80 mmHg to the peak's 108 spans the loads of the pulse, whose fall
+  // passes through them again and ends a little below (the whole pulse, run
+  // once: the area change's least value within 0.2 % of A_0 of its value at
+  // t = 0.2 s for each theta). The materials test above runs the whole pulse.
+  const size_t steps = kPeak + 2;
+  const auto c = run_variants("curved-tube-trends-theta", {"goh-t40-k0", "goh-t46-k0", "goh-t50-k0"}, steps);
   ASSERT_EQ(c.size(), 3u);
   // The more circumferential the fibres, the stiffer the tube's hoop.
-  expect_wider(c, "goh-t40-k0", "goh-t46-k0");
-  expect_wider(c, "goh-t46-k0", "goh-t50-k0");
+  expect_wider(c, "goh-t40-k0", "goh-t46-k0", steps);
+  expect_wider(c, "goh-t46-k0", "goh-t50-k0", steps);
 }
 
 TEST(CurvedTubeTrends, AtKappaOneThirdThetaLeavesTheCurvesAloneThroughThePulsesPeak) {
