@@ -68,6 +68,8 @@ void expect_same_newton_steps(const std::string& name, const TempDir& dir, const
   const auto lu = solver_log(outs[0]), block = solver_log(outs[1]);
   EXPECT_EQ(block["linear_solver"], "block");
   EXPECT_EQ(block["mesh_motion"]["solver"], "cg+gamg");
+  // No prestress, no wall face load: the wall's velocity rows are symmetric.
+  EXPECT_EQ(block["wall_factor"], "mumps-cholesky");
   EXPECT_GT(block["mesh_motion"]["linear_iterations"].get<long>(), 0) << "the mesh motion is iterative";
   const double first = compare_histories(lu, block, first_tol);
   const double states = series_difference(outs[0], outs[1], "results", output_steps);
