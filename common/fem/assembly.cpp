@@ -14,7 +14,25 @@ namespace tunica::fem {
 namespace {
 template <int R, int C>
 using RowMajor = Eigen::Matrix<double, R, C, Eigen::RowMajor>;
+
+// After its first final assembly an AIJ matrix keeps the storage of its whole
+// preallocation, which the mesh graph's 4x4 node blocks overestimate: an
+// interface twin's three unused velocity slots (rows and columns; the wave
+// tube at 0.1 cm: 27 % of the tangent's slots), the mesh motion's zero
+// off-diagonal components (94 %). A copy at the size of the entries held
+// takes its place; MatHeaderReplace keeps the handle, so a solver given K
+// holds the copy. Every assembly inserts the same entries (whole element
+// blocks, zeros too), so the later ones fit the copied pattern.
+void store_at_pattern_size(Mat K) {
+  MatInfo info;
+  TUNICA_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &info));
+  if (info.nz_unneeded <= 0.02 * info.nz_allocated) return;
+  Mat copy;
+  TUNICA_PETSC(MatDuplicate(K, MAT_COPY_VALUES, &copy));
+  TUNICA_PETSC(MatHeaderReplace(K, &copy));
 }
+
+}  // namespace
 
 Assembler::Assembler(const PartitionedMesh& mesh, std::vector<const VolumeKernel*> kernels,
                      std::vector<FaceLoad> loads, const NodalConstraints& constraints,
@@ -172,27 +190,6 @@ void Assembler::scatter(const std::array<int, N>& nodes, const Eigen::Matrix<dou
     TUNICA_PETSC(MatSetValues(K, 4 * N, idx, 4 * N, idx, Kr.data(), ADD_VALUES));
   }
 }
-
-namespace {
-
-// After its first final assembly an AIJ matrix keeps the storage of its whole
-// preallocation, which the mesh graph's 4x4 node blocks overestimate: an
-// interface twin's three unused velocity slots (rows and columns; the wave
-// tube at 0.1 cm: 27 % of the tangent's slots), the mesh motion's zero
-// off-diagonal components (94 %). A copy at the size of the entries held
-// takes its place; MatHeaderReplace keeps the handle, so a solver given K
-// holds the copy. Every assembly inserts the same entries (whole element
-// blocks, zeros too), so the later ones fit the copied pattern.
-void store_at_pattern_size(Mat K) {
-  MatInfo info;
-  TUNICA_PETSC(MatGetInfo(K, MAT_GLOBAL_SUM, &info));
-  if (info.nz_unneeded <= 0.02 * info.nz_allocated) return;
-  Mat copy;
-  TUNICA_PETSC(MatDuplicate(K, MAT_COPY_VALUES, &copy));
-  TUNICA_PETSC(MatHeaderReplace(K, &copy));
-}
-
-}  // namespace
 
 bool Assembler::assemble(Vec u, Vec y, Vec ydot, const StageCoefficients& c, double time, Vec R, Mat K) const {
   const double start = MPI_Wtime();
