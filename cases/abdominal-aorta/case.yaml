@@ -42,16 +42,12 @@ mesh:
   # edges bisected where a ray along the lumen normal still crosses fewer
   # (docs/mesh.md steps 5 and 8). Coarse (issue 26 Deliver 7): the paper's 3
   # boundary layers (ratio 0.75, the defaults) and 3 across the wall in about
-  # 0.4 M tetrahedra: edges of 0.35 local radii, wall layers down to 0.2 of
+  # 0.34 M tetrahedra: edges of 0.35 local radii, wall layers down to 0.2 of
   # the interface size (the default 0.3 gives 0.68 M). Medium: the paper's 6
   # across (bench/).
   size: {coarse: {relative: 0.35}, medium: {relative: 0.25}, fine: {relative: 0.2}}
   wall_elements: {coarse: 3, medium: 6, fine: 6}
   wall_layer_aspect: {coarse: 0.2, medium: 0.3, fine: 0.3}
-  # At coarse the columns fail near the renal origins (48 of 8377 under 5
-  # degrees after 22 rounds of smoothing): the Delaunay wall at once, bisected
-  # to 3 across, the mesh the fallback gave, without the try (64.8 -> 25.4 s).
-  wall_mesh: {coarse: delaunay, medium: layers, fine: layers}
 # The paper's second example (Sec. 3.3; docs/abdominal-aorta.md): prescribed
 # outflows at the visceral outlets, an RCR at the infrarenal aorta with the
 # paper's values (tuned to its subject's 103/72 mmHg), the inlet the sum of

@@ -31,13 +31,10 @@ wall:
 mesh:
   # Patient scale on 2 cores (issue 24): sizes from the local radius, 2
   # elements across the wall at every level (columns of 2 layers, a Delaunay
-  # fill where the wall is a bridge between two lumens; where the columns fail,
-  # as at the renal origins, a Delaunay wall bisected to 2 across). Coarse:
+  # fill where the wall is a bridge between two lumens or where the columns
+  # fail, as at the lumbar's origin). Coarse:
   # one boundary layer, 0.4 radii (about 0.35 M tetrahedra; 2 layers at 0.35
   # radii gave 0.49 M, docs/mesh.md "Patient scale").
   size: {coarse: {relative: 0.4}, medium: {relative: 0.25}, fine: {relative: 0.18}}
   layers: {coarse: 1, medium: 3, fine: 3}
   wall_elements: 2
-  # At coarse the bridge region's shell at the renal origins intersects itself
-  # (415 pairs of triangles): the Delaunay wall at once, without the try.
-  wall_mesh: {coarse: delaunay, medium: layers, fine: layers}

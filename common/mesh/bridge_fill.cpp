@@ -161,6 +161,8 @@ struct NoFill {
   std::string why;
 };
 
+using Rim = std::vector<Mesh::Halfedge_index>;  // a cycle of border halfedges
+
 // The region's closed shell as it is built: the extrusion's open shell
 // (vertices and faces fixed) and the exterior patches that close it.
 struct Shell {
@@ -168,7 +170,7 @@ struct Shell {
   std::vector<long> tag_of_vertex;  // the caller's node tag of each fixed vertex
   Mesh::Property_map<VertexIndex, bool> fixed_vertex;
   Mesh::Property_map<FaceIndex, bool> fixed_face;
-  std::vector<std::vector<Mesh::Halfedge_index>> rims;  // the open rims, on the exterior
+  std::vector<Rim> rims;  // the open rims, on the exterior
   double target = 0;  // the rims' mean edge length: the patches' size
 };
 
@@ -282,26 +284,31 @@ class DiskMap {
   std::unique_ptr<AabbTree> tree_;
 };
 
-// Step 3b: the patch closing one rim: in D's plane, the rim as a constrained
-// polygon and D's own vertices more than half a rim edge from it, by
-// constrained Delaunay; its inner triangles, with their new vertices added
-// to the shell, turned to match the shell's rim.
-std::vector<std::array<VertexIndex, 3>> rim_patch(Shell& s, const std::vector<Mesh::Halfedge_index>& rim, Mesh& disk) {
+// Step 3b: the patch closing the rims that lie on one disk D (one rim, or
+// the two of an annulus round a small branch's origin, whose covered stem
+// close_small_holes capped): in D's plane, the rims as constrained polygons
+// and D's own vertices more than half a rim edge from them, by constrained
+// Delaunay; the triangles inside an odd number of rims, with their new
+// vertices added to the shell, turned to match the shell's rims.
+std::vector<std::array<VertexIndex, 3>> rim_patch(Shell& s, const std::vector<const Rim*>& rims, Mesh& disk) {
   const DiskMap to_plane(disk);
   Cdt cdt;
-  std::vector<Cdt::Vertex_handle> rim_handles;
   std::map<Cdt::Vertex_handle, VertexIndex> vertex_in_sm;
   std::vector<Vector3d> rim_points;
-  for (auto g : rim) {
-    const VertexIndex v = s.sm.source(g);
-    rim_points.push_back(to_eigen(s.sm.point(v)));
-    rim_handles.push_back(cdt.insert(to_plane(rim_points.back())));
-    vertex_in_sm[rim_handles.back()] = v;
+  size_t rim_length = 0;
+  for (const Rim* rim : rims) {
+    std::vector<Cdt::Vertex_handle> handles;
+    for (auto g : *rim) {
+      const VertexIndex v = s.sm.source(g);
+      rim_points.push_back(to_eigen(s.sm.point(v)));
+      handles.push_back(cdt.insert(to_plane(rim_points.back())));
+      vertex_in_sm[handles.back()] = v;
+    }
+    rim_length += rim->size();
+    for (size_t i = 0; i < handles.size(); ++i) cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
   }
   const size_t rim_vertices = vertex_in_sm.size();
-  if (rim_vertices != rim.size()) throw NoFill{"two rim vertices of a wall bridge map to one point"};
-  for (size_t i = 0; i < rim_handles.size(); ++i)
-    cdt.insert_constraint(rim_handles[i], rim_handles[(i + 1) % rim_handles.size()]);
+  if (rim_vertices != rim_length) throw NoFill{"two rim vertices of a wall bridge map to one point"};
   const geometry::PointLocator rim_locator(rim_points);
   std::map<Cdt::Vertex_handle, Vector3d> inner_xyz;
   for (auto v : disk.vertices()) {
@@ -315,7 +322,7 @@ std::vector<std::array<VertexIndex, 3>> rim_patch(Shell& s, const std::vector<Me
   }
   if (cdt.number_of_vertices() != rim_vertices + inner_xyz.size())
     throw NoFill{"the rim of a wall bridge crosses itself on the exterior"};
-  // The faces inside the rim polygon (odd nesting from the unbounded face).
+  // The faces inside the rim polygons (odd nesting from the unbounded face).
   std::map<Cdt::Face_handle, int> depth;
   mark_nesting(cdt, depth);
   std::vector<std::array<VertexIndex, 3>> patch;
@@ -330,22 +337,38 @@ std::vector<std::array<VertexIndex, 3>> rim_patch(Shell& s, const std::vector<Me
     }
     patch.push_back(t);
   }
-  // Counter-clockwise in the plane; turned where that runs against the shell's rim.
-  const VertexIndex a = s.sm.source(rim.front()), b = s.sm.target(rim.front());
-  bool flip = false;
-  for (const auto& t : patch)
-    for (int k = 0; k < 3; ++k) flip = flip || (t[size_t(k)] == b && t[size_t((k + 1) % 3)] == a);
-  if (flip)
+  // Counter-clockwise in the plane; turned where that runs against the
+  // shell's rims (the map keeps orientation, so every rim agrees).
+  int along = 0, against = 0;
+  for (const Rim* rim : rims) {
+    const VertexIndex a = s.sm.source(rim->front()), b = s.sm.target(rim->front());
+    bool flip = false;
+    for (const auto& t : patch)
+      for (int k = 0; k < 3; ++k) flip = flip || (t[size_t(k)] == b && t[size_t((k + 1) % 3)] == a);
+    ++(flip ? against : along);
+  }
+  if (along > 0 && against > 0) throw NoFill{"the rims of a wall bridge on one exterior patch disagree in orientation"};
+  if (against > 0)
     for (auto& t : patch) std::swap(t[1], t[2]);
   return patch;
 }
 
-// Step 3: every rim closed by its patch.
+// Step 3: every rim closed, with the other rims on its disk, by one patch.
 void close_rims(const BridgeFillInput& in, Shell& s) {
   const std::vector<size_t> kept = uncovered_exterior(in, s);
-  for (const auto& rim : s.rims) {
-    Mesh disk = exterior_disk(*in.exterior, kept, to_eigen(s.sm.point(s.sm.source(rim.front()))));
-    for (const auto& t : rim_patch(s, rim, disk))
+  std::vector<char> closed(s.rims.size(), 0);
+  for (size_t i = 0; i < s.rims.size(); ++i) {
+    if (closed[i]) continue;
+    Mesh disk = exterior_disk(*in.exterior, kept, to_eigen(s.sm.point(s.sm.source(s.rims[i].front()))));
+    const AabbTree on_disk(faces(disk).first, faces(disk).second, disk);
+    std::vector<const Rim*> group;
+    for (size_t j = i; j < s.rims.size(); ++j) {
+      const auto seed = s.sm.point(s.sm.source(s.rims[j].front()));
+      if (closed[j] || (j > i && on_disk.squared_distance(seed) > 0.25 * s.target * s.target)) continue;
+      group.push_back(&s.rims[j]);
+      closed[j] = 1;
+    }
+    for (const auto& t : rim_patch(s, group, disk))
       if (s.sm.add_face(t[0], t[1], t[2]) == Mesh::null_face())
         throw NoFill{"the exterior patch of a wall bridge does not join its shell"};
   }

@@ -28,6 +28,12 @@ constexpr double kMinDihedralDeg = 5;
 // The fluid's tets worked on by node relocation: only those near the floor,
 // so that a boundary layer of ordinary quality keeps its heights exactly.
 constexpr double kFluidRelocationDeg = 7;
+// The wall's: a Delaunay wall's (or a bridge fill's) slivers up to 12 deg; a
+// wall of columns alone only under the 10 deg its columns were smoothed to
+// (WallExtrusionInput), since its split prisms take the angles their layers'
+// aspect gives them: abdominal-aorta's flat layers put 27,622 tets under 12
+// deg, and lifting them took 258k moves and 92 s for 5.2 -> 8.6 deg.
+constexpr double kWallRelocationDeg = 12, kColumnWallRelocationDeg = 10;
 
 double smallest_dihedral(const FsiMesh& m) {
   double worst = 180;
@@ -109,14 +115,22 @@ void improve_quality(FsiMesh& result, bool wall, const geometry::SurfaceProjecto
   auto refine_across = [&] {
     if (!wall || result.wall_elements <= 1) return;
     const int across = result.wall_elements;
-    const auto cut = refine_wall_across(result, across);
-    if (cut.rays_under_before > 0)
-      log_info("wall: " + std::to_string(cut.rays_under_before) + " interface rays crossed fewer than " +
-               std::to_string(across) + " tets; " + std::to_string(cut.bisections) + " edges bisected in " +
-               std::to_string(cut.rounds) + " round(s), " + std::to_string(cut.rays_under_after) + " left");
+    // Cuts that keep 8 degrees first; a ray they leave (a thin wall on a
+    // small branch's stem, inside a bridge fill) may take the mesh's floor.
+    for (const double floor_deg : {8.0, kMinDihedralDeg}) {
+      const auto cut = refine_wall_across(result, across, floor_deg);
+      if (cut.rays_under_before > 0)
+        log_info("wall: " + std::to_string(cut.rays_under_before) + " interface rays crossed fewer than " +
+                 std::to_string(across) + " tets; " + std::to_string(cut.bisections) + " edges bisected in " +
+                 std::to_string(cut.rounds) + " round(s) keeping " + std::to_string(int(floor_deg)) + " deg, " +
+                 std::to_string(cut.rays_under_after) + " left");
+      if (cut.rays_under_after == 0) break;
+    }
   };
   refine_across();
-  if (wall) relocate_region_nodes(result, 2, exterior, RelocationOptions{}.target_deg);
+  if (wall)
+    relocate_region_nodes(result, 2, exterior,
+                          result.wall_mesh == "layers" ? kColumnWallRelocationDeg : kWallRelocationDeg);
   refine_across();
   relocate_region_nodes(result, 1, nullptr, kFluidRelocationDeg);
 }

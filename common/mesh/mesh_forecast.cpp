@@ -21,6 +21,12 @@ constexpr double kTriangleArea = 0.38;
 // Where the interface is finer than the core (h_i < h_f), the core's tets
 // grade out from the layer's top: about this many more per top triangle.
 constexpr double kGradingTets = 2;
+// A core only a few of its elements across (a small branch sized 0.4 r)
+// holds more tets than its volume over 0.17 h^3: about this many more per
+// top triangle, times h_f over the core's radius (fitted with the shipped
+// cases at coarse: visceral-aorta 0.79 -> 0.94 of the fluid tets made, the
+// others 1.01-1.10).
+constexpr double kThinCoreTets = 2;
 
 // One third of the area of the triangles around each vertex.
 std::vector<double> vertex_areas(const data::PolyData& s) {
@@ -56,7 +62,8 @@ MeshForecast forecast_mesh(const MesherInput& in, const SizeField& sizes, const 
     const double triangles = area[v] / (kTriangleArea * h_i * h_i);
     f.interface_triangles += triangles;
     core_tets += area[v] * (r - b) * (r - b) / (2 * r) / (kCoreTetVolume * h_f * h_f * h_f) +
-                 kGradingTets * triangles * std::max(0.0, 1 - std::pow(h_i / h_f, 3));
+                 kGradingTets * triangles * std::max(0.0, 1 - std::pow(h_i / h_f, 3)) +
+                 kThinCoreTets * triangles * std::min(1.0, h_f / std::max(r - b, 1e-12));
   }
   f.fluid_tetrahedra = 3.0 * double(plan.heights.size()) * f.interface_triangles + core_tets;
   const int across = extrude ? sizes.wall_layers() * std::max(1, int(plan.tissue_layers.size()))

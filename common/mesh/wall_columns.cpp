@@ -4,7 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <set>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
@@ -66,6 +68,14 @@ WallExtrusion extrude_columns(const ModelEntities& model, const MesherInput& in,
   return extrude_wall(extrusion);
 }
 
+// A columns failure on demand (TUNICA_INJECT_FAULT=wall-columns), for the
+// test of the mesher's restart for a Delaunay wall: no shipped case's
+// columns fail any more.
+bool columns_fault_injected() {
+  const char* spec = std::getenv("TUNICA_INJECT_FAULT");
+  return spec && std::string(spec) == "wall-columns";
+}
+
 void add_nodes(const std::vector<long>& tags, const std::vector<Vector3d>& xyz, RawMesh& raw) {
   for (size_t i = 0; i < tags.size(); ++i) raw.position[size_t(tags[i])] = xyz[i];
 }
@@ -81,6 +91,7 @@ std::string add_wall_columns(const ModelEntities& model, const MesherInput& in, 
   const ColumnLevels levels = column_levels(tissue, sizes.wall_layers());
   const auto columns = extrude_columns(model, in, raw, levels);
   if (!columns.failure.empty()) return columns.failure;
+  if (columns_fault_injected()) return "the wall columns failed on demand (TUNICA_INJECT_FAULT=wall-columns)";
   add_nodes(columns.new_tags, columns.new_xyz, raw);
   BridgeFill bridge;
   if (!columns.bridge_shell.empty()) {

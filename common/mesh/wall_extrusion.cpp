@@ -405,15 +405,19 @@ void Columns::relax_ends(const std::vector<int>& moved) {
 // kAbsorb times; false (out_.failure) when they stay invalid.
 bool Columns::repair() {
   std::vector<char> smoothed(nv_, 0);
+  std::vector<Vector3d> best_dir;
+  std::vector<double> best_length;
   long fewest = long(nv_) + 1;
   int stalled = 0, absorbed = 0, creases = 0;
   for (int round = 0;; ++round) {
     const auto [bad, under_floor] = check();
     if (count_set(bad) == 0) break;
     const long failing = count_set(under_floor);
-    if (failing < fewest) fewest = failing, stalled = 0;
+    if (failing < fewest) fewest = failing, stalled = 0, best_dir = dir_, best_length = length_;
     else if (failing > 0) ++stalled;
     if (round == in_.smoothing_rounds || stalled == kStall) {
+      // The rounds' best state is the one to judge (smoothing can undo some).
+      dir_ = best_dir, length_ = best_length;
       std::string where;
       const auto failed = build(false, &where, in_.min_dihedral_deg);
       if (count_set(failed) == 0) break;

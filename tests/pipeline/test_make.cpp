@@ -213,23 +213,37 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
                              "centerlines.vtp", "fibers.h5", "fibers.vtu"})
       EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again_dir + "/" + file)) << file;
   }
-  // A Delaunay wall (abdominal-aorta at coarse: mesh.wall_mesh delaunay) the
-  // same across processes; and where the columns fail (asked for with
-  // --wall-mesh layers: 48 of them at the renal origins) the mesher starts
-  // itself again for the Delaunay wall and gives the same bytes, its reason
-  // in mesh-quality.json.
-  if (kind == "abdominal-aorta") {
+  // The cases with close branch origins (issue 24): their column walls, with
+  // the Delaunay fills local to the bridges and creases, the same across
+  // processes.
+  if (kind == "abdominal-aorta" || kind == "visceral-aorta") {
+    EXPECT_EQ(quality.value("wall_mesh", ""), kind == "visceral-aorta" ? "layers+bridge" : "layers");
     TempDir again("mesh-again");
     r = run(bin("tunica-mesh") + " --case " TUNICA_SOURCE_DIR "/cases/" + kind + "/case.yaml --level coarse --lumen " +
-            run_dir + "/lumen.vtp --exterior " + run_dir + "/exterior.vtp --wall-mesh layers --out " + again.str());
+            run_dir + "/lumen.vtp --exterior " + run_dir + "/exterior.vtp --out " + again.str());
+    ASSERT_EQ(r.code, 0) << r.output;
+    for (const char* file : {"mesh.msh", "mesh.vtu", "mesh-faces.vtp", "mesh-quality.json"})
+      EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again / file)) << file;
+  }
+  // Where the columns fail (on demand here: TUNICA_INJECT_FAULT) the mesher
+  // starts itself again for the Delaunay wall and gives the bytes of a
+  // Delaunay wall asked for at once, its reason in mesh-quality.json.
+  if (kind == "straight-tube") {
+    TempDir restarted_dir("mesh-restarted"), direct_dir("mesh-delaunay");
+    const std::string mesh = bin("tunica-mesh") + " --case " TUNICA_SOURCE_DIR "/cases/" + kind +
+                             "/case.yaml --level coarse --lumen " + run_dir + "/lumen.vtp --exterior " + run_dir +
+                             "/exterior.vtp --out ";
+    r = run("TUNICA_INJECT_FAULT=wall-columns " + mesh + restarted_dir.str());
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("meshing the wall by Delaunay, in a fresh process"), std::string::npos) << r.output;
+    r = run(mesh + direct_dir.str() + " --wall-mesh delaunay");
+    ASSERT_EQ(r.code, 0) << r.output;
     for (const char* file : {"mesh.msh", "mesh.vtu", "mesh-faces.vtp"})
-      EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again / file)) << file;
-    auto restarted = nlohmann::json::parse(file_text(again / "mesh-quality.json"));
-    EXPECT_NE(restarted.value("wall_fallback", "").find("wall columns stay invalid"), std::string::npos);
+      EXPECT_EQ(tunica::file_sha256(direct_dir / file), tunica::file_sha256(restarted_dir / file)) << file;
+    auto restarted = nlohmann::json::parse(file_text(restarted_dir / "mesh-quality.json"));
+    EXPECT_NE(restarted.value("wall_fallback", "").find("on demand"), std::string::npos) << restarted.dump();
     restarted.erase("wall_fallback");
-    EXPECT_EQ(restarted, nlohmann::json::parse(file_text(run_dir + "/mesh-quality.json")));
+    EXPECT_EQ(restarted, nlohmann::json::parse(file_text(direct_dir / "mesh-quality.json")));
   }
   // The case report (issue 29 D3): `make report` after `all` runs no stage
   // again; its page names every stage that ran and opens in Chromium.
