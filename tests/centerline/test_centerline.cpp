@@ -380,12 +380,14 @@ TEST(Centerline, AbdominalAortaOneLinePerOutlet) {
   }
 }
 
+// The shipped case at medium (issue 24: the radius-adapted surfaces keep the
+// centerlines' agreement: 64 edges per circle and edges of 0.15 radii).
 TEST(Centerline, DemoProjectOneLinePerOutlet) {
   TempDir dir("cl-demo");
-  write_file(dir / "case.yaml", "name: demo\ngeometry:\n  project: " + demo_dir() +
-                                    "\n  branches: [aorta, right_iliac]\n");
+  const std::string demo_case = demo_dir() + "/case.yaml";
   for (const std::string tool : {"tunica-spline", "tunica-wall", "tunica-centerline"}) {
-    const auto r = run(bin(tool) + " --case " + dir / "case.yaml" + " --out " + dir / "out");
+    const auto r = run(bin(tool) + " --case " + demo_case + " --level medium --out " + dir / "out" +
+                       (tool == "tunica-centerline" ? "" : " --input " + demo_dir()));
     ASSERT_EQ(r.code, 0) << tool << "\n" << r.output;
     if (tool == "tunica-centerline") std::cout << r.output;
   }
