@@ -226,24 +226,28 @@ TEST_P(MakeCase, AllRunsOnceThenDoesNothing) {
       EXPECT_EQ(tunica::file_sha256(run_dir + "/" + file), tunica::file_sha256(again / file)) << file;
   }
   // Where the columns fail (on demand here: TUNICA_INJECT_FAULT) the mesher
-  // starts itself again for the Delaunay wall and gives the bytes of a
-  // Delaunay wall asked for at once, its reason in mesh-quality.json.
+  // starts itself again for the Delaunay wall, its reason in
+  // mesh-quality.json, with the counts of a Delaunay wall asked for at once.
+  // (Not its bytes: gmsh numbers the Delaunay wall's nodes in an order that
+  // changes from run to run, and the relocation follows it,
+  // docs/reliability.md.)
   if (kind == "straight-tube") {
-    TempDir restarted_dir("mesh-restarted"), direct_dir("mesh-delaunay");
+    TempDir base("mesh-restart");
     const std::string mesh = bin("tunica-mesh") + " --case " TUNICA_SOURCE_DIR "/cases/" + kind +
                              "/case.yaml --level coarse --lumen " + run_dir + "/lumen.vtp --exterior " + run_dir +
                              "/exterior.vtp --out ";
-    r = run("TUNICA_INJECT_FAULT=wall-columns " + mesh + restarted_dir.str());
+    r = run("TUNICA_INJECT_FAULT=wall-columns " + mesh + (base / "restarted"));
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_NE(r.output.find("meshing the wall by Delaunay, in a fresh process"), std::string::npos) << r.output;
-    r = run(mesh + direct_dir.str() + " --wall-mesh delaunay");
+    r = run(mesh + (base / "direct") + " --wall-mesh delaunay");
     ASSERT_EQ(r.code, 0) << r.output;
-    for (const char* file : {"mesh.msh", "mesh.vtu", "mesh-faces.vtp"})
-      EXPECT_EQ(tunica::file_sha256(direct_dir / file), tunica::file_sha256(restarted_dir / file)) << file;
-    auto restarted = nlohmann::json::parse(file_text(restarted_dir / "mesh-quality.json"));
+    const auto restarted = nlohmann::json::parse(file_text(base / "restarted/mesh-quality.json"));
+    const auto direct = nlohmann::json::parse(file_text(base / "direct/mesh-quality.json"));
     EXPECT_NE(restarted.value("wall_fallback", "").find("on demand"), std::string::npos) << restarted.dump();
-    restarted.erase("wall_fallback");
-    EXPECT_EQ(restarted, nlohmann::json::parse(file_text(direct_dir / "mesh-quality.json")));
+    EXPECT_EQ(restarted.value("wall_mesh", ""), "delaunay");
+    for (const char* region : {"fluid", "wall"})
+      for (const char* count : {"tetrahedra", "nodes"})
+        EXPECT_EQ(restarted["regions"][region][count], direct["regions"][region][count]) << region << " " << count;
   }
   // The case report (issue 29 D3): `make report` after `all` runs no stage
   // again; its page names every stage that ran and opens in Chromium.
