@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 
 #include "mesh/quality.hpp"
 
@@ -162,6 +163,11 @@ void bisect(Round& r, const Cut& cut) {
   }
 }
 
+int interface_tag(const FsiMesh& m) {
+  const auto& names = m.face_names;
+  return int(std::find(names.begin(), names.end(), "interface") - names.begin()) + 1;
+}
+
 }  // namespace
 
 WallRefinementReport refine_wall_across(FsiMesh& m, int n, double floor_deg, int max_rounds) {
@@ -172,13 +178,11 @@ WallRefinementReport refine_wall_across(FsiMesh& m, int n, double floor_deg, int
       if (r.crossing.reached && r.crossing.steps > 0 && r.crossing.steps < n) out.push_back(std::move(r));
     return out;
   };
-  const auto& names = m.face_names;
-  const int interface_tag = int(std::find(names.begin(), names.end(), "interface") - names.begin()) + 1;
   std::vector<WallRay> rays = short_rays();
   report.rays_under_before = long(rays.size());
   while (!rays.empty() && report.rounds < max_rounds) {
     ++report.rounds;
-    Round round{m, Adjacency(m), std::vector<char>(m.tets.size(), 0), interface_tag, floor_deg};
+    Round round{m, Adjacency(m), std::vector<char>(m.tets.size(), 0), interface_tag(m), floor_deg};
     long cuts = 0;
     for (const WallRay& ray : rays) {
       const Cut cut = best_cut(round, ray);
@@ -192,6 +196,46 @@ WallRefinementReport refine_wall_across(FsiMesh& m, int n, double floor_deg, int
   }
   report.rays_under_after = long(rays.size());
   return report;
+}
+
+long split_pinned_slivers(FsiMesh& m, double below_deg) {
+  std::vector<char> pinned(m.nodes.size(), 0);
+  for (size_t t = 0; t < m.tets.size(); ++t)
+    if (m.region[t] != 2)
+      for (int v : m.tets[t]) pinned[size_t(v)] = 1;
+  std::set<std::pair<int, int>> on_face;
+  for (size_t f = 0; f < m.faces.size(); ++f) {
+    const auto& tri = m.faces[f];
+    const bool exterior = m.face_names[size_t(m.face_tag[f] - 1)] == "exterior";
+    for (int k = 0; k < 3; ++k) {
+      if (!exterior) pinned[size_t(tri[size_t(k)])] = 1;
+      on_face.insert(std::minmax(tri[size_t(k)], tri[size_t((k + 1) % 3)]));
+    }
+  }
+  // A cut needs only valid halves (floor 0): they are no flatter than the
+  // sliver, and the relocation lifts them.
+  Round round{m, Adjacency(m), std::vector<char>(m.tets.size(), 0), interface_tag(m), 0.0};
+  long cuts = 0;
+  const size_t tets = m.tets.size();
+  for (size_t t = 0; t < tets; ++t) {
+    const auto e = m.tets[t];
+    if (m.region[t] != 2 || round.touched[t] || !(quality(m, e) < below_deg)) continue;
+    if (!std::all_of(e.begin(), e.end(), [&](int v) { return pinned[size_t(v)]; })) continue;
+    Cut best;
+    double longest = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const int a = e[size_t(i)], d = e[size_t(j)];
+        const double length = (m.nodes[size_t(a)] - m.nodes[size_t(d)]).norm();
+        if (on_face.count(std::minmax(a, d)) || length <= longest) continue;
+        Cut c = candidate(round, a, d);
+        if (c.a >= 0) best = std::move(c), longest = length;
+      }
+    if (best.a < 0) continue;
+    bisect(round, best);
+    ++cuts;
+  }
+  return cuts;
 }
 
 }  // namespace tunica::mesh

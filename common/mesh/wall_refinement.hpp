@@ -32,4 +32,12 @@ struct WallRefinementReport {
 /// replaces)). Appends nodes, tets and triangles; the others keep their ids.
 WallRefinementReport refine_wall_across(FsiMesh& mesh, int elements, double floor_deg = 8, int max_rounds = 12);
 
+/// Wall tets under `below_deg` whose four nodes the wall's relocation may
+/// not move (on the interface, a cap, or the fluid's: a bridge fill's tet
+/// across a fold of the interface, at visceral-aorta's renal origins at
+/// medium) get the longest of their edges that lies on no tagged triangle
+/// cut at its midpoint: a node inside the wall, which the relocation then
+/// moves off the fold. Returns the edges cut.
+long split_pinned_slivers(FsiMesh& mesh, double below_deg);
+
 }  // namespace tunica::mesh

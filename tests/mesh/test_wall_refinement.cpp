@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 
+#include "mesh/node_relocation.hpp"
 #include "mesh/quality.hpp"
 #include "fem/tetrahedron.hpp"
 #include "mesh/wall_refinement.hpp"
@@ -123,4 +124,48 @@ TEST(WallRefinement, ACutThatWouldMakeAWorseTetIsRefused) {
   EXPECT_EQ(r.bisections, 0);
   EXPECT_EQ(m.tets, tets0);
   EXPECT_EQ(m.nodes.size(), 18u);
+}
+
+TEST(WallRefinement, ASliverOnAFoldOfTheInterfaceIsSplitByItsInnerEdge) {
+  // The interface folds along ab (a shallow valley: c and d 0.02 above it);
+  // the tet abcd lies on both interface triangles, its four nodes fixed for
+  // the wall's relocation: a sliver of 2.6 deg that no move can lift. Above
+  // it two tets to the apex e, on the exterior. The one edge of abcd on no
+  // tagged triangle, cd, is cut; its midpoint, the one free node, lets the
+  // relocation lift the halves (still flat on the fold until it moves).
+  mesh::FsiMesh m;
+  const double h = 0.02;
+  m.nodes = {{0, 0, 0}, {0, 1, 0}, {-1, 0.5, h}, {1, 0.5, h}, {0, 0.5, 1}};  // a b c d e
+  auto positive = [&](std::array<int, 4> t) {
+    const auto& x = m.nodes;
+    if (fem::tet_volume(x[size_t(t[0])], x[size_t(t[1])], x[size_t(t[2])], x[size_t(t[3])]) < 0) std::swap(t[2], t[3]);
+    return t;
+  };
+  m.tets = {positive({0, 1, 2, 3}), positive({0, 2, 3, 4}), positive({1, 2, 3, 4})};
+  m.region = {2, 2, 2};
+  m.from_prism = {0, 0, 0};
+  m.face_names = {"interface", "exterior"};
+  m.faces = {{0, 1, 2}, {0, 3, 1}, {0, 4, 2}, {0, 3, 4}, {1, 2, 4}, {1, 4, 3}};
+  m.face_tag = {1, 1, 2, 2, 2, 2};
+  const double volume0 = volume(m), worst0 = smallest_dihedral(m);
+  ASSERT_LT(worst0, 5);
+  const auto faces0 = m.faces;
+
+  EXPECT_EQ(mesh::split_pinned_slivers(m, 5), 1);
+  ASSERT_EQ(m.nodes.size(), 6u);
+  EXPECT_NEAR((m.nodes[5] - Vector3d(0, 0.5, h)).norm(), 0, 1e-15) << "the midpoint of cd";
+  EXPECT_EQ(m.tets.size(), 6u) << "every tet on cd cut";
+  EXPECT_EQ(m.faces, faces0) << "no tagged triangle has cd";
+  EXPECT_NEAR(volume(m), volume0, 1e-15);
+  for (const auto& [f, c] : face_counts(m.tets)) EXPECT_LE(c, 2);
+  for (const auto& t : m.tets)
+    EXPECT_GT(fem::tet_volume(m.nodes[size_t(t[0])], m.nodes[size_t(t[1])], m.nodes[size_t(t[2])], m.nodes[size_t(t[3])]), 0);
+  std::vector<mesh::NodeFreedom> freedom(m.nodes.size(), mesh::NodeFreedom::fixed);
+  freedom[5] = mesh::NodeFreedom::free;
+  const auto moved = mesh::relocate_nodes(m.nodes, m.tets, freedom, [](int, const Vector3d& x) { return x; });
+  std::printf("smallest dihedral %.2f -> %.2f deg (%d moves)\n", worst0, smallest_dihedral(m), moved.moves);
+  EXPECT_GT(smallest_dihedral(m), 4 * worst0);
+  EXPECT_NEAR(volume(m), volume0, 1e-15);
+  // A second call finds nothing to cut: no tet under 5 deg has four fixed nodes.
+  EXPECT_EQ(mesh::split_pinned_slivers(m, std::min(5.0, smallest_dihedral(m))), 0);
 }
