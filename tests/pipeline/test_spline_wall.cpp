@@ -28,8 +28,9 @@ struct Built {
 };
 
 // Runs spline and wall on a case folder; the outputs go to <dir>/out.
-Built build_case(const std::string& case_yaml, const std::string& out, const std::string& input = "") {
-  const std::string in = input.empty() ? "" : " --input " + input;
+Built build_case(const std::string& case_yaml, const std::string& out, const std::string& input = "",
+                 const std::string& level = "") {
+  const std::string in = (input.empty() ? "" : " --input " + input) + (level.empty() ? "" : " --level " + level);
   auto r = run(bin("tunica-spline") + " --case " + case_yaml + in + " --out " + out);
   EXPECT_EQ(r.code, 0) << r.output;
   r = run(bin("tunica-wall") + " --case " + case_yaml + in + " --out " + out + " --lumen " + out + "/lumen.vtp");
@@ -190,11 +191,12 @@ TEST(SplineLoft, TJunctionIsValidAndFaithful) {
 
 // ---- the SimVascular demo project -------------------------------------------
 
+// The shipped case at medium (issue 24: the radius-adapted surfaces, 64
+// edges per circle and edges of 0.15 radii, keep every contour point within
+// 1 % of its radius).
 TEST(DemoProject, AortaAndIliacLumenAndExterior) {
   TempDir dir("demo");
-  write_file(dir / "case.yaml", "name: demo\ngeometry:\n  project: " + demo_dir() +
-                                    "\n  branches: [aorta, right_iliac]\n");
-  const Built b = build_case(dir / "case.yaml", dir / "out");
+  const Built b = build_case(demo_dir() + "/case.yaml", dir / "out", demo_dir(), "medium");
   if (HasFailure()) return;
   expect_valid_surface(b.lumen, "demo lumen");
   expect_valid_surface(b.exterior, "demo exterior");
