@@ -75,9 +75,9 @@ MeshForecast forecast_mesh(const MesherInput& in, const SizeField& sizes, const 
 // Seconds per element of each step on the reference machine
 // (bench/results/mesh-cost.csv, fitted by bench/lib/fit_mesh_cost.py).
 namespace rate {
-constexpr double checks = 3.2e-6, size_field = 2.1e-6;     // per input triangle
+constexpr double checks = 3.2e-6, size_field = 2.3e-6;     // per input triangle
 constexpr double classification = 3.8e-5;                  // per classified triangle
-constexpr double volumes = 3.2e-5, tags = 1.1e-6, quality = 3.9e-6, write = 4.0e-6;  // per tetrahedron
+constexpr double volumes = 2.9e-5, tags = 1.1e-6, quality = 3.9e-6, write = 3.8e-6;  // per tetrahedron
 constexpr double columns = 6.3e-6;                         // per wall tetrahedron
 }  // namespace rate
 
