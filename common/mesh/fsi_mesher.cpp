@@ -128,13 +128,13 @@ void improve_quality(FsiMesh& result, bool wall, const geometry::SurfaceProjecto
     }
   };
   refine_across();
-  if (wall)
+  if (wall) {
     if (const long cut = split_pinned_slivers(result, kMinDihedralDeg); cut > 0)
       log_info("wall: " + std::to_string(cut) + " tets under " + std::to_string(int(kMinDihedralDeg)) +
                " deg with every node fixed, an inner edge of each bisected for the relocation to move");
-  if (wall)
     relocate_region_nodes(result, 2, exterior,
                           result.wall_mesh == "layers" ? kColumnWallRelocationDeg : kWallRelocationDeg);
+  }
   refine_across();
   relocate_region_nodes(result, 1, nullptr, kFluidRelocationDeg);
 }

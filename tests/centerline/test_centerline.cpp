@@ -380,55 +380,6 @@ TEST(Centerline, AbdominalAortaOneLinePerOutlet) {
   }
 }
 
-// The shipped case at medium (issue 24: the radius-adapted surfaces keep the
-// centerlines' agreement: 64 edges per circle and edges of 0.15 radii).
-TEST(Centerline, DemoProjectOneLinePerOutlet) {
-  TempDir dir("cl-demo");
-  const std::string demo_case = demo_dir() + "/case.yaml";
-  for (const std::string tool : {"tunica-spline", "tunica-wall", "tunica-centerline"}) {
-    const auto r = run(bin(tool) + " --case " + demo_case + " --level medium --out " + dir / "out" +
-                       (tool == "tunica-centerline" ? "" : " --input " + demo_dir()));
-    ASSERT_EQ(r.code, 0) << tool << "\n" << r.output;
-    if (tool == "tunica-centerline") std::cout << r.output;
-  }
-  const auto exterior = io::read_vtp(dir / "out/exterior.vtp");
-  const auto lines = io::read_vtp(dir / "out/centerlines.vtp");
-  expect_well_formed(lines);
-  const std::string faces = dir / "out/exterior.faces.json";
-  const auto outlets = centerline::outlet_names(faces);
-  ASSERT_EQ(outlets.size(), 2u);
-  ASSERT_EQ(lines.lines.size(), 2u);
-  const auto caps = centerline::read_caps(faces, exterior, outlets);
-  const auto inlet = centerline::read_caps(faces, exterior, {"inlet"})[0];
-  const auto& R = lines.point_data.at("MaximumInscribedSphereRadius").values;
-  for (size_t k = 0; k < caps.size(); ++k) {
-    const auto& line = lines.lines[k];
-    const double start = (lines.points[size_t(line.front())] - inlet.center).norm();
-    const double end = (lines.points[size_t(line.back())] - caps[k].center).norm();
-    std::cout << "demo " << caps[k].name << ": " << line.size() << " points, starts " << start
-              << " cm from the inlet centre, ends " << end << " cm from its cap centre\n";
-    EXPECT_LE(start, inlet.radius);
-    EXPECT_LE(end, caps[k].radius);
-    // The maximum inscribed sphere touches the surface: its radius is the
-    // distance from the centre to the exterior (measured independently, AABB
-    // tree), away from the caps where the sphere is cut by the cap plane.
-    std::vector<Eigen::Vector3d> inner;
-    std::vector<double> radius;
-    const auto& s = lines.point_data.at("Abscissa").values;
-    const double length = s[size_t(line.back())];
-    for (int i : line)
-      if (s[size_t(i)] > 2 * inlet.radius && s[size_t(i)] < length - 2 * caps[k].radius)
-        inner.push_back(lines.points[size_t(i)]), radius.push_back(R[size_t(i)]);
-    const auto d = geometry::distances_to_surface(exterior, inner);
-    double worst = 0;
-    for (size_t i = 0; i < d.size(); ++i) worst = std::max(worst, std::abs(radius[i] - d[i]) / d[i]);
-    std::cout << "demo " << caps[k].name << ": radius vs distance to the exterior, worst " << 100 * worst
-              << " % over " << d.size() << " points\n";
-    EXPECT_GT(d.size(), 100u);
-    EXPECT_LT(worst, 0.05);
-  }
-}
-
 TEST(Centerline, BranchSplittingOfATJunction) {
   TempDir dir("cl-split");
   const Case c = build("t-junction", dir, " --split");

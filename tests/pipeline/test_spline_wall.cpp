@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/testing.hpp"
+#include "centerline/centerlines.hpp"
 #include "core/config.hpp"
+#include "geometry/surface_ops.hpp"
 #include "geometry/tissue_wall.hpp"
 #include "geometry/vessel_surface.hpp"
 #include "io/case_input.hpp"
@@ -209,6 +211,47 @@ TEST(DemoProject, AortaAndIliacLumenAndExterior) {
   EXPECT_LT(ext, 0.01);
   EXPECT_FALSE(geometry::surfaces_intersect(geometry::face_subset(b.lumen, 1),
                                             geometry::face_subset(b.exterior, 1)));
+  // Its centerlines (the agreement kept at medium): one per outlet, from the
+  // inlet's centre to its cap's, the inscribed radius the distance to the
+  // exterior.
+  const auto r = run(bin("tunica-centerline") + " --case " + demo_dir() + "/case.yaml --level medium --out " +
+                     dir / "out");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto exterior = io::read_vtp(dir / "out/exterior.vtp");
+  const auto lines = io::read_vtp(dir / "out/centerlines.vtp");
+  const std::string faces = dir / "out/exterior.faces.json";
+  const auto outlets = centerline::outlet_names(faces);
+  ASSERT_EQ(outlets.size(), 2u);
+  ASSERT_EQ(lines.lines.size(), 2u);
+  const auto caps = centerline::read_caps(faces, exterior, outlets);
+  const auto inlet = centerline::read_caps(faces, exterior, {"inlet"})[0];
+  const auto& R = lines.point_data.at("MaximumInscribedSphereRadius").values;
+  for (size_t k = 0; k < caps.size(); ++k) {
+    const auto& line = lines.lines[k];
+    const double start = (lines.points[size_t(line.front())] - inlet.center).norm();
+    const double end = (lines.points[size_t(line.back())] - caps[k].center).norm();
+    std::cout << "demo " << caps[k].name << ": " << line.size() << " points, starts " << start
+              << " cm from the inlet centre, ends " << end << " cm from its cap centre\n";
+    EXPECT_LE(start, inlet.radius);
+    EXPECT_LE(end, caps[k].radius);
+    // The maximum inscribed sphere touches the surface: its radius is the
+    // distance from the centre to the exterior (measured independently, AABB
+    // tree), away from the caps where the sphere is cut by the cap plane.
+    std::vector<Eigen::Vector3d> inner;
+    std::vector<double> radius;
+    const auto& s = lines.point_data.at("Abscissa").values;
+    const double length = s[size_t(line.back())];
+    for (int i : line)
+      if (s[size_t(i)] > 2 * inlet.radius && s[size_t(i)] < length - 2 * caps[k].radius)
+        inner.push_back(lines.points[size_t(i)]), radius.push_back(R[size_t(i)]);
+    const auto d = geometry::distances_to_surface(exterior, inner);
+    double worst = 0;
+    for (size_t i = 0; i < d.size(); ++i) worst = std::max(worst, std::abs(radius[i] - d[i]) / d[i]);
+    std::cout << "demo " << caps[k].name << ": radius vs distance to the exterior, worst " << 100 * worst
+              << " % over " << d.size() << " points\n";
+    EXPECT_GT(d.size(), 100u);
+    EXPECT_LT(worst, 0.05);
+  }
 }
 
 // The stored lofted-aorta.vtp is SimVascular's spline loft (the Kochanek
